@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(sm7sim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(SM7_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SM7_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SM7_BUILD_BENCH "Build the Google Benchmark suite" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(SM7_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Every dependency is a Debian 12 package (scripts/setup.sh installs them); nothing is downloaded.
+find_package(mujoco 2.2.2 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_library(APRILTAG_LIBRARY NAMES apriltag REQUIRED)
+find_path(APRILTAG_INCLUDE_DIR NAMES apriltag/apriltag.h REQUIRED)
+add_library(apriltag::apriltag UNKNOWN IMPORTED)
+set_target_properties(apriltag::apriltag PROPERTIES
+  IMPORTED_LOCATION "${APRILTAG_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${APRILTAG_INCLUDE_DIR}")
+
+# Where the robot model lives; the binary can be pointed elsewhere with SM7_MODELS_DIR.
+set(SM7_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
+
+add_subdirectory(vision)
+add_subdirectory(controller)
+add_subdirectory(sim)
+add_subdirectory(app)
+
+if(SM7_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(SM7_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

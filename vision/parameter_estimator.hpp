@@ -1,0 +1,55 @@
+#pragma once
+// Parameter estimation, equations (4), (5) and (8): per camera, the six parameters C that minimise
+// J(C) = Σ_i w_i [(Xm^i − Xc^i)² + (Ym^i − Yc^i)²] by Gauss-Newton, C_{j+1} = C_j + (AᵀWA)⁻¹AᵀWR.
+#include <Eigen/Core>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "vision/camera_model.hpp"
+
+namespace sm7::vision {
+
+// One vision sample: the tool point F (mm, from the encoders through the kinematics) and where the
+// camera saw it (px). weight is the sample's diagonal entry of W (1 in the paper).
+struct Sample {
+  Eigen::Vector3d F_mm = Eigen::Vector3d::Zero();
+  Eigen::Vector2d pixel_px = Eigen::Vector2d::Zero();
+  double weight = 1.0;
+};
+
+enum class FitStatus {
+  kConverged,          // stopping rule met; C is valid
+  kMaxIterations,      // iteration cap hit before the stopping rule; C is the last iterate (finite)
+  kTooFewSamples,      // fewer than 3 samples with positive weight (6 unknowns, 2 equations each)
+  kDegenerateSamples,  // the F's do not span a plane (all on one line or one point)
+  kSingularNormalMatrix,
+  kNonFiniteInput,     // a NaN/inf in F, pixel or weight, or a negative weight
+  kDiverged,           // the cost or the parameters became non-finite
+};
+const char* to_string(FitStatus s);
+
+struct FitOptions {
+  int max_iterations = 50;
+  double step_tolerance = 1e-12;  // stop when |ΔC| <= step_tolerance * (1 + |C|)
+  double cost_tolerance = 1e-15;  // or when the relative cost decrease is below this
+};
+
+struct FitResult {
+  FitStatus status = FitStatus::kTooFewSamples;
+  CameraParams C = CameraParams::Zero();  // sign-normalised; meaningful only when ok()
+  double rms_px = 0.0;                    // equation (8) over the samples used
+  int iterations = 0;
+  int samples_used = 0;
+  // (AᵀWA)⁻¹ at the solution; times σ² it is the covariance of C for pixel noise σ.
+  Eigen::Matrix<double, 6, 6> normal_inverse = Eigen::Matrix<double, 6, 6>::Zero();
+  bool ok() const { return status == FitStatus::kConverged; }
+  bool converged() const { return status == FitStatus::kConverged; }
+};
+
+FitResult fit_camera(std::span<const Sample> samples, const FitOptions& options = {});
+
+// Equation (8): sqrt(Σ_i (e_x^i² + e_y^i²) / n), unweighted, in pixels.
+double fit_rms_px(const CameraParams& C, std::span<const Sample> samples);
+
+}  // namespace sm7::vision
