@@ -16,9 +16,26 @@ if(SM7_SANITIZE)
 endif()
 
 # Every dependency is a Debian 12 package (scripts/setup.sh installs them); nothing is downloaded.
-find_package(mujoco 2.2.2 REQUIRED)
+# MuJoCo 2.2.2 (libmujoco-dev). Its CMake package names build-only include folders (libqhull_r) that
+# the -dev package does not install, so the library and header are found directly.
+find_library(MUJOCO_LIBRARY NAMES mujoco REQUIRED)
+find_path(MUJOCO_INCLUDE_DIR NAMES mujoco/mujoco.h REQUIRED)
+add_library(mujoco::mujoco UNKNOWN IMPORTED)
+set_target_properties(mujoco::mujoco PROPERTIES
+  IMPORTED_LOCATION "${MUJOCO_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${MUJOCO_INCLUDE_DIR}")
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+# OpenCV: only core, imgproc and imgcodecs are needed. Their Debian -dev packages ship the libraries
+# and headers but not OpenCVConfig.cmake (that comes with the 100-package libopencv-dev), so they are
+# found directly.
+find_path(OPENCV_INCLUDE_DIR NAMES opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+foreach(component core imgproc imgcodecs)
+  find_library(OPENCV_${component}_LIBRARY NAMES opencv_${component} REQUIRED)
+  add_library(opencv_${component} UNKNOWN IMPORTED)
+  set_target_properties(opencv_${component} PROPERTIES
+    IMPORTED_LOCATION "${OPENCV_${component}_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${OPENCV_INCLUDE_DIR}")
+endforeach()
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -1,0 +1,49 @@
+#include "sim/camera_geometry.hpp"
+
+#include <cmath>
+
+#include "sim/units.hpp"
+
+namespace sm7::sim {
+
+Eigen::Matrix3d CameraGeometry::K() const {
+  Eigen::Matrix3d k;
+  k << fx_px, 0.0, cx_px, 0.0, fy_px, cy_px, 0.0, 0.0, 1.0;
+  return k;
+}
+
+std::optional<Eigen::Vector2d> CameraGeometry::project(const Eigen::Vector3d& p_WP_mm) const {
+  const Eigen::Vector3d p_C = to_camera(p_WP_mm);
+  if (p_C.z() <= 1e-9) return std::nullopt;
+  return Eigen::Vector2d(cx_px + fx_px * p_C.x() / p_C.z(), cy_px + fy_px * p_C.y() / p_C.z());
+}
+
+bool CameraGeometry::in_image(const Eigen::Vector2d& px) const {
+  return px.x() >= -0.5 && px.y() >= -0.5 && px.x() <= width_px - 0.5 && px.y() <= height_px - 0.5;
+}
+
+CameraGeometry camera_geometry(const World& world, int camera) {
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  const auto& spec = world.spec().cameras.at(camera);
+  CameraGeometry g;
+  g.name = mj_id2name(m, mjOBJ_CAMERA, camera);
+  g.width_px = spec.width_px;
+  g.height_px = spec.height_px;
+  // MuJoCo's perspective frustum spans fovy vertically with square pixels.
+  const double fovy_rad = m->cam_fovy[camera] * M_PI / 180.0;
+  g.fy_px = 0.5 * g.height_px / std::tan(0.5 * fovy_rad);
+  g.fx_px = g.fy_px;
+  g.cx_px = 0.5 * (g.width_px - 1);
+  g.cy_px = 0.5 * (g.height_px - 1);
+  // cam_xmat's columns are MuJoCo's camera axes in world; C's axes are (x, −y, −z) of those.
+  Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_WCmj(d->cam_xmat + 9 * camera);
+  g.R_CW.row(0) = R_WCmj.col(0).transpose();
+  g.R_CW.row(1) = -R_WCmj.col(1).transpose();
+  g.R_CW.row(2) = -R_WCmj.col(2).transpose();
+  g.p_WC_mm = m_to_mm(Eigen::Vector3d(d->cam_xpos[3 * camera], d->cam_xpos[3 * camera + 1],
+                                      d->cam_xpos[3 * camera + 2]));
+  return g;
+}
+
+}  // namespace sm7::sim

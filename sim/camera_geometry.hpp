@@ -1,0 +1,36 @@
+#pragma once
+// Ground truth about a camera, read back from MuJoCo's compiled model and data (not from the
+// scenario): the pinhole intrinsics the renderer uses and the camera's pose. For tests, labels and
+// reports; never an input to the controller.
+//
+// Camera frame C is OpenCV's: x right, y down, z forward (MuJoCo's camera looks along its own −z with
+// +y up, so C = MuJoCo's camera frame turned by 180° about x). Pixels follow vision/image.hpp: the
+// centre of pixel (0, 0) is at (0, 0), so the principal point of a W x H image is ((W−1)/2, (H−1)/2).
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "sim/world.hpp"
+
+namespace sm7::sim {
+
+struct CameraGeometry {
+  std::string name;
+  int width_px = 0;
+  int height_px = 0;
+  double fx_px = 0.0, fy_px = 0.0, cx_px = 0.0, cy_px = 0.0;
+  Eigen::Matrix3d R_CW = Eigen::Matrix3d::Identity();  // takes world vectors into camera frame C
+  Eigen::Vector3d p_WC_mm = Eigen::Vector3d::Zero();   // the camera's centre in world, mm
+
+  Eigen::Matrix3d K() const;
+  // p_CP = R_CW (p_WP − p_WC), mm.
+  Eigen::Vector3d to_camera(const Eigen::Vector3d& p_WP_mm) const { return R_CW * (p_WP_mm - p_WC_mm); }
+  // Pinhole projection; nullopt when the point is not in front of the camera.
+  std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& p_WP_mm) const;
+  bool in_image(const Eigen::Vector2d& px) const;
+};
+
+// The camera's geometry in the world's current state (after mj_forward).
+CameraGeometry camera_geometry(const World& world, int camera);
+
+}  // namespace sm7::sim

@@ -1,0 +1,103 @@
+#include "sim/renderer.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace sm7::sim {
+namespace {
+
+// Luma with integer weights summing to 256 (so a grey pixel keeps its exact value).
+inline std::uint8_t grey(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+  return static_cast<std::uint8_t>((77 * r + 150 * g + 29 * b) >> 8);
+}
+
+int camera_width(const World& w, int camera) { return w.spec().cameras.at(camera).width_px; }
+int camera_height(const World& w, int camera) { return w.spec().cameras.at(camera).height_px; }
+
+}  // namespace
+
+Renderer::Renderer(const World& world) : world_(world), gl_(make_osmesa_context()) {
+  if (static_cast<int>(world_.spec().cameras.size()) != world_.camera_count()) {
+    throw std::logic_error("the scene's cameras and its spec disagree");
+  }
+  gl_->make_current(camera_width(world_, 0), camera_height(world_, 0));
+  mjv_defaultScene(&scene_);
+  mjv_defaultOption(&option_);
+  mjv_defaultCamera(&camera_);
+  mjr_defaultContext(&context_);
+  mjv_makeScene(world_.model(), &scene_, 2000);
+  mjr_makeContext(world_.model(), &context_, mjFONTSCALE_100);
+  // Software rendering: no shadows or reflections (the model also asks for no shadow map).
+  scene_.flags[mjRND_SHADOW] = 0;
+  scene_.flags[mjRND_REFLECTION] = 0;
+  scene_.flags[mjRND_SKYBOX] = 0;
+  camera_.type = mjCAMERA_FIXED;
+}
+
+Renderer::~Renderer() {
+  mjr_freeContext(&context_);
+  mjv_freeScene(&scene_);
+}
+
+void Renderer::update_scene(int camera) {
+  if (camera < 0 || camera >= world_.camera_count()) {
+    throw std::out_of_range("no camera " + std::to_string(camera));
+  }
+  camera_.fixedcamid = camera;
+  mjv_updateScene(world_.model(), const_cast<mjData*>(world_.data()), &option_, nullptr, &camera_,
+                  mjCAT_ALL, &scene_);
+}
+
+void Renderer::draw(int camera, int width, int height, bool offscreen) {
+  gl_->make_current(width, height);
+  mjr_setBuffer(offscreen ? mjFB_OFFSCREEN : mjFB_WINDOW, &context_);
+  update_scene(camera);
+  mjr_render(mjrRect{0, 0, width, height}, &scene_, &context_);
+  mjr_finish();
+}
+
+vision::GrayImage Renderer::render(int camera, RenderPath path) {
+  const int width = camera_width(world_, camera);
+  const int height = camera_height(world_, camera);
+  vision::GrayImage image(width, height);
+  if (path == RenderPath::kDirect) {
+    draw(camera, width, height, false);
+    const std::uint8_t* rgba = gl_->rgba();
+    for (std::size_t i = 0, n = image.pixels.size(); i < n; ++i, rgba += 4) {
+      image.pixels[i] = grey(rgba[0], rgba[1], rgba[2]);
+    }
+    return image;
+  }
+  draw(camera, width, height, true);
+  rgb_.resize(static_cast<std::size_t>(width) * height * 3);
+  mjr_readPixels(rgb_.data(), nullptr, mjrRect{0, 0, width, height}, &context_);
+  // mjr_readPixels returns OpenGL's rows, bottom first.
+  for (int y = 0; y < height; ++y) {
+    const unsigned char* row = rgb_.data() + static_cast<std::size_t>(height - 1 - y) * width * 3;
+    for (int x = 0; x < width; ++x) image.at(x, y) = grey(row[3 * x], row[3 * x + 1], row[3 * x + 2]);
+  }
+  return image;
+}
+
+std::vector<int> Renderer::render_geom_ids(int camera) {
+  const int width = camera_width(world_, camera);
+  const int height = camera_height(world_, camera);
+  scene_.flags[mjRND_SEGMENT] = 1;
+  scene_.flags[mjRND_IDCOLOR] = 1;
+  draw(camera, width, height, false);
+  scene_.flags[mjRND_SEGMENT] = 0;
+  scene_.flags[mjRND_IDCOLOR] = 0;
+  // With mjRND_IDCOLOR each geom is drawn in the colour segid + 1 (r + 256 g + 65536 b); 0 is none.
+  std::vector<int> ids(static_cast<std::size_t>(width) * height, -1);
+  const std::uint8_t* rgba = gl_->rgba();
+  for (std::size_t i = 0; i < ids.size(); ++i, rgba += 4) {
+    const int segid = rgba[0] + 256 * rgba[1] + 65536 * rgba[2] - 1;
+    if (segid >= 0 && segid < scene_.ngeom) {
+      const mjvGeom& g = scene_.geoms[segid];
+      ids[i] = g.objtype == mjOBJ_GEOM ? g.objid : -1;
+    }
+  }
+  return ids;
+}
+
+}  // namespace sm7::sim

@@ -1,0 +1,48 @@
+#pragma once
+// Headless rendering of a World's cameras into 8-bit monochrome images (the paper's Sony XC-ES51 is
+// a monochrome CCD with 256 grey levels). One GL context per Renderer; one Renderer per thread.
+//
+// The project's path renders straight into the OSMesa colour buffer at the camera's resolution and
+// converts it to grey while reading it from host memory: no multisampled framebuffer object, no
+// resolve blit, no glReadPixels. MuJoCo's standard off-screen path (mjFB_OFFSCREEN with the model's
+// multisampling, then mjr_readPixels) is kept beside it for comparison (bench/).
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <vector>
+
+#include "sim/gl_context.hpp"
+#include "sim/world.hpp"
+#include "vision/image.hpp"
+
+namespace sm7::sim {
+
+enum class RenderPath { kDirect, kMujocoOffscreen };
+
+class Renderer {
+ public:
+  explicit Renderer(const World& world);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // The world's current state (call World::forward() after moving things by hand) seen by camera.
+  vision::GrayImage render(int camera, RenderPath path = RenderPath::kDirect);
+
+  // Segmentation: per pixel the geom id drawn there (−1 for background), row 0 at the top.
+  std::vector<int> render_geom_ids(int camera);
+
+ private:
+  void update_scene(int camera);
+  void draw(int camera, int width, int height, bool offscreen);
+
+  const World& world_;
+  std::unique_ptr<GlContext> gl_;
+  mjvScene scene_;
+  mjvOption option_;
+  mjvCamera camera_;
+  mjrContext context_;
+  std::vector<unsigned char> rgb_;  // scratch for the off-screen path
+};
+
+}  // namespace sm7::sim

@@ -1,0 +1,110 @@
+#include "sim/robot.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "sim/units.hpp"
+
+namespace sm7::sim {
+namespace {
+
+constexpr std::array<const char*, 4> kJoints{"theta1", "theta2", "d3", "theta4"};
+constexpr std::array<const char*, 4> kActuators{"theta1_servo", "theta2_servo", "d3_servo",
+                                                "theta4_servo"};
+constexpr int kLinearAxis = 2;  // d3
+
+// MuJoCo units (rad, m) <-> the controller's (rad, mm).
+JointVector to_mujoco(JointVector q) {
+  q[kLinearAxis] = mm_to_m(q[kLinearAxis]);
+  return q;
+}
+JointVector from_mujoco(JointVector q) {
+  q[kLinearAxis] = m_to_mm(q[kLinearAxis]);
+  return q;
+}
+
+// Quintic blend 10s³ − 15s⁴ + 6s⁵: zero velocity and acceleration at s = 0 and s = 1.
+double quintic(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  return s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
+}
+
+}  // namespace
+
+SimRobot::SimRobot(World& world, ServoOptions options) : world_(world), options_(options) {
+  const mjModel* m = world_.model();
+  for (int i = 0; i < 4; ++i) {
+    const int joint = mj_name2id(m, mjOBJ_JOINT, kJoints[i]);
+    actuator_[i] = mj_name2id(m, mjOBJ_ACTUATOR, kActuators[i]);
+    if (joint < 0 || actuator_[i] < 0) {
+      throw std::runtime_error(std::string("the robot model lacks joint or actuator for ") + kJoints[i]);
+    }
+    qpos_index_[i] = m->jnt_qposadr[joint];
+    dof_index_[i] = m->jnt_dofadr[joint];
+  }
+  for (int i = 0; i < 4; ++i) setpoint_[i] = world_.data()->qpos[qpos_index_[i]];
+}
+
+JointVector SimRobot::joint_positions() const {
+  JointVector q;
+  for (int i = 0; i < 4; ++i) q[i] = world_.data()->qpos[qpos_index_[i]];
+  return from_mujoco(q);
+}
+
+JointVector SimRobot::encoders() const {
+  const double rad_per_count = 2.0 * M_PI / options_.encoder_counts_per_rev;
+  JointVector q = joint_positions();
+  for (int i = 0; i < 4; ++i) {
+    const double resolution = i == kLinearAxis ? options_.encoder_resolution_mm : rad_per_count;
+    q[i] = std::round(q[i] / resolution) * resolution;
+  }
+  return q;
+}
+
+MoveResult SimRobot::move_to(const JointVector& command) {
+  if (!command.allFinite()) throw std::invalid_argument("SimRobot::move_to: non-finite command");
+  const mjModel* m = world_.model();
+  mjData* d = world_.data();
+  const double dt = m->opt.timestep;
+  const JointVector start = setpoint_;
+  const JointVector goal = to_mujoco(command);
+
+  double move_s = options_.min_move_s;
+  for (int i = 0; i < 4; ++i) {
+    const double speed =
+        i == kLinearAxis ? mm_to_m(options_.speed_mm_s) : options_.speed_rad_s;
+    move_s = std::max(move_s, std::abs(goal[i] - start[i]) / speed);
+  }
+  const int ramp_steps = static_cast<int>(std::ceil(move_s / dt));
+  const int max_steps = ramp_steps + static_cast<int>(std::ceil(options_.max_settle_s / dt));
+  const int hold_steps = std::max(1, static_cast<int>(std::ceil(options_.hold_s / dt)));
+
+  MoveResult result;
+  int steady = 0;
+  int step = 0;
+  for (; step < max_steps && steady < hold_steps; ++step) {
+    setpoint_ = start + (goal - start) * quintic(static_cast<double>(step + 1) / ramp_steps);
+    for (int i = 0; i < 4; ++i) d->ctrl[actuator_[i]] = setpoint_[i] + integral_[i];
+    mj_step(m, d);
+    bool within = step + 1 >= ramp_steps;
+    for (int i = 0; i < 4; ++i) {
+      const double error = setpoint_[i] - d->qpos[qpos_index_[i]];
+      integral_[i] += options_.integral_gain_per_s * error * dt;
+      const bool linear = i == kLinearAxis;
+      const double pos_tol = linear ? mm_to_m(options_.position_tol_mm) : options_.position_tol_rad;
+      const double vel_tol = linear ? mm_to_m(options_.velocity_tol_mm_s) : options_.velocity_tol_rad_s;
+      within = within && std::abs(error) <= pos_tol && std::abs(d->qvel[dof_index_[i]]) <= vel_tol;
+    }
+    steady = within ? steady + 1 : 0;
+  }
+  result.settled = steady >= hold_steps;
+  result.sim_time_s = step * dt;
+  result.encoders = encoders();
+  result.residual = joint_positions() - command;
+  return result;
+}
+
+}  // namespace sm7::sim

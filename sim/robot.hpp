@@ -1,0 +1,67 @@
+#pragma once
+// The simulated SM7's servo drives and encoders. A commanded joint set is reached and held by the
+// physics (MuJoCo position actuators plus the drive's integral action), never by writing qpos.
+//
+// Joint vectors here are (θ1 rad, θ2 rad, d3 mm, θ4 rad): the controller's units; sim/units.hpp
+// converts d3 to metres for MuJoCo.
+#include <Eigen/Core>
+
+#include "sim/world.hpp"
+
+namespace sm7::sim {
+
+using JointVector = Eigen::Vector4d;  // θ1 [rad], θ2 [rad], d3 [mm], θ4 [rad]
+
+struct ServoOptions {
+  // Setpoint ramp: the drive moves its setpoint along a quintic (zero velocity and acceleration at
+  // both ends) taking max(min_move_s, |Δq_i| / speed_i) seconds.
+  double min_move_s = 0.15;
+  double speed_rad_s = 3.0;
+  double speed_mm_s = 800.0;
+  // Integral action (1/s) on top of MuJoCo's proportional position servo and the joints' damping;
+  // it removes the steady-state droop of the vertical axis under gravity (≈ 0.47 mm with kp alone).
+  double integral_gain_per_s = 30.0;
+  // Settling: after the ramp, every joint within position_tol of the command and slower than
+  // velocity_tol, continuously for hold_s. Revolute 1e-6 rad is 0.00065 mm at the arm's 650 mm reach.
+  double position_tol_rad = 1e-6;
+  double position_tol_mm = 1e-4;
+  double velocity_tol_rad_s = 1e-4;
+  double velocity_tol_mm_s = 1e-2;
+  double hold_s = 0.05;
+  double max_settle_s = 4.0;  // after the ramp; beyond it the move reports settled = false
+  // Encoder resolution: 2^20 counts per revolution for the rotary axes (5.99e-6 rad, 0.000343°,
+  // 0.0039 mm at 650 mm reach) and 0.1 µm for the linear axis.
+  double encoder_counts_per_rev = 1048576.0;
+  double encoder_resolution_mm = 1e-4;
+};
+
+struct MoveResult {
+  bool settled = false;
+  double sim_time_s = 0.0;     // simulated time the move took, ramp and settling
+  JointVector encoders;        // quantised joint readings after the move
+  JointVector residual;        // true joint position minus command after the move
+};
+
+class SimRobot {
+ public:
+  explicit SimRobot(World& world, ServoOptions options = {});
+
+  // Ramp to the command, then hold until settled (or max_settle_s). Obstacles and other mocap
+  // bodies keep their places during the move.
+  MoveResult move_to(const JointVector& command);
+
+  JointVector joint_positions() const;  // true (unquantised) positions
+  JointVector encoders() const;         // quantised readings
+  const ServoOptions& options() const { return options_; }
+
+ private:
+  World& world_;
+  ServoOptions options_;
+  int qpos_index_[4];
+  int dof_index_[4];
+  int actuator_[4];
+  JointVector integral_ = JointVector::Zero();  // in MuJoCo units (rad, m)
+  JointVector setpoint_ = JointVector::Zero();  // last command, MuJoCo units
+};
+
+}  // namespace sm7::sim

@@ -1,0 +1,39 @@
+#pragma once
+// What sim/ needs to know to build a scene: plain data in the project's units (mm, degrees).
+// app/ fills it from a scenario file; sim/ validates nothing a user wrote (app/ did) but checks
+// its own invariants.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace sm7::sim {
+
+struct CameraSpec {
+  std::string name;
+  Eigen::Vector3d position_mm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d look_at_mm = Eigen::Vector3d::Zero();
+  double fovy_deg = 18.0;  // vertical field of view; square pixels
+  int width_px = 640;
+  int height_px = 480;
+};
+
+// An opaque box moved in and out of lines of sight (a mocap body: no contact with the robot).
+struct ObstacleSpec {
+  std::string name;
+  Eigen::Vector3d half_size_mm{60.0, 60.0, 60.0};
+  double grey = 0.25;  // albedo, 0 black .. 1 white
+};
+
+struct SceneSpec {
+  std::vector<CameraSpec> cameras;
+  std::vector<ObstacleSpec> obstacles;
+  int tool_tag_id = 0;    // tag36h11 id on the tool (the model's tool_tag geom)
+  int target_tag_id = 1;  // tag36h11 id of the visual-only target marker
+  bool target_marker = true;
+  std::string models_dir;  // folder holding sm7.xml; empty: SM7_MODELS_DIR or the built-in default
+};
+
+// The folder holding sm7.xml: spec.models_dir, else $SM7_MODELS_DIR, else the source tree's models/.
+std::string resolve_models_dir(const std::string& models_dir);
+
+}  // namespace sm7::sim

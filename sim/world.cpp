@@ -1,0 +1,129 @@
+#include "sim/world.hpp"
+
+#include <Eigen/Geometry>
+#include <cstring>
+#include <fstream>
+#include <mutex>
+#include <stdexcept>
+
+#include "sim/units.hpp"
+
+namespace sm7::sim {
+namespace {
+
+std::mutex g_warnings_mutex;
+std::vector<std::string> g_warnings;
+
+void record_warning(const char* msg) {
+  std::lock_guard lock(g_warnings_mutex);
+  g_warnings.emplace_back(msg);
+}
+
+// MuJoCo's default error handler exits the process; ours throws so the caller can report it.
+void throw_error(const char* msg) { throw std::runtime_error(std::string("MuJoCo error: ") + msg); }
+
+void install_hooks() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_warning = record_warning;
+    mju_user_error = throw_error;
+  });
+}
+
+struct VfsDeleter {
+  void operator()(mjVFS* v) const {
+    mj_deleteVFS(v);
+    delete v;
+  }
+};
+
+}  // namespace
+
+std::vector<std::string> take_mujoco_warnings() {
+  std::lock_guard lock(g_warnings_mutex);
+  std::vector<std::string> out;
+  out.swap(g_warnings);
+  return out;
+}
+
+World::World(const SceneSpec& spec) : spec_(spec), files_(build_scene_files(spec)) {
+  install_hooks();
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
+  mj_defaultVFS(vfs.get());
+  for (const auto& [name, bytes] : files_) {
+    if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(bytes.size())) != 0) {
+      throw std::runtime_error("cannot add " + name + " to MuJoCo's virtual file system");
+    }
+    const int i = mj_findFileVFS(vfs.get(), name.c_str());
+    std::memcpy(vfs->filedata[i], bytes.data(), bytes.size());
+  }
+  char error[1024] = "";
+  model_ = mj_loadXML(kSceneFile, vfs.get(), error, sizeof(error));
+  if (model_ == nullptr) {
+    throw std::runtime_error("cannot load the scene (models dir " +
+                             resolve_models_dir(spec.models_dir) + "): " + error);
+  }
+  data_ = mj_makeData(model_);
+  mj_forward(model_, data_);
+}
+
+World::~World() {
+  if (data_ != nullptr) mj_deleteData(data_);
+  if (model_ != nullptr) mj_deleteModel(model_);
+}
+
+namespace {
+int find_id(const mjModel* m, mjtObj type, const std::string& name, const char* what) {
+  const int id = mj_name2id(m, type, name.c_str());
+  if (id < 0) throw std::out_of_range(std::string("the scene has no ") + what + " named '" + name + "'");
+  return id;
+}
+}  // namespace
+
+int World::camera_id(const std::string& name) const {
+  return find_id(model_, mjOBJ_CAMERA, name, "camera");
+}
+int World::body_id(const std::string& name) const { return find_id(model_, mjOBJ_BODY, name, "body"); }
+int World::geom_id(const std::string& name) const { return find_id(model_, mjOBJ_GEOM, name, "geom"); }
+
+int World::mocap_index(const std::string& body) const {
+  const int index = model_->body_mocapid[body_id(body)];
+  if (index < 0) throw std::invalid_argument("body '" + body + "' is not a mocap body");
+  return index;
+}
+
+void World::place_mocap(const std::string& body, const Eigen::Vector3d& p_W_mm,
+                        const Eigen::Matrix3d& R_WB) {
+  const int i = mocap_index(body);
+  const Eigen::Vector3d p_m = mm_to_m(p_W_mm);
+  const Eigen::Quaterniond q(R_WB);
+  for (int k = 0; k < 3; ++k) data_->mocap_pos[3 * i + k] = p_m[k];
+  data_->mocap_quat[4 * i + 0] = q.w();
+  data_->mocap_quat[4 * i + 1] = q.x();
+  data_->mocap_quat[4 * i + 2] = q.y();
+  data_->mocap_quat[4 * i + 3] = q.z();
+}
+
+void World::park_mocap(const std::string& body) {
+  place_mocap(body, Eigen::Vector3d(0.0, 0.0, kParkedZMm));
+}
+
+void World::forward() { mj_forward(model_, data_); }
+
+Eigen::Vector3d World::tool_point_mm() const {
+  const int site = mj_name2id(model_, mjOBJ_SITE, "P");
+  if (site < 0) throw std::runtime_error("the robot model has no site 'P'");
+  return m_to_mm(Eigen::Vector3d(data_->site_xpos[3 * site], data_->site_xpos[3 * site + 1],
+                                 data_->site_xpos[3 * site + 2]));
+}
+
+void World::export_scene(const std::string& dir) const {
+  for (const auto& [name, bytes] : files_) {
+    const std::string path = dir + "/" + name;
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    if (!out) throw std::runtime_error("cannot write " + path);
+  }
+}
+
+}  // namespace sm7::sim

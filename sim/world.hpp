@@ -1,0 +1,62 @@
+#pragma once
+// The MuJoCo world of one scene: the constant model (mjModel) and its working data (mjData).
+// Non-copyable; one per worker. Positions at this API are millimetres (converted in sim/units.hpp).
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/scene_builder.hpp"
+#include "sim/scene_spec.hpp"
+
+namespace sm7::sim {
+
+class World {
+ public:
+  explicit World(const SceneSpec& spec);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const mjModel* model() const { return model_; }
+  mjData* data() { return data_; }
+  const mjData* data() const { return data_; }
+  const SceneSpec& spec() const { return spec_; }
+  const SceneFiles& files() const { return files_; }
+
+  int camera_count() const { return model_->ncam; }
+  int camera_id(const std::string& name) const;  // throws if there is no such camera
+  int body_id(const std::string& name) const;    // throws if there is no such body
+  int geom_id(const std::string& name) const;    // throws if there is no such geom
+
+  // Move a mocap body (an obstacle or the target marker) so that its origin is at p_W (mm), with
+  // orientation R_WB (default: aligned with the world), or park it below the floor.
+  void place_mocap(const std::string& body, const Eigen::Vector3d& p_W_mm,
+                   const Eigen::Matrix3d& R_WB = Eigen::Matrix3d::Identity());
+  void park_mocap(const std::string& body);
+
+  // Recompute positions (mj_forward) after anything was moved by hand.
+  void forward();
+
+  // The tool point P (the model's site "P") in world coordinates, mm.
+  Eigen::Vector3d tool_point_mm() const;
+
+  // Writes every file of the scene (scene.xml, sm7.xml, textures) into dir, which must exist.
+  void export_scene(const std::string& dir) const;
+
+ private:
+  int mocap_index(const std::string& body) const;
+
+  SceneSpec spec_;
+  SceneFiles files_;
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+};
+
+// MuJoCo warnings and errors raised since the last call (MuJoCo reports them through global hooks,
+// which sim/ installs once). Tests use it to fail on any warning.
+std::vector<std::string> take_mujoco_warnings();
+
+}  // namespace sm7::sim
