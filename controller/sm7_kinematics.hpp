@@ -7,6 +7,7 @@
 //
 // in the robot's base frame, which is MuJoCo's world frame. Lengths in mm, angles in radians.
 #include <Eigen/Core>
+#include <optional>
 
 namespace sm7::controller {
 
@@ -42,5 +43,24 @@ Eigen::Vector3d forward_kinematics(const JointSet& q, const SM7Geometry& g = {})
 
 // dF/d(θ1, θ2, d3, θ4), 3x4, mm per rad (mm per mm for d3).
 Eigen::Matrix<double, 3, 4> kinematic_jacobian(const JointSet& q, const SM7Geometry& g = {});
+
+// Which of the two planar-arm solutions inverse_kinematics returns: the sign of θ2.
+enum class Elbow { kPositiveTheta2, kNegativeTheta2 };
+
+// The elbow of a joint set (θ2 == 0 counts as positive).
+Elbow elbow_of(const JointSet& q);
+
+// The tool yaw θ1 + θ2 + θ4: the direction of the last joint's x axis in the base frame.
+double tool_yaw_of(const JointSet& q);
+
+// Wraps an angle into (−π, π].
+double wrap_angle_rad(double a);
+
+// Analytic inverse of equation (1): the joint set that puts P at p_mm with tool yaw θ1+θ2+θ4 =
+// tool_yaw_rad (θ4 wrapped into (−π, π], inside the θ4 limits). nullopt when p_mm is out of the
+// arm's reach, not finite, or the solution with this elbow lies outside `limits`.
+std::optional<JointSet> inverse_kinematics(const Eigen::Vector3d& p_mm, double tool_yaw_rad,
+                                           Elbow elbow, const SM7Geometry& g = {},
+                                           const JointLimits& limits = sm7_joint_limits());
 
 }  // namespace sm7::controller
