@@ -41,12 +41,15 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# libapriltag 3.3: the detector is in libapriltag, the image_u8 helpers in libapriltag-utils.
 find_library(APRILTAG_LIBRARY NAMES apriltag REQUIRED)
+find_library(APRILTAG_UTILS_LIBRARY NAMES apriltag-utils libapriltag-utils.so.3 REQUIRED)
 find_path(APRILTAG_INCLUDE_DIR NAMES apriltag/apriltag.h REQUIRED)
 add_library(apriltag::apriltag UNKNOWN IMPORTED)
 set_target_properties(apriltag::apriltag PROPERTIES
   IMPORTED_LOCATION "${APRILTAG_LIBRARY}"
-  INTERFACE_INCLUDE_DIRECTORIES "${APRILTAG_INCLUDE_DIR}")
+  INTERFACE_INCLUDE_DIRECTORIES "${APRILTAG_INCLUDE_DIR}"
+  INTERFACE_LINK_LIBRARIES "${APRILTAG_UTILS_LIBRARY}")
 
 # Where the robot model lives; the binary can be pointed elsewhere with SM7_MODELS_DIR.
 set(SM7_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")

@@ -79,7 +79,7 @@
 
           <body name="tool" pos="0 0 0">
             <joint name="theta4" type="hinge" axis="0 0 1" range="-6.283185307179586 6.283185307179586"
-                   damping="2"/>
+                   damping="6"/>
             <inertial pos="0 0 -0.03" mass="0.4" diaginertia="0.0006 0.0006 0.0003"/>
             <geom name="tool_flange" type="cylinder" pos="0 0 0" size="0.014 0.004" material="dark"/>
             <geom name="tool_bracket" type="box" pos="-0.008 0 -0.03" size="0.004 0.006 0.028"
@@ -90,8 +90,12 @@
                  +x of the tool frame. The texture spans the whole face (10 x 10 cells, white border
                  included); the tag's black square is the inner 8 x 8 cells, 60 mm wide. -->
             <body name="tool_tag" pos="0 0 -0.0466">
-              <geom name="tool_tag" type="box" pos="-0.0015 0 0" size="0.0015 0.0375 0.0375"
-                    material="tag_tool"/>
+              <!-- MuJoCo maps a 2-D texture onto a box's local x-y plane, so the plate is turned
+                   (euler y 90°, then z 90°) to make its local +z the tool's +x (the textured face),
+                   local +x the tool's +y (the tag's right) and local +y the tool's +z (its top):
+                   seen from the front the tag is upright and not mirrored (sim/tag_geometry.hpp). -->
+              <geom name="tool_tag" type="box" pos="-0.0015 0 0" euler="0 1.5707963267948966 1.5707963267948966"
+                    size="0.0375 0.0375 0.0015" material="tag_tool"/>
             </body>
           </body>
         </body>
@@ -103,6 +107,6 @@
     <position name="theta1_servo" joint="theta1" kp="8000"/>
     <position name="theta2_servo" joint="theta2" kp="4000"/>
     <position name="d3_servo" joint="d3" kp="40000"/>
-    <position name="theta4_servo" joint="theta4" kp="30"/>
+    <position name="theta4_servo" joint="theta4" kp="100"/>
   </actuator>
 </mujoco>

@@ -29,23 +29,41 @@ std::string vec3(const Eigen::Vector3d& v) {
   return s.str();
 }
 
-// MuJoCo's camera looks along its −z with +y up in the image: x = forward × up, y = x × forward.
+// MuJoCo's camera looks along its −z with +y up in the image: its x is C's x, its y is C's −y.
 std::string camera_xyaxes(const CameraSpec& c) {
-  const Eigen::Vector3d forward = (c.look_at_mm - c.position_mm).normalized();
-  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  if (forward.cross(up).norm() < 1e-9) up = Eigen::Vector3d::UnitY();  // looking straight down/up
-  const Eigen::Vector3d x = forward.cross(up).normalized();
-  const Eigen::Vector3d y = x.cross(forward).normalized();
-  return vec3(x) + ' ' + vec3(y);
+  const Eigen::Matrix3d R_CW = camera_rotation_CW(c);
+  return vec3(R_CW.row(0).transpose()) + ' ' + vec3(-R_CW.row(1).transpose());
 }
 
-// A visual-only tag plate whose front face is centred on its body origin and faces the body's +x:
-// the same geometry as models/sm7.xml's tool_tag.
+// A visual-only tag plate whose front face is centred on its body origin and faces the body's +x,
+// upright: the same geometry as models/sm7.xml's tool_tag (see sim/tag_geometry.hpp).
 std::string tag_plate_geom(const std::string& name, const std::string& material) {
   std::ostringstream s;
-  s << "<geom name=\"" << name << "\" type=\"box\" pos=\"-0.0015 0 0\" size=\"0.0015 "
-    << mm_to_m(kTagFaceHalfMm) << ' ' << mm_to_m(kTagFaceHalfMm) << "\" material=\"" << material
-    << "\"/>";
+  s << "<geom name=\"" << name << "\" type=\"box\" pos=\"-0.0015 0 0\" euler=\"0 "
+    << M_PI / 2 << ' ' << M_PI / 2 << "\" size=\"" << mm_to_m(kTagFaceHalfMm) << ' '
+    << mm_to_m(kTagFaceHalfMm) << " 0.0015\" material=\"" << material << "\"/>";
+  return s.str();
+}
+
+const char* shape_name(ObstacleShape shape) {
+  switch (shape) {
+    case ObstacleShape::kBox: return "box";
+    case ObstacleShape::kSphere: return "sphere";
+    case ObstacleShape::kCylinder: return "cylinder";
+  }
+  return "box";
+}
+
+// MJCF's size attribute: box half-lengths; sphere radius; cylinder radius and half-length.
+std::string geom_size(const ObstacleSpec& o) {
+  const Eigen::Vector3d h = mm_to_m(o.half_size_mm);
+  std::ostringstream s;
+  s.precision(17);
+  switch (o.shape) {
+    case ObstacleShape::kBox: return vec3(h);
+    case ObstacleShape::kSphere: s << h.x(); break;
+    case ObstacleShape::kCylinder: s << h.x() << ' ' << h.z(); break;
+  }
   return s.str();
 }
 
@@ -67,7 +85,8 @@ std::string scene_xml(const SceneSpec& spec) {
        " reflectance=\"0\"/>\n";
   for (const auto& o : spec.obstacles) {
     x << "    <material name=\"" << o.name << "\" rgba=\"" << o.grey << ' ' << o.grey << ' '
-      << o.grey << " 1\" specular=\"0\" shininess=\"0\"/>\n";
+      << o.grey << " 1\" specular=\"0\" shininess=\"0\" emission=\"" << (o.emissive ? 1 : 0)
+      << "\"/>\n";
   }
   x << "  </asset>\n  <worldbody>\n";
   for (const auto& c : spec.cameras) {
@@ -80,14 +99,27 @@ std::string scene_xml(const SceneSpec& spec) {
   }
   for (const auto& o : spec.obstacles) {
     x << "    <body name=\"" << o.name << "\" mocap=\"true\" pos=\"" << vec3(parked) << "\">\n"
-      << "      <geom name=\"" << o.name << "\" type=\"box\" size=\"" << vec3(mm_to_m(o.half_size_mm))
-      << "\" material=\"" << o.name << "\"/>\n    </body>\n";
+      << "      <geom name=\"" << o.name << "\" type=\"" << shape_name(o.shape) << "\" size=\""
+      << geom_size(o) << "\" material=\"" << o.name << "\"/>\n    </body>\n";
   }
   x << "  </worldbody>\n</mujoco>\n";
   return x.str();
 }
 
 }  // namespace
+
+Eigen::Matrix3d camera_rotation_CW(const CameraSpec& c) {
+  const Eigen::Vector3d forward = (c.look_at_mm - c.position_mm).normalized();
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  if (forward.cross(up).norm() < 1e-9) up = Eigen::Vector3d::UnitY();  // looking straight down/up
+  const Eigen::Vector3d right = forward.cross(up).normalized();
+  const Eigen::Vector3d down = forward.cross(right);
+  Eigen::Matrix3d R_CW;
+  R_CW.row(0) = right.transpose();
+  R_CW.row(1) = down.transpose();
+  R_CW.row(2) = forward.transpose();
+  return R_CW;
+}
 
 std::string resolve_models_dir(const std::string& models_dir) {
   if (!models_dir.empty()) return models_dir;

@@ -17,11 +17,17 @@ struct CameraSpec {
   int height_px = 480;
 };
 
-// An opaque box moved in and out of lines of sight (a mocap body: no contact with the robot).
+// An opaque body moved in and out of lines of sight (a mocap body: no contact with the robot),
+// parked below the floor until placed.
+enum class ObstacleShape { kBox, kSphere, kCylinder };
 struct ObstacleSpec {
   std::string name;
+  ObstacleShape shape = ObstacleShape::kBox;
+  // Box: half-lengths along the body's x, y, z. Sphere: x is the radius. Cylinder: x radius, z half
+  // length (along the body's z).
   Eigen::Vector3d half_size_mm{60.0, 60.0, 60.0};
-  double grey = 0.25;  // albedo, 0 black .. 1 white
+  double grey = 0.25;     // albedo, 0 black .. 1 white
+  bool emissive = false;  // lit by itself: drawn in its own grey whatever the lighting (markers)
 };
 
 struct SceneSpec {
@@ -32,6 +38,11 @@ struct SceneSpec {
   bool target_marker = true;
   std::string models_dir;  // folder holding sm7.xml; empty: SM7_MODELS_DIR or the built-in default
 };
+
+// The rotation R_CW (world into the OpenCV-style camera frame: x right, y down, z forward) of a
+// camera at position_mm looking at look_at_mm with the world's +z up in its image (+y when it looks
+// straight up or down). The scene's MuJoCo camera is built from it.
+Eigen::Matrix3d camera_rotation_CW(const CameraSpec& camera);
 
 // The folder holding sm7.xml: spec.models_dir, else $SM7_MODELS_DIR, else the source tree's models/.
 std::string resolve_models_dir(const std::string& models_dir);

@@ -2,7 +2,6 @@
 
 #include <Eigen/Geometry>
 #include <cstring>
-#include <fstream>
 #include <mutex>
 #include <stdexcept>
 
@@ -115,15 +114,6 @@ Eigen::Vector3d World::tool_point_mm() const {
   if (site < 0) throw std::runtime_error("the robot model has no site 'P'");
   return m_to_mm(Eigen::Vector3d(data_->site_xpos[3 * site], data_->site_xpos[3 * site + 1],
                                  data_->site_xpos[3 * site + 2]));
-}
-
-void World::export_scene(const std::string& dir) const {
-  for (const auto& [name, bytes] : files_) {
-    const std::string path = dir + "/" + name;
-    std::ofstream out(path, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    if (!out) throw std::runtime_error("cannot write " + path);
-  }
 }
 
 }  // namespace sm7::sim

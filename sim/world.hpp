@@ -43,9 +43,6 @@ class World {
   // The tool point P (the model's site "P") in world coordinates, mm.
   Eigen::Vector3d tool_point_mm() const;
 
-  // Writes every file of the scene (scene.xml, sm7.xml, textures) into dir, which must exist.
-  void export_scene(const std::string& dir) const;
-
  private:
   int mocap_index(const std::string& body) const;
 

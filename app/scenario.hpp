@@ -1,0 +1,57 @@
+#pragma once
+// A scenario: one experiment's cell, robot motion, target, obstacles and sensor, loaded strictly from
+// a YAML file (schema: scenes/README.md). Lengths are mm and angles degrees in the file, with the
+// unit in the key; in memory joint sets use the controller's units (rad, mm).
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "controller/sm7_kinematics.hpp"
+#include "sim/scene_spec.hpp"
+
+namespace sm7::app {
+
+enum class TargetPixels { kObserved, kProjection };
+
+// Which steps an obstacle hides, as the scenario wrote it. Region A: `type` consecutive steps centred
+// on the middle of the trajectory; region B: `type` consecutive steps ending at the last step; or an
+// explicit list of steps. Steps are numbered 0 .. steps − 1.
+struct ObstacleRule {
+  std::string key;                  // "obstacles[2]", for messages
+  std::optional<char> region;       // 'A' or 'B'
+  int type = 0;                     // region types: the number of steps hidden
+  std::vector<int> steps;           // resolved steps (also for regions), ascending
+  std::vector<std::string> cameras; // the cameras it hides the tag from; empty = every camera
+  Eigen::Vector3d size_mm{0, 0, 0}; // 0 = the default screen size
+};
+
+struct SensorSettings {
+  double read_noise_dn = 1.5;
+  double shot_noise_gain = 0.02;  // variance per DN of signal (DN); see vision/sensor_model.hpp
+  double blur_sigma_px = 0.0;
+};
+
+struct Scenario {
+  std::string file;
+  std::string name;
+  std::uint64_t seed = 1;
+  std::vector<sim::CameraSpec> cameras;
+  Eigen::Vector3d target_mm = Eigen::Vector3d::Zero();
+  TargetPixels target_pixels = TargetPixels::kObserved;
+  std::vector<controller::JointSet> trajectory;  // validated: every step inside the joint limits
+  std::vector<ObstacleRule> obstacles;
+  SensorSettings sensor;
+};
+
+// Loads and validates; any problem is a UserError naming the file, the key and what was expected.
+Scenario load_scenario(const std::string& path);
+
+// Steps hidden by obstacles from camera `camera` (ascending, unique).
+std::vector<int> hidden_steps(const Scenario& s, const std::string& camera);
+
+// Region A / B steps for a trajectory of n steps (see ObstacleRule), or empty if type is out of range.
+std::vector<int> region_steps(char region, int type, int n);
+
+}  // namespace sm7::app

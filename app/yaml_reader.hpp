@@ -1,0 +1,60 @@
+#pragma once
+// Strict YAML reading for scenario and dataset files (Drake-style): every value is read through a
+// YamlValue that knows its file, its key path and its line, so every error message names all three
+// and what was expected. A map is closed with expect_no_other_keys(): an unknown key is an error.
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace sm7::app {
+
+class YamlValue {
+ public:
+  // Loads a whole file; a missing, unreadable or malformed file is a UserError.
+  static YamlValue load_file(const std::string& path);
+
+  const std::string& file() const { return *file_; }
+  const std::string& key() const { return key_; }  // "cameras[1].fovy_deg"; "" at the top
+
+  // Throws UserError "FILE:LINE: KEY: expected WHAT, got ...".
+  [[noreturn]] void fail(const std::string& expected) const;
+
+  bool is_map() const { return node_.IsMap(); }
+  bool is_sequence() const { return node_.IsSequence(); }
+  bool has(const std::string& key) const;
+
+  // Map access. Each key read is remembered for expect_no_other_keys().
+  YamlValue at(const std::string& key) const;  // a missing key is an error
+  std::optional<YamlValue> find(const std::string& key) const;
+  void expect_no_other_keys() const;
+
+  // Scalars and sequences.
+  double number() const;  // finite
+  double number_in(double lo, double hi, bool lo_open, bool hi_open, const std::string& unit) const;
+  long integer() const;
+  long integer_in(long lo, long hi) const;
+  std::string string() const;
+  bool boolean() const;
+  std::vector<YamlValue> sequence() const;
+  Eigen::Vector3d vector3() const;  // [x, y, z]
+
+  // Conveniences for optional keys.
+  double number_or(const std::string& key, double fallback) const;
+  std::string string_or(const std::string& key, const std::string& fallback) const;
+
+ private:
+  YamlValue(YAML::Node node, std::shared_ptr<const std::string> file, std::string key);
+  std::string describe() const;  // what the value is, for "got ..."
+
+  YAML::Node node_;
+  std::shared_ptr<const std::string> file_;
+  std::string key_;
+  std::shared_ptr<std::set<std::string>> read_keys_ = std::make_shared<std::set<std::string>>();
+};
+
+}  // namespace sm7::app
