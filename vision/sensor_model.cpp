@@ -1,0 +1,161 @@
+#include "vision/sensor_model.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace sm7::vision {
+namespace {
+
+[[noreturn]] void bad_param(const std::string& name, double value, const std::string& expected) {
+  std::ostringstream msg;
+  msg << "SensorModelParams." << name << " = " << value << ": expected " << expected;
+  throw std::invalid_argument(msg.str());
+}
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+// Inverse normal CDF: Acklam's rational approximation (|rel err| < 1.2e-9) and one Halley step.
+double inverse_normal_cdf(double p) {
+  static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,
+                                 -2.759285104469687e+02, 1.383577518672690e+02,
+                                 -3.066479806614716e+01, 2.506628277459239e+00};
+  static constexpr double b[] = {-5.447609879822406e+01, 1.615858368580409e+02,
+                                 -1.556989798598866e+02, 6.680131188771972e+01,
+                                 -1.328068155288572e+01};
+  static constexpr double c[] = {-7.784894002430293e-03, -3.223964580411365e-01,
+                                 -2.400758277161838e+00, -2.549732539343734e+00,
+                                 4.374664141464968e+00,  2.938163982698783e+00};
+  static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01,
+                                 2.445134137142996e+00, 3.754408661907416e+00};
+  double x;
+  if (p < 0.02425) {
+    const double q = std::sqrt(-2 * std::log(p));
+    x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+  } else if (p <= 1 - 0.02425) {
+    const double q = p - 0.5, r = q * q;
+    x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+        (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+  } else {
+    const double q = std::sqrt(-2 * std::log(1 - p));
+    x = -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+  }
+  const double e = 0.5 * std::erfc(-x / std::sqrt(2.0)) - p;
+  const double u = e * std::sqrt(2 * 3.14159265358979323846) * std::exp(x * x / 2);
+  return x - u / (1 + x * u / 2);
+}
+
+// A fast standard normal: 16 random bits index the normal's quantiles at (k + 0.5) / 2^16, scaled
+// to unit variance (tails cut at 4.3 sigma: irrelevant for 8-bit sensor noise).
+constexpr int kNormalBits = 16;
+using NormalTable = std::array<float, 1u << kNormalBits>;
+
+const NormalTable& normal_table() {
+  static const NormalTable table = [] {
+    NormalTable t{};
+    std::vector<double> q(t.size());
+    double sum_sq = 0;
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      q[k] = inverse_normal_cdf((static_cast<double>(k) + 0.5) / static_cast<double>(t.size()));
+      sum_sq += q[k] * q[k];
+    }
+    const double scale = 1.0 / std::sqrt(sum_sq / static_cast<double>(t.size()));
+    for (std::size_t k = 0; k < t.size(); ++k) t[k] = static_cast<float>(q[k] * scale);
+    return t;
+  }();
+  return table;
+}
+
+std::uint8_t quantise(double v) {
+  return static_cast<std::uint8_t>(std::clamp(v, 0.0, 255.0) + 0.5);
+}
+
+// Pixel k's noise: counter-based, four 16-bit draws per 64-bit hash of (seed, k / 4).
+struct NoiseStream {
+  std::uint64_t key;
+  const NormalTable& table = normal_table();
+  std::uint64_t bits = 0;
+
+  float z(std::size_t k) {
+    if ((k & 3u) == 0)
+      bits = splitmix64(key ^ (static_cast<std::uint64_t>(k) >> 2) * 0xd1b54a32d192ed03ULL);
+    const float v = table[bits & 0xffffu];
+    bits >>= kNormalBits;
+    return v;
+  }
+};
+
+}  // namespace
+
+void SensorModelParams::validate() const {
+  if (!(read_noise_sigma_dn >= 0.0 && std::isfinite(read_noise_sigma_dn)))
+    bad_param("read_noise_sigma_dn", read_noise_sigma_dn, "a finite value >= 0");
+  if (!(shot_noise_gain_dn >= 0.0 && std::isfinite(shot_noise_gain_dn)))
+    bad_param("shot_noise_gain_dn", shot_noise_gain_dn, "a finite value >= 0");
+  if (!(defocus_blur_sigma_px >= 0.0 && defocus_blur_sigma_px <= 20.0))
+    bad_param("defocus_blur_sigma_px", defocus_blur_sigma_px, "in [0, 20]");
+}
+
+SensorModel::SensorModel(const SensorModelParams& params) : params_(params) {
+  params_.validate();
+}
+
+double SensorModel::predicted_sigma_dn(double signal_dn) const {
+  return std::sqrt(params_.read_noise_sigma_dn * params_.read_noise_sigma_dn +
+                   params_.shot_noise_gain_dn * std::max(signal_dn, 0.0));
+}
+
+GrayImage SensorModel::apply(const GrayImage& ideal, std::uint64_t seed) const {
+  GrayImage out = ideal;
+  apply_in_place(out, seed);
+  return out;
+}
+
+void SensorModel::apply_in_place(GrayImage& image, std::uint64_t seed) const {
+  if (image.pixels.size() != static_cast<std::size_t>(image.width) * image.height) {
+    std::ostringstream msg;
+    msg << "SensorModel::apply: image " << image.width << "x" << image.height << " with "
+        << image.pixels.size() << " pixels";
+    throw std::invalid_argument(msg.str());
+  }
+  if (image.empty()) return;
+  NoiseStream noise{splitmix64(seed)};
+  const std::size_t n = image.pixels.size();
+  std::uint8_t* px = image.pixels.data();
+
+  if (params_.defocus_blur_sigma_px <= 0.0) {
+    // Integer signal: the noise sigma of each grey level from a table.
+    std::array<float, 256> sigma{};
+    for (int s = 0; s < 256; ++s) sigma[s] = static_cast<float>(predicted_sigma_dn(s));
+    for (std::size_t k = 0; k < n; ++k) px[k] = quantise(px[k] + sigma[px[k]] * noise.z(k));
+    return;
+  }
+  // The optics blur the ideal irradiance before the sensor's noise is added.
+  cv::Mat src(image.height, image.width, CV_8UC1, px);
+  cv::Mat blurred;
+  src.convertTo(blurred, CV_32F);
+  cv::GaussianBlur(blurred, blurred, cv::Size(0, 0), params_.defocus_blur_sigma_px, 0.0,
+                   cv::BORDER_REFLECT_101);
+  const float* s = blurred.ptr<float>();
+  const float read_var =
+      static_cast<float>(params_.read_noise_sigma_dn * params_.read_noise_sigma_dn);
+  const float gain = static_cast<float>(params_.shot_noise_gain_dn);
+  for (std::size_t k = 0; k < n; ++k)
+    px[k] = quantise(s[k] + std::sqrt(read_var + gain * std::max(s[k], 0.0f)) * noise.z(k));
+}
+
+}  // namespace sm7::vision
