@@ -1,0 +1,130 @@
+// Every kind of bad scenario input, through the real CLI: one clear message naming the file, the key
+// and what was expected; exit status 2; and no output written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <cctype>
+
+#include "support_cli.hpp"
+
+namespace sm7::app {
+namespace {
+
+using testing::run_cli;
+using testing::ScratchDir;
+namespace fs = std::filesystem;
+
+// A small valid scenario; each case below breaks one thing in it.
+const char* kValid = R"(name: small
+seed: 3
+cameras:
+  - name: front
+    position_mm: [2650, -50, 800]
+    look_at_mm: [450, -50, 200]
+    fovy_deg: 18
+    resolution_px: [640, 480]
+  - name: side
+    position_mm: [2300, 900, 700]
+    look_at_mm: [450, -50, 200]
+    fovy_deg: 18
+    resolution_px: [640, 480]
+target:
+  position_mm: [512.949, -243.686, 132.3]
+trajectory:
+  steps: 5
+  start: {theta1_deg: 40, theta2_deg: -95, d3_mm: 40, theta4_deg: 55}
+  approach_mm: [510, -240, 135]
+)";
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test bug: '" << from << "' not in the scenario";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+struct Case {
+  const char* what;
+  std::string yaml;
+  const char* key;       // must appear in the message
+  const char* expected;  // a fragment of the "expected ..." part
+};
+
+class ScenarioErrors : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ScenarioErrors, ExitTwoNamingFileAndKeyWithNoOutput) {
+  const Case& c = GetParam();
+  const ScratchDir dir("scenario");
+  const fs::path file = dir.write("bad.yaml", c.yaml);
+  const fs::path out = dir / "out";
+  const auto r = run_cli("render '" + file.string() + "' --step 0 -o '" + out.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << c.what << "\n" << r.err;
+  EXPECT_NE(r.err.find(file.string()), std::string::npos) << c.what << ": no file name in: " << r.err;
+  EXPECT_NE(r.err.find(c.key), std::string::npos) << c.what << ": no key '" << c.key << "' in: " << r.err;
+  EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.what << ": no '" << c.expected << "' in: " << r.err;
+  // One message: a single line on stderr.
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out)) << c.what << ": output written";
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cli, ScenarioErrors,
+    ::testing::Values(
+        Case{"unknown key", replace(kValid, "seed: 3", "seed: 3\ncolour: red"), "colour", "known keys"},
+        Case{"unknown nested key", replace(kValid, "fovy_deg: 18\n    resolution_px: [640, 480]\n  - name: side",
+                                           "fovy_deg: 18\n    zoom: 2\n    resolution_px: [640, 480]\n  - name: side"),
+             "cameras[0].zoom", "known keys"},
+        Case{"wrong type", replace(kValid, "fovy_deg: 18", "fovy_deg: wide"), "cameras[0].fovy_deg", "a number"},
+        Case{"missing key", replace(kValid, "    look_at_mm: [450, -50, 200]\n    fovy_deg: 18\n    resolution_px: [640, 480]\n  - name: side",
+                                    "    fovy_deg: 18\n    resolution_px: [640, 480]\n  - name: side"),
+             "cameras[0].look_at_mm", "missing"},
+        Case{"zero field of view", replace(kValid, "fovy_deg: 18", "fovy_deg: 0"), "cameras[0].fovy_deg", "(0, 180)"},
+        Case{"negative field of view", replace(kValid, "fovy_deg: 18", "fovy_deg: -5"), "cameras[0].fovy_deg", "(0, 180)"},
+        Case{"180 degree field of view", replace(kValid, "fovy_deg: 18", "fovy_deg: 180"), "cameras[0].fovy_deg", "(0, 180)"},
+        Case{"camera looking away", replace(kValid, "look_at_mm: [450, -50, 200]", "look_at_mm: [4000, -50, 800]"),
+             "cameras[0].look_at_mm", "sees the target"},
+        Case{"zero resolution", replace(kValid, "resolution_px: [640, 480]", "resolution_px: [0, 480]"),
+             "cameras[0].resolution_px[0]", "[1, 8192]"},
+        Case{"joint target outside the limits", replace(kValid, "theta2_deg: -95", "theta2_deg: -150"),
+             "trajectory.start.theta2_deg", "limits [-145, 145]"},
+        Case{"stroke outside the limits", replace(kValid, "d3_mm: 40", "d3_mm: 250"), "trajectory.start.d3_mm",
+             "limits [0, 200]"},
+        Case{"one camera", replace(kValid, "  - name: side\n    position_mm: [2300, 900, 700]\n    look_at_mm: [450, -50, 200]\n    fovy_deg: 18\n    resolution_px: [640, 480]\n", ""),
+             "cameras", "at least 2 cameras"},
+        Case{"unreachable target", replace(kValid, "position_mm: [512.949, -243.686, 132.3]", "position_mm: [900, 0, 132.3]"),
+             "target.position_mm", "can reach"},
+        Case{"duplicate camera", replace(kValid, "name: side", "name: front"), "cameras[1].name", "no other camera"},
+        Case{"not a number", replace(kValid, "seed: 3", "seed: [3]"), "seed", "whole number"},
+        Case{"malformed YAML", replace(kValid, "seed: 3", "seed: [3"), "bad.yaml", "not valid YAML"}),
+    [](const ::testing::TestParamInfo<Case>& info) {
+      std::string name = info.param.what;
+      for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+      return name;
+    });
+
+TEST(ScenarioErrorsCli, MissingFile) {
+  const ScratchDir dir("scenario");
+  const auto r = run_cli("render '" + (dir / "nope.yaml").string() + "' -o '" + (dir / "out").string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nope.yaml: no such file"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(ScenarioErrorsCli, StepOutOfRange) {
+  const ScratchDir dir("scenario");
+  const fs::path file = dir.write("ok.yaml", kValid);
+  const auto r = run_cli("render '" + file.string() + "' --step 5 -o '" + (dir / "out").string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--step"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("0..4"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(ScenarioErrorsCli, UnknownSubcommandOrOptionExitsTwo) {
+  EXPECT_EQ(run_cli("frobnicate").exit_code, 2);
+  EXPECT_EQ(run_cli("render --no-such-option x").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace sm7::app
