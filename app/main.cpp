@@ -12,6 +12,7 @@
 
 #include "app/cmd_fit_camera.hpp"
 #include "app/cmd_render.hpp"
+#include "app/cmd_run.hpp"
 #include "app/errors.hpp"
 
 namespace sm7::app {
@@ -42,6 +43,35 @@ int main(int argc, char** argv) {
   auto* fit = cli.add_subcommand("fit-camera", "Fit the six-parameter camera model (3)-(5) to samples");
   fit->add_option("--samples", samples, "CSV with Fx_mm,Fy_mm,Fz_mm,Xc_px,Yc_px[,weight]")->required();
   fit->callback([&] { action = [&] { return run_fit_camera(samples, std::cout); }; });
+
+  RunOptions run_options;
+  std::uint64_t seed = 0;
+  auto add_run_options = [&](CLI::App* sub, int default_trials) {
+    sub->add_option("-o,--out", out_dir, "Output folder")->required();
+    sub->add_option("--trials", run_options.trials, "Noise trials (per condition)")
+        ->default_val(default_trials)
+        ->check(CLI::Range(1, 100000));
+    sub->add_option("--jobs", run_options.jobs, "Worker processes on this machine")
+        ->default_val(1)
+        ->check(CLI::Range(1, 256));
+    sub->add_option("--seed", seed, "Override the scenario's seed");
+  };
+  auto* run = cli.add_subcommand("run", "Run the vision control loop on a scenario (N noise trials)");
+  run->add_option("scenario", scenario, "Scenario YAML file")->required();
+  add_run_options(run, 1);
+  run->callback([&] {
+    if (run->count("--seed")) run_options.seed = seed;
+    action = [&] { return run_run(scenario, out_dir, run_options); };
+  });
+
+  auto* paper = cli.add_subcommand("paper", "The paper's experiments: no obstacle, region A types 1-11, region B 1-3");
+  paper->add_option("--scenario", scenario, "Base scenario (default scenes/paper/no_obstacle.yaml)");
+  add_run_options(paper, 10);
+  paper->callback([&] {
+    if (paper->count("--seed")) run_options.seed = seed;
+    if (scenario.empty()) scenario = default_paper_scenario();
+    action = [&] { return run_paper(scenario, out_dir, run_options); };
+  });
 
   try {
     cli.parse(argc, argv);

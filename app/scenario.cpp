@@ -174,11 +174,11 @@ ObstacleRule read_obstacle(const YamlValue& v, int n_steps, const std::vector<si
   return o;
 }
 
-SensorSettings read_sensor(const YamlValue& v) {
-  SensorSettings s;
-  if (const auto x = v.find("read_noise_dn")) s.read_noise_dn = x->number_in(0.0, 64.0, false, false, "DN");
-  if (const auto x = v.find("shot_noise_gain")) s.shot_noise_gain = x->number_in(0.0, 10.0, false, false, "DN");
-  if (const auto x = v.find("blur_sigma_px")) s.blur_sigma_px = x->number_in(0.0, 20.0, false, false, "px");
+vision::SensorModelParams read_sensor(const YamlValue& v) {
+  vision::SensorModelParams s;
+  if (const auto x = v.find("read_noise_dn")) s.read_noise_sigma_dn = x->number_in(0.0, 64.0, false, false, "DN");
+  if (const auto x = v.find("shot_noise_gain_dn")) s.shot_noise_gain_dn = x->number_in(0.0, 10.0, false, false, "DN per electron");
+  if (const auto x = v.find("blur_sigma_px")) s.defocus_blur_sigma_px = x->number_in(0.0, 20.0, false, false, "px");
   v.expect_no_other_keys();
   return s;
 }
@@ -230,6 +230,9 @@ Scenario load_scenario(const std::string& path) {
     s.target_pixels = TargetPixels::kProjection;
   } else {
     target.at("pixels").fail("observed (detect the target tag) or projection (ground truth + noise)");
+  }
+  if (const auto noise = target.find("projection_noise_px")) {
+    s.target_projection_noise_px = noise->number_in(0.0, 10.0, false, false, "px");
   }
   target.expect_no_other_keys();
   const bool reachable =

@@ -10,6 +10,7 @@
 
 #include "controller/sm7_kinematics.hpp"
 #include "sim/scene_spec.hpp"
+#include "vision/sensor_model.hpp"
 
 namespace sm7::app {
 
@@ -27,12 +28,6 @@ struct ObstacleRule {
   Eigen::Vector3d size_mm{0, 0, 0}; // 0 = the default screen size
 };
 
-struct SensorSettings {
-  double read_noise_dn = 1.5;
-  double shot_noise_gain = 0.02;  // variance per DN of signal (DN); see vision/sensor_model.hpp
-  double blur_sigma_px = 0.0;
-};
-
 struct Scenario {
   std::string file;
   std::string name;
@@ -40,9 +35,10 @@ struct Scenario {
   std::vector<sim::CameraSpec> cameras;
   Eigen::Vector3d target_mm = Eigen::Vector3d::Zero();
   TargetPixels target_pixels = TargetPixels::kObserved;
+  double target_projection_noise_px = 0.035;  // σ per axis for TargetPixels::kProjection
   std::vector<controller::JointSet> trajectory;  // validated: every step inside the joint limits
   std::vector<ObstacleRule> obstacles;
-  SensorSettings sensor;
+  vision::SensorModelParams sensor;  // applied to every rendered image
 };
 
 // Loads and validates; any problem is a UserError naming the file, the key and what was expected.

@@ -109,6 +109,11 @@ void World::park_mocap(const std::string& body) {
 
 void World::forward() { mj_forward(model_, data_); }
 
+void World::reset() {
+  mj_resetData(model_, data_);
+  mj_forward(model_, data_);
+}
+
 Eigen::Vector3d World::tool_point_mm() const {
   const int site = mj_name2id(model_, mjOBJ_SITE, "P");
   if (site < 0) throw std::runtime_error("the robot model has no site 'P'");

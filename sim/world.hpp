@@ -40,6 +40,9 @@ class World {
   // Recompute positions (mj_forward) after anything was moved by hand.
   void forward();
 
+  // Back to the state just after loading: robot at qpos0, at rest, every mocap body parked.
+  void reset();
+
   // The tool point P (the model's site "P") in world coordinates, mm.
   Eigen::Vector3d tool_point_mm() const;
 

@@ -31,9 +31,10 @@ trajectory:
   # yaw theta1 + theta2 + theta4 = 0 throughout, so the tag faces the cameras).
   steps: 21
   start: {theta1_deg: 40, theta2_deg: -95, d3_mm: 40, theta4_deg: 55}
-  approach_mm: [495, -215, 160]
+  approach_mm: [512.949, -243.686, 142.3]   # 10 mm above the target: the placement approaches from above
 
 sensor:
-  read_noise_dn: 1.5
-  shot_noise_gain: 0.02
-  blur_sigma_px: 0
+  # A Sony XC-ES51-like CCD behind a frame grabber (vision/sensor_model.hpp explains the values).
+  read_noise_dn: 1.0          # Gaussian read noise, grey levels rms
+  shot_noise_gain_dn: 0.0125  # grey levels per electron: ~20 000 electrons at full scale
+  blur_sigma_px: 0            # no defocus

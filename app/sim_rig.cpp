@@ -1,0 +1,127 @@
+#include "app/sim_rig.hpp"
+
+#include <random>
+
+#include "app/seeds.hpp"
+#include "app/sim_setup.hpp"
+#include "sim/camera_geometry.hpp"
+#include "sim/obstacle_placement.hpp"
+#include "sim/tag_geometry.hpp"
+#include "sim/visibility.hpp"
+
+namespace sm7::app {
+
+controller::JointSet SimArm::move_to(const controller::JointSet& command) {
+  const sim::MoveResult r = robot_.move_to(to_sim(command));
+  if (!r.settled) ++unsettled_;
+  sim_time_s_ += r.sim_time_s;
+  return from_sim(r.encoders);
+}
+
+SimRig::SimRig(sim::World& world, sim::Renderer& renderer, const Scenario& scenario,
+               std::uint64_t trial_seed)
+    : world_(world),
+      renderer_(renderer),
+      scenario_(scenario),
+      trial_seed_(trial_seed),
+      sensor_(scenario.sensor) {}
+
+int SimRig::camera_count() const { return world_.camera_count(); }
+std::string SimRig::camera_name(int camera) const { return scenario_.cameras.at(camera).name; }
+
+vision::GrayImage SimRig::expose(int camera, SeedStream stream, int step) {
+  vision::GrayImage image = renderer_.render(camera);
+  sensor_.apply_in_place(image, derive_seed(trial_seed_, {static_cast<std::uint64_t>(stream),
+                                                          static_cast<std::uint64_t>(step),
+                                                          static_cast<std::uint64_t>(camera)}));
+  return image;
+}
+
+// The centre of the one detection of tag `id`; none when it is missing or ambiguous (two of them).
+std::optional<Eigen::Vector2d> SimRig::detect(const vision::GrayImage& image, int id) {
+  std::optional<Eigen::Vector2d> found;
+  for (const auto& d : detector_.detect(image)) {
+    if (d.id != id) continue;
+    if (found) return std::nullopt;
+    found = d.centre;
+  }
+  return found;
+}
+
+void SimRig::place_obstacles(int step, const Eigen::Vector3d& tag_mm) {
+  for (int r = 0; r < static_cast<int>(scenario_.obstacles.size()); ++r) {
+    const ObstacleRule& rule = scenario_.obstacles[r];
+    const bool active = std::binary_search(rule.steps.begin(), rule.steps.end(), step);
+    for (int c = 0; c < camera_count(); ++c) {
+      const std::string& name = scenario_.cameras[c].name;
+      if (!rule.cameras.empty() && std::find(rule.cameras.begin(), rule.cameras.end(), name) == rule.cameras.end()) {
+        continue;
+      }
+      const std::string body = obstacle_body_name(r, name);
+      if (active) {
+        sim::place_across_line_of_sight(world_, body, c, tag_mm, kScreenDistanceMm);
+      } else {
+        world_.park_mocap(body);
+      }
+    }
+  }
+}
+
+void SimRig::park_obstacles() {
+  for (const auto& o : world_.spec().obstacles) world_.park_mocap(o.name);
+}
+
+std::vector<controller::Observation> SimRig::observe_tool(int step) {
+  world_.forward();
+  const sim::TagPose tag = sim::tag_pose(world_, sim::kToolTagGeom);
+  place_obstacles(step, tag.centre_mm);
+  world_.forward();
+  std::vector<controller::Observation> observations;
+  std::vector<Exposure> record;
+  for (int c = 0; c < camera_count(); ++c) {
+    const sim::CameraGeometry g = sim::camera_geometry(world_, c);
+    Exposure e;
+    e.truth_px = g.project(tag.centre_mm);
+    e.centre_visible = e.truth_px && g.in_image(*e.truth_px) &&
+                       sim::point_visible(world_, c, tag.centre_mm, tag.body);
+    e.detected_px = detect(expose(c, SeedStream::kToolImage, step), kToolTagId);
+    observations.push_back(e.detected_px);
+    record.push_back(e);
+  }
+  park_obstacles();
+  world_.forward();
+  if (static_cast<int>(exposures_.size()) <= step) exposures_.resize(step + 1);
+  exposures_[step] = std::move(record);
+  return observations;
+}
+
+std::vector<controller::Observation> SimRig::observe_target() {
+  world_.place_mocap("target_marker", scenario_.target_mm);
+  world_.forward();
+  std::vector<controller::Observation> observations;
+  target_.clear();
+  std::mt19937_64 rng(derive_seed(trial_seed_, {static_cast<std::uint64_t>(SeedStream::kTargetProjection)}));
+  std::normal_distribution<double> noise(0.0, scenario_.target_projection_noise_px);
+  const sim::TagPose marker = sim::tag_pose(world_, sim::kTargetTagGeom);
+  for (int c = 0; c < camera_count(); ++c) {
+    const sim::CameraGeometry g = sim::camera_geometry(world_, c);
+    Exposure e;
+    e.truth_px = g.project(marker.centre_mm);
+    e.centre_visible = e.truth_px && g.in_image(*e.truth_px) &&
+                       sim::point_visible(world_, c, marker.centre_mm, marker.body);
+    if (scenario_.target_pixels == TargetPixels::kObserved) {
+      e.detected_px = detect(expose(c, SeedStream::kTargetImage, 0), kTargetTagId);
+    } else if (e.truth_px) {
+      const double dx = noise(rng);
+      const double dy = noise(rng);
+      e.detected_px = *e.truth_px + Eigen::Vector2d(dx, dy);
+    }
+    observations.push_back(e.detected_px);
+    target_.push_back(e);
+  }
+  world_.park_mocap("target_marker");
+  world_.forward();
+  return observations;
+}
+
+}  // namespace sm7::app
