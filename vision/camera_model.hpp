@@ -27,4 +27,10 @@ inline Eigen::Matrix<double, 2, 3> jacobian_wrt_point(const CameraParams& C) { r
 // The sign-normalised representative of {C, −C}: C1 >= 0 (ties broken by the next non-zero of C2..C4).
 CameraParams normalise_sign(const CameraParams& C);
 
+// The inverse of (model_matrix, C5..C6): the C whose equation (3) is the scaled-orthographic matrix
+// nearest to M in the Frobenius norm (s [r1; r2], r1 and r2 orthonormal rows, s = mean singular
+// value of M), with translation t = (C5, C6). Exact when M already is s [r1; r2]. Sign-normalised.
+// M = 0 gives C1..C4 = 0.
+CameraParams params_from_model(const Eigen::Matrix<double, 2, 3>& M, const Eigen::Vector2d& t_px);
+
 }  // namespace sm7::vision

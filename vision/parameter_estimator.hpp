@@ -25,14 +25,22 @@ enum class FitStatus {
   kDegenerateSamples,  // the F's do not span a plane (all on one line or one point)
   kSingularNormalMatrix,
   kNonFiniteInput,     // a NaN/inf in F, pixel or weight, or a negative weight
-  kDiverged,           // the cost or the parameters became non-finite
+  kDiverged,           // the cost or the parameters became non-finite, or no step along the
+                       // Gauss-Newton direction lowers the cost although (5) predicts it should
 };
 const char* to_string(FitStatus s);
 
 struct FitOptions {
   int max_iterations = 50;
   double step_tolerance = 1e-12;  // stop when |ΔC| <= step_tolerance * (1 + |C|)
-  double cost_tolerance = 1e-15;  // or when the relative cost decrease is below this
+  double cost_tolerance = 1e-15;  // or when the decrease (5) predicts is below this times the cost
+                                  // (or below the cost's rounding error)
+  // The F's count as collinear when their second principal spread is below this times the first,
+  // and as coincident when the first is below this times (1 mm + |mean F|).
+  double degenerate_tolerance = 1e-9;
+  // AᵀWA counts as singular when, scaled to a unit diagonal, its smallest eigenvalue is below this
+  // times its largest (a parameter 10⁶ times worse determined than the best one, after units).
+  double singular_rcond = 1e-12;
 };
 
 struct FitResult {
@@ -47,6 +55,8 @@ struct FitResult {
   bool converged() const { return status == FitStatus::kConverged; }
 };
 
+// Samples with weight 0 are ignored (they count in neither samples_used nor rms_px). The start
+// needs no knowledge of the camera: a weighted linear fit projected onto the model (see the .cpp).
 FitResult fit_camera(std::span<const Sample> samples, const FitOptions& options = {});
 
 // Equation (8): sqrt(Σ_i (e_x^i² + e_y^i²) / n), unweighted, in pixels.
