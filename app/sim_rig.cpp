@@ -1,5 +1,6 @@
 #include "app/sim_rig.hpp"
 
+#include <cmath>
 #include <random>
 
 #include "app/seeds.hpp"
@@ -38,14 +39,25 @@ vision::GrayImage SimRig::expose(int camera, SeedStream stream, int step) {
 }
 
 // The centre of the one detection of tag `id`; none when it is missing or ambiguous (two of them).
-std::optional<Eigen::Vector2d> SimRig::detect(const vision::GrayImage& image, int id) {
+std::optional<Eigen::Vector2d> SimRig::detect(const vision::GrayImage& image, int id,
+                                              const std::optional<vision::Roi>& roi) {
   std::optional<Eigen::Vector2d> found;
-  for (const auto& d : detector_.detect(image)) {
+  for (const auto& d : detector_.detect(image, roi)) {
     if (d.id != id) continue;
     if (found) return std::nullopt;
     found = d.centre;
   }
   return found;
+}
+
+std::optional<vision::Roi> SimRig::predicted_roi(int camera) const {
+  if (static_cast<int>(track_.size()) <= camera || track_[camera].empty()) return std::nullopt;
+  const auto& t = track_[camera];
+  const Eigen::Vector2d velocity = t.size() >= 2 ? Eigen::Vector2d(t.back() - t[t.size() - 2]) : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d centre = t.back() + velocity;
+  const int half = kRoiHalfPx + static_cast<int>(std::ceil(2.0 * velocity.norm()));
+  return vision::Roi{static_cast<int>(std::floor(centre.x())) - half, static_cast<int>(std::floor(centre.y())) - half,
+                     2 * half + 1, 2 * half + 1};
 }
 
 void SimRig::place_obstacles(int step, const Eigen::Vector3d& tag_mm) {
@@ -84,7 +96,12 @@ std::vector<controller::Observation> SimRig::observe_tool(int step) {
     e.truth_px = g.project(tag.centre_mm);
     e.centre_visible = e.truth_px && g.in_image(*e.truth_px) &&
                        sim::point_visible(world_, c, tag.centre_mm, tag.body);
-    e.detected_px = detect(expose(c, SeedStream::kToolImage, step), kToolTagId);
+    // The tag where the track predicts it, else anywhere in the image: a prediction only saves time.
+    const vision::GrayImage image = expose(c, SeedStream::kToolImage, step);
+    const std::optional<vision::Roi> roi = predicted_roi(c);
+    e.detected_px = roi ? detect(image, kToolTagId, roi) : std::nullopt;
+    if (!e.detected_px) e.detected_px = detect(image, kToolTagId);
+    if (e.detected_px) track_.resize(camera_count()), track_[c].push_back(*e.detected_px);
     observations.push_back(e.detected_px);
     record.push_back(e);
   }

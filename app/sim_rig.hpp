@@ -28,6 +28,9 @@ inline constexpr int kTargetTagId = 1;
 // enough that a screen for one camera leaves the others' lines of sight free (the paper's cameras
 // are ≥ 25° apart: 400 mm × tan 25° = 187 mm > 70 mm screen half-width + 53 mm tag half-diagonal).
 inline constexpr double kScreenDistanceMm = 400.0;
+// The region of interest around a predicted tag centre: this many pixels each side, plus twice the
+// last step's image motion. The paper's tag is ~45 px wide in its cameras.
+inline constexpr int kRoiHalfPx = 60;
 
 class SimArm : public controller::Robot {
  public:
@@ -64,7 +67,11 @@ class SimRig : public controller::CameraRig {
 
  private:
   vision::GrayImage expose(int camera, SeedStream stream, int step);
-  std::optional<Eigen::Vector2d> detect(const vision::GrayImage& image, int id);
+  std::optional<Eigen::Vector2d> detect(const vision::GrayImage& image, int id,
+                                        const std::optional<vision::Roi>& roi = {});
+  // Where to look for the tool tag in camera's next image: around the constant-velocity prediction
+  // from its last two detections (nullopt: the whole image).
+  std::optional<vision::Roi> predicted_roi(int camera) const;
   void place_obstacles(int step, const Eigen::Vector3d& tag_mm);
   void park_obstacles();
 
@@ -75,6 +82,7 @@ class SimRig : public controller::CameraRig {
   vision::SensorModel sensor_;
   vision::TagDetector detector_;
   std::vector<std::vector<Exposure>> exposures_;
+  std::vector<std::vector<Eigen::Vector2d>> track_;  // per camera, its tool-tag detections so far
   std::vector<Exposure> target_;
 };
 

@@ -97,8 +97,8 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"duplicate camera", replace(kValid, "name: side", "name: front"), "cameras[1].name", "no other camera"},
         Case{"not a number", replace(kValid, "seed: 3", "seed: [3]"), "seed", "whole number"},
         Case{"malformed YAML", replace(kValid, "seed: 3", "seed: [3"), "bad.yaml", "not valid YAML"}),
-    [](const ::testing::TestParamInfo<Case>& info) {
-      std::string name = info.param.what;
+    [](const ::testing::TestParamInfo<Case>& param) {
+      std::string name = param.param.what;
       for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
       return name;
     });
