@@ -48,8 +48,9 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 0;
   auto add_run_options = [&](CLI::App* sub, int default_trials) {
     sub->add_option("-o,--out", out_dir, "Output folder")->required();
-    sub->add_option("--trials", run_options.trials, "Noise trials (per condition)")
-        ->default_val(default_trials)
+    // The two subcommands share run_options, so each applies its own default in its callback.
+    sub->add_option("--trials", run_options.trials,
+                    "Noise trials (per condition), default " + std::to_string(default_trials))
         ->check(CLI::Range(1, 100000));
     sub->add_option("--jobs", run_options.jobs, "Worker processes on this machine")
         ->default_val(1)
@@ -61,6 +62,7 @@ int main(int argc, char** argv) {
   add_run_options(run, 1);
   run->callback([&] {
     if (run->count("--seed")) run_options.seed = seed;
+    if (!run->count("--trials")) run_options.trials = 1;
     action = [&] { return run_run(scenario, out_dir, run_options); };
   });
 
@@ -69,6 +71,7 @@ int main(int argc, char** argv) {
   add_run_options(paper, 10);
   paper->callback([&] {
     if (paper->count("--seed")) run_options.seed = seed;
+    if (!paper->count("--trials")) run_options.trials = 10;
     if (scenario.empty()) scenario = default_paper_scenario();
     action = [&] { return run_paper(scenario, out_dir, run_options); };
   });

@@ -52,12 +52,13 @@ struct Case {
 
 class ScenarioErrors : public ::testing::TestWithParam<Case> {};
 
-TEST_P(ScenarioErrors, ExitTwoNamingFileAndKeyWithNoOutput) {
-  const Case& c = GetParam();
+// Every command that reads a scenario rejects it the same way.
+void expect_rejected(const Case& c, const std::string& command) {
+  SCOPED_TRACE(command);
   const ScratchDir dir("scenario");
   const fs::path file = dir.write("bad.yaml", c.yaml);
   const fs::path out = dir / "out";
-  const auto r = run_cli("render '" + file.string() + "' --step 0 -o '" + out.string() + "'");
+  const auto r = run_cli(command + " '" + file.string() + "' -o '" + out.string() + "'");
   EXPECT_EQ(r.exit_code, 2) << c.what << "\n" << r.err;
   EXPECT_NE(r.err.find(file.string()), std::string::npos) << c.what << ": no file name in: " << r.err;
   EXPECT_NE(r.err.find(c.key), std::string::npos) << c.what << ": no key '" << c.key << "' in: " << r.err;
@@ -66,6 +67,11 @@ TEST_P(ScenarioErrors, ExitTwoNamingFileAndKeyWithNoOutput) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_FALSE(fs::exists(out)) << c.what << ": output written";
   EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST_P(ScenarioErrors, ExitTwoNamingFileAndKeyWithNoOutput) {
+  expect_rejected(GetParam(), "render");
+  expect_rejected(GetParam(), "run");
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -96,6 +102,26 @@ INSTANTIATE_TEST_SUITE_P(
              "target.position_mm", "can reach"},
         Case{"duplicate camera", replace(kValid, "name: side", "name: front"), "cameras[1].name", "no other camera"},
         Case{"not a number", replace(kValid, "seed: 3", "seed: [3]"), "seed", "whole number"},
+        Case{"obstacle on no step", kValid + std::string("obstacles:\n  - {steps: []}\n"), "obstacles[0].steps",
+             "at least one step"},
+        Case{"every step occluded", kValid + std::string("obstacles:\n  - {steps: [0, 1, 2, 3, 4]}\n"), "obstacles",
+             "some steps with vision data"},
+        Case{"obstacle step out of range", kValid + std::string("obstacles:\n  - {steps: [7]}\n"),
+             "obstacles[0].steps[0]", "[0, 4]"},
+        Case{"obstacle for an unknown camera", kValid + std::string("obstacles:\n  - {region: B, type: 1, cameras: [top]}\n"),
+             "obstacles[0].cameras[0]", "one of the scenario's cameras"},
+        Case{"region and steps", kValid + std::string("obstacles:\n  - {region: A, type: 1, steps: [1]}\n"),
+             "obstacles[0]", "either region"},
+        Case{"unknown region", kValid + std::string("obstacles:\n  - {region: C, type: 1}\n"), "obstacles[0].region",
+             "A (the middle"},
+        Case{"approach out of reach", replace(kValid, "approach_mm: [510, -240, 135]", "approach_mm: [800, 0, 135]"),
+             "trajectory.approach_mm", "reaches within its joint limits"},
+        Case{"explicit trajectory outside the limits",
+             replace(kValid, "  steps: 5\n  start: {theta1_deg: 40, theta2_deg: -95, d3_mm: 40, theta4_deg: 55}\n  approach_mm: [510, -240, 135]\n",
+                     "  joints:\n    - {theta1_deg: 40, theta2_deg: -95, d3_mm: 40, theta4_deg: 55}\n"
+                     "    - {theta1_deg: 20, theta2_deg: -80, d3_mm: 80, theta4_deg: 60}\n"
+                     "    - {theta1_deg: 0, theta2_deg: -60, d3_mm: 120, theta4_deg: 400}\n"),
+             "trajectory.joints[2].theta4_deg", "limits [-360, 360]"},
         Case{"malformed YAML", replace(kValid, "seed: 3", "seed: [3"), "bad.yaml", "not valid YAML"}),
     [](const ::testing::TestParamInfo<Case>& param) {
       std::string name = param.param.what;
