@@ -534,51 +534,5 @@ TEST(Grid, PanelsStackedInOrder) {
   EXPECT_THROW(compose_grid({cv::Mat(10, 10, CV_8UC1)}, 1), std::invalid_argument);
 }
 
-// ---------------------------------------------------------------------------------------------
-// Samples for looking at, only when asked.
-
-TEST(Samples, WrittenWhenAsked) {
-  const char* dir = std::getenv("SM7_PLOT_SAMPLES_DIR");
-  if (!dir || !*dir) GTEST_SKIP() << "SM7_PLOT_SAMPLES_DIR not set";
-  namespace fs = std::filesystem;
-  fs::create_directories(dir);
-  const auto save = [&](const std::string& name, const std::vector<std::uint8_t>& png) {
-    std::ofstream(fs::path(dir) / name, std::ios::binary)
-        .write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
-  };
-  Chart y = tracks_chart(1);
-  y.y_inverted = true;
-  y.y_label = "Ym (px, down)";
-  save("tracks_xm.png", render_chart_png(tracks_chart(0)));
-  save("tracks_grid.png", render_grid_png({tracks_chart(0), y}, 1, 900, 450,
-                                          "Measured vs model pixel tracks, region A type 5"));
-  save("placement_bars.png", render_bar_chart_png(placement_bars()));
-
-  Chart sc;
-  sc.title = "Detection rate vs visible fraction";
-  sc.x_label = "visible fraction of the tag";
-  sc.y_label = "detection rate";
-  sc.x_range = {{0, 1}};
-  sc.y_range = {{0, 1.05}};
-  sc.legend = LegendPosition::kInsideTopRight;
-  Series pts, fit;
-  pts.label = "trials";
-  pts.marker = Marker::kCircle;
-  pts.marker_size = 4;
-  fit.label = "logistic fit";
-  fit.marker = Marker::kNone;
-  fit.line = true;
-  for (int k = 0; k <= 40; ++k) {
-    const double f = k / 40.0;
-    const double p = 1 / (1 + std::exp(-(f - 0.55) * 18));
-    pts.x.push_back(f);
-    pts.y.push_back(std::clamp(p + 0.06 * std::sin(13.0 * k), 0.0, 1.0));
-    fit.x.push_back(f);
-    fit.y.push_back(p);
-  }
-  sc.series = {pts, fit};
-  save("scatter_detection.png", render_chart_png(sc, 700, 500));
-}
-
 }  // namespace
 }  // namespace sm7::app::plot

@@ -4,11 +4,8 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <random>
-#include <regex>
-#include <sstream>
 
 #include "controller/sm7_kinematics.hpp"
 
@@ -54,30 +51,8 @@ TEST(SM7Kinematics, LimitsAreTheModelled) {
   EXPECT_FALSE(l.contains({111 * kDeg, 0, 100, 0}));
 }
 
-// models/sm7.xml and sm7_joint_limits() must agree (MuJoCo ranges: rad, and m for d3).
-TEST(SM7Kinematics, LimitsAgreeWithTheMuJoCoModel) {
-  std::ifstream in(std::string(SM7_SOURCE_DIR) + "/models/sm7.xml");
-  if (!in) GTEST_SKIP() << "models/sm7.xml not present";
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string xml = text.str();
-  auto range_of = [&xml](const std::string& joint) {
-    const std::regex re("name=\"" + joint + "\"[^>]*range=\"([-0-9.eE+]+) ([-0-9.eE+]+)\"");
-    std::smatch m;
-    EXPECT_TRUE(std::regex_search(xml, m, re)) << joint;
-    return m.size() == 3 ? std::pair{std::stod(m[1]), std::stod(m[2])} : std::pair{0.0, 0.0};
-  };
-  const JointLimits l = sm7_joint_limits();
-  // The XML prints 16–17 significant digits: 1e-12 is far below any meaningful limit difference.
-  EXPECT_NEAR(range_of("theta1").first, l.theta1_min_rad, 1e-12);
-  EXPECT_NEAR(range_of("theta1").second, l.theta1_max_rad, 1e-12);
-  EXPECT_NEAR(range_of("theta2").first, l.theta2_min_rad, 1e-12);
-  EXPECT_NEAR(range_of("theta2").second, l.theta2_max_rad, 1e-12);
-  EXPECT_NEAR(range_of("d3").first * 1000.0, l.d3_min_mm, 1e-9);
-  EXPECT_NEAR(range_of("d3").second * 1000.0, l.d3_max_mm, 1e-9);
-  EXPECT_NEAR(range_of("theta4").first, l.theta4_min_rad, 1e-12);
-  EXPECT_NEAR(range_of("theta4").second, l.theta4_max_rad, 1e-12);
-}
+// That models/sm7.xml has these same limits is checked against the compiled MuJoCo model in
+// tests/integration/test_kinematics_matches_mujoco.cpp.
 
 TEST(SM7Kinematics, ForwardMatchesChainedTransforms) {
   // A second geometry with a tool offset off the axis exercises the Px, Py terms of (1).
