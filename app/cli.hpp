@@ -1,0 +1,17 @@
+#pragma once
+// The sm7sim command line: each family of subcommands registers itself from its own app/cli_*.cpp,
+// so adding a command touches one file and one line of app/main.cpp.
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace sm7::app {
+
+// What the parsed subcommand runs; its callback sets it. Returns the exit status.
+using Action = std::function<int()>;
+
+void add_scene_commands(CLI::App& cli, Action& action);  // render, export-scene (cli_scene.cpp)
+void add_fit_commands(CLI::App& cli, Action& action);    // fit-camera (cli_fit.cpp)
+void add_run_commands(CLI::App& cli, Action& action);    // run, paper (cli_run.cpp)
+
+}  // namespace sm7::app
