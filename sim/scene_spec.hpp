@@ -36,6 +36,9 @@ struct SceneSpec {
   int tool_tag_id = 0;    // tag36h11 id on the tool (the model's tool_tag geom)
   int target_tag_id = 1;  // tag36h11 id of the visual-only target marker
   bool target_marker = true;
+  // Lighting: scales the headlight's ambient and diffuse light (models/sm7.xml: 0.35 and 0.45); 1
+  // keeps the model's own lighting and writes the same scene.xml as before the option existed.
+  double headlight_scale = 1.0;
   std::string models_dir;  // folder holding sm7.xml; empty: SM7_MODELS_DIR or the built-in default
 };
 
