@@ -1,0 +1,24 @@
+#pragma once
+// `sm7sim dataset SPEC.yaml -o DIR [--shard K/N] [--jobs J] [--force]`: labelled images of the
+// simulated cell with ground-truth visibility (spec schema: scenes/README.md; files: README,
+// "Datasets"). `sm7sim dataset-merge DIR1 DIR2 ... -o OUT`: shards into one dataset, the same files
+// as one unsharded run.
+#include <string>
+#include <vector>
+
+namespace sm7::app {
+
+struct DatasetOptions {
+  int shard = 0;         // K of --shard K/N: this run makes the indices K, K + N, K + 2N, ...
+  int shard_count = 1;   // N
+  int jobs = 1;
+  bool force = false;
+};
+
+// "K/N" with 0 <= K < N; UserError otherwise.
+void parse_shard(const std::string& text, DatasetOptions& options);
+
+int run_dataset(const std::string& spec_path, const std::string& out_dir, const DatasetOptions& options);
+int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& out_dir, bool force);
+
+}  // namespace sm7::app

@@ -1,0 +1,30 @@
+#pragma once
+// The dataset-level files, made from every complete sample's labels (ascending index), so that they
+// depend only on the set of samples, not on the shard or the worker that made each:
+//   annotations.json  COCO keypoints (app/dataset_coco.hpp)
+//   labels.csv        one row per image
+//   summary.csv       detection rate and centre error per visible-fraction bin
+//   summary.json      the same, plus the achieved share of occluded samples
+//   summary.png       detection rate and centre error against visible fraction
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace sm7::app {
+
+// The files above, by name (for --force, which removes them).
+const std::vector<std::string>& dataset_report_files();
+
+struct DatasetSummary {
+  int samples = 0, images = 0, images_with_tag = 0;
+  int occluded_samples = 0;  // some camera's visible fraction < 1
+  double detection_rate = 0.0;
+  std::string table;  // a text table for the terminal
+};
+
+DatasetSummary write_dataset_reports(const std::filesystem::path& dir, const std::vector<nlohmann::ordered_json>& labels,
+                                     const nlohmann::ordered_json& dataset);
+
+}  // namespace sm7::app
