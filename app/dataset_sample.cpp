@@ -396,7 +396,7 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
     cam["K"] = matrix_json(g.K());
     cam["R_CW"] = matrix_json(g.R_CW);
     cam["position_mm"] = to_json_vec(g.p_WC_mm);
-    cam["fovy_deg"] = scene.cameras[c].fovy_deg;
+    cam["fovy_deg"] = world.model()->cam_fovy[c];  // as compiled (scene.xml rounds to 6 digits)
     cam["P"] = point_json(world, g, c, tag.centre_mm, tag.body);
     cam["tag_corners"] = Json::array();
     for (const auto& corner : tag.corners_mm) cam["tag_corners"].push_back(point_json(world, g, c, corner, tag.body));

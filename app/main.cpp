@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   add_scene_commands(cli, action);
   add_fit_commands(cli, action);
   add_run_commands(cli, action);
+  add_bench_commands(cli, action);
   add_dataset_commands(cli, action);
 
   try {

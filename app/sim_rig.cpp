@@ -13,7 +13,10 @@
 namespace sm7::app {
 
 controller::JointSet SimArm::move_to(const controller::JointSet& command) {
-  const sim::MoveResult r = robot_.move_to(to_sim(command));
+  const sim::MoveResult r = [&] {
+    const ScopedTimer timer(field(times_, &StageTimes::physics_s));
+    return robot_.move_to(to_sim(command));
+  }();
   if (!r.settled) ++unsettled_;
   sim_time_s_ += r.sim_time_s;
   return from_sim(r.encoders);
@@ -31,7 +34,12 @@ int SimRig::camera_count() const { return world_.camera_count(); }
 std::string SimRig::camera_name(int camera) const { return scenario_.cameras.at(camera).name; }
 
 vision::GrayImage SimRig::expose(int camera, SeedStream stream, int step) {
-  vision::GrayImage image = renderer_.render(camera);
+  if (times_) ++times_->frames;
+  vision::GrayImage image = [&] {
+    const ScopedTimer timer(field(times_, &StageTimes::render_s));
+    return renderer_.render(camera);
+  }();
+  const ScopedTimer timer(field(times_, &StageTimes::sensor_s));
   sensor_.apply_in_place(image, derive_seed(trial_seed_, {static_cast<std::uint64_t>(stream),
                                                           static_cast<std::uint64_t>(step),
                                                           static_cast<std::uint64_t>(camera)}));
@@ -41,8 +49,13 @@ vision::GrayImage SimRig::expose(int camera, SeedStream stream, int step) {
 // The centre of the one detection of tag `id`; none when it is missing or ambiguous (two of them).
 std::optional<Eigen::Vector2d> SimRig::detect(const vision::GrayImage& image, int id,
                                               const std::optional<vision::Roi>& roi) {
+  if (times_) ++times_->detections, times_->full_frame_detections += roi ? 0 : 1;
+  const std::vector<vision::Detection> detections = [&] {
+    const ScopedTimer timer(field(times_, &StageTimes::detect_s));
+    return detector_.detect(image, roi);
+  }();
   std::optional<Eigen::Vector2d> found;
-  for (const auto& d : detector_.detect(image, roi)) {
+  for (const auto& d : detections) {
     if (d.id != id) continue;
     if (found) return std::nullopt;
     found = d.centre;
@@ -84,6 +97,7 @@ void SimRig::park_obstacles() {
 }
 
 std::vector<controller::Observation> SimRig::observe_tool(int step) {
+  const ScopedTimer timer(field(times_, &StageTimes::observe_s));
   world_.forward();
   const sim::TagPose tag = sim::tag_pose(world_, sim::kToolTagGeom);
   place_obstacles(step, tag.centre_mm);
@@ -113,6 +127,7 @@ std::vector<controller::Observation> SimRig::observe_tool(int step) {
 }
 
 std::vector<controller::Observation> SimRig::observe_target() {
+  const ScopedTimer timer(field(times_, &StageTimes::observe_s));
   world_.place_mocap("target_marker", scenario_.target_mm);
   world_.forward();
   std::vector<controller::Observation> observations;

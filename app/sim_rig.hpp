@@ -13,6 +13,7 @@
 
 #include "app/scenario.hpp"
 #include "app/seeds.hpp"
+#include "app/stage_times.hpp"
 #include "controller/interfaces.hpp"
 #include "sim/renderer.hpp"
 #include "sim/robot.hpp"
@@ -38,9 +39,11 @@ class SimArm : public controller::Robot {
   controller::JointSet move_to(const controller::JointSet& command) override;
   int unsettled_moves() const { return unsettled_; }
   double sim_time_s() const { return sim_time_s_; }
+  void set_stage_times(StageTimes* times) { times_ = times; }  // null: no timing
 
  private:
   sim::SimRobot& robot_;
+  StageTimes* times_ = nullptr;
   int unsettled_ = 0;
   double sim_time_s_ = 0.0;
 };
@@ -64,6 +67,7 @@ class SimRig : public controller::CameraRig {
   // exposures()[step][camera], for every step observed so far.
   const std::vector<std::vector<Exposure>>& exposures() const { return exposures_; }
   const std::vector<Exposure>& target_exposure() const { return target_; }
+  void set_stage_times(StageTimes* times) { times_ = times; }  // null: no timing
 
  private:
   vision::GrayImage expose(int camera, SeedStream stream, int step);
@@ -84,6 +88,7 @@ class SimRig : public controller::CameraRig {
   std::vector<std::vector<Exposure>> exposures_;
   std::vector<std::vector<Eigen::Vector2d>> track_;  // per camera, its tool-tag detections so far
   std::vector<Exposure> target_;
+  StageTimes* times_ = nullptr;
 };
 
 }  // namespace sm7::app

@@ -23,15 +23,21 @@ std::uint64_t trial_seed(const Scenario& scenario, int trial) {
   return derive_seed(scenario.seed, {static_cast<std::uint64_t>(trial)});
 }
 
-Json run_trial(Cell& cell, int trial) {
+Json run_trial(Cell& cell, int trial, StageTimes* times) {
+  const ScopedTimer trial_timer(field(times, &StageTimes::trial_s));
   const Scenario& s = cell.scenario();
   const std::uint64_t seed = trial_seed(s, trial);
   cell.world().reset();
   sim::SimRobot robot(cell.world());
   SimArm arm(robot);
   SimRig rig(cell.world(), cell.renderer(), s, seed);
+  arm.set_stage_times(times);
+  rig.set_stage_times(times);
   controller::VisionControlLoop loop(arm, rig);
-  const controller::LoopResult r = loop.run(s.trajectory);
+  const controller::LoopResult r = [&] {
+    const ScopedTimer timer(field(times, &StageTimes::loop_s));
+    return loop.run(s.trajectory);
+  }();
 
   Json j;
   j["trial"] = trial;

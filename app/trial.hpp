@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/scenario.hpp"
+#include "app/stage_times.hpp"
 #include "sim/renderer.hpp"
 #include "sim/world.hpp"
 
@@ -31,7 +32,8 @@ class Cell {
 // The seed of trial k of a scenario.
 std::uint64_t trial_seed(const Scenario& scenario, int trial);
 
-// Runs trial `trial` (0-based) in `cell`. See README for the fields.
-Json run_trial(Cell& cell, int trial);
+// Runs trial `trial` (0-based) in `cell`. See README for the fields. With `times`, adds where the
+// trial's wall time went (nothing of it enters the JSON, which stays deterministic).
+Json run_trial(Cell& cell, int trial, StageTimes* times = nullptr);
 
 }  // namespace sm7::app

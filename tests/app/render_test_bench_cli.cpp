@@ -1,0 +1,116 @@
+// `sm7sim bench` and its gate: a baseline written by this build passes against this build, and a
+// baseline with better numbers than the build (accuracy, or time) makes the command exit 1. One
+// condition and one trial keep it short; the suite's logic is the same for all of them.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "support_cli.hpp"
+
+namespace sm7::app {
+namespace {
+
+using testing::read_text;
+using testing::run_cli;
+using testing::ScratchDir;
+using Json = nlohmann::ordered_json;
+
+const std::string kQuick = " --conditions no_obstacle --trials 1";
+
+// One baseline for the suite of tests (each bench run renders a whole trial).
+class BenchCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = std::make_unique<ScratchDir>("bench");
+    const auto r = run_cli("bench -o '" + (*dir_ / "first").string() + "' --baseline '" + baseline().string() +
+                           "' --update-baseline" + kQuick);
+    first_exit_ = r.exit_code;
+    first_log_ = r.out + r.err;
+    if (r.exit_code == 0) base_ = Json::parse(read_text(baseline()));
+  }
+  static void TearDownTestSuite() { dir_.reset(); }
+  void SetUp() override { ASSERT_EQ(first_exit_, 0) << first_log_; }
+  static std::filesystem::path baseline() { return *dir_ / "baseline.json"; }
+  // Runs the gated command against `doc` written as a baseline file.
+  static testing::CliResult gate(const Json& doc, const std::string& name) {
+    const std::filesystem::path path = dir_->write(name + ".json", doc.dump(2));
+    return run_cli("bench -o '" + (*dir_ / name).string() + "' --baseline '" + path.string() + "'" + kQuick);
+  }
+  static std::unique_ptr<ScratchDir> dir_;
+  static Json base_;
+  static int first_exit_;
+  static std::string first_log_;
+};
+std::unique_ptr<ScratchDir> BenchCli::dir_;
+Json BenchCli::base_;
+int BenchCli::first_exit_ = -1;
+std::string BenchCli::first_log_;
+
+TEST_F(BenchCli, WritesTheMetricsOfEveryCondition) {
+  const Json b = Json::parse(read_text(*dir_ / "first/bench.json"));
+  ASSERT_EQ(b["conditions"].size(), 1u);
+  const Json& c = b["conditions"][0];
+  EXPECT_EQ(c["condition"], "no_obstacle");
+  EXPECT_EQ(c["trials_placed"], 1);
+  // Sub-millimetre placement and sub-pixel fit and detection: the paper's cell, README.
+  EXPECT_LT(c["placement_error_rms_mm"]["mean"].get<double>(), 1.0);
+  EXPECT_LT(c["fit_rms_px"]["max"].get<double>(), 1.0);
+  EXPECT_LT(c["detector_centre_error_px"]["max"].get<double>(), 0.5);
+  EXPECT_GT(c["frames_per_second"].get<double>(), 0.0);
+  for (const char* part : {"physics", "rendering", "sensor_model", "detection", "estimation"}) {
+    EXPECT_GE(c["time_per_trial_s"][part].get<double>(), 0.0) << part;
+  }
+  EXPECT_GT(b["reference_workload_s"].get<double>(), 0.0);
+}
+
+TEST_F(BenchCli, PassesAgainstItsOwnBaseline) {
+  const auto r = gate(base_, "same");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  // Deterministic: the accuracy is the same to the last bit.
+  const Json again = Json::parse(read_text(*dir_ / "same/bench.json"));
+  for (const char* key : {"placement_error_rms_mm", "fit_rms_px", "detector_centre_error_px", "detections"}) {
+    EXPECT_EQ(again["conditions"][0][key], base_["conditions"][0][key]) << key;
+  }
+}
+
+TEST_F(BenchCli, FailsWhenTheBaselinePlacedBetter) {
+  Json better = base_;
+  auto& e = better["conditions"][0]["placement_error_rms_mm"];
+  e["mean"] = e["mean"].get<double>() * 0.9;
+  const auto r = gate(better, "better_placement");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("REGRESSION"), std::string::npos) << r.out;
+}
+
+TEST_F(BenchCli, FailsWhenTheBaselineDetectedMoreAccurately) {
+  Json better = base_;
+  auto& e = better["conditions"][0]["detector_centre_error_px"];
+  e["mean"] = e["mean"].get<double>() * 0.9;
+  EXPECT_EQ(gate(better, "better_detector").exit_code, 1);
+}
+
+TEST_F(BenchCli, FailsWhenTheBaselineWasFarFaster) {
+  Json faster = base_;
+  auto& t = faster["conditions"][0]["time_ratio"];
+  t = t.get<double>() / 10.0;  // beyond the stated factor on any machine
+  const auto r = gate(faster, "faster");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("SLOWER"), std::string::npos) << r.out;
+}
+
+TEST_F(BenchCli, ABaselineOfAnotherSuiteIsBadInput) {
+  Json other = base_;
+  other["suite"]["trials_per_condition"] = 5;
+  EXPECT_EQ(gate(other, "other_suite").exit_code, 2);
+}
+
+TEST(BenchCliArgs, UnknownConditionIsBadInput) {
+  const ScratchDir dir("bench_args");
+  EXPECT_EQ(run_cli("bench -o '" + (dir / "o").string() + "' --conditions nowhere").exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "o/bench.json"));
+}
+
+}  // namespace
+}  // namespace sm7::app
