@@ -33,7 +33,8 @@ Json dataset_json(const DatasetSpec& spec) {
   d["format"] = kFormat;
   d["name"] = spec.name;
   d["spec_identity"] = dataset_spec_identity(spec);
-  d["spec_file"] = spec.file;
+  d["spec_file"] =
+      fs::path(spec.file).filename().string();  // not the path: shards may run from anywhere
   d["samples"] = spec.samples;
   d["seed"] = spec.seed;
   d["occluded_share"] = spec.occluded_share;
@@ -49,11 +50,15 @@ std::vector<Json> all_labels(const fs::path& dir, const std::vector<int>& indice
 }
 
 void print_summary(const DatasetSummary& s, const fs::path& dir, const Json& dataset) {
-  std::cout << "detection against the tag's visible fraction (" << s.images_with_tag << " images with the tag):\n"
-            << s.table << "samples with the tag partly or fully hidden in some camera: " << s.occluded_samples << " of "
-            << s.samples << " (" << (s.samples ? 100.0 * s.occluded_samples / s.samples : 0.0) << " %, spec "
+  std::cout << "detection against the tag's visible fraction (" << s.images_with_tag
+            << " images with the tag):\n"
+            << s.table
+            << "samples with the tag partly or fully hidden in some camera: " << s.occluded_samples
+            << " of " << s.samples << " ("
+            << (s.samples ? 100.0 * s.occluded_samples / s.samples : 0.0) << " %, spec "
             << 100.0 * dataset.value("occluded_share", 0.0) << " %)\n"
-            << "files: " << (dir / "annotations.json").string() << ", labels.csv, summary.csv, summary.json, summary.png\n";
+            << "files: " << (dir / "annotations.json").string()
+            << ", labels.csv, summary.csv, summary.json, summary.png\n";
 }
 
 // Test hook: kill this process (as an interruption would) after it has written this many samples.
@@ -72,11 +77,13 @@ void parse_shard(const std::string& text, DatasetOptions& o) {
     o.shard_count = std::stoi(m[2]);
     if (o.shard_count >= 1 && o.shard < o.shard_count) return;
   }
-  throw UserError("--shard: expected K/N with 0 <= K < N (shard K makes the samples K, K+N, K+2N, ...), got '" +
-                  text + "'");
+  throw UserError(
+      "--shard: expected K/N with 0 <= K < N (shard K makes the samples K, K+N, K+2N, ...), got '" +
+      text + "'");
 }
 
-int run_dataset(const std::string& spec_path, const std::string& out_dir, const DatasetOptions& options) {
+int run_dataset(const std::string& spec_path, const std::string& out_dir,
+                const DatasetOptions& options) {
   const DatasetSpec spec = load_dataset_spec(spec_path);
   const Json dataset = dataset_json(spec);
   const fs::path dir(out_dir);
@@ -107,7 +114,8 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir, const 
         const int index = pending[task];
         SampleFiles sample = make_sample(spec, index, *detector);
         std::vector<NamedFile> files;
-        for (auto& [name, bytes] : sample.images) files.emplace_back(name, std::string(bytes.begin(), bytes.end()));
+        for (auto& [name, bytes] : sample.images)
+          files.emplace_back(name, std::string(bytes.begin(), bytes.end()));
         files.emplace_back(kLabelsFile, sample.labels.dump(1) + "\n");
         write_sample(dir, index, files);
         if (interrupt >= 0 && ++written_here >= interrupt) ::kill(::getpid(), SIGKILL);
@@ -115,23 +123,26 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir, const 
       },
       [&](int, const std::string& index) { progress.update(++done, "sample " + index); });
   progress.finish();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   const std::vector<int> present = scan_samples(dir, false);
   const DatasetSummary summary = write_dataset_reports(dir, all_labels(dir, present), dataset);
   const int images = static_cast<int>(pending.size()) * cameras;
-  std::cout << "dataset " << spec.name << ", shard " << options.shard << "/" << options.shard_count << ": "
-            << pending.size() << " samples made, " << resumed << " already complete; " << present.size() << " of "
-            << spec.samples << " samples in " << dir.string() << "\n";
+  std::cout << "dataset " << spec.name << ", shard " << options.shard << "/" << options.shard_count
+            << ": " << pending.size() << " samples made, " << resumed << " already complete; "
+            << present.size() << " of " << spec.samples << " samples in " << dir.string() << "\n";
   print_summary(summary, dir, dataset);
   char rate[160];
-  std::snprintf(rate, sizeof(rate), "%d images in %.1f s: %.2f images/s with %d job%s\n", images, seconds,
-                seconds > 0 ? images / seconds : 0.0, options.jobs, options.jobs == 1 ? "" : "s");
+  std::snprintf(rate, sizeof(rate), "%d images in %.1f s: %.2f images/s with %d job%s\n", images,
+                seconds, seconds > 0 ? images / seconds : 0.0, options.jobs,
+                options.jobs == 1 ? "" : "s");
   std::cout << rate;
   return 0;
 }
 
-int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& out_dir, bool force) {
+int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& out_dir,
+                      bool force) {
   if (dirs.empty()) throw UserError("dataset-merge: expected at least one dataset folder");
   std::optional<Json> dataset;
   std::string first;
@@ -142,8 +153,8 @@ int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& o
       dataset = here, first = d;
     } else if (here.value("spec_identity", "") != dataset->value("spec_identity", "")) {
       throw UserError(d + ": made from another spec than " + first + " (spec identity " +
-                      here.value("spec_identity", "?") + " against " + dataset->value("spec_identity", "?") +
-                      "); only shards of one spec merge");
+                      here.value("spec_identity", "?") + " against " +
+                      dataset->value("spec_identity", "?") + "); only shards of one spec merge");
     }
     for (int i : scan_samples(d, false)) source.emplace(i, d);
   }
@@ -153,8 +164,9 @@ int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& o
     if (!source.count(i)) missing.push_back(i);
   }
   if (!missing.empty()) {
-    throw UserError("dataset-merge: " + std::to_string(missing.size()) + " of " + std::to_string(n) +
-                    " samples are missing from the folders given (the first: " + std::to_string(missing.front()) +
+    throw UserError("dataset-merge: " + std::to_string(missing.size()) + " of " +
+                    std::to_string(n) + " samples are missing from the folders given (the first: " +
+                    std::to_string(missing.front()) +
                     "); make or finish the missing shards (a run resumes) and merge again");
   }
   const fs::path out(out_dir);
@@ -165,7 +177,8 @@ int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& o
   }
   const std::vector<int> present = scan_samples(out, false);
   const DatasetSummary summary = write_dataset_reports(out, all_labels(out, present), *dataset);
-  std::cout << "merged " << dirs.size() << " folders: " << present.size() << " samples in " << out.string() << "\n";
+  std::cout << "merged " << dirs.size() << " folders: " << present.size() << " samples in "
+            << out.string() << "\n";
   print_summary(summary, out, *dataset);
   return 0;
 }

@@ -9,8 +9,8 @@
 namespace sm7::app {
 
 struct DatasetOptions {
-  int shard = 0;         // K of --shard K/N: this run makes the indices K, K + N, K + 2N, ...
-  int shard_count = 1;   // N
+  int shard = 0;        // K of --shard K/N: this run makes the indices K, K + N, K + 2N, ...
+  int shard_count = 1;  // N
   int jobs = 1;
   bool force = false;
 };
@@ -18,7 +18,8 @@ struct DatasetOptions {
 // "K/N" with 0 <= K < N; UserError otherwise.
 void parse_shard(const std::string& text, DatasetOptions& options);
 
-int run_dataset(const std::string& spec_path, const std::string& out_dir, const DatasetOptions& options);
+int run_dataset(const std::string& spec_path, const std::string& out_dir,
+                const DatasetOptions& options);
 int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& out_dir, bool force);
 
 }  // namespace sm7::app

@@ -38,7 +38,8 @@ Json coco_annotations(const std::vector<Json>& labels, const Json& dataset) {
       {{{"id", 1},
         {"name", "tag"},
         {"supercategory", "marker"},
-        {"keypoints", {"P", "corner_bottom_left", "corner_bottom_right", "corner_top_right", "corner_top_left"}},
+        {"keypoints",
+         {"P", "corner_bottom_left", "corner_bottom_right", "corner_top_right", "corner_top_left"}},
         {"skeleton", Json::array({{2, 3}, {3, 4}, {4, 5}, {5, 2}})}}});
   for (const Json& L : labels) {
     const int index = L.at("index").get<int>();
@@ -47,12 +48,13 @@ Json coco_annotations(const std::vector<Json>& labels, const Json& dataset) {
     for (int c = 0; c < n; ++c) {
       const Json& cam = cams[c];
       const long id = coco_image_id(index, c, n);
-      coco["images"].push_back({{"id", id},
-                                {"file_name", sample_dir_name(index) + "/" + cam.at("image").get<std::string>()},
-                                {"width", cam.at("width_px")},
-                                {"height", cam.at("height_px")},
-                                {"sample", index},
-                                {"camera", cam.at("name")}});
+      coco["images"].push_back(
+          {{"id", id},
+           {"file_name", sample_dir_name(index) + "/" + cam.at("image").get<std::string>()},
+           {"width", cam.at("width_px")},
+           {"height", cam.at("height_px")},
+           {"sample", index},
+           {"camera", cam.at("name")}});
       if (cam.at("tag_pixels_unoccluded").get<long>() == 0) continue;  // the tag is not rendered
       Json keypoints = Json::array();
       int labelled = 0;
@@ -62,8 +64,10 @@ Json coco_annotations(const std::vector<Json>& labels, const Json& dataset) {
       double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
       for (const Json& corner : cam.at("tag_corners")) {
         if (corner.at("pixel_px").is_null()) continue;
-        x0 = std::min(x0, corner["pixel_px"][0].get<double>()), x1 = std::max(x1, corner["pixel_px"][0].get<double>());
-        y0 = std::min(y0, corner["pixel_px"][1].get<double>()), y1 = std::max(y1, corner["pixel_px"][1].get<double>());
+        x0 = std::min(x0, corner["pixel_px"][0].get<double>()),
+        x1 = std::max(x1, corner["pixel_px"][0].get<double>());
+        y0 = std::min(y0, corner["pixel_px"][1].get<double>()),
+        y1 = std::max(y1, corner["pixel_px"][1].get<double>());
       }
       const double w = cam.at("width_px").get<double>(), h = cam.at("height_px").get<double>();
       x0 = std::clamp(x0, -0.5, w - 0.5), x1 = std::clamp(x1, -0.5, w - 0.5);

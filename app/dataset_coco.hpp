@@ -15,7 +15,8 @@
 
 namespace sm7::app {
 
-// COCO image id of (sample, camera) for a dataset with `cameras` cameras: index * cameras + camera + 1.
+// COCO image id of (sample, camera) for a dataset with `cameras` cameras: index * cameras + camera
+// + 1.
 long coco_image_id(int index, int camera, int cameras);
 
 // labels: every sample's labels.json, ascending index.

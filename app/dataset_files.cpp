@@ -41,7 +41,8 @@ void write_whole(const fs::path& path, const std::string& bytes) {
 void make_dirs(const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) throw UserError(dir.string() + ": cannot create the folder (" + ec.message() + ")");
+  if (ec || !fs::is_directory(dir))
+    throw UserError(dir.string() + ": cannot create the folder (" + ec.message() + ")");
 }
 
 void replace_dir(const fs::path& tmp, const fs::path& target) {
@@ -65,8 +66,8 @@ std::string sample_dir_name(int index) {
 }
 
 void write_bytes_atomically(const fs::path& path, const std::string& bytes) {
-  const fs::path tmp = path.parent_path() / (std::string(kTmpPrefix) + path.filename().string() + "-" +
-                                             std::to_string(::getpid()));
+  const fs::path tmp = path.parent_path() / (std::string(kTmpPrefix) + path.filename().string() +
+                                             "-" + std::to_string(::getpid()));
   write_whole(tmp, bytes);
   std::error_code ec;
   fs::rename(tmp, path, ec);
@@ -95,12 +96,18 @@ void write_sample(const fs::path& dir, int index, const std::vector<NamedFile>& 
   try {
     for (const auto& [name, bytes] : files) {
       write_whole(tmp / name, bytes);
-      manifest["files"].push_back({{"name", name}, {"bytes", bytes.size()}, {"fnv1a64", fnv1a64_hex(bytes)}});
+      manifest["files"].push_back(
+          {{"name", name}, {"bytes", bytes.size()}, {"fnv1a64", fnv1a64_hex(bytes)}});
     }
     write_whole(tmp / kManifestFile, manifest.dump(1) + "\n");  // last: the sample is complete
-  } catch (...) {
+  } catch (const UserError& e) {
     fs::remove_all(tmp, ec);
-    throw;
+    // Name the sample's folder, not the temporary one.
+    std::string message = e.what();
+    const std::string from = tmp.string(), to = (dir / sample_dir_name(index)).string();
+    if (const auto at = message.find(from); at != std::string::npos)
+      message.replace(at, from.size(), to);
+    throw UserError(message);
   }
   replace_dir(tmp, dir / sample_dir_name(index));
 }
@@ -117,7 +124,9 @@ bool sample_complete(const fs::path& dir, int index) {
     for (const auto& f : manifest.at("files")) {
       const std::string name = f.at("name").get<std::string>();
       const fs::path path = sample / name;
-      if (!fs::is_regular_file(path, ec) || fs::file_size(path, ec) != f.at("bytes").get<std::uint64_t>()) return false;
+      if (!fs::is_regular_file(path, ec) ||
+          fs::file_size(path, ec) != f.at("bytes").get<std::uint64_t>())
+        return false;
       if (fnv1a64_hex(read_bytes(path)) != f.at("fnv1a64").get<std::string>()) return false;
       has_labels = has_labels || name == kLabelsFile;
     }
@@ -155,7 +164,8 @@ std::vector<int> scan_samples(const fs::path& dir, bool remove_invalid) {
 
 Json read_sample_labels(const fs::path& dir, int index) {
   std::ifstream in(dir / sample_dir_name(index) / kLabelsFile, std::ios::binary);
-  if (!in) throw UserError((dir / sample_dir_name(index) / kLabelsFile).string() + ": cannot be read");
+  if (!in)
+    throw UserError((dir / sample_dir_name(index) / kLabelsFile).string() + ": cannot be read");
   return Json::parse(in);
 }
 
@@ -171,7 +181,8 @@ void copy_sample(const fs::path& from, const fs::path& to, int index) {
   for (const auto& e : fs::directory_iterator(src)) names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   // The manifest last, as when the sample was made.
-  std::stable_partition(names.begin(), names.end(), [](const std::string& n) { return n != kManifestFile; });
+  std::stable_partition(names.begin(), names.end(),
+                        [](const std::string& n) { return n != kManifestFile; });
   try {
     for (const auto& n : names) write_whole(tmp / n, read_bytes(src / n));
   } catch (...) {
@@ -184,7 +195,8 @@ void copy_sample(const fs::path& from, const fs::path& to, int index) {
 Json read_dataset_file(const fs::path& dir) {
   const fs::path path = dir / kDatasetFile;
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw UserError(dir.string() + ": not a dataset folder (no " + kDatasetFile + ")");
+  if (!fs::is_regular_file(path, ec))
+    throw UserError(dir.string() + ": not a dataset folder (no " + kDatasetFile + ")");
   try {
     std::ifstream in(path, std::ios::binary);
     return Json::parse(in);
@@ -196,7 +208,8 @@ Json read_dataset_file(const fs::path& dir) {
 void prepare_dataset_dir(const fs::path& dir, const Json& dataset, bool force,
                          const std::vector<std::string>& report_files) {
   std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw UserError(dir.string() + ": exists and is not a folder");
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw UserError(dir.string() + ": exists and is not a folder");
   const bool empty = !fs::exists(dir, ec) || fs::is_empty(dir, ec);
   bool same = false;
   std::string previous;
@@ -204,14 +217,16 @@ void prepare_dataset_dir(const fs::path& dir, const Json& dataset, bool force,
     try {
       const Json old = read_dataset_file(dir);
       same = old.value("spec_identity", "") == dataset.at("spec_identity").get<std::string>();
-      previous = old.value("name", "?") + " (spec identity " + old.value("spec_identity", "?") + ")";
+      previous =
+          old.value("name", "?") + " (spec identity " + old.value("spec_identity", "?") + ")";
     } catch (const UserError&) {
       same = false;
     }
   }
   if (!empty && !same) {
     if (!force) {
-      throw UserError(dir.string() + ": the folder is not empty and is not a previous run of this spec" +
+      throw UserError(dir.string() +
+                      ": the folder is not empty and is not a previous run of this spec" +
                       (previous.empty() ? std::string() : ", but of " + previous) +
                       "; choose another -o folder, or pass --force to replace its dataset files");
     }

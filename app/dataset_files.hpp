@@ -53,9 +53,10 @@ void copy_sample(const std::filesystem::path& from, const std::filesystem::path&
 // is a previous run of the same spec (resumed). Anything else is refused (UserError) unless force,
 // which removes the dataset files of the previous run (dataset.json, samples/, the reports) and
 // leaves other files alone. Writes dataset.json.
-void prepare_dataset_dir(const std::filesystem::path& dir, const nlohmann::ordered_json& dataset, bool force,
-                         const std::vector<std::string>& report_files);
+void prepare_dataset_dir(const std::filesystem::path& dir, const nlohmann::ordered_json& dataset,
+                         bool force, const std::vector<std::string>& report_files);
 
-nlohmann::ordered_json read_dataset_file(const std::filesystem::path& dir);  // UserError if not a dataset
+nlohmann::ordered_json read_dataset_file(
+    const std::filesystem::path& dir);  // UserError if not a dataset
 
 }  // namespace sm7::app

@@ -24,7 +24,8 @@ struct DatasetSummary {
   std::string table;  // a text table for the terminal
 };
 
-DatasetSummary write_dataset_reports(const std::filesystem::path& dir, const std::vector<nlohmann::ordered_json>& labels,
+DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
+                                     const std::vector<nlohmann::ordered_json>& labels,
                                      const nlohmann::ordered_json& dataset);
 
 }  // namespace sm7::app

@@ -40,15 +40,24 @@ const double kTagHalfDiagonalMm = sim::kTagFaceHalfMm * std::sqrt(2.0);
 // Streams of derived seeds for the dataset's draws, one per purpose (see app/seeds.hpp): adding a
 // draw of one kind never shifts another. Values far from SeedStream's.
 enum class DrawStream : std::uint64_t {
-  kCameras = 1001, kLighting, kSensorLevels, kObstacles, kPose, kPlacement, kImageNoise
+  kCameras = 1001,
+  kLighting,
+  kSensorLevels,
+  kObstacles,
+  kPose,
+  kPlacement,
+  kImageNoise
 };
 
 // A counter-based generator on mix64: the same numbers on every platform (no std:: distribution).
 class Draws {
  public:
   Draws(const DatasetSpec& spec, int index, DrawStream stream)
-      : state_(derive_seed(spec.seed, {static_cast<std::uint64_t>(index), static_cast<std::uint64_t>(stream)})) {}
-  double uniform() { return static_cast<double>(mix64(state_ += 0x9E3779B97F4A7C15ULL) >> 11) * 0x1.0p-53; }
+      : state_(derive_seed(
+            spec.seed, {static_cast<std::uint64_t>(index), static_cast<std::uint64_t>(stream)})) {}
+  double uniform() {
+    return static_cast<double>(mix64(state_ += 0x9E3779B97F4A7C15ULL) >> 11) * 0x1.0p-53;
+  }
   double in(const Range& r) { return r.lo == r.hi ? r.lo : r.lo + (r.hi - r.lo) * uniform(); }
   double symmetric(double half) { return half * (2.0 * uniform() - 1.0); }
   int integer(int lo, int hi) {  // inclusive
@@ -77,9 +86,12 @@ struct ObstacleDraw {
 double bounding_radius(const sim::ObstacleSpec& o) {
   const Eigen::Vector3d& h = o.half_size_mm;
   switch (o.shape) {
-    case sim::ObstacleShape::kBox: return h.norm();
-    case sim::ObstacleShape::kSphere: return h.x();
-    case sim::ObstacleShape::kCylinder: return std::hypot(h.x(), h.z());
+    case sim::ObstacleShape::kBox:
+      return h.norm();
+    case sim::ObstacleShape::kSphere:
+      return h.x();
+    case sim::ObstacleShape::kCylinder:
+      return std::hypot(h.x(), h.z());
   }
   return h.norm();
 }
@@ -89,9 +101,12 @@ double bounding_radius(const sim::ObstacleSpec& o) {
 double silhouette_half(const sim::ObstacleSpec& o) {
   const Eigen::Vector3d& h = o.half_size_mm;
   switch (o.shape) {
-    case sim::ObstacleShape::kBox: return std::min(h.x(), h.y());
-    case sim::ObstacleShape::kSphere: return h.x();
-    case sim::ObstacleShape::kCylinder: return std::min(h.x(), h.z());
+    case sim::ObstacleShape::kBox:
+      return std::min(h.x(), h.y());
+    case sim::ObstacleShape::kSphere:
+      return h.x();
+    case sim::ObstacleShape::kCylinder:
+      return std::min(h.x(), h.z());
   }
   return h.x();
 }
@@ -113,12 +128,19 @@ std::vector<ObstacleDraw> draw_obstacles(const DatasetSpec& spec, int index, int
     o.spec.shape = spec.shapes[d.integer(0, static_cast<int>(spec.shapes.size()) - 1)];
     const double a = d.in(spec.size_mm), b = d.in(spec.size_mm), c = d.in(spec.size_mm);
     switch (o.spec.shape) {
-      case sim::ObstacleShape::kBox: o.spec.half_size_mm = 0.5 * Eigen::Vector3d(a, b, c); break;
-      case sim::ObstacleShape::kSphere: o.spec.half_size_mm = 0.5 * Eigen::Vector3d(a, a, a); break;
-      case sim::ObstacleShape::kCylinder: o.spec.half_size_mm = 0.5 * Eigen::Vector3d(a, a, b); break;
+      case sim::ObstacleShape::kBox:
+        o.spec.half_size_mm = 0.5 * Eigen::Vector3d(a, b, c);
+        break;
+      case sim::ObstacleShape::kSphere:
+        o.spec.half_size_mm = 0.5 * Eigen::Vector3d(a, a, a);
+        break;
+      case sim::ObstacleShape::kCylinder:
+        o.spec.half_size_mm = 0.5 * Eigen::Vector3d(a, a, b);
+        break;
     }
     o.spec.grey = d.in(spec.grey);
-    // The first obstacle of an occluded sample crosses a line of sight; the others do with odds 1/2.
+    // The first obstacle of an occluded sample crosses a line of sight; the others do with odds
+    // 1/2.
     o.occluder = occluded && (k == 0 || d.uniform() < 0.5);
     o.camera = o.occluder ? d.integer(0, camera_count - 1) : -1;
     out.push_back(o);
@@ -148,13 +170,14 @@ vision::SensorModelParams draw_sensor(const DatasetSpec& spec, int index) {
 
 // A pose within the spec's ranges that puts the whole tag inside every camera's image (P at least
 // the tag's projected half-diagonal from the border), or a step of a scenario trajectory.
-controller::JointSet draw_pose(const DatasetSpec& spec, int index, const sim::World& world, Json& source) {
+controller::JointSet draw_pose(const DatasetSpec& spec, int index, const sim::World& world,
+                               Json& source) {
   Draws d(spec, index, DrawStream::kPose);
   if (spec.pose_mode == PoseMode::kTrajectory) {
     const int s = d.integer(0, static_cast<int>(spec.trajectories.size()) - 1);
     const auto& steps = spec.trajectories[s].trajectory;
     const int step = d.integer(0, static_cast<int>(steps.size()) - 1);
-    source = {{"mode", "trajectory"}, {"scenario", spec.trajectory_files[s]}, {"step", step}};
+    source = {{"mode", "trajectory"}, {"scenario", spec.trajectories[s].name}, {"step", step}};
     return steps[step];
   }
   std::vector<sim::CameraGeometry> cams;
@@ -174,16 +197,17 @@ controller::JointSet draw_pose(const DatasetSpec& spec, int index, const sim::Wo
       const Eigen::Vector3d p_C = g.to_camera(p);
       const auto px = g.project(p);
       const double margin = g.fy_px * kTagHalfDiagonalMm / std::max(p_C.z(), 1.0);
-      ok = ok && px && px->x() >= margin && px->y() >= margin && px->x() <= g.width_px - 1 - margin &&
-           px->y() <= g.height_px - 1 - margin;
+      ok = ok && px && px->x() >= margin && px->y() >= margin &&
+           px->x() <= g.width_px - 1 - margin && px->y() <= g.height_px - 1 - margin;
     }
     if (!ok) continue;
     source = {{"mode", "joint_limits"}, {"attempts", attempt + 1}};
     return q;
   }
-  throw UserError(sample_key(spec, index, "poses") + "no pose in " + std::to_string(kPoseTries) +
-                  " draws puts the tag inside every camera's image; widen the joint ranges or tool_yaw_deg, or "
-                  "check the scene's cameras");
+  throw UserError(
+      sample_key(spec, index, "poses") + "no pose in " + std::to_string(kPoseTries) +
+      " draws puts the tag inside every camera's image; widen the joint ranges or tool_yaw_deg, or "
+      "check the scene's cameras");
 }
 
 // A frame whose z is `axis`, x horizontal where possible.
@@ -197,7 +221,8 @@ Eigen::Matrix3d frame_with_z(const Eigen::Vector3d& axis) {
   return R;
 }
 
-double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                           const Eigen::Vector3d& b) {
   const Eigen::Vector3d ab = b - a;
   const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
   return (a + t * ab - p).norm();
@@ -205,10 +230,11 @@ double distance_to_segment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, c
 
 // Occluders stand distance_mm from the tag towards their camera, off the line of sight by
 // lateral_offset × (the offset at which the silhouettes of obstacle and tag just touch), so the tag
-// is hidden partly or fully. Distractors stand distance_mm from the tag in a random direction, clear
-// of every camera's view of the tag.
-void place_obstacles(const DatasetSpec& spec, int index, const std::vector<sim::CameraGeometry>& cams,
-                     const Eigen::Vector3d& tag_mm, std::vector<ObstacleDraw>& obstacles) {
+// is hidden partly or fully. Distractors stand distance_mm from the tag in a random direction,
+// clear of every camera's view of the tag.
+void place_obstacles(const DatasetSpec& spec, int index,
+                     const std::vector<sim::CameraGeometry>& cams, const Eigen::Vector3d& tag_mm,
+                     std::vector<ObstacleDraw>& obstacles) {
   Draws d(spec, index, DrawStream::kPlacement);
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
     ObstacleDraw& o = obstacles[k];
@@ -221,11 +247,15 @@ void place_obstacles(const DatasetSpec& spec, int index, const std::vector<sim::
         const double D = to_cam.norm();
         const Eigen::Matrix3d F = frame_with_z(to_cam);  // z towards the camera
         const double u = d.in(spec.lateral_offset), phi = 2.0 * M_PI * d.uniform();
-        if (dist - r_bound < kTagHalfDiagonalMm + kTagClearanceMm || D - dist < r_bound + kCameraClearanceMm) continue;
+        if (dist - r_bound < kTagHalfDiagonalMm + kTagClearanceMm ||
+            D - dist < r_bound + kCameraClearanceMm)
+          continue;
         const double touch = silhouette_half(o.spec) + sim::kTagBlackHalfMm * (D - dist) / D;
-        o.p_W_mm = tag_mm + dist * F.col(2) + u * touch * (std::cos(phi) * F.col(0) + std::sin(phi) * F.col(1));
+        o.p_W_mm = tag_mm + dist * F.col(2) +
+                   u * touch * (std::cos(phi) * F.col(0) + std::sin(phi) * F.col(1));
         o.R_WB = F;
-        if (o.spec.shape == sim::ObstacleShape::kCylinder) o.R_WB << F.col(0), -F.col(2), F.col(1);  // axis across
+        if (o.spec.shape == sim::ObstacleShape::kCylinder)
+          o.R_WB << F.col(0), -F.col(2), F.col(1);  // axis across
         o.distance_mm = dist;
         o.lateral_offset = u;
         placed = true;
@@ -235,7 +265,8 @@ void place_obstacles(const DatasetSpec& spec, int index, const std::vector<sim::
         bool clear = (p - tag_mm).norm() - r_bound >= kTagHalfDiagonalMm + kTagClearanceMm;
         for (const auto& g : cams) {
           clear = clear && (p - g.p_WC_mm).norm() > r_bound + kCameraClearanceMm &&
-                  distance_to_segment(p, tag_mm, g.p_WC_mm) > r_bound + kTagHalfDiagonalMm + kTagClearanceMm;
+                  distance_to_segment(p, tag_mm, g.p_WC_mm) >
+                      r_bound + kTagHalfDiagonalMm + kTagClearanceMm;
         }
         if (!clear) continue;
         o.p_W_mm = p;
@@ -246,9 +277,11 @@ void place_obstacles(const DatasetSpec& spec, int index, const std::vector<sim::
     }
     if (!placed) {
       std::ostringstream m;
-      m << sample_key(spec, index, "obstacles") << "obstacle " << k << " (" << shape_name(o.spec.shape)
-        << ", bounding radius " << r_bound << " mm) could not be placed in " << kPlacementTries << " draws: at "
-        << "distance_mm [" << spec.distance_mm.lo << ", " << spec.distance_mm.hi << "] it always cuts into the tag"
+      m << sample_key(spec, index, "obstacles") << "obstacle " << k << " ("
+        << shape_name(o.spec.shape) << ", bounding radius " << r_bound
+        << " mm) could not be placed in " << kPlacementTries << " draws: at "
+        << "distance_mm [" << spec.distance_mm.lo << ", " << spec.distance_mm.hi
+        << "] it always cuts into the tag"
         << (o.occluder ? " or a camera" : ", a camera or a camera's view of the tag")
         << "; lower size_mm or change distance_mm";
       throw UserError(m.str());
@@ -256,10 +289,12 @@ void place_obstacles(const DatasetSpec& spec, int index, const std::vector<sim::
   }
 }
 
-Json pixel_or_null(const std::optional<Eigen::Vector2d>& px) { return px ? to_json_vec(*px) : Json(nullptr); }
+Json pixel_or_null(const std::optional<Eigen::Vector2d>& px) {
+  return px ? to_json_vec(*px) : Json(nullptr);
+}
 
-Json point_json(const sim::World& world, const sim::CameraGeometry& g, int camera, const Eigen::Vector3d& p_mm,
-                int tag_body) {
+Json point_json(const sim::World& world, const sim::CameraGeometry& g, int camera,
+                const Eigen::Vector3d& p_mm, int tag_body) {
   const auto px = g.project(p_mm);
   const bool in_image = px && g.in_image(*px);
   Json j;
@@ -295,7 +330,8 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
     scene.headlight_scale = light.in(spec.headlight_scale);
   }
   const vision::SensorModelParams sensor_params = draw_sensor(spec, index);
-  std::vector<ObstacleDraw> obstacles = draw_obstacles(spec, index, static_cast<int>(scene.cameras.size()));
+  std::vector<ObstacleDraw> obstacles =
+      draw_obstacles(spec, index, static_cast<int>(scene.cameras.size()));
   for (const auto& o : obstacles) scene.obstacles.push_back(o.spec);
 
   sim::World world(scene);
@@ -366,9 +402,10 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
   for (int c = 0; c < world.camera_count(); ++c) {
     const sim::CameraGeometry& g = cams[c];
     vision::GrayImage image = renderer.render(c);
-    sensor.apply_in_place(image, derive_seed(spec.seed, {static_cast<std::uint64_t>(index),
-                                                        static_cast<std::uint64_t>(DrawStream::kImageNoise),
-                                                        static_cast<std::uint64_t>(c)}));
+    sensor.apply_in_place(
+        image, derive_seed(spec.seed, {static_cast<std::uint64_t>(index),
+                                       static_cast<std::uint64_t>(DrawStream::kImageNoise),
+                                       static_cast<std::uint64_t>(c)}));
     const std::vector<int> seg = renderer.render_geom_ids(c);
     const std::vector<int>& full = unoccluded[c];
     long tag_full = 0, tag_visible = 0;
@@ -399,17 +436,22 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
     cam["fovy_deg"] = world.model()->cam_fovy[c];  // as compiled (scene.xml rounds to 6 digits)
     cam["P"] = point_json(world, g, c, tag.centre_mm, tag.body);
     cam["tag_corners"] = Json::array();
-    for (const auto& corner : tag.corners_mm) cam["tag_corners"].push_back(point_json(world, g, c, corner, tag.body));
+    for (const auto& corner : tag.corners_mm)
+      cam["tag_corners"].push_back(point_json(world, g, c, corner, tag.body));
     cam["tag_pixels_unoccluded"] = tag_full;
     cam["tag_pixels_visible"] = tag_visible;
-    cam["visib_fract"] = tag_full > 0 ? Json(static_cast<double>(tag_visible) / static_cast<double>(tag_full))
-                                      : Json(nullptr);
-    // [x, y, width, height] of the visible tag pixels, pixel edges (pixel i spans i - 0.5 .. i + 0.5).
-    cam["tag_bbox_visible_px"] = tag_visible > 0 ? Json::array({x0 - 0.5, y0 - 0.5, x1 - x0 + 1.0, y1 - y0 + 1.0})
-                                                 : Json(nullptr);
+    cam["visib_fract"] =
+        tag_full > 0 ? Json(static_cast<double>(tag_visible) / static_cast<double>(tag_full))
+                     : Json(nullptr);
+    // [x, y, width, height] of the visible tag pixels, pixel edges (pixel i spans i - 0.5 .. i +
+    // 0.5).
+    cam["tag_bbox_visible_px"] =
+        tag_visible > 0 ? Json::array({x0 - 0.5, y0 - 0.5, x1 - x0 + 1.0, y1 - y0 + 1.0})
+                        : Json(nullptr);
     cam["occluders"] = Json::array();
     for (const auto& [k, pixels] : covering) {
-      cam["occluders"].push_back({{"name", obstacles[k].spec.name}, {"tag_pixels_covered", pixels}});
+      cam["occluders"].push_back(
+          {{"name", obstacles[k].spec.name}, {"tag_pixels_covered", pixels}});
     }
 
     std::optional<vision::Detection> found;
@@ -426,7 +468,8 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
       double worst = 0.0;
       for (int i = 0; i < 4; ++i) {
         det["corners_px"].push_back(to_json_vec(found->corners[i]));
-        if (const auto truth = g.project(tag.corners_mm[i])) worst = std::max(worst, (found->corners[i] - *truth).norm());
+        if (const auto truth = g.project(tag.corners_mm[i]))
+          worst = std::max(worst, (found->corners[i] - *truth).norm());
       }
       det["decision_margin"] = found->decision_margin;
       const auto truth = g.project(tag.centre_mm);

@@ -17,7 +17,8 @@ namespace sm7::app {
 
 struct SampleFiles {
   nlohmann::ordered_json labels;  // written as labels.json
-  std::vector<std::pair<std::string, std::vector<std::uint8_t>>> images;  // "<camera>.png", PNG bytes
+  std::vector<std::pair<std::string, std::vector<std::uint8_t>>>
+      images;  // "<camera>.png", PNG bytes
 };
 
 // A detector configured for the dataset (tool tag id 0); one per worker.

@@ -31,7 +31,8 @@ Range read_range(const YamlValue& v, double min, double max, const std::string& 
   }
   const auto items = v.sequence();
   if (items.size() != 2) v.fail("a number or [lo, hi]");
-  Range r{items[0].number_in(min, max, false, false, unit), items[1].number_in(min, max, false, false, unit)};
+  Range r{items[0].number_in(min, max, false, false, unit),
+          items[1].number_in(min, max, false, false, unit)};
   if (r.lo > r.hi) v.fail("[lo, hi] with lo <= hi");
   return r;
 }
@@ -62,7 +63,8 @@ void read_poses(const YamlValue& v, DatasetSpec& s) {
     if (list) {
       const auto items = list->sequence();
       if (items.empty()) list->fail("a list of at least one scenario file");
-      for (const auto& item : items) s.trajectory_files.push_back(relative_to(s.file, item.string()));
+      for (const auto& item : items)
+        s.trajectory_files.push_back(relative_to(s.file, item.string()));
     } else {
       s.trajectory_files.push_back(s.scene_file);
     }
@@ -86,11 +88,13 @@ void read_cameras(const YamlValue& v, DatasetSpec& s) {
   if (const auto res = v.find("resolution_px")) {
     const auto wh = res->sequence();
     if (wh.size() != 2) res->fail("[width, height] in pixels");
-    const int w = static_cast<int>(wh[0].integer_in(16, 8192)), h = static_cast<int>(wh[1].integer_in(16, 8192));
+    const int w = static_cast<int>(wh[0].integer_in(16, 8192)),
+              h = static_cast<int>(wh[1].integer_in(16, 8192));
     for (auto& c : s.scene.cameras) c.width_px = w, c.height_px = h;
   }
   for (const auto& c : s.scene.cameras) {
-    if (c.fovy_deg * s.fovy_scale.hi >= 179.0) v.at("fovy_scale").fail("a scale that keeps every fovy_deg below 179");
+    if (c.fovy_deg * s.fovy_scale.hi >= 179.0)
+      v.at("fovy_scale").fail("a scale that keeps every fovy_deg below 179");
   }
   v.expect_no_other_keys();
 }
@@ -132,9 +136,11 @@ void read_obstacles(const YamlValue& v, DatasetSpec& s) {
   read_range_key(v, "lateral_offset", s.lateral_offset, 0, 3, "(1 = the silhouettes just touch)");
   read_range_key(v, "grey", s.grey, 0, 1, "(albedo)");
   s.occluded_share = v.number_or("occluded_share", 0.0);
-  if (s.occluded_share < 0 || s.occluded_share > 1) v.at("occluded_share").number_in(0, 1, false, false, "");
+  if (s.occluded_share < 0 || s.occluded_share > 1)
+    v.at("occluded_share").number_in(0, 1, false, false, "");
   if (s.occluded_share > 0 && s.count_max == 0) {
-    v.at("count").fail("at least one obstacle when occluded_share > 0 (an occluded sample needs an occluder)");
+    v.at("count").fail(
+        "at least one obstacle when occluded_share > 0 (an occluded sample needs an occluder)");
   }
   // An obstacle in front of the tag must clear the tag plate: its bounding radius (half the space
   // diagonal of a box of the smallest size) plus the tag's half-diagonal must fit in the distance.
@@ -142,9 +148,11 @@ void read_obstacles(const YamlValue& v, DatasetSpec& s) {
   const double tag_half_diagonal = sim::kTagFaceHalfMm * std::sqrt(2.0);
   if (s.count_max > 0 && s.distance_mm.hi <= min_radius + tag_half_diagonal + 5.0) {
     std::ostringstream m;
-    m << s.file << ": obstacles.distance_mm: an obstacle can never be placed: even the smallest (size_mm "
-      << s.size_mm.lo << ", bounding radius " << min_radius << " mm) would cut into the tag (half-diagonal "
-      << tag_half_diagonal << " mm) at the largest distance " << s.distance_mm.hi
+    m << s.file
+      << ": obstacles.distance_mm: an obstacle can never be placed: even the smallest (size_mm "
+      << s.size_mm.lo << ", bounding radius " << min_radius
+      << " mm) would cut into the tag (half-diagonal " << tag_half_diagonal
+      << " mm) at the largest distance " << s.distance_mm.hi
       << " mm; raise distance_mm or lower size_mm";
     throw UserError(m.str());
   }
@@ -155,9 +163,12 @@ void read_obstacles(const YamlValue& v, DatasetSpec& s) {
 
 std::string shape_name(sim::ObstacleShape shape) {
   switch (shape) {
-    case sim::ObstacleShape::kBox: return "box";
-    case sim::ObstacleShape::kSphere: return "sphere";
-    case sim::ObstacleShape::kCylinder: return "cylinder";
+    case sim::ObstacleShape::kBox:
+      return "box";
+    case sim::ObstacleShape::kSphere:
+      return "sphere";
+    case sim::ObstacleShape::kCylinder:
+      return "cylinder";
   }
   return "box";
 }
@@ -167,19 +178,23 @@ DatasetSpec load_dataset_spec(const std::string& path) {
   DatasetSpec s;
   s.file = path;
   s.name = root.string_or("name", fs::path(path).stem().string());
-  if (const auto seed = root.find("seed")) s.seed = static_cast<std::uint64_t>(seed->integer_in(0, 1L << 62));
+  if (const auto seed = root.find("seed"))
+    s.seed = static_cast<std::uint64_t>(seed->integer_in(0, 1L << 62));
   const YamlValue samples = root.at("samples");
   s.samples = static_cast<int>(samples.integer());
   if (s.samples < 1 || s.samples > kMaxSamples) {
-    samples.fail("a number of samples in [1, " + std::to_string(kMaxSamples) + "] (zero samples make no dataset)");
+    samples.fail("a number of samples in [1, " + std::to_string(kMaxSamples) +
+                 "] (zero samples make no dataset)");
   }
   s.scene_file = relative_to(path, root.at("scene").string());
-  if (!fs::is_regular_file(s.scene_file)) root.at("scene").fail("a scenario file (relative to the spec's folder)");
+  if (!fs::is_regular_file(s.scene_file))
+    root.at("scene").fail("a scenario file (relative to the spec's folder)");
   s.scene = load_scenario(s.scene_file);
   read_poses(root.at("poses"), s);
   if (const auto v = root.find("cameras")) read_cameras(*v, s);
   if (const auto v = root.find("lighting")) {
-    read_range_key(*v, "headlight_scale", s.headlight_scale, 0.0, 3.0, "(times the model's headlight)");
+    read_range_key(*v, "headlight_scale", s.headlight_scale, 0.0, 3.0,
+                   "(times the model's headlight)");
     v->expect_no_other_keys();
   }
   const vision::SensorModelParams base = s.scene.sensor;

@@ -1,8 +1,8 @@
 #pragma once
 // A dataset spec: how many labelled samples to make and how every sample is drawn (robot pose,
 // obstacles, camera jitter, lighting, sensor noise), loaded strictly from YAML (schema:
-// scenes/README.md, "Dataset specs"). A sample is a pure function of (spec, index): every draw comes
-// from derive_seed(spec seed, index, stream).
+// scenes/README.md, "Dataset specs"). A sample is a pure function of (spec, index): every draw
+// comes from derive_seed(spec seed, index, stream).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -32,15 +32,15 @@ struct DatasetSpec {
   // Robot poses.
   PoseMode pose_mode = PoseMode::kJointLimits;
   Range theta1_deg{-110, 110}, theta2_deg{-145, 145}, d3_mm{0, 200};
-  Range tool_yaw_deg{-20, 20};                  // θ1 + θ2 + θ4: the tag's facing
-  std::vector<std::string> trajectory_files;    // kTrajectory: scenarios whose steps are drawn from
+  Range tool_yaw_deg{-20, 20};                // θ1 + θ2 + θ4: the tag's facing
+  std::vector<std::string> trajectory_files;  // kTrajectory: scenarios whose steps are drawn from
   std::vector<Scenario> trajectories;
 
   // Camera variation (every camera independently).
-  double position_jitter_mm = 0.0;   // uniform in ±this per axis
-  double look_at_jitter_mm = 0.0;    // uniform in ±this per axis
-  Range fovy_scale{1.0, 1.0};        // multiplies each camera's fovy_deg
-  Range headlight_scale{1.0, 1.0};   // lighting (sim::SceneSpec::headlight_scale), per sample
+  double position_jitter_mm = 0.0;  // uniform in ±this per axis
+  double look_at_jitter_mm = 0.0;   // uniform in ±this per axis
+  Range fovy_scale{1.0, 1.0};       // multiplies each camera's fovy_deg
+  Range headlight_scale{1.0, 1.0};  // lighting (sim::SceneSpec::headlight_scale), per sample
 
   // Sensor noise levels, drawn per sample (vision::SensorModelParams).
   Range read_noise_dn{1.0, 1.0}, shot_noise_gain_dn{0.0125, 0.0125}, blur_sigma_px{0.0, 0.0};
@@ -48,11 +48,13 @@ struct DatasetSpec {
   // Obstacles, drawn per sample.
   int count_min = 0, count_max = 0;
   std::vector<sim::ObstacleShape> shapes{sim::ObstacleShape::kBox};
-  Range size_mm{60, 140};          // box edges, sphere diameter, cylinder diameter and length
-  Range distance_mm{200, 500};     // from the tag towards the camera it is put in front of
-  Range lateral_offset{0.0, 1.0};  // 0: on the line of sight; 1: its silhouette just touches the tag's
+  Range size_mm{60, 140};       // box edges, sphere diameter, cylinder diameter and length
+  Range distance_mm{200, 500};  // from the tag towards the camera it is put in front of
+  Range lateral_offset{0.0,
+                       1.0};  // 0: on the line of sight; 1: its silhouette just touches the tag's
   Range grey{0.15, 0.6};
-  double occluded_share = 0.0;     // share of samples with an obstacle across some camera's line of sight
+  double occluded_share =
+      0.0;  // share of samples with an obstacle across some camera's line of sight
 };
 
 // Loads and validates; any problem (including an impossible draw that can be seen from the spec

@@ -100,7 +100,8 @@ void run_process_pool(int task_count, int jobs, const PoolTask& work, const Pool
     if (pid == 0) {
       ::close(fd[0]);
       for (int other : fds) ::close(other);
-      run_share(task_count, w, jobs, work, [&](const std::string& line) { write_all(fd[1], line); });
+      run_share(task_count, w, jobs, work,
+                [&](const std::string& line) { write_all(fd[1], line); });
       ::close(fd[1]);
       ::_exit(0);
     }

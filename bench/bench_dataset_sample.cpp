@@ -1,8 +1,8 @@
 // Dataset throughput: one three-camera sample of scenes/datasets/occlusion.yaml, made whole in one
-// process on one core (the scene built for the sample's drawn cameras and obstacles, the robot driven
-// to its pose through physics, the unoccluded and occluded segmentation renders, three images with
-// sensor noise, detection, labels, PNG encoding), cycling through the sample indices. The counter
-// images_per_s is per core: `dataset --jobs J` runs J such processes.
+// process on one core (the scene built for the sample's drawn cameras and obstacles, the robot
+// driven to its pose through physics, the unoccluded and occluded segmentation renders, three
+// images with sensor noise, detection, labels, PNG encoding), cycling through the sample indices.
+// The counter images_per_s is per core: `dataset --jobs J` runs J such processes.
 #include <benchmark/benchmark.h>
 
 #include "app/dataset_sample.hpp"
@@ -12,7 +12,8 @@ namespace sm7::bench {
 namespace {
 
 void BM_DatasetSample_ThreeCameras(benchmark::State& state) {
-  const app::DatasetSpec spec = app::load_dataset_spec(std::string(SM7_SOURCE_DIR) + "/scenes/datasets/occlusion.yaml");
+  const app::DatasetSpec spec =
+      app::load_dataset_spec(std::string(SM7_SOURCE_DIR) + "/scenes/datasets/occlusion.yaml");
   auto detector = app::make_dataset_detector();
   int index = 0, images = 0;
   for (auto _ : state) {
@@ -24,7 +25,10 @@ void BM_DatasetSample_ThreeCameras(benchmark::State& state) {
   state.counters["images_per_s"] = benchmark::Counter(images, benchmark::Counter::kIsRate);
 }
 
-BENCHMARK(BM_DatasetSample_ThreeCameras)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(30);
+BENCHMARK(BM_DatasetSample_ThreeCameras)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(30);
 
 }  // namespace
 }  // namespace sm7::bench

@@ -5,11 +5,11 @@
 // of another spec.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sys/wait.h>
 
 #include "support_cli.hpp"
 
@@ -24,10 +24,12 @@ namespace fs = std::filesystem;
 std::string small_spec(int seed = 5) {
   return "name: small\nseed: " + std::to_string(seed) + "\nsamples: 6\nscene: " + SM7_SOURCE_DIR +
          "/scenes/paper/no_obstacle.yaml\n"
-         "poses: {mode: joint_limits, theta1_deg: [-20, 60], theta2_deg: [-120, 0], d3_mm: [0, 150]}\n"
+         "poses: {mode: joint_limits, theta1_deg: [-20, 60], theta2_deg: [-120, 0], d3_mm: [0, "
+         "150]}\n"
          "cameras: {position_jitter_mm: 20, fovy_scale: [0.95, 1.05]}\n"
          "lighting: {headlight_scale: [0.7, 1.3]}\n"
-         "obstacles: {count: [0, 2], shapes: [box, sphere, cylinder], size_mm: [40, 120], distance_mm: [150, 500], "
+         "obstacles: {count: [0, 2], shapes: [box, sphere, cylinder], size_mm: [40, 120], "
+         "distance_mm: [150, 500], "
          "occluded_share: 0.6}\n";
 }
 
@@ -53,7 +55,9 @@ void expect_same_files(const fs::path& a, const fs::path& b) {
   }
 }
 
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+std::string q(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
 
 // One unsharded run, shared by the tests (~2-4 s).
 class DatasetCli : public ::testing::Test {
@@ -75,12 +79,14 @@ ScratchDir* DatasetCli::dir_ = nullptr;
 fs::path DatasetCli::spec_;
 
 TEST_F(DatasetCli, WritesEveryFile) {
-  for (const char* f : {"dataset.json", "annotations.json", "labels.csv", "summary.csv", "summary.json", "summary.png"}) {
+  for (const char* f : {"dataset.json", "annotations.json", "labels.csv", "summary.csv",
+                        "summary.json", "summary.png"}) {
     EXPECT_TRUE(fs::is_regular_file(full() / f)) << f;
   }
   for (int i = 0; i < 6; ++i) {
     const fs::path s = full() / "samples" / ("00000" + std::to_string(i));
-    for (const char* f : {"cam_left.png", "cam_centre.png", "cam_right.png", "labels.json", "manifest.json"}) {
+    for (const char* f :
+         {"cam_left.png", "cam_centre.png", "cam_right.png", "labels.json", "manifest.json"}) {
       EXPECT_TRUE(fs::is_regular_file(s / f)) << s / f;
     }
   }
@@ -93,19 +99,20 @@ TEST_F(DatasetCli, ShardsMergeToTheUnshardedRun) {
   const ScratchDir dir("dataset-shards");
   for (int k = 0; k < 3; ++k) {
     // Shard 1 with two worker processes: the files do not depend on --jobs.
-    const auto r = run_cli("dataset " + q(spec_) + " -o " + q(dir / ("s" + std::to_string(k))) + " --shard " +
-                           std::to_string(k) + "/3" + (k == 1 ? " --jobs 2" : ""));
+    const auto r = run_cli("dataset " + q(spec_) + " -o " + q(dir / ("s" + std::to_string(k))) +
+                           " --shard " + std::to_string(k) + "/3" + (k == 1 ? " --jobs 2" : ""));
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   EXPECT_TRUE(fs::is_directory(dir / "s1" / "samples" / "000001"));
   EXPECT_TRUE(fs::is_directory(dir / "s1" / "samples" / "000004"));
   EXPECT_FALSE(fs::exists(dir / "s1" / "samples" / "000000"));
-  const auto m = run_cli("dataset-merge " + q(dir / "s0") + " " + q(dir / "s1") + " " + q(dir / "s2") + " -o " +
-                         q(dir / "merged"));
+  const auto m = run_cli("dataset-merge " + q(dir / "s0") + " " + q(dir / "s1") + " " +
+                         q(dir / "s2") + " -o " + q(dir / "merged"));
   ASSERT_EQ(m.exit_code, 0) << m.err;
   expect_same_files(full(), dir / "merged");
   // Two of the three shards are not a dataset.
-  const auto partial = run_cli("dataset-merge " + q(dir / "s0") + " " + q(dir / "s1") + " -o " + q(dir / "partial"));
+  const auto partial =
+      run_cli("dataset-merge " + q(dir / "s0") + " " + q(dir / "s1") + " -o " + q(dir / "partial"));
   EXPECT_EQ(partial.exit_code, 2);
   EXPECT_NE(partial.err.find("samples are missing"), std::string::npos) << partial.err;
 }
@@ -113,8 +120,9 @@ TEST_F(DatasetCli, ShardsMergeToTheUnshardedRun) {
 TEST_F(DatasetCli, ResumesAnInterruptedRun) {
   const ScratchDir dir("dataset-resume");
   // Killed (SIGKILL, as a lost node would be) right after its second sample (a test hook).
-  const int status = std::system(("SM7_DATASET_INTERRUPT_AFTER=2 '" SM7_CLI "' dataset " + q(spec_) + " -o " +
-                                  q(dir / "cut") + " >/dev/null 2>&1").c_str());
+  const int status = std::system(("SM7_DATASET_INTERRUPT_AFTER=2 '" SM7_CLI "' dataset " +
+                                  q(spec_) + " -o " + q(dir / "cut") + " >/dev/null 2>&1")
+                                     .c_str());
   ASSERT_NE(status, 0);
   const fs::path cut = dir / "cut";
   EXPECT_TRUE(fs::is_regular_file(cut / "samples" / "000001" / "manifest.json"));
@@ -141,20 +149,23 @@ TEST_F(DatasetCli, AnotherSpecIsRefusedUnlessForced) {
   fs::copy(full(), dir / "out", fs::copy_options::recursive);
   const auto r = run_cli("dataset " + q(other) + " -o " + q(dir / "out"));
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("not a previous run of this spec, but of small"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not a previous run of this spec, but of small"), std::string::npos)
+      << r.err;
   expect_same_files(full(), dir / "out");
   const auto f = run_cli("dataset " + q(other) + " -o " + q(dir / "out") + " --force --shard 0/6");
   ASSERT_EQ(f.exit_code, 0) << f.err;
   EXPECT_TRUE(fs::exists(dir / "out" / "samples" / "000000"));
-  EXPECT_FALSE(fs::exists(dir / "out" / "samples" / "000001")) << "the other spec's samples are gone";
+  EXPECT_FALSE(fs::exists(dir / "out" / "samples" / "000001"))
+      << "the other spec's samples are gone";
 }
 
 TEST_F(DatasetCli, AFullDiskIsAClearError) {
   const ScratchDir dir("dataset-full");
-  // Files limited to 16 KiB (an image is ~40 KiB): every write of a PNG fails as on a full disk (EFBIG
-  // instead of ENOSPC; SIGXFSZ ignored so that the write returns the error).
-  const std::string command = "bash -c \"trap '' XFSZ; ulimit -f 16; '" SM7_CLI "' dataset " + q(spec_) + " -o " +
-                              q(dir / "out") + "\" >" + q(dir / "log") + " 2>&1";
+  // Files limited to 16 KiB (an image is ~40 KiB): every write of a PNG fails as on a full disk
+  // (EFBIG instead of ENOSPC; SIGXFSZ ignored so that the write returns the error).
+  const std::string command = "bash -c \"trap '' XFSZ; ulimit -f 16; '" SM7_CLI "' dataset " +
+                              q(spec_) + " -o " + q(dir / "out") + "\" >" + q(dir / "log") +
+                              " 2>&1";
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);

@@ -1,8 +1,8 @@
 // A dataset sample's labels against independent computations: the ground-truth pixels against the
-// pinhole model rebuilt from the labels' own K, R_CW and camera position (and K against the fovy the
-// camera was built with); the visible fraction 1 with no occluder, and 0 with an occluder that covers
-// the tag in every camera; keypoint visibility and the occluder list agreeing with them; and a
-// sample being a pure function of (spec, index).
+// pinhole model rebuilt from the labels' own K, R_CW and camera position (and K against the fovy
+// the camera was built with); the visible fraction 1 with no occluder, and 0 with an occluder that
+// covers the tag in every camera; keypoint visibility and the occluder list agreeing with them; and
+// a sample being a pure function of (spec, index).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,7 +19,9 @@ namespace {
 using testing::ScratchDir;
 using Json = nlohmann::ordered_json;
 
-Eigen::Vector3d vec3(const Json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
+Eigen::Vector3d vec3(const Json& j) {
+  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+}
 Eigen::Matrix3d mat3(const Json& j) {
   Eigen::Matrix3d m;
   for (int r = 0; r < 3; ++r) m.row(r) = vec3(j[r]).transpose();
@@ -41,16 +43,18 @@ const char* kPoses =
     "poses: {mode: joint_limits, theta1_deg: [-10, 50], theta2_deg: [-110, -20], d3_mm: [0, 120], "
     "tool_yaw_deg: [-15, 15]}\n";
 
-DatasetSpec spec_with(const ScratchDir& dir, const std::string& obstacles, const std::string& extra = "") {
+DatasetSpec spec_with(const ScratchDir& dir, const std::string& obstacles,
+                      const std::string& extra = "") {
   dir.write("scene.yaml", kCloseCameras);
-  return load_dataset_spec(
-      dir.write("spec.yaml", "seed: 11\nsamples: 3\nscene: scene.yaml\n" + std::string(kPoses) + obstacles + extra)
-          .string());
+  return load_dataset_spec(dir.write("spec.yaml", "seed: 11\nsamples: 3\nscene: scene.yaml\n" +
+                                                      std::string(kPoses) + obstacles + extra)
+                               .string());
 }
 
 TEST(DatasetLabels, GroundTruthPixelsFollowKAndR) {
   const ScratchDir dir("labels-gt");
-  const DatasetSpec spec = spec_with(dir, "", "cameras: {position_jitter_mm: 30, fovy_scale: [0.9, 1.1]}\n");
+  const DatasetSpec spec =
+      spec_with(dir, "", "cameras: {position_jitter_mm: 30, fovy_scale: [0.9, 1.1]}\n");
   auto detector = make_dataset_detector();
   for (int index = 0; index < 2; ++index) {
     const SampleFiles s = make_sample(spec, index, detector);
@@ -78,9 +82,10 @@ TEST(DatasetLabels, GroundTruthPixelsFollowKAndR) {
         EXPECT_NEAR(p.at("pixel_px")[0].get<double>(), x.x() / x.z(), 1e-6);
         EXPECT_NEAR(p.at("pixel_px")[1].get<double>(), x.y() / x.z(), 1e-6);
       }
-      // P is the tag's centre: the image of the centre lies on both diagonals of the corners' images.
-      // No occluder: the whole tag is visible, every keypoint too, and the detector finds it within
-      // 0.5 px of the ground truth (measured ~0.1 px rms; 0.5 leaves room for noise and blur).
+      // P is the tag's centre: the image of the centre lies on both diagonals of the corners'
+      // images. No occluder: the whole tag is visible, every keypoint too, and the detector finds
+      // it within 0.5 px of the ground truth (measured ~0.1 px rms; 0.5 leaves room for noise and
+      // blur).
       EXPECT_EQ(cam.at("visib_fract").get<double>(), 1.0);
       EXPECT_TRUE(cam.at("occluders").empty());
       for (const Json& p : points) EXPECT_TRUE(p.at("visible").get<bool>());
@@ -96,8 +101,9 @@ TEST(DatasetLabels, AnOccluderCoveringTheTagInEveryCameraGivesZero) {
   // A 300 mm sphere 250 mm in front of the tag, on one camera's line of sight: the other's passes
   // within 250 sin(10 deg) = 43 mm of its centre, well inside its 150 mm radius.
   const DatasetSpec spec = spec_with(
-      dir, "obstacles: {count: 1, shapes: [sphere], size_mm: 300, distance_mm: 250, lateral_offset: 0, "
-           "occluded_share: 1}\n");
+      dir,
+      "obstacles: {count: 1, shapes: [sphere], size_mm: 300, distance_mm: 250, lateral_offset: 0, "
+      "occluded_share: 1}\n");
   auto detector = make_dataset_detector();
   for (int index = 0; index < 2; ++index) {
     const SampleFiles s = make_sample(spec, index, detector);
@@ -112,7 +118,8 @@ TEST(DatasetLabels, AnOccluderCoveringTheTagInEveryCameraGivesZero) {
       EXPECT_EQ(cam["occluders"][0]["name"], "dataset_obstacle_0");
       EXPECT_EQ(cam["occluders"][0]["tag_pixels_covered"], cam["tag_pixels_unoccluded"]);
       EXPECT_FALSE(cam.at("P").at("visible").get<bool>());
-      for (const Json& corner : cam.at("tag_corners")) EXPECT_FALSE(corner.at("visible").get<bool>());
+      for (const Json& corner : cam.at("tag_corners"))
+        EXPECT_FALSE(corner.at("visible").get<bool>());
       EXPECT_TRUE(cam.at("detection").is_null());
     }
   }
@@ -120,10 +127,12 @@ TEST(DatasetLabels, AnOccluderCoveringTheTagInEveryCameraGivesZero) {
 
 TEST(DatasetLabels, ASampleIsAFunctionOfSpecAndIndex) {
   const ScratchDir dir("labels-det");
-  const DatasetSpec spec = spec_with(
-      dir, "obstacles: {count: [0, 2], shapes: [box, cylinder], size_mm: [40, 100], distance_mm: [150, 400], "
-           "occluded_share: 0.5}\n",
-      "lighting: {headlight_scale: [0.6, 1.4]}\nsensor: {read_noise_dn: [0.5, 3]}\n");
+  const DatasetSpec spec =
+      spec_with(dir,
+                "obstacles: {count: [0, 2], shapes: [box, cylinder], size_mm: [40, 100], "
+                "distance_mm: [150, 400], "
+                "occluded_share: 0.5}\n",
+                "lighting: {headlight_scale: [0.6, 1.4]}\nsensor: {read_noise_dn: [0.5, 3]}\n");
   auto detector = make_dataset_detector();
   const SampleFiles a = make_sample(spec, 2, detector);
   make_sample(spec, 0, detector);  // another sample in between changes nothing
