@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -67,6 +68,31 @@ int interrupt_after() {
   return v != nullptr ? std::atoi(v) : -1;
 }
 
+// Makes and writes the samples `pending` in `jobs` worker processes; on_done(index) as each is
+// written.
+void run_dataset_samples(const DatasetSpec& spec, const fs::path& dir,
+                         const std::vector<int>& pending, int jobs,
+                         const std::function<void(const std::string&)>& on_done) {
+  std::optional<vision::TagDetector> detector;  // one per worker process
+  int written_here = 0;
+  const int interrupt = interrupt_after();
+  run_process_pool(
+      static_cast<int>(pending.size()), jobs,
+      [&](int task) {
+        if (!detector) detector.emplace(make_dataset_detector());
+        const int index = pending[task];
+        SampleFiles sample = make_sample(spec, index, *detector);
+        std::vector<NamedFile> files;
+        for (auto& [name, bytes] : sample.images)
+          files.emplace_back(name, std::string(bytes.begin(), bytes.end()));
+        files.emplace_back(kLabelsFile, sample.labels.dump(1) + "\n");
+        write_sample(dir, index, files);
+        if (interrupt >= 0 && ++written_here >= interrupt) ::kill(::getpid(), SIGKILL);
+        return std::to_string(index);
+      },
+      [&](int, const std::string& index) { on_done(index); });
+}
+
 }  // namespace
 
 void parse_shard(const std::string& text, DatasetOptions& o) {
@@ -87,6 +113,8 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir,
   const DatasetSpec spec = load_dataset_spec(spec_path);
   const Json dataset = dataset_json(spec);
   const fs::path dir(out_dir);
+  std::error_code ec;
+  const bool fresh = !fs::exists(dir, ec);
   prepare_dataset_dir(dir, dataset, options.force, dataset_report_files());
 
   // Resume: keep the complete samples, make the rest of this shard.
@@ -103,25 +131,21 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir,
   const int cameras = static_cast<int>(spec.scene.cameras.size());
   const auto start = std::chrono::steady_clock::now();
   Progress progress("dataset " + spec.name, static_cast<int>(pending.size()));
-  std::optional<vision::TagDetector> detector;  // one per worker process
-  int written_here = 0;
-  const int interrupt = interrupt_after();
   int done = 0;
-  run_process_pool(
-      static_cast<int>(pending.size()), options.jobs,
-      [&](int task) {
-        if (!detector) detector.emplace(make_dataset_detector());
-        const int index = pending[task];
-        SampleFiles sample = make_sample(spec, index, *detector);
-        std::vector<NamedFile> files;
-        for (auto& [name, bytes] : sample.images)
-          files.emplace_back(name, std::string(bytes.begin(), bytes.end()));
-        files.emplace_back(kLabelsFile, sample.labels.dump(1) + "\n");
-        write_sample(dir, index, files);
-        if (interrupt >= 0 && ++written_here >= interrupt) ::kill(::getpid(), SIGKILL);
-        return std::to_string(index);
-      },
-      [&](int, const std::string& index) { progress.update(++done, "sample " + index); });
+  // A run that fails before any sample exists (an impossible draw at sample 0, a full disk) leaves
+  // no dataset behind in a folder it created.
+  const auto forget_fresh_folder = [&] {
+    if (fresh && scan_samples(dir, false).empty()) fs::remove_all(dir, ec);
+  };
+  try {
+    run_dataset_samples(spec, dir, pending, options.jobs, [&](const std::string& index) {
+      progress.update(++done, "sample " + index);
+    });
+  } catch (...) {
+    progress.finish();
+    forget_fresh_folder();
+    throw;
+  }
   progress.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

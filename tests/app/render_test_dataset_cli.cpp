@@ -172,9 +172,9 @@ TEST_F(DatasetCli, AFullDiskIsAClearError) {
   const std::string log = read_text(dir / "log");
   EXPECT_NE(log.find("cannot be written"), std::string::npos) << log;
   EXPECT_NE(log.find("disk full"), std::string::npos) << log;
-  // Nothing half-written: no sample folder, no temporary folder.
-  ASSERT_TRUE(fs::is_directory(dir / "out" / "samples"));
-  EXPECT_TRUE(fs::is_empty(dir / "out" / "samples"));
+  // Nothing half-written: no sample folder, no temporary folder; nothing was made, so the folder
+  // the run created is gone.
+  EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
 }  // namespace

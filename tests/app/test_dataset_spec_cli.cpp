@@ -71,7 +71,7 @@ TEST_P(DatasetSpecErrors, RejectedWithAClearMessage) {
   const auto r = run_cli("dataset '" + file.string() + "' -o '" + out.string() + "'");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(c.fragment), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(out / "samples")) << "nothing may be written";
+  EXPECT_FALSE(fs::exists(out)) << "nothing may be written";
 }
 
 INSTANTIATE_TEST_SUITE_P(
