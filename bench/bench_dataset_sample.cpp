@@ -7,6 +7,9 @@
 
 #include "app/dataset_sample.hpp"
 #include "app/dataset_spec.hpp"
+#include "app/sim_setup.hpp"
+#include "sim/renderer.hpp"
+#include "sim/world.hpp"
 
 namespace sm7::bench {
 namespace {
@@ -29,6 +32,25 @@ BENCHMARK(BM_DatasetSample_ThreeCameras)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(30);
+
+// The part of a sample spent building its scene: a sample's cameras and obstacles are drawn, so
+// each builds its own MJCF scene (tag textures, compile) and renderer (GL context, textures
+// uploaded).
+void BM_DatasetSample_SceneBuild(benchmark::State& state) {
+  const app::DatasetSpec spec =
+      app::load_dataset_spec(std::string(SM7_SOURCE_DIR) + "/scenes/datasets/occlusion.yaml");
+  const sim::SceneSpec scene = app::scene_spec_for(spec.scene);
+  for (auto _ : state) {
+    sim::World world(scene);
+    sim::Renderer renderer(world);
+    benchmark::DoNotOptimize(world.model());
+  }
+}
+
+BENCHMARK(BM_DatasetSample_SceneBuild)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(20);
 
 }  // namespace
 }  // namespace sm7::bench
