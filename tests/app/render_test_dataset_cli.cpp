@@ -11,6 +11,8 @@
 #include <fstream>
 #include <map>
 
+#include <nlohmann/json.hpp>
+
 #include "support_cli.hpp"
 
 namespace sm7::app {
@@ -93,6 +95,51 @@ TEST_F(DatasetCli, WritesEveryFile) {
   // One labels.csv row per image, plus the header.
   const std::string csv = read_text(full() / "labels.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 18);
+}
+
+// annotations.json against the samples' labels: ids from (index, camera), one annotation per image
+// with the tag rendered, v from the ray casts, visib_fract copied; summary.json's share from the
+// visible fractions.
+TEST_F(DatasetCli, CocoAndSummaryAgreeWithTheLabels) {
+  using Json = nlohmann::json;
+  const Json coco = Json::parse(read_text(full() / "annotations.json"));
+  ASSERT_EQ(coco.at("images").size(), 18u);
+  ASSERT_EQ(coco.at("categories").size(), 1u);
+  EXPECT_EQ(coco["categories"][0]["name"], "tag");
+  EXPECT_EQ(coco["categories"][0]["keypoints"].size(), 5u);
+  std::map<long, Json> annotations;
+  for (const Json& a : coco.at("annotations")) annotations[a.at("image_id").get<long>()] = a;
+  int hidden_samples = 0;
+  for (int i = 0; i < 6; ++i) {
+    const Json labels =
+        Json::parse(read_text(full() / "samples" / ("00000" + std::to_string(i)) / "labels.json"));
+    bool hidden = false;
+    for (int c = 0; c < 3; ++c) {
+      const Json& cam = labels.at("cameras")[c];
+      const long id = i * 3 + c + 1;
+      const Json& image = coco["images"][id - 1];
+      EXPECT_EQ(image.at("id").get<long>(), id);
+      EXPECT_EQ(image.at("file_name").get<std::string>(),
+                "samples/00000" + std::to_string(i) + "/" + cam.at("image").get<std::string>());
+      hidden = hidden || cam.at("visib_fract").get<double>() < 1.0;
+      ASSERT_TRUE(annotations.count(id)) << id;
+      const Json& a = annotations[id];
+      EXPECT_EQ(a.at("visib_fract"), cam.at("visib_fract"));
+      std::vector<Json> points{cam.at("P")};
+      for (const Json& corner : cam.at("tag_corners")) points.push_back(corner);
+      for (int k = 0; k < 5; ++k) {
+        const int v = a.at("keypoints")[3 * k + 2].get<int>();
+        EXPECT_EQ(v, !points[k].at("in_image").get<bool>() ? 0
+                     : points[k].at("visible").get<bool>() ? 2
+                                                           : 1);
+        if (v > 0) EXPECT_EQ(a["keypoints"][3 * k], points[k]["pixel_px"][0]);
+      }
+    }
+    hidden_samples += hidden ? 1 : 0;
+  }
+  const Json summary = Json::parse(read_text(full() / "summary.json"));
+  EXPECT_EQ(summary.at("samples_with_tag_hidden").get<int>(), hidden_samples);
+  EXPECT_GT(hidden_samples, 0) << "the spec asks for 60 % occluded samples";
 }
 
 TEST_F(DatasetCli, ShardsMergeToTheUnshardedRun) {
