@@ -1,12 +1,8 @@
 // `sm7sim fit-camera`: the JSON it prints is the library's fit, and its exit status says what
 // happened (0 converged, 1 not converged, 2 bad input with the line named on stderr).
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -15,6 +11,7 @@
 #include "app/cmd_fit_camera.hpp"
 #include "app/errors.hpp"
 #include "app/samples_csv.hpp"
+#include "support_cli.hpp"
 #include "vision/parameter_estimator.hpp"
 
 namespace sm7::app {
@@ -22,55 +19,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_status = -1;
-  std::string out;
-  std::string err;
-};
-
+// A scratch folder per test, and `sm7sim fit-camera --samples csv` run through the shared helper.
 class FitCameraCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sm7_fit_camera_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path path = dir_ / name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path.string();
+  std::string write(const std::string& name, const std::string& text) { return dir_.write(name, text).string(); }
+  static testing::CliResult run_cli(const std::string& csv) {
+    return testing::run_cli("fit-camera --samples '" + csv + "'");
   }
 
-  // Runs `sm7sim fit-camera --samples csv`, capturing stdout, stderr and the exit status.
-  CliRun run_cli(const std::string& csv) {
-    const fs::path cli = SM7_CLI;
-    CliRun run;
-    if (!fs::exists(cli)) {
-      ADD_FAILURE() << "the CLI is not built: " << cli;
-      return run;
-    }
-    const std::string err_path = (dir_ / "stderr.txt").string();
-    const std::string command =
-        "'" + cli.string() + "' fit-camera --samples '" + csv + "' 2>'" + err_path + "'";
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (!pipe) {
-      ADD_FAILURE() << "popen failed: " << command;
-      return run;
-    }
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
-      run.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    run.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    std::ifstream err(err_path);
-    run.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
-    return run;
-  }
-
-  fs::path dir_;
+  testing::ScratchDir dir_{"fit_camera_cli"};
 };
 
 // Noisy samples of a plausible camera, as CSV text (17 significant digits: exact round trip).
@@ -96,8 +53,8 @@ TEST_F(FitCameraCli, PrintsTheLibraryFit) {
   const vision::FitResult fit = vision::fit_camera(read_samples_csv(csv));
   ASSERT_TRUE(fit.converged());
 
-  const CliRun run = run_cli(csv);
-  ASSERT_EQ(run.exit_status, 0) << run.err;
+  const testing::CliResult run = run_cli(csv);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_EQ(run.err, "");
   const nlohmann::json j = nlohmann::json::parse(run.out);
   // The same code on the same numbers, and JSON doubles that round-trip: equal to the last bit.
@@ -120,8 +77,8 @@ TEST_F(FitCameraCli, MalformedFileExitsTwoNamingTheLine) {
   std::string text = noisy_samples_csv(8, 5);
   text += "451.0,12.5,oops,3.0,4.0\n";  // line 7: header + 5 rows + this one
   const std::string csv = write("bad.csv", text);
-  const CliRun run = run_cli(csv);
-  EXPECT_EQ(run.exit_status, 2);
+  const testing::CliResult run = run_cli(csv);
+  EXPECT_EQ(run.exit_code, 2);
   EXPECT_EQ(run.out, "");  // nothing on stdout for bad input
   EXPECT_NE(run.err.find(csv + ":7:"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("oops"), std::string::npos) << run.err;
@@ -135,8 +92,8 @@ TEST_F(FitCameraCli, MalformedFileExitsTwoNamingTheLine) {
 
 TEST_F(FitCameraCli, MissingFileExitsTwo) {
   const std::string csv = (dir_ / "absent.csv").string();
-  const CliRun run = run_cli(csv);
-  EXPECT_EQ(run.exit_status, 2);
+  const testing::CliResult run = run_cli(csv);
+  EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find(csv), std::string::npos) << run.err;
 }
 
@@ -157,8 +114,8 @@ TEST_F(FitCameraCli, FailedFitExitsOneWithStatusAndNullC) {
   EXPECT_EQ(out.str().find("nan"), std::string::npos);
   EXPECT_EQ(out.str().find("NaN"), std::string::npos);
 
-  const CliRun run = run_cli(csv);
-  EXPECT_EQ(run.exit_status, 1);
+  const testing::CliResult run = run_cli(csv);
+  EXPECT_EQ(run.exit_code, 1);
   EXPECT_EQ(run.out, out.str());
 }
 

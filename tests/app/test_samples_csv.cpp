@@ -1,5 +1,6 @@
 // The samples CSV reader: what it accepts, and a message naming file and line for what it rejects.
 #include "app/samples_csv.hpp"
+#include "support_cli.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,18 +20,8 @@ namespace fs = std::filesystem;
 // A file in a fresh temporary folder, removed with the fixture.
 class SamplesCsv : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sm7_samples_csv_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   std::string write(const std::string& text, const std::string& name = "samples.csv") {
-    const fs::path path = dir_ / name;
-    std::ofstream(path, std::ios::binary) << text;
-    return path.string();
+    return dir_.write(name, text).string();
   }
 
   // The UserError message from reading text, or "" when it reads fine.
@@ -43,7 +34,7 @@ class SamplesCsv : public ::testing::Test {
     return "";
   }
 
-  fs::path dir_;
+  testing::ScratchDir dir_{"samples_csv"};
 };
 
 TEST_F(SamplesCsv, ReadsColumnsInFileOrder) {

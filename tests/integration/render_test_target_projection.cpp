@@ -1,0 +1,35 @@
+// The target's camera coordinates: observed (the target tag rendered and detected before the motion)
+// or `projection` (ground truth plus the stated noise). Both agree with the ground truth to within the
+// detector's accuracy and the noise, and both let the loop place the robot.
+#include <gtest/gtest.h>
+
+#include "app/scenario.hpp"
+#include "app/trial.hpp"
+
+namespace sm7::app {
+namespace {
+
+Eigen::Vector2d px(const Json& j) { return {j[0].get<double>(), j[1].get<double>()}; }
+
+TEST(TargetPixels, ObservedAndProjectedAgreeWithGroundTruth) {
+  Scenario s = load_scenario(std::string(SM7_SOURCE_DIR) + "/scenes/paper/no_obstacle.yaml");
+  s.trajectory.resize(6);  // a short run is enough for the target's pixels; keep the test quick
+  for (const TargetPixels mode : {TargetPixels::kObserved, TargetPixels::kProjection}) {
+    SCOPED_TRACE(mode == TargetPixels::kObserved ? "observed" : "projection");
+    s.target_pixels = mode;
+    Cell cell(s);
+    const Json trial = run_trial(cell, 0);
+    for (const Json& c : trial["cameras"]) {
+      ASSERT_FALSE(c["target_px"].is_null()) << c["name"];
+      const double error = (px(c["target_px"]) - px(c["target_truth_px"])).norm();
+      // Observed: the detector's centre error on renders is <= 0.2 px (render_test_detector_accuracy);
+      // projection: 0.035 px per axis of Gaussian noise, so 0.25 px is > 5 sigma.
+      EXPECT_LT(error, 0.25) << c["name"];
+      EXPECT_GT(error, 0.0) << "noise or detection leaves some error";
+    }
+    EXPECT_EQ(trial["status"], "placed");
+  }
+}
+
+}  // namespace
+}  // namespace sm7::app
