@@ -28,13 +28,15 @@ namespace {
 constexpr int kReferenceRepeats = 5;
 
 // The reference workload: fixed single-threaded work that shares no code with the project (a 3 x 3
-// box filter over a 640 x 480 image, 280 passes, ~50 ms here), so a change to the project cannot move
-// it and the suite's times divided by it compare across machines and loads.
+// box filter over a 640 x 480 image, 280 passes, ~50 ms here), so a change to the project cannot
+// move it and the suite's times divided by it compare across machines and loads.
 double reference_workload_s() {
   constexpr int w = 640, h = 480;
   std::vector<std::uint16_t> a(w * h), b(w * h);
   std::uint64_t x = 0x9e3779b97f4a7c15ULL;
-  for (auto& v : a) x = x * 6364136223846793005ULL + 1442695040888963407ULL, v = static_cast<std::uint16_t>(x >> 56);
+  for (auto& v : a)
+    x = x * 6364136223846793005ULL + 1442695040888963407ULL,
+    v = static_cast<std::uint16_t>(x >> 56);
   const auto start = std::chrono::steady_clock::now();
   for (int pass = 0; pass < 280; ++pass) {
     for (int r = 1; r < h - 1; ++r) {
@@ -47,7 +49,8 @@ double reference_workload_s() {
     }
     std::swap(a, b);
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   volatile std::uint16_t sink = a[w * h / 2];
   (void)sink;
   return seconds;
@@ -71,9 +74,13 @@ struct Stats {
   }
 };
 
-double v2_dist(const Json& a, const Json& b) { return std::hypot(a[0].get<double>() - b[0].get<double>(), a[1].get<double>() - b[1].get<double>()); }
+double v2_dist(const Json& a, const Json& b) {
+  return std::hypot(a[0].get<double>() - b[0].get<double>(),
+                    a[1].get<double>() - b[1].get<double>());
+}
 
-// One condition's trials: accuracy from the trial JSON (what result.json holds), time from the timers.
+// One condition's trials: accuracy from the trial JSON (what result.json holds), time from the
+// timers.
 Json measure_condition(const PaperCondition& cond, int trials) {
   Cell cell(cond.scenario);
   Stats placement, fit, centre;
@@ -81,7 +88,8 @@ Json measure_condition(const PaperCondition& cond, int trials) {
   StageTimes t;
   for (int k = 0; k < trials; ++k) {
     const Json j = run_trial(cell, k, &t);
-    if (!j["placement_error_rms_mm"].is_null()) ++placed, placement.add(j["placement_error_rms_mm"].get<double>());
+    if (!j["placement_error_rms_mm"].is_null())
+      ++placed, placement.add(j["placement_error_rms_mm"].get<double>());
     for (const auto& c : j["cameras"]) {
       if (!c["fit_rms_px"].is_null()) fit.add(c["fit_rms_px"].get<double>());
     }
@@ -156,8 +164,8 @@ struct Gate {
   Json checks = Json::array();
   int failures = 0;
 
-  void row(const std::string& cond, const std::string& metric, const Json& old_v, const Json& new_v, int decimals,
-           const std::string& verdict, bool failed) {
+  void row(const std::string& cond, const std::string& metric, const Json& old_v, const Json& new_v,
+           int decimals, const std::string& verdict, bool failed) {
     std::string change = "-";
     if (old_v.is_number() && new_v.is_number()) {
       const double o = old_v.get<double>(), n = new_v.get<double>();
@@ -170,8 +178,9 @@ struct Gate {
       change = b;
     }
     char line[256];
-    std::snprintf(line, sizeof(line), "%-12s %-34s %12s %12s %10s  %s\n", cond.c_str(), metric.c_str(),
-                  num(old_v, decimals).c_str(), num(new_v, decimals).c_str(), change.c_str(), verdict.c_str());
+    std::snprintf(line, sizeof(line), "%-12s %-34s %12s %12s %10s  %s\n", cond.c_str(),
+                  metric.c_str(), num(old_v, decimals).c_str(), num(new_v, decimals).c_str(),
+                  change.c_str(), verdict.c_str());
     table << line;
     Json c;
     c["condition"] = cond;
@@ -184,7 +193,8 @@ struct Gate {
   }
 
   // Larger is worse.
-  void error_metric(const std::string& cond, const std::string& metric, const Json& old_v, const Json& new_v) {
+  void error_metric(const std::string& cond, const std::string& metric, const Json& old_v,
+                    const Json& new_v) {
     if (!old_v.is_number() || !new_v.is_number()) {
       const bool failed = old_v.is_number() && !new_v.is_number();
       row(cond, metric, old_v, new_v, 4, failed ? "REGRESSION (no value)" : "ok", failed);
@@ -198,9 +208,12 @@ struct Gate {
   }
 
   // Smaller is worse; must not drop.
-  void count_metric(const std::string& cond, const std::string& metric, const Json& old_v, const Json& new_v) {
-    const bool failed = !new_v.is_number() || (old_v.is_number() && new_v.get<double>() < old_v.get<double>());
-    const bool better = old_v.is_number() && new_v.is_number() && new_v.get<double>() > old_v.get<double>();
+  void count_metric(const std::string& cond, const std::string& metric, const Json& old_v,
+                    const Json& new_v) {
+    const bool failed =
+        !new_v.is_number() || (old_v.is_number() && new_v.get<double>() < old_v.get<double>());
+    const bool better =
+        old_v.is_number() && new_v.is_number() && new_v.get<double>() > old_v.get<double>();
     row(cond, metric, old_v, new_v, 0, failed ? "REGRESSION" : better ? "better" : "ok", failed);
   }
 
@@ -211,39 +224,45 @@ struct Gate {
       const double factor = new_v.get<double>() / old_v.get<double>();
       failed = factor > kTimeRatioFactor;
       char b[64];
-      std::snprintf(b, sizeof(b), "%s (x%.2f, limit x%.1f)", failed ? "SLOWER" : "ok", factor, kTimeRatioFactor);
+      std::snprintf(b, sizeof(b), "%s (x%.2f, limit x%.1f)", failed ? "SLOWER" : "ok", factor,
+                    kTimeRatioFactor);
       verdict = b;
     }
     row(cond, "time per trial / reference", old_v, new_v, 2, verdict, failed);
   }
 };
 
-int compare(const Json& old_doc, const Json& new_doc, const std::string& baseline_path, Json& comparison) {
+int compare(const Json& old_doc, const Json& new_doc, const std::string& baseline_path,
+            Json& comparison) {
   for (const char* key : {"trials_per_condition", "seed", "scenario"}) {
     if (old_doc["suite"][key] != new_doc["suite"][key]) {
-      throw UserError(baseline_path + ": the baseline's suite." + key + " is " + old_doc["suite"][key].dump() +
-                      ", this run's " + new_doc["suite"][key].dump() +
+      throw UserError(baseline_path + ": the baseline's suite." + key + " is " +
+                      old_doc["suite"][key].dump() + ", this run's " +
+                      new_doc["suite"][key].dump() +
                       ": compare like with like, or write a new baseline with --update-baseline");
     }
   }
   Gate g;
   char head[256];
-  std::snprintf(head, sizeof(head), "%-12s %-34s %12s %12s %10s  %s\n", "condition", "metric", "old", "new", "change",
-                "verdict");
+  std::snprintf(head, sizeof(head), "%-12s %-34s %12s %12s %10s  %s\n", "condition", "metric",
+                "old", "new", "change", "verdict");
   g.table << head;
   for (const auto& c : new_doc["conditions"]) {
     const std::string name = c["condition"].get<std::string>();
     const Json* o = find_condition(old_doc, name);
     if (!o) {
-      throw UserError(baseline_path + ": no condition " + name + " in the baseline; write one with --update-baseline");
+      throw UserError(baseline_path + ": no condition " + name +
+                      " in the baseline; write one with --update-baseline");
     }
     g.count_metric(name, "trials placed", (*o)["trials_placed"], c["trials_placed"]);
     g.error_metric(name, "placement error (9) mean, mm", (*o)["placement_error_rms_mm"]["mean"],
                    c["placement_error_rms_mm"]["mean"]);
     g.error_metric(name, "placement error (9) max, mm", (*o)["placement_error_rms_mm"]["max"],
                    c["placement_error_rms_mm"]["max"]);
-    g.error_metric(name, "fit error (8) mean, px", (*o)["fit_rms_px"]["mean"], c["fit_rms_px"]["mean"]);
-    g.error_metric(name, "fit error (8) max, px", (*o)["fit_rms_px"]["max"], c["fit_rms_px"]["max"]);
+    g.error_metric(name, "fit error (8) mean, px", (*o)["fit_rms_px"]["mean"],
+                   c["fit_rms_px"]["mean"]);
+    g.error_metric(name, "fit error (8) max, px", (*o)["fit_rms_px"]["max"],
+                   c["fit_rms_px"]["max"]);
     g.error_metric(name, "detector centre error mean, px", (*o)["detector_centre_error_px"]["mean"],
                    c["detector_centre_error_px"]["mean"]);
     g.error_metric(name, "detector centre error max, px", (*o)["detector_centre_error_px"]["max"],
@@ -271,7 +290,8 @@ int run_bench(const BenchOptions& options) {
   const std::vector<std::string> suite = bench_suite();
   for (const auto& n : names) {
     if (std::find(suite.begin(), suite.end(), n) == suite.end()) {
-      throw UserError("--conditions: " + n + " is not in the suite (expected some of the suite's conditions)");
+      throw UserError("--conditions: " + n +
+                      " is not in the suite (expected some of the suite's conditions)");
     }
   }
   Json old_doc;
@@ -294,7 +314,8 @@ int run_bench(const BenchOptions& options) {
   doc["suite"] = s;
   doc["conditions"] = Json::array();
   for (const auto& n : names) {
-    const auto it = std::find_if(all.begin(), all.end(), [&](const PaperCondition& c) { return c.name == n; });
+    const auto it =
+        std::find_if(all.begin(), all.end(), [&](const PaperCondition& c) { return c.name == n; });
     std::cerr << "bench: " << n << " (" << options.trials << " trials)\n";
     doc["conditions"].push_back(measure_condition(*it, options.trials));
   }
@@ -307,33 +328,39 @@ int run_bench(const BenchOptions& options) {
     c["time_ratio"] = c["time_per_trial_s"]["total"].get<double>() / ref;
     total_trial_s += c["time_per_trial_s"]["total"].get<double>() * options.trials;
   }
-  doc["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  doc["wall_time_s"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   doc["trial_time_s"] = total_trial_s;
   doc["tolerances"] = {{"accuracy_relative", kAccuracyRelTol},
                        {"accuracy_absolute", kAccuracyAbsTol},
                        {"time_ratio_factor", kTimeRatioFactor}};
 
   // The measurements, one line per condition.
-  std::printf("%-12s %6s %9s %9s %8s %8s %7s | %7s %7s %7s %7s %7s %7s | %5s\n", "condition", "placed", "place_mm",
-              "max_mm", "fit_px", "ctr_px", "fps", "total", "physics", "render", "sensor", "detect", "estim",
-              "ratio");
+  std::printf("%-12s %6s %9s %9s %8s %8s %7s | %7s %7s %7s %7s %7s %7s | %5s\n", "condition",
+              "placed", "place_mm", "max_mm", "fit_px", "ctr_px", "fps", "total", "physics",
+              "render", "sensor", "detect", "estim", "ratio");
   for (const auto& c : doc["conditions"]) {
     const Json& t = c["time_per_trial_s"];
     std::printf("%-12s %3d/%-2d %9s %9s %8s %8s %7s | %7s %7s %7s %7s %7s %7s | %5s\n",
-                c["condition"].get<std::string>().c_str(), c["trials_placed"].get<int>(), c["trials"].get<int>(),
-                num(c["placement_error_rms_mm"]["mean"], 4).c_str(), num(c["placement_error_rms_mm"]["max"], 4).c_str(),
-                num(c["fit_rms_px"]["mean"], 4).c_str(), num(c["detector_centre_error_px"]["mean"], 4).c_str(),
-                num(c["frames_per_second"], 1).c_str(), num(t["total"], 3).c_str(), num(t["physics"], 3).c_str(),
-                num(t["rendering"], 3).c_str(), num(t["sensor_model"], 3).c_str(), num(t["detection"], 3).c_str(),
+                c["condition"].get<std::string>().c_str(), c["trials_placed"].get<int>(),
+                c["trials"].get<int>(), num(c["placement_error_rms_mm"]["mean"], 4).c_str(),
+                num(c["placement_error_rms_mm"]["max"], 4).c_str(),
+                num(c["fit_rms_px"]["mean"], 4).c_str(),
+                num(c["detector_centre_error_px"]["mean"], 4).c_str(),
+                num(c["frames_per_second"], 1).c_str(), num(t["total"], 3).c_str(),
+                num(t["physics"], 3).c_str(), num(t["rendering"], 3).c_str(),
+                num(t["sensor_model"], 3).c_str(), num(t["detection"], 3).c_str(),
                 num(t["estimation"], 3).c_str(), num(c["time_ratio"], 2).c_str());
   }
-  std::printf("times: seconds per trial; ratio: per trial / reference workload (%.4f s, median of %d)\n", ref,
-              2 * kReferenceRepeats);
+  std::printf(
+      "times: seconds per trial; ratio: per trial / reference workload (%.4f s, median of %d)\n",
+      ref, 2 * kReferenceRepeats);
 
   int failures = 0;
   if (!old_doc.is_null()) {
-    std::cout << "\nagainst " << options.baseline << " (accuracy: fails above old + " << kAccuracyAbsTol << " + "
-              << kAccuracyRelTol * 100 << "% of old; time ratio: fails above x" << kTimeRatioFactor << ")\n";
+    std::cout << "\nagainst " << options.baseline << " (accuracy: fails above old + "
+              << kAccuracyAbsTol << " + " << kAccuracyRelTol * 100
+              << "% of old; time ratio: fails above x" << kTimeRatioFactor << ")\n";
     Json comparison;
     failures = compare(old_doc, doc, options.baseline, comparison);
     doc["comparison"] = comparison;
@@ -350,7 +377,8 @@ int run_bench(const BenchOptions& options) {
   }
   std::cout << "bench.json in " << options.out_dir << " (" << num(doc["wall_time_s"], 1) << " s)";
   if (!old_doc.is_null()) {
-    std::cout << (failures ? "; FAILED: " + std::to_string(failures) + " check(s) regressed" : "; gate passed");
+    std::cout << (failures ? "; FAILED: " + std::to_string(failures) + " check(s) regressed"
+                           : "; gate passed");
   }
   std::cout << "\n";
   return failures ? 1 : 0;

@@ -6,8 +6,8 @@
 //
 // Against a baseline (bench/baseline.json is the committed one) it prints old, new and change and
 // fails (exit 1) when accuracy regresses beyond kAccuracyRelTol / kAccuracyAbsTol, or when a
-// condition's time per trial, as a ratio to a reference workload timed in the same run, grew by more
-// than kTimeRatioFactor. --update-baseline writes this run as the new baseline instead.
+// condition's time per trial, as a ratio to a reference workload timed in the same run, grew by
+// more than kTimeRatioFactor. --update-baseline writes this run as the new baseline instead.
 #include <string>
 #include <vector>
 
@@ -17,8 +17,8 @@ namespace sm7::app {
 // kAccuracyRelTol * |old|. The results are deterministic for a given build (same seeds, same
 // images), so any change is real; the allowance only absorbs floating-point differences between
 // compilers and CPUs (llvmpipe's vector paths, libm), and it is 4x below the ±0.01 mm spread
-// between noise trials, so a change that worsens placement by one trial's noise fails. Counts (trials
-// placed, detections) must not drop at all.
+// between noise trials, so a change that worsens placement by one trial's noise fails. Counts
+// (trials placed, detections) must not drop at all.
 inline constexpr double kAccuracyRelTol = 0.005;
 inline constexpr double kAccuracyAbsTol = 0.0005;  // mm or px
 // Timing gate: (seconds per trial) / (reference workload seconds), new over old, above this fails.

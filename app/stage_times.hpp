@@ -1,8 +1,9 @@
 #pragma once
 // Where a trial's wall time goes: a cheap accumulator that SimArm, SimRig and run_trial fill when
 // given one (benchmarks only; timings are not deterministic, so they never reach result.json).
-// controller/ and vision/ know nothing of it: the loop's own work (fits (4)-(5), estimation (6)-(7),
-// kinematics) is the loop's wall time minus the robot's moves and the cameras' observations.
+// controller/ and vision/ know nothing of it: the loop's own work (fits (4)-(5), estimation
+// (6)-(7), kinematics) is the loop's wall time minus the robot's moves and the cameras'
+// observations.
 #include <chrono>
 
 namespace sm7::app {
@@ -25,7 +26,8 @@ struct StageTimes {
   double truth_s() const { return observe_s - render_s - sensor_s - detect_s; }
 
   StageTimes& operator+=(const StageTimes& o) {
-    physics_s += o.physics_s, render_s += o.render_s, sensor_s += o.sensor_s, detect_s += o.detect_s;
+    physics_s += o.physics_s, render_s += o.render_s, sensor_s += o.sensor_s,
+        detect_s += o.detect_s;
     observe_s += o.observe_s, loop_s += o.loop_s, trial_s += o.trial_s, frames += o.frames;
     detections += o.detections, full_frame_detections += o.full_frame_detections;
     return *this;
@@ -39,7 +41,8 @@ class ScopedTimer {
     if (target_) start_ = std::chrono::steady_clock::now();
   }
   ~ScopedTimer() {
-    if (target_) *target_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (target_)
+      *target_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
   ScopedTimer(const ScopedTimer&) = delete;
   ScopedTimer& operator=(const ScopedTimer&) = delete;
@@ -50,6 +53,8 @@ class ScopedTimer {
 };
 
 // The field of a possibly null accumulator, or null.
-inline double* field(StageTimes* t, double StageTimes::*f) { return t ? &(t->*f) : nullptr; }
+inline double* field(StageTimes* t, double StageTimes::*f) {
+  return t ? &(t->*f) : nullptr;
+}
 
 }  // namespace sm7::app

@@ -12,10 +12,10 @@ namespace {
 
 Json optional_vec(const std::optional<Eigen::Vector2d>& v) { return v ? to_json_vec(*v) : Json(nullptr); }
 
-// No geom of the cell can collide (models/sm7.xml gives every geom contype = conaffinity = 0, and the
-// obstacles and marker are mocap bodies without contacts), so MuJoCo's collision pipeline never finds a
-// contact; it still runs its broadphase every step, ~40 % of a physics step (perf, README). Disabling
-// contacts skips it and leaves every number identical. Any geom that could collide keeps it on.
+// No geom of the cell can collide (models/sm7.xml gives every geom contype = conaffinity = 0, and
+// the obstacles and marker are contact-free mocap bodies), so MuJoCo's collision pipeline never
+// finds a contact; it still runs its broadphase every step, ~40 % of a physics step (perf, README).
+// Disabling contacts skips it, every number unchanged; a geom that could collide keeps it on.
 void skip_collision_when_nothing_collides(sim::World& world) {
   const mjModel* m = world.model();
   for (int g = 0; g < m->ngeom; ++g) {

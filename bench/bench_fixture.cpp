@@ -25,7 +25,8 @@ std::string models_without_quality() {
   std::string xml = text.str();
   const std::string quality = "<quality shadowsize=\"0\" offsamples=\"0\"/>";
   const auto at = xml.find(quality);
-  if (at == std::string::npos) throw std::runtime_error(src + ": no <quality> override found to remove");
+  if (at == std::string::npos)
+    throw std::runtime_error(src + ": no <quality> override found to remove");
   xml.erase(at, quality.size());
   const auto dir = std::filesystem::temp_directory_path() / "sm7bench_mujoco_defaults";
   std::filesystem::create_directories(dir);

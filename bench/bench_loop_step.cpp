@@ -21,7 +21,9 @@ namespace sm7::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
 
 void BM_LoopStep_ThreeCameras(benchmark::State& state) {
   BenchCell& b = default_cell();
@@ -30,7 +32,8 @@ void BM_LoopStep_ThreeCameras(benchmark::State& state) {
   const auto& traj = b.scenario.trajectory;
   const vision::SensorModel sensor(b.scenario.sensor);
   vision::TagDetector detector;
-  // Samples so far (the steps before kMidStep, exact projections) per camera, and the target pixels.
+  // Samples so far (the steps before kMidStep, exact projections) per camera, and the target
+  // pixels.
   std::vector<std::vector<vision::Sample>> samples(cameras);
   std::vector<controller::Observation> target;
   for (int c = 0; c < cameras; ++c) {
@@ -62,10 +65,12 @@ void BM_LoopStep_ThreeCameras(benchmark::State& state) {
       // The ROI as the loop predicts it: the motion of one step, around the tag's last position.
       const sim::CameraGeometry g = sim::camera_geometry(world, c);
       const Eigen::Vector2d p = *g.project(controller::forward_kinematics(traj[step]));
-      const Eigen::Vector2d v = p - *g.project(controller::forward_kinematics(traj[2 * kMidStep + 1 - step]));
+      const Eigen::Vector2d v =
+          p - *g.project(controller::forward_kinematics(traj[2 * kMidStep + 1 - step]));
       const int half = app::kRoiHalfPx + static_cast<int>(std::ceil(2.0 * v.norm()));
       const vision::Roi roi{static_cast<int>(std::floor(p.x() + 0.3 * v.x())) - half,
-                            static_cast<int>(std::floor(p.y() + 0.3 * v.y())) - half, 2 * half + 1, 2 * half + 1};
+                            static_cast<int>(std::floor(p.y() + 0.3 * v.y())) - half, 2 * half + 1,
+                            2 * half + 1};
       t = Clock::now();
       const auto d = detector.detect(image, roi);
       detect += ms_since(t);

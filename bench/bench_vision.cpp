@@ -1,6 +1,6 @@
-// The per-image and per-step computations: the sensor model, the tag detector on a full frame and in
-// the region of interest the loop predicts from the previous steps, one camera's fit (4)-(5) from 21
-// samples, and the joint-angle estimate (6)-(7) for three cameras.
+// The per-image and per-step computations: the sensor model, the tag detector on a full frame and
+// in the region of interest the loop predicts from the previous steps, one camera's fit (4)-(5)
+// from 21 samples, and the joint-angle estimate (6)-(7) for three cameras.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -40,8 +40,8 @@ vision::Roi predicted_roi() {
   const Eigen::Vector2d p1 = px(kMidStep - 2), p2 = px(kMidStep - 1);
   const Eigen::Vector2d v = p2 - p1, c = p2 + v;
   const int half = app::kRoiHalfPx + static_cast<int>(std::ceil(2.0 * v.norm()));
-  return {static_cast<int>(std::floor(c.x())) - half, static_cast<int>(std::floor(c.y())) - half, 2 * half + 1,
-          2 * half + 1};
+  return {static_cast<int>(std::floor(c.x())) - half, static_cast<int>(std::floor(c.y())) - half,
+          2 * half + 1, 2 * half + 1};
 }
 
 void BM_SensorModel(benchmark::State& state) {

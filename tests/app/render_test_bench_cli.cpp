@@ -24,8 +24,8 @@ class BenchCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = std::make_unique<ScratchDir>("bench");
-    const auto r = run_cli("bench -o '" + (*dir_ / "first").string() + "' --baseline '" + baseline().string() +
-                           "' --update-baseline" + kQuick);
+    const auto r = run_cli("bench -o '" + (*dir_ / "first").string() + "' --baseline '" +
+                           baseline().string() + "' --update-baseline" + kQuick);
     first_exit_ = r.exit_code;
     first_log_ = r.out + r.err;
     if (r.exit_code == 0) base_ = Json::parse(read_text(baseline()));
@@ -36,7 +36,8 @@ class BenchCli : public ::testing::Test {
   // Runs the gated command against `doc` written as a baseline file.
   static testing::CliResult gate(const Json& doc, const std::string& name) {
     const std::filesystem::path path = dir_->write(name + ".json", doc.dump(2));
-    return run_cli("bench -o '" + (*dir_ / name).string() + "' --baseline '" + path.string() + "'" + kQuick);
+    return run_cli("bench -o '" + (*dir_ / name).string() + "' --baseline '" + path.string() + "'" +
+                   kQuick);
   }
   static std::unique_ptr<ScratchDir> dir_;
   static Json base_;
@@ -70,7 +71,8 @@ TEST_F(BenchCli, PassesAgainstItsOwnBaseline) {
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   // Deterministic: the accuracy is the same to the last bit.
   const Json again = Json::parse(read_text(*dir_ / "same/bench.json"));
-  for (const char* key : {"placement_error_rms_mm", "fit_rms_px", "detector_centre_error_px", "detections"}) {
+  for (const char* key :
+       {"placement_error_rms_mm", "fit_rms_px", "detector_centre_error_px", "detections"}) {
     EXPECT_EQ(again["conditions"][0][key], base_["conditions"][0][key]) << key;
   }
 }
