@@ -131,7 +131,6 @@ int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
     if (cond.region != 'B') bars_a.push_back(bar);
     if (cond.region != 'A') bars_b.push_back(bar);
   }
-  summary["wall_time_s"] = seconds;
   out.write_text("summary.json", summary.dump(2) + "\n");
   out.write_text("summary.csv", csv.str());
   out.write_bytes("fig8_region_A.png",

@@ -12,27 +12,12 @@ namespace {
 
 Json optional_vec(const std::optional<Eigen::Vector2d>& v) { return v ? to_json_vec(*v) : Json(nullptr); }
 
-// No geom of the cell can collide (models/sm7.xml gives every geom contype = conaffinity = 0, and
-// the obstacles and marker are contact-free mocap bodies), so MuJoCo's collision pipeline never
-// finds a contact; it still runs its broadphase every step, ~40 % of a physics step (perf, README).
-// Disabling contacts skips it, every number unchanged; a geom that could collide keeps it on.
-void skip_collision_when_nothing_collides(sim::World& world) {
-  const mjModel* m = world.model();
-  for (int g = 0; g < m->ngeom; ++g) {
-    if (m->geom_contype[g] != 0 || m->geom_conaffinity[g] != 0) return;
-  }
-  // The World owns a mutable mjModel; only this option flag is changed.
-  const_cast<mjModel*>(m)->opt.disableflags |= mjDSBL_CONTACT;
-}
-
 }  // namespace
 
 Cell::Cell(const Scenario& scenario)
     : scenario_(scenario),
       world_(std::make_unique<sim::World>(scene_spec_for(scenario))),
-      renderer_(std::make_unique<sim::Renderer>(*world_)) {
-  skip_collision_when_nothing_collides(*world_);
-}
+      renderer_(std::make_unique<sim::Renderer>(*world_)) {}
 
 std::uint64_t trial_seed(const Scenario& scenario, int trial) {
   return derive_seed(scenario.seed, {static_cast<std::uint64_t>(trial)});

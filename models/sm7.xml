@@ -19,7 +19,12 @@
 -->
 <mujoco model="samsung_sm7">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.001" gravity="0 0 -9.81"/>
+  <!-- Nothing in the cell makes contact: every geom is visual (contype = conaffinity = 0) and the
+       obstacles and markers are contact-free mocap bodies. Disabling contacts skips MuJoCo's
+       collision broadphase, which otherwise costs ~40 % of a physics step for no contact. -->
+  <option timestep="0.001" gravity="0 0 -9.81">
+    <flag contact="disable"/>
+  </option>
 
   <visual>
     <global offwidth="640" offheight="480"/>

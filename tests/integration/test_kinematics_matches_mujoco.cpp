@@ -79,5 +79,16 @@ TEST(KinematicsMatchesMujoco, ModelLoadsWithoutWarnings) {
   for (int w = 0; w < mjNWARNING; ++w) EXPECT_EQ(world.data()->warning[w].number, 0) << "warning " << w;
 }
 
+TEST(KinematicsMatchesMujoco, NothingInTheCellMakesContact) {
+  // models/sm7.xml disables MuJoCo's contact pipeline; that is only right while no geom can collide.
+  sim::World world(minimal_scene());
+  const mjModel* m = world.model();
+  EXPECT_TRUE(m->opt.disableflags & mjDSBL_CONTACT);
+  for (int g = 0; g < m->ngeom; ++g) {
+    EXPECT_EQ(m->geom_contype[g], 0) << mj_id2name(m, mjOBJ_GEOM, g);
+    EXPECT_EQ(m->geom_conaffinity[g], 0) << mj_id2name(m, mjOBJ_GEOM, g);
+  }
+}
+
 }  // namespace
 }  // namespace sm7
