@@ -14,6 +14,7 @@ void add_scene_commands(CLI::App& cli, Action& action);  // render, export-scene
 void add_fit_commands(CLI::App& cli, Action& action);    // fit-camera (cli_fit.cpp)
 void add_run_commands(CLI::App& cli, Action& action);    // run, paper (cli_run.cpp)
 void add_bench_commands(CLI::App& cli, Action& action);  // bench (cli_bench.cpp)
-void add_dataset_commands(CLI::App& cli, Action& action);  // dataset, dataset-merge (cli_dataset.cpp)
+void add_dataset_commands(CLI::App& cli,
+                          Action& action);  // dataset, dataset-merge (cli_dataset.cpp)
 
 }  // namespace sm7::app

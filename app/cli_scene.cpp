@@ -14,16 +14,20 @@ void add_scene_commands(CLI::App& cli, Action& action) {
   };
   auto a = std::make_shared<Args>();
 
-  auto* render = cli.add_subcommand("render", "Drive the robot to one step of a scenario and render every camera");
+  auto* render = cli.add_subcommand(
+      "render", "Drive the robot to one step of a scenario and render every camera");
   render->add_option("scenario", a->scenario, "Scenario YAML file")->required();
   render->add_option("--step", a->step, "Trajectory step (0-based)")->default_val(0);
   render->add_option("-o,--out", a->out_dir, "Output folder")->required();
-  render->callback([a, &action] { action = [a] { return run_render(a->scenario, a->step, a->out_dir); }; });
+  render->callback(
+      [a, &action] { action = [a] { return run_render(a->scenario, a->step, a->out_dir); }; });
 
-  auto* export_scene = cli.add_subcommand("export-scene", "Write the complete MJCF scene, for mujoco-simulate");
+  auto* export_scene =
+      cli.add_subcommand("export-scene", "Write the complete MJCF scene, for mujoco-simulate");
   export_scene->add_option("scenario", a->scenario, "Scenario YAML file")->required();
   export_scene->add_option("-o,--out", a->out_dir, "Output folder")->required();
-  export_scene->callback([a, &action] { action = [a] { return run_export_scene(a->scenario, a->out_dir); }; });
+  export_scene->callback(
+      [a, &action] { action = [a] { return run_export_scene(a->scenario, a->out_dir); }; });
 }
 
 }  // namespace sm7::app

@@ -21,7 +21,7 @@ namespace sm7::app {
 namespace {
 
 nlohmann::ordered_json point_json(const sim::World& world, const sim::CameraGeometry& g, int camera,
-                          const Eigen::Vector3d& p_mm, int tag_body) {
+                                  const Eigen::Vector3d& p_mm, int tag_body) {
   const auto px = g.project(p_mm);
   nlohmann::ordered_json j;
   j["position_mm"] = to_json_vec(p_mm);
@@ -78,14 +78,15 @@ int run_render(const std::string& scenario_path, int step, const std::string& ou
     cam["position_mm"] = to_json_vec(g.p_WC_mm);
     cam["P"] = point_json(world, g, c, tag.centre_mm, tag.body);
     cam["tag_corners"] = nlohmann::ordered_json::array();
-    for (const auto& corner : tag.corners_mm) cam["tag_corners"].push_back(point_json(world, g, c, corner, tag.body));
+    for (const auto& corner : tag.corners_mm)
+      cam["tag_corners"].push_back(point_json(world, g, c, corner, tag.body));
     frame["cameras"].push_back(cam);
   }
   out.write_text("frame.json", frame.dump(2) + "\n");
   out.commit();
   std::cout << "rendered step " << step << " of " << scenario_path << " (" << world.camera_count()
-            << " cameras" << (move.settled ? "" : ", robot NOT settled") << "): images and frame.json in "
-            << out_dir << "\n";
+            << " cameras" << (move.settled ? "" : ", robot NOT settled")
+            << "): images and frame.json in " << out_dir << "\n";
   return move.settled ? 0 : 1;
 }
 

@@ -18,8 +18,10 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;  // overrides the scenario's
 };
 
-int run_run(const std::string& scenario_path, const std::string& out_dir, const RunOptions& options);
-int run_paper(const std::string& base_scenario_path, const std::string& out_dir, const RunOptions& options);
+int run_run(const std::string& scenario_path, const std::string& out_dir,
+            const RunOptions& options);
+int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
+              const RunOptions& options);
 
 // The paper's default scene, scenes/paper/no_obstacle.yaml in the source tree.
 std::string default_paper_scenario();

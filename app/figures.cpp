@@ -11,13 +11,15 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-double coordinate(const Json& px, int axis) { return px.is_null() ? kNaN : px[axis].get<double>(); }
+double coordinate(const Json& px, int axis) {
+  return px.is_null() ? kNaN : px[axis].get<double>();
+}
 
 }  // namespace
 
 std::vector<std::uint8_t> pixel_tracks_png(const Scenario& scenario, const Json& trial) {
-  const plot::Marker measured[] = {plot::Marker::kSquare, plot::Marker::kCircle, plot::Marker::kDiamond,
-                                   plot::Marker::kTriangle};
+  const plot::Marker measured[] = {plot::Marker::kSquare, plot::Marker::kCircle,
+                                   plot::Marker::kDiamond, plot::Marker::kTriangle};
   const plot::Marker model[] = {plot::Marker::kPlus, plot::Marker::kCross, plot::Marker::kStar};
   std::set<int> missing;
   for (const Json& c : trial["cameras"]) {
@@ -26,10 +28,12 @@ std::vector<std::uint8_t> pixel_tracks_png(const Scenario& scenario, const Json&
   std::vector<plot::Chart> charts(2);
   for (int axis = 0; axis < 2; ++axis) {
     plot::Chart& chart = charts[axis];
-    chart.title = std::string(axis == 0 ? "X" : "Y") + " of the tool tag per camera: measured vs model (3)";
+    chart.title =
+        std::string(axis == 0 ? "X" : "Y") + " of the tool tag per camera: measured vs model (3)";
     chart.x_label = "step";
     chart.y_label = axis == 0 ? "Xc, Xm (px)" : "Yc, Ym (px)";
-    chart.x_range = std::pair<double, double>(-0.5, static_cast<double>(trial["steps"].size()) - 0.5);
+    chart.x_range =
+        std::pair<double, double>(-0.5, static_cast<double>(trial["steps"].size()) - 0.5);
     for (int s : missing) chart.shaded_x.emplace_back(s - 0.5, s + 0.5);
     if (!missing.empty()) chart.shaded_label = "no vision data";
     for (std::size_t c = 0; c < trial["cameras"].size(); ++c) {
@@ -51,11 +55,12 @@ std::vector<std::uint8_t> pixel_tracks_png(const Scenario& scenario, const Json&
       chart.series.push_back(mod);
     }
   }
-  return plot::render_grid_png(charts, 1, 1000, 420,
-                               scenario.name + ", trial " + std::to_string(trial["trial"].get<int>()));
+  return plot::render_grid_png(
+      charts, 1, 1000, 420, scenario.name + ", trial " + std::to_string(trial["trial"].get<int>()));
 }
 
-std::vector<std::uint8_t> placement_bars_png(const std::string& title, const std::vector<BarEntry>& entries) {
+std::vector<std::uint8_t> placement_bars_png(const std::string& title,
+                                             const std::vector<BarEntry>& entries) {
   plot::BarChart chart;
   chart.title = title;
   chart.y_label = "placement error (9), mm";

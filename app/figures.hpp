@@ -19,6 +19,7 @@ struct BarEntry {
   double mean = 0.0, std = 0.0;
   double paper = 0.0;  // NaN: the paper gives no single value
 };
-std::vector<std::uint8_t> placement_bars_png(const std::string& title, const std::vector<BarEntry>& entries);
+std::vector<std::uint8_t> placement_bars_png(const std::string& title,
+                                             const std::vector<BarEntry>& entries);
 
 }  // namespace sm7::app

@@ -9,8 +9,12 @@
 namespace sm7::app {
 
 nlohmann::ordered_json to_json_vec(const Eigen::VectorXd& v);
-inline nlohmann::ordered_json to_json_vec(const Eigen::Vector3d& v) { return to_json_vec(Eigen::VectorXd(v)); }
-inline nlohmann::ordered_json to_json_vec(const Eigen::Vector2d& v) { return to_json_vec(Eigen::VectorXd(v)); }
+inline nlohmann::ordered_json to_json_vec(const Eigen::Vector3d& v) {
+  return to_json_vec(Eigen::VectorXd(v));
+}
+inline nlohmann::ordered_json to_json_vec(const Eigen::Vector2d& v) {
+  return to_json_vec(Eigen::VectorXd(v));
+}
 // {"theta1_deg", "theta2_deg", "d3_mm", "theta4_deg"}
 nlohmann::ordered_json joints_json(const controller::JointSet& q);
 

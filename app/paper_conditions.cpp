@@ -35,7 +35,8 @@ std::vector<PaperCondition> paper_conditions(const Scenario& base) {
     c.paper_fit_text = fit_text;
     conditions.push_back(c);
   };
-  for (int type = 1; type <= 11; ++type) with_region('A', type, kNaN, "0.504-0.577 (all types)", "0.003-0.797");
+  for (int type = 1; type <= 11; ++type)
+    with_region('A', type, kNaN, "0.504-0.577 (all types)", "0.003-0.797");
   with_region('B', 1, 0.639, "0.639", "0.006-0.931 (all types)");
   with_region('B', 2, 0.923, "0.923", "0.006-0.931 (all types)");
   with_region('B', 3, 1.218, "1.218", "0.006-0.931 (all types)");

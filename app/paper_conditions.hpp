@@ -8,10 +8,10 @@
 namespace sm7::app {
 
 struct PaperCondition {
-  std::string name;   // "no_obstacle", "A_type_3", "B_type_2"
-  char region = '-';  // '-', 'A' or 'B'
-  int type = 0;       // steps hidden
-  Scenario scenario;  // the base scenario with this condition's obstacle
+  std::string name;                 // "no_obstacle", "A_type_3", "B_type_2"
+  char region = '-';                // '-', 'A' or 'B'
+  int type = 0;                     // steps hidden
+  Scenario scenario;                // the base scenario with this condition's obstacle
   double paper_placement_mm = 0.0;  // NaN where the paper gives only a range
   std::string paper_placement_text;
   std::string paper_fit_text;  // the paper's fit error range (8), px

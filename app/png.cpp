@@ -7,7 +7,8 @@
 namespace sm7::app {
 
 std::vector<std::uint8_t> encode_png(const vision::GrayImage& image) {
-  const cv::Mat view(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.pixels.data()));
+  const cv::Mat view(image.height, image.width, CV_8UC1,
+                     const_cast<std::uint8_t*>(image.pixels.data()));
   std::vector<std::uint8_t> png;
   if (!cv::imencode(".png", view, png)) throw std::runtime_error("PNG encoding failed");
   return png;
@@ -17,7 +18,9 @@ vision::GrayImage read_png(const std::string& path) {
   const cv::Mat m = cv::imread(path, cv::IMREAD_GRAYSCALE);
   if (m.empty()) throw UserError(path + ": missing or not an image (expected an 8-bit PNG)");
   vision::GrayImage image(m.cols, m.rows);
-  for (int y = 0; y < m.rows; ++y) std::copy_n(m.ptr<std::uint8_t>(y), m.cols, &image.pixels[static_cast<std::size_t>(y) * m.cols]);
+  for (int y = 0; y < m.rows; ++y)
+    std::copy_n(m.ptr<std::uint8_t>(y), m.cols,
+                &image.pixels[static_cast<std::size_t>(y) * m.cols]);
   return image;
 }
 

@@ -41,7 +41,8 @@ Stats stats_of(const std::vector<double>& values) {
 }
 
 Json to_json(const Stats& s) {
-  if (s.n == 0) return Json{{"n", 0}, {"mean", nullptr}, {"std", nullptr}, {"min", nullptr}, {"max", nullptr}};
+  if (s.n == 0)
+    return Json{{"n", 0}, {"mean", nullptr}, {"std", nullptr}, {"min", nullptr}, {"max", nullptr}};
   return Json{{"n", s.n}, {"mean", s.mean}, {"std", s.std}, {"min", s.min}, {"max", s.max}};
 }
 
@@ -100,11 +101,12 @@ std::string steps_csv(const std::vector<Json>& trials) {
       for (std::size_t c = 0; c < step["cameras"].size(); ++c) {
         const Json& cam = step["cameras"][c];
         csv << t["trial"].get<int>() << ',' << step["step"].get<int>() << ','
-            << t["cameras"][c]["name"].get<std::string>() << ',' << csv_number(q["theta1_deg"]) << ','
-            << csv_number(q["theta2_deg"]) << ',' << csv_number(q["d3_mm"]) << ','
-            << csv_number(q["theta4_deg"]) << ',' << csv_number(F[0]) << ',' << csv_number(F[1]) << ','
-            << csv_number(F[2]) << ',' << csv_pair(cam["detected_px"]) << ',' << csv_pair(cam["truth_px"])
-            << ',' << (cam["truth_visible"].get<bool>() ? 1 : 0) << ',' << csv_pair(cam["model_px"]) << ',';
+            << t["cameras"][c]["name"].get<std::string>() << ',' << csv_number(q["theta1_deg"])
+            << ',' << csv_number(q["theta2_deg"]) << ',' << csv_number(q["d3_mm"]) << ','
+            << csv_number(q["theta4_deg"]) << ',' << csv_number(F[0]) << ',' << csv_number(F[1])
+            << ',' << csv_number(F[2]) << ',' << csv_pair(cam["detected_px"]) << ','
+            << csv_pair(cam["truth_px"]) << ',' << (cam["truth_visible"].get<bool>() ? 1 : 0) << ','
+            << csv_pair(cam["model_px"]) << ',';
         if (est.is_null()) {
           csv << ",,";
         } else {
@@ -121,7 +123,8 @@ void write_run_outputs(StagedOutput& out, const std::string& prefix, const Scena
                        const std::vector<Json>& trials) {
   out.write_text(prefix + "result.json", result_document(scenario, trials).dump(2) + "\n");
   out.write_text(prefix + "steps.csv", steps_csv(trials));
-  if (!trials.empty()) out.write_bytes(prefix + "tracks.png", pixel_tracks_png(scenario, trials.front()));
+  if (!trials.empty())
+    out.write_bytes(prefix + "tracks.png", pixel_tracks_png(scenario, trials.front()));
 }
 
 }  // namespace sm7::app

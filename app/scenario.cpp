@@ -29,7 +29,8 @@ sim::CameraSpec read_camera(const YamlValue& v) {
   c.name = v.at("name").string();
   static const std::regex kName("[A-Za-z0-9_-]{1,64}");
   if (!std::regex_match(c.name, kName)) {
-    v.at("name").fail("a name of 1-64 letters, digits, '_' or '-' (it names the camera's image file)");
+    v.at("name").fail(
+        "a name of 1-64 letters, digits, '_' or '-' (it names the camera's image file)");
   }
   c.position_mm = v.at("position_mm").vector3();
   c.look_at_mm = v.at("look_at_mm").vector3();
@@ -56,7 +57,8 @@ void check_camera_sees(const sim::CameraSpec& c, const Eigen::Vector3d& p_mm, co
   if (p_C.z() <= 0.0 || u < 0.0 || w < 0.0 || u > c.width_px - 1 || w > c.height_px - 1) {
     std::ostringstream s;
     s << "a camera that sees the target at (" << p_mm.transpose()
-      << ") mm (it falls outside its image or behind it; point look_at_mm at the workspace or widen "
+      << ") mm (it falls outside its image or behind it; point look_at_mm at the workspace or "
+         "widen "
          "fovy_deg)";
     v.at("look_at_mm").fail(s.str());
   }
@@ -125,18 +127,22 @@ std::vector<controller::JointSet> read_trajectory(const YamlValue& v) {
     v.expect_no_other_keys();
     t = controller::make_trajectory(start, approach_mm, options);
     if (t.status == controller::TrajectoryStatus::kApproachUnreachable) {
-      approach.fail("a point the SM7 reaches within its joint limits with the start's tool yaw and "
-                    "the chosen elbow (" + t.message + ")");
+      approach.fail(
+          "a point the SM7 reaches within its joint limits with the start's tool yaw and "
+          "the chosen elbow (" +
+          t.message + ")");
     }
   }
   if (!t.ok()) {
     v.fail("a trajectory inside the SM7's joint limits (" + std::string(to_string(t.status)) +
-           (t.bad_step >= 0 ? ", step " + std::to_string(t.bad_step) : "") + ": " + t.message + ")");
+           (t.bad_step >= 0 ? ", step " + std::to_string(t.bad_step) : "") + ": " + t.message +
+           ")");
   }
   return t.steps;
 }
 
-ObstacleRule read_obstacle(const YamlValue& v, int n_steps, const std::vector<sim::CameraSpec>& cams) {
+ObstacleRule read_obstacle(const YamlValue& v, int n_steps,
+                           const std::vector<sim::CameraSpec>& cams) {
   ObstacleRule o;
   o.key = v.key();
   const bool has_region = v.has("region");
@@ -145,14 +151,17 @@ ObstacleRule read_obstacle(const YamlValue& v, int n_steps, const std::vector<si
   if (has_region) {
     const YamlValue r = v.at("region");
     const std::string region = r.string();
-    if (region != "A" && region != "B") r.fail("A (the middle of the trajectory) or B (near the target)");
+    if (region != "A" && region != "B")
+      r.fail("A (the middle of the trajectory) or B (near the target)");
     o.region = region[0];
     o.type = static_cast<int>(v.at("type").integer_in(1, n_steps - 1));
     o.steps = region_steps(*o.region, o.type, n_steps);
   } else {
     const YamlValue list = v.at("steps");
-    for (const auto& item : list.sequence()) o.steps.push_back(static_cast<int>(item.integer_in(0, n_steps - 1)));
-    if (o.steps.empty()) list.fail("a list of at least one step (an obstacle on no step hides nothing)");
+    for (const auto& item : list.sequence())
+      o.steps.push_back(static_cast<int>(item.integer_in(0, n_steps - 1)));
+    if (o.steps.empty())
+      list.fail("a list of at least one step (an obstacle on no step hides nothing)");
     std::sort(o.steps.begin(), o.steps.end());
     o.steps.erase(std::unique(o.steps.begin(), o.steps.end()), o.steps.end());
   }
@@ -164,7 +173,8 @@ ObstacleRule read_obstacle(const YamlValue& v, int n_steps, const std::vector<si
       }
       o.cameras.push_back(name);
     }
-    if (o.cameras.empty()) c->fail("a list of at least one camera name (omit the key for every camera)");
+    if (o.cameras.empty())
+      c->fail("a list of at least one camera name (omit the key for every camera)");
   }
   if (const auto s = v.find("size_mm")) {
     o.size_mm = s->vector3();
@@ -176,9 +186,12 @@ ObstacleRule read_obstacle(const YamlValue& v, int n_steps, const std::vector<si
 
 vision::SensorModelParams read_sensor(const YamlValue& v) {
   vision::SensorModelParams s;
-  if (const auto x = v.find("read_noise_dn")) s.read_noise_sigma_dn = x->number_in(0.0, 64.0, false, false, "DN");
-  if (const auto x = v.find("shot_noise_gain_dn")) s.shot_noise_gain_dn = x->number_in(0.0, 10.0, false, false, "DN per electron");
-  if (const auto x = v.find("blur_sigma_px")) s.defocus_blur_sigma_px = x->number_in(0.0, 20.0, false, false, "px");
+  if (const auto x = v.find("read_noise_dn"))
+    s.read_noise_sigma_dn = x->number_in(0.0, 64.0, false, false, "DN");
+  if (const auto x = v.find("shot_noise_gain_dn"))
+    s.shot_noise_gain_dn = x->number_in(0.0, 10.0, false, false, "DN per electron");
+  if (const auto x = v.find("blur_sigma_px"))
+    s.defocus_blur_sigma_px = x->number_in(0.0, 20.0, false, false, "px");
   v.expect_no_other_keys();
   return s;
 }
@@ -196,7 +209,8 @@ std::vector<int> region_steps(char region, int type, int n) {
 std::vector<int> hidden_steps(const Scenario& s, const std::string& camera) {
   std::set<int> steps;
   for (const auto& o : s.obstacles) {
-    if (o.cameras.empty() || std::find(o.cameras.begin(), o.cameras.end(), camera) != o.cameras.end()) {
+    if (o.cameras.empty() ||
+        std::find(o.cameras.begin(), o.cameras.end(), camera) != o.cameras.end()) {
       steps.insert(o.steps.begin(), o.steps.end());
     }
   }
@@ -207,14 +221,17 @@ Scenario load_scenario(const std::string& path) {
   const YamlValue root = YamlValue::load_file(path);
   Scenario s;
   s.file = path;
-  s.name = root.find("name") ? root.at("name").string() : std::filesystem::path(path).stem().string();
-  if (const auto seed = root.find("seed")) s.seed = static_cast<std::uint64_t>(seed->integer_in(0, 1L << 62));
+  s.name =
+      root.find("name") ? root.at("name").string() : std::filesystem::path(path).stem().string();
+  if (const auto seed = root.find("seed"))
+    s.seed = static_cast<std::uint64_t>(seed->integer_in(0, 1L << 62));
 
   const YamlValue cams = root.at("cameras");
   std::set<std::string> names;
   for (const auto& item : cams.sequence()) {
     s.cameras.push_back(read_camera(item));
-    if (!names.insert(s.cameras.back().name).second) item.at("name").fail("a name no other camera has");
+    if (!names.insert(s.cameras.back().name).second)
+      item.at("name").fail("a name no other camera has");
   }
   if (static_cast<int>(s.cameras.size()) < kMinCameras) {
     cams.fail("a list of at least " + std::to_string(kMinCameras) +
@@ -229,7 +246,8 @@ Scenario load_scenario(const std::string& path) {
   } else if (pixels == "projection") {
     s.target_pixels = TargetPixels::kProjection;
   } else {
-    target.at("pixels").fail("observed (detect the target tag) or projection (ground truth + noise)");
+    target.at("pixels").fail(
+        "observed (detect the target tag) or projection (ground truth + noise)");
   }
   if (const auto noise = target.find("projection_noise_px")) {
     s.target_projection_noise_px = noise->number_in(0.0, 10.0, false, false, "px");
@@ -239,21 +257,26 @@ Scenario load_scenario(const std::string& path) {
       controller::inverse_kinematics(s.target_mm, 0.0, controller::Elbow::kPositiveTheta2) ||
       controller::inverse_kinematics(s.target_mm, 0.0, controller::Elbow::kNegativeTheta2);
   if (!reachable) {
-    target.at("position_mm").fail("a point the SM7 can reach within its joint limits (reach 150-650 mm "
-                                  "from the base axis, height set by d3 in [0, 200] mm)");
+    target.at("position_mm")
+        .fail(
+            "a point the SM7 can reach within its joint limits (reach 150-650 mm "
+            "from the base axis, height set by d3 in [0, 200] mm)");
   }
-  for (std::size_t i = 0; i < s.cameras.size(); ++i) check_camera_sees(s.cameras[i], s.target_mm, cams.sequence()[i]);
+  for (std::size_t i = 0; i < s.cameras.size(); ++i)
+    check_camera_sees(s.cameras[i], s.target_mm, cams.sequence()[i]);
 
   s.trajectory = read_trajectory(root.at("trajectory"));
   const int n = static_cast<int>(s.trajectory.size());
 
   if (const auto obs = root.find("obstacles")) {
-    for (const auto& item : obs->sequence()) s.obstacles.push_back(read_obstacle(item, n, s.cameras));
+    for (const auto& item : obs->sequence())
+      s.obstacles.push_back(read_obstacle(item, n, s.cameras));
   }
   for (const auto& c : s.cameras) {
     if (static_cast<int>(hidden_steps(s, c.name).size()) >= n) {
-      root.at("obstacles").fail("obstacles that leave camera '" + c.name +
-                                "' some steps with vision data (every step is hidden)");
+      root.at("obstacles")
+          .fail("obstacles that leave camera '" + c.name +
+                "' some steps with vision data (every step is hidden)");
     }
   }
   if (const auto sensor = root.find("sensor")) s.sensor = read_sensor(*sensor);

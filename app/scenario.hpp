@@ -20,12 +20,12 @@ enum class TargetPixels { kObserved, kProjection };
 // on the middle of the trajectory; region B: `type` consecutive steps ending at the last step; or an
 // explicit list of steps. Steps are numbered 0 .. steps − 1.
 struct ObstacleRule {
-  std::string key;                  // "obstacles[2]", for messages
-  std::optional<char> region;       // 'A' or 'B'
-  int type = 0;                     // region types: the number of steps hidden
-  std::vector<int> steps;           // resolved steps (also for regions), ascending
-  std::vector<std::string> cameras; // the cameras it hides the tag from; empty = every camera
-  Eigen::Vector3d size_mm{0, 0, 0}; // 0 = the default screen size
+  std::string key;                   // "obstacles[2]", for messages
+  std::optional<char> region;        // 'A' or 'B'
+  int type = 0;                      // region types: the number of steps hidden
+  std::vector<int> steps;            // resolved steps (also for regions), ascending
+  std::vector<std::string> cameras;  // the cameras it hides the tag from; empty = every camera
+  Eigen::Vector3d size_mm{0, 0, 0};  // 0 = the default screen size
 };
 
 struct Scenario {
@@ -35,7 +35,7 @@ struct Scenario {
   std::vector<sim::CameraSpec> cameras;
   Eigen::Vector3d target_mm = Eigen::Vector3d::Zero();
   TargetPixels target_pixels = TargetPixels::kObserved;
-  double target_projection_noise_px = 0.035;  // σ per axis for TargetPixels::kProjection
+  double target_projection_noise_px = 0.035;     // σ per axis for TargetPixels::kProjection
   std::vector<controller::JointSet> trajectory;  // validated: every step inside the joint limits
   std::vector<ObstacleRule> obstacles;
   vision::SensorModelParams sensor;  // applied to every rendered image

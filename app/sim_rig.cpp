@@ -30,8 +30,12 @@ SimRig::SimRig(sim::World& world, sim::Renderer& renderer, const Scenario& scena
       trial_seed_(trial_seed),
       sensor_(scenario.sensor) {}
 
-int SimRig::camera_count() const { return world_.camera_count(); }
-std::string SimRig::camera_name(int camera) const { return scenario_.cameras.at(camera).name; }
+int SimRig::camera_count() const {
+  return world_.camera_count();
+}
+std::string SimRig::camera_name(int camera) const {
+  return scenario_.cameras.at(camera).name;
+}
 
 vision::GrayImage SimRig::expose(int camera, SeedStream stream, int step) {
   if (times_) ++times_->frames;
@@ -66,11 +70,12 @@ std::optional<Eigen::Vector2d> SimRig::detect(const vision::GrayImage& image, in
 std::optional<vision::Roi> SimRig::predicted_roi(int camera) const {
   if (static_cast<int>(track_.size()) <= camera || track_[camera].empty()) return std::nullopt;
   const auto& t = track_[camera];
-  const Eigen::Vector2d velocity = t.size() >= 2 ? Eigen::Vector2d(t.back() - t[t.size() - 2]) : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d velocity =
+      t.size() >= 2 ? Eigen::Vector2d(t.back() - t[t.size() - 2]) : Eigen::Vector2d::Zero();
   const Eigen::Vector2d centre = t.back() + velocity;
   const int half = kRoiHalfPx + static_cast<int>(std::ceil(2.0 * velocity.norm()));
-  return vision::Roi{static_cast<int>(std::floor(centre.x())) - half, static_cast<int>(std::floor(centre.y())) - half,
-                     2 * half + 1, 2 * half + 1};
+  return vision::Roi{static_cast<int>(std::floor(centre.x())) - half,
+                     static_cast<int>(std::floor(centre.y())) - half, 2 * half + 1, 2 * half + 1};
 }
 
 void SimRig::place_obstacles(int step, const Eigen::Vector3d& tag_mm) {
@@ -79,7 +84,8 @@ void SimRig::place_obstacles(int step, const Eigen::Vector3d& tag_mm) {
     const bool active = std::binary_search(rule.steps.begin(), rule.steps.end(), step);
     for (int c = 0; c < camera_count(); ++c) {
       const std::string& name = scenario_.cameras[c].name;
-      if (!rule.cameras.empty() && std::find(rule.cameras.begin(), rule.cameras.end(), name) == rule.cameras.end()) {
+      if (!rule.cameras.empty() &&
+          std::find(rule.cameras.begin(), rule.cameras.end(), name) == rule.cameras.end()) {
         continue;
       }
       const std::string body = obstacle_body_name(r, name);
@@ -132,7 +138,8 @@ std::vector<controller::Observation> SimRig::observe_target() {
   world_.forward();
   std::vector<controller::Observation> observations;
   target_.clear();
-  std::mt19937_64 rng(derive_seed(trial_seed_, {static_cast<std::uint64_t>(SeedStream::kTargetProjection)}));
+  std::mt19937_64 rng(
+      derive_seed(trial_seed_, {static_cast<std::uint64_t>(SeedStream::kTargetProjection)}));
   std::normal_distribution<double> noise(0.0, scenario_.target_projection_noise_px);
   const sim::TagPose marker = sim::tag_pose(world_, sim::kTargetTagGeom);
   for (int c = 0; c < camera_count(); ++c) {

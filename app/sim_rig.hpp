@@ -57,7 +57,8 @@ struct Exposure {
 
 class SimRig : public controller::CameraRig {
  public:
-  SimRig(sim::World& world, sim::Renderer& renderer, const Scenario& scenario, std::uint64_t trial_seed);
+  SimRig(sim::World& world, sim::Renderer& renderer, const Scenario& scenario,
+         std::uint64_t trial_seed);
 
   int camera_count() const override;
   std::string camera_name(int camera) const override;

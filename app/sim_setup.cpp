@@ -12,13 +12,14 @@ sim::SceneSpec scene_spec_for(const Scenario& s) {
   for (int r = 0; r < static_cast<int>(s.obstacles.size()); ++r) {
     const ObstacleRule& rule = s.obstacles[r];
     for (const auto& camera : s.cameras) {
-      const bool hides = rule.cameras.empty() ||
-                         std::find(rule.cameras.begin(), rule.cameras.end(), camera.name) != rule.cameras.end();
+      const bool hides = rule.cameras.empty() || std::find(rule.cameras.begin(), rule.cameras.end(),
+                                                           camera.name) != rule.cameras.end();
       if (!hides) continue;
       sim::ObstacleSpec o;
       o.name = obstacle_body_name(r, camera.name);
       // A dark screen across the camera's line of sight (placed by sim/obstacle_placement).
-      o.half_size_mm = rule.size_mm.isZero() ? Eigen::Vector3d(70.0, 70.0, 4.0) : Eigen::Vector3d(rule.size_mm / 2.0);
+      o.half_size_mm = rule.size_mm.isZero() ? Eigen::Vector3d(70.0, 70.0, 4.0)
+                                             : Eigen::Vector3d(rule.size_mm / 2.0);
       spec.obstacles.push_back(o);
     }
   }

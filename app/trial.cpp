@@ -10,7 +10,9 @@
 namespace sm7::app {
 namespace {
 
-Json optional_vec(const std::optional<Eigen::Vector2d>& v) { return v ? to_json_vec(*v) : Json(nullptr); }
+Json optional_vec(const std::optional<Eigen::Vector2d>& v) {
+  return v ? to_json_vec(*v) : Json(nullptr);
+}
 
 }  // namespace
 
@@ -52,8 +54,8 @@ Json run_trial(Cell& cell, int trial, StageTimes* times) {
     j["final_position_mm"] = to_json_vec(*r.final_mm);
     j["final_command"] = joints_json(*r.final_command);
   } else {
-    for (const char* k : {"placement_error_rms_mm", "placement_error_mm", "final_joints", "final_position_mm",
-                          "final_command"}) {
+    for (const char* k : {"placement_error_rms_mm", "placement_error_mm", "final_joints",
+                          "final_position_mm", "final_command"}) {
       j[k] = nullptr;
     }
   }
@@ -86,7 +88,8 @@ Json run_trial(Cell& cell, int trial, StageTimes* times) {
     js["step"] = step.step;
     js["joints"] = joints_json(step.encoders);
     js["F_mm"] = to_json_vec(step.F_mm);
-    js["target_estimate_mm"] = step.target_estimate_mm ? to_json_vec(*step.target_estimate_mm) : Json(nullptr);
+    js["target_estimate_mm"] =
+        step.target_estimate_mm ? to_json_vec(*step.target_estimate_mm) : Json(nullptr);
     js["cameras"] = Json::array();
     for (int c = 0; c < static_cast<int>(step.cameras.size()); ++c) {
       const Exposure& e = rig.exposures().at(step.step).at(c);
@@ -96,7 +99,8 @@ Json run_trial(Cell& cell, int trial, StageTimes* times) {
       jc["truth_px"] = optional_vec(e.truth_px);
       jc["truth_visible"] = e.centre_visible;
       // The final model's pixel for this step's F: the paper's "estimated results" of Figs 5-7.
-      jc["model_px"] = cam.valid() ? to_json_vec(vision::project(cam.fit.C, step.F_mm)) : Json(nullptr);
+      jc["model_px"] =
+          cam.valid() ? to_json_vec(vision::project(cam.fit.C, step.F_mm)) : Json(nullptr);
       js["cameras"].push_back(jc);
     }
     j["steps"].push_back(js);

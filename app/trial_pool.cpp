@@ -6,8 +6,9 @@
 
 namespace sm7::app {
 
-std::vector<Json> run_trial_tasks(const std::vector<Scenario>& scenarios, const std::vector<TrialTask>& tasks,
-                                  int jobs, const TrialDone& on_done) {
+std::vector<Json> run_trial_tasks(const std::vector<Scenario>& scenarios,
+                                  const std::vector<TrialTask>& tasks, int jobs,
+                                  const TrialDone& on_done) {
   std::vector<Json> results(tasks.size());
   int done = 0;
   // Each worker process (a fork) has its own copy of these: one simulated cell at a time, rebuilt

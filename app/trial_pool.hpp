@@ -21,7 +21,8 @@ struct TrialTask {
 
 using TrialDone = std::function<void(int done, const TrialTask& task)>;
 
-std::vector<Json> run_trial_tasks(const std::vector<Scenario>& scenarios, const std::vector<TrialTask>& tasks,
-                                  int jobs, const TrialDone& on_done = {});
+std::vector<Json> run_trial_tasks(const std::vector<Scenario>& scenarios,
+                                  const std::vector<TrialTask>& tasks, int jobs,
+                                  const TrialDone& on_done = {});
 
 }  // namespace sm7::app

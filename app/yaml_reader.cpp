@@ -52,7 +52,9 @@ std::string YamlValue::describe() const {
   return "an unknown node";
 }
 
-bool YamlValue::has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+bool YamlValue::has(const std::string& key) const {
+  return node_.IsMap() && node_[key];
+}
 
 YamlValue YamlValue::at(const std::string& key) const {
   if (!node_.IsMap()) fail("a map with key '" + key + "'");
@@ -123,7 +125,8 @@ long YamlValue::integer() const {
 
 long YamlValue::integer_in(long lo, long hi) const {
   const long v = integer();
-  if (v < lo || v > hi) fail("a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  if (v < lo || v > hi)
+    fail("a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return v;
 }
 

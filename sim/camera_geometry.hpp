@@ -24,7 +24,9 @@ struct CameraGeometry {
 
   Eigen::Matrix3d K() const;
   // p_CP = R_CW (p_WP − p_WC), mm.
-  Eigen::Vector3d to_camera(const Eigen::Vector3d& p_WP_mm) const { return R_CW * (p_WP_mm - p_WC_mm); }
+  Eigen::Vector3d to_camera(const Eigen::Vector3d& p_WP_mm) const {
+    return R_CW * (p_WP_mm - p_WC_mm);
+  }
   // Pinhole projection; nullopt when the point is not in front of the camera.
   std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& p_WP_mm) const;
   bool in_image(const Eigen::Vector2d& px) const;

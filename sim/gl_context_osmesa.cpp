@@ -11,8 +11,14 @@ namespace {
 class OsmesaContext final : public GlContext {
  public:
   OsmesaContext() {
-    const int attributes[] = {OSMESA_FORMAT,      OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-                              OSMESA_STENCIL_BITS, 8,          OSMESA_PROFILE,    OSMESA_COMPAT_PROFILE,
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              24,
+                              OSMESA_STENCIL_BITS,
+                              8,
+                              OSMESA_PROFILE,
+                              OSMESA_COMPAT_PROFILE,
                               0};
     context_ = OSMesaCreateContextAttribs(attributes, nullptr);
     if (context_ == nullptr) throw std::runtime_error("OSMesaCreateContextAttribs failed");
@@ -22,7 +28,8 @@ class OsmesaContext final : public GlContext {
   OsmesaContext& operator=(const OsmesaContext&) = delete;
 
   void make_current(int width, int height) override {
-    if (width <= 0 || height <= 0) throw std::invalid_argument("OSMesa buffer size must be positive");
+    if (width <= 0 || height <= 0)
+      throw std::invalid_argument("OSMesa buffer size must be positive");
     if (width != width_ || height != height_) {
       buffer_.assign(static_cast<std::size_t>(width) * height * 4, 0);
       width_ = width;
@@ -45,6 +52,8 @@ class OsmesaContext final : public GlContext {
 
 }  // namespace
 
-std::unique_ptr<GlContext> make_osmesa_context() { return std::make_unique<OsmesaContext>(); }
+std::unique_ptr<GlContext> make_osmesa_context() {
+  return std::make_unique<OsmesaContext>();
+}
 
 }  // namespace sm7::sim

@@ -11,8 +11,12 @@ inline std::uint8_t grey(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
   return static_cast<std::uint8_t>((77 * r + 150 * g + 29 * b) >> 8);
 }
 
-int camera_width(const World& w, int camera) { return w.spec().cameras.at(camera).width_px; }
-int camera_height(const World& w, int camera) { return w.spec().cameras.at(camera).height_px; }
+int camera_width(const World& w, int camera) {
+  return w.spec().cameras.at(camera).width_px;
+}
+int camera_height(const World& w, int camera) {
+  return w.spec().cameras.at(camera).height_px;
+}
 
 }  // namespace
 
@@ -74,7 +78,8 @@ vision::GrayImage Renderer::render(int camera, RenderPath path) {
   // mjr_readPixels returns OpenGL's rows, bottom first.
   for (int y = 0; y < height; ++y) {
     const unsigned char* row = rgb_.data() + static_cast<std::size_t>(height - 1 - y) * width * 3;
-    for (int x = 0; x < width; ++x) image.at(x, y) = grey(row[3 * x], row[3 * x + 1], row[3 * x + 2]);
+    for (int x = 0; x < width; ++x)
+      image.at(x, y) = grey(row[3 * x], row[3 * x + 1], row[3 * x + 2]);
   }
   return image;
 }

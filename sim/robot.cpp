@@ -40,7 +40,8 @@ SimRobot::SimRobot(World& world, ServoOptions options) : world_(world), options_
     const int joint = mj_name2id(m, mjOBJ_JOINT, kJoints[i]);
     actuator_[i] = mj_name2id(m, mjOBJ_ACTUATOR, kActuators[i]);
     if (joint < 0 || actuator_[i] < 0) {
-      throw std::runtime_error(std::string("the robot model lacks joint or actuator for ") + kJoints[i]);
+      throw std::runtime_error(std::string("the robot model lacks joint or actuator for ") +
+                               kJoints[i]);
     }
     qpos_index_[i] = m->jnt_qposadr[joint];
     dof_index_[i] = m->jnt_dofadr[joint];
@@ -74,8 +75,7 @@ MoveResult SimRobot::move_to(const JointVector& command) {
 
   double move_s = options_.min_move_s;
   for (int i = 0; i < 4; ++i) {
-    const double speed =
-        i == kLinearAxis ? mm_to_m(options_.speed_mm_s) : options_.speed_rad_s;
+    const double speed = i == kLinearAxis ? mm_to_m(options_.speed_mm_s) : options_.speed_rad_s;
     move_s = std::max(move_s, std::abs(goal[i] - start[i]) / speed);
   }
   const int ramp_steps = static_cast<int>(std::ceil(move_s / dt));
@@ -95,7 +95,8 @@ MoveResult SimRobot::move_to(const JointVector& command) {
       integral_[i] += options_.integral_gain_per_s * error * dt;
       const bool linear = i == kLinearAxis;
       const double pos_tol = linear ? mm_to_m(options_.position_tol_mm) : options_.position_tol_rad;
-      const double vel_tol = linear ? mm_to_m(options_.velocity_tol_mm_s) : options_.velocity_tol_rad_s;
+      const double vel_tol =
+          linear ? mm_to_m(options_.velocity_tol_mm_s) : options_.velocity_tol_rad_s;
       within = within && std::abs(error) <= pos_tol && std::abs(d->qvel[dof_index_[i]]) <= vel_tol;
     }
     steady = within ? steady + 1 : 0;

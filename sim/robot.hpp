@@ -37,9 +37,9 @@ struct ServoOptions {
 
 struct MoveResult {
   bool settled = false;
-  double sim_time_s = 0.0;     // simulated time the move took, ramp and settling
-  JointVector encoders;        // quantised joint readings after the move
-  JointVector residual;        // true joint position minus command after the move
+  double sim_time_s = 0.0;  // simulated time the move took, ramp and settling
+  JointVector encoders;     // quantised joint readings after the move
+  JointVector residual;     // true joint position minus command after the move
 };
 
 class SimRobot {

@@ -39,17 +39,20 @@ std::string camera_xyaxes(const CameraSpec& c) {
 // upright: the same geometry as models/sm7.xml's tool_tag (see sim/tag_geometry.hpp).
 std::string tag_plate_geom(const std::string& name, const std::string& material) {
   std::ostringstream s;
-  s << "<geom name=\"" << name << "\" type=\"box\" pos=\"-0.0015 0 0\" euler=\"0 "
-    << M_PI / 2 << ' ' << M_PI / 2 << "\" size=\"" << mm_to_m(kTagFaceHalfMm) << ' '
-    << mm_to_m(kTagFaceHalfMm) << " 0.0015\" material=\"" << material << "\"/>";
+  s << "<geom name=\"" << name << "\" type=\"box\" pos=\"-0.0015 0 0\" euler=\"0 " << M_PI / 2
+    << ' ' << M_PI / 2 << "\" size=\"" << mm_to_m(kTagFaceHalfMm) << ' ' << mm_to_m(kTagFaceHalfMm)
+    << " 0.0015\" material=\"" << material << "\"/>";
   return s.str();
 }
 
 const char* shape_name(ObstacleShape shape) {
   switch (shape) {
-    case ObstacleShape::kBox: return "box";
-    case ObstacleShape::kSphere: return "sphere";
-    case ObstacleShape::kCylinder: return "cylinder";
+    case ObstacleShape::kBox:
+      return "box";
+    case ObstacleShape::kSphere:
+      return "sphere";
+    case ObstacleShape::kCylinder:
+      return "cylinder";
   }
   return "box";
 }
@@ -60,9 +63,14 @@ std::string geom_size(const ObstacleSpec& o) {
   std::ostringstream s;
   s.precision(17);
   switch (o.shape) {
-    case ObstacleShape::kBox: return vec3(h);
-    case ObstacleShape::kSphere: s << h.x(); break;
-    case ObstacleShape::kCylinder: s << h.x() << ' ' << h.z(); break;
+    case ObstacleShape::kBox:
+      return vec3(h);
+    case ObstacleShape::kSphere:
+      s << h.x();
+      break;
+    case ObstacleShape::kCylinder:
+      s << h.x() << ' ' << h.z();
+      break;
   }
   return s.str();
 }
@@ -82,8 +90,8 @@ std::string scene_xml(const SceneSpec& spec) {
   if (spec.headlight_scale != 1.0) {
     // models/sm7.xml's headlight (ambient 0.35, diffuse 0.45), scaled; a later <visual> wins.
     const double a = 0.35 * spec.headlight_scale, d = 0.45 * spec.headlight_scale;
-    x << "<headlight ambient=\"" << a << ' ' << a << ' ' << a << "\" diffuse=\"" << d << ' ' << d << ' ' << d
-      << "\"/>";
+    x << "<headlight ambient=\"" << a << ' ' << a << ' ' << a << "\" diffuse=\"" << d << ' ' << d
+      << ' ' << d << "\"/>";
   }
   x << "</visual>\n"
     << "  <asset>\n"

@@ -21,8 +21,8 @@ TagPose tag_pose(const World& world, const std::string& geom_name) {
   tag.centre_mm = m_to_mm(centre_m);
   const double signs[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};  // (right, up)
   for (int k = 0; k < 4; ++k) {
-    tag.corners_mm[k] =
-        m_to_mm(Eigen::Vector3d(centre_m + b * (signs[k][0] * R_WG.col(0) + signs[k][1] * R_WG.col(1))));
+    tag.corners_mm[k] = m_to_mm(
+        Eigen::Vector3d(centre_m + b * (signs[k][0] * R_WG.col(0) + signs[k][1] * R_WG.col(1))));
   }
   return tag;
 }

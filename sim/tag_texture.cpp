@@ -13,7 +13,8 @@
 namespace sm7::sim {
 
 cv::Mat tag36h11_image(int id, int pixels_per_cell) {
-  if (pixels_per_cell < 1) throw std::invalid_argument("tag36h11_image: pixels_per_cell must be >= 1");
+  if (pixels_per_cell < 1)
+    throw std::invalid_argument("tag36h11_image: pixels_per_cell must be >= 1");
   std::unique_ptr<apriltag_family_t, void (*)(apriltag_family_t*)> family(tag36h11_create(),
                                                                           tag36h11_destroy);
   if (id < 0 || static_cast<std::uint32_t>(id) >= family->ncodes) {

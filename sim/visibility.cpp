@@ -4,7 +4,8 @@
 
 namespace sm7::sim {
 
-bool point_visible(const World& world, int camera, const Eigen::Vector3d& p_W_mm, int exclude_body) {
+bool point_visible(const World& world, int camera, const Eigen::Vector3d& p_W_mm,
+                   int exclude_body) {
   const mjModel* m = world.model();
   const mjData* d = world.data();
   const Eigen::Vector3d from(d->cam_xpos[3 * camera], d->cam_xpos[3 * camera + 1],

@@ -19,7 +19,9 @@ void record_warning(const char* msg) {
 }
 
 // MuJoCo's default error handler exits the process; ours throws so the caller can report it.
-void throw_error(const char* msg) { throw std::runtime_error(std::string("MuJoCo error: ") + msg); }
+void throw_error(const char* msg) {
+  throw std::runtime_error(std::string("MuJoCo error: ") + msg);
+}
 
 void install_hooks() {
   static std::once_flag once;
@@ -74,7 +76,8 @@ World::~World() {
 namespace {
 int find_id(const mjModel* m, mjtObj type, const std::string& name, const char* what) {
   const int id = mj_name2id(m, type, name.c_str());
-  if (id < 0) throw std::out_of_range(std::string("the scene has no ") + what + " named '" + name + "'");
+  if (id < 0)
+    throw std::out_of_range(std::string("the scene has no ") + what + " named '" + name + "'");
   return id;
 }
 }  // namespace
@@ -82,8 +85,12 @@ int find_id(const mjModel* m, mjtObj type, const std::string& name, const char* 
 int World::camera_id(const std::string& name) const {
   return find_id(model_, mjOBJ_CAMERA, name, "camera");
 }
-int World::body_id(const std::string& name) const { return find_id(model_, mjOBJ_BODY, name, "body"); }
-int World::geom_id(const std::string& name) const { return find_id(model_, mjOBJ_GEOM, name, "geom"); }
+int World::body_id(const std::string& name) const {
+  return find_id(model_, mjOBJ_BODY, name, "body");
+}
+int World::geom_id(const std::string& name) const {
+  return find_id(model_, mjOBJ_GEOM, name, "geom");
+}
 
 int World::mocap_index(const std::string& body) const {
   const int index = model_->body_mocapid[body_id(body)];
@@ -107,7 +114,9 @@ void World::park_mocap(const std::string& body) {
   place_mocap(body, Eigen::Vector3d(0.0, 0.0, kParkedZMm));
 }
 
-void World::forward() { mj_forward(model_, data_); }
+void World::forward() {
+  mj_forward(model_, data_);
+}
 
 void World::reset() {
   mj_resetData(model_, data_);

@@ -22,7 +22,9 @@ Eigen::Vector2d project(const CameraParams& C, const Eigen::Vector3d& F_mm);
 Eigen::Matrix<double, 2, 6> jacobian_wrt_params(const CameraParams& C, const Eigen::Vector3d& F_mm);
 
 // d(Xm, Ym)/dF, 2x3 (= model_matrix(C)).
-inline Eigen::Matrix<double, 2, 3> jacobian_wrt_point(const CameraParams& C) { return model_matrix(C); }
+inline Eigen::Matrix<double, 2, 3> jacobian_wrt_point(const CameraParams& C) {
+  return model_matrix(C);
+}
 
 // The sign-normalised representative of {C, −C}: C1 >= 0 (ties broken by the next non-zero of C2..C4).
 CameraParams normalise_sign(const CameraParams& C);

@@ -24,9 +24,9 @@ enum class FitStatus {
   kTooFewSamples,      // fewer than 3 samples with positive weight (6 unknowns, 2 equations each)
   kDegenerateSamples,  // the F's do not span a plane (all on one line or one point)
   kSingularNormalMatrix,
-  kNonFiniteInput,     // a NaN/inf in F, pixel or weight, or a negative weight
-  kDiverged,           // the cost or the parameters became non-finite, or no step along the
-                       // Gauss-Newton direction lowers the cost although (5) predicts it should
+  kNonFiniteInput,  // a NaN/inf in F, pixel or weight, or a negative weight
+  kDiverged,        // the cost or the parameters became non-finite, or no step along the
+                    // Gauss-Newton direction lowers the cost although (5) predicts it should
 };
 const char* to_string(FitStatus s);
 

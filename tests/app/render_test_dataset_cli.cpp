@@ -57,8 +57,11 @@ void expect_same_files(const fs::path& a, const fs::path& b) {
   }
 }
 
+// Shell-quoted. (Built by appending: GCC 12 warns falsely (-Wrestrict) on "'" + std::string.)
 std::string q(const fs::path& p) {
-  return "'" + p.string() + "'";
+  std::string s(1, '\'');
+  s.append(p.string()).push_back('\'');
+  return s;
 }
 
 // One unsharded run, shared by the tests (~2-4 s).
@@ -132,7 +135,9 @@ TEST_F(DatasetCli, CocoAndSummaryAgreeWithTheLabels) {
         EXPECT_EQ(v, !points[k].at("in_image").get<bool>() ? 0
                      : points[k].at("visible").get<bool>() ? 2
                                                            : 1);
-        if (v > 0) EXPECT_EQ(a["keypoints"][3 * k], points[k]["pixel_px"][0]);
+        if (v > 0) {
+          EXPECT_EQ(a["keypoints"][3 * k], points[k]["pixel_px"][0]);
+        }
       }
     }
     hidden_samples += hidden ? 1 : 0;
@@ -146,8 +151,9 @@ TEST_F(DatasetCli, ShardsMergeToTheUnshardedRun) {
   const ScratchDir dir("dataset-shards");
   for (int k = 0; k < 3; ++k) {
     // Shard 1 with two worker processes: the files do not depend on --jobs.
-    const auto r = run_cli("dataset " + q(spec_) + " -o " + q(dir / ("s" + std::to_string(k))) +
-                           " --shard " + std::to_string(k) + "/3" + (k == 1 ? " --jobs 2" : ""));
+    const std::string shard = std::string(1, 's') + std::to_string(k);
+    const auto r = run_cli("dataset " + q(spec_) + " -o " + q(dir / shard) + " --shard " +
+                           std::to_string(k) + "/3" + (k == 1 ? " --jobs 2" : ""));
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   EXPECT_TRUE(fs::is_directory(dir / "s1" / "samples" / "000001"));

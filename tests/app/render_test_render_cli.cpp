@@ -42,7 +42,8 @@ TEST(RenderCli, WritesOneGreyImagePerCameraAndGroundTruth) {
   EXPECT_LE((vec3(frame["P_mm"]) - vec3(frame["P_simulated_mm"])).norm(), 0.01);
 
   for (const auto& cam : frame["cameras"]) {
-    const cv::Mat image = cv::imread((dir / "out" / cam["image"].get<std::string>()).string(), cv::IMREAD_UNCHANGED);
+    const cv::Mat image =
+        cv::imread((dir / "out" / cam["image"].get<std::string>()).string(), cv::IMREAD_UNCHANGED);
     ASSERT_FALSE(image.empty()) << cam["image"];
     EXPECT_EQ(image.type(), CV_8UC1) << "8-bit monochrome";
     EXPECT_EQ(image.cols, 640);
@@ -62,14 +63,17 @@ TEST(RenderCli, WritesOneGreyImagePerCameraAndGroundTruth) {
     ASSERT_EQ(cam["tag_corners"].size(), 4u);
     for (const auto& corner : cam["tag_corners"]) EXPECT_TRUE(corner["visible"]);
     // The tag is upright: corners bottom-left, bottom-right, top-right, top-left (y grows down).
-    const auto px = [&](int k, int a) { return cam["tag_corners"][k]["pixel_px"][a].get<double>(); };
+    const auto px = [&](int k, int a) {
+      return cam["tag_corners"][k]["pixel_px"][a].get<double>();
+    };
     EXPECT_LT(px(0, 0), px(1, 0));
     EXPECT_GT(px(1, 1), px(2, 1));
     EXPECT_GT(px(2, 0), px(3, 0));
     // The tag's pixels in the image are the bright/dark pattern of a tag, not background: the
     // white border ring around P is white.
     EXPECT_GT(image.at<std::uint8_t>(static_cast<int>(std::lround(0.5 * (px(0, 1) + px(3, 1)))),
-                                     static_cast<int>(std::lround(px(0, 0) - 2.0))), 200);
+                                     static_cast<int>(std::lround(px(0, 0) - 2.0))),
+              200);
   }
   // Nothing else is left in the folder (no staging leftovers).
   int files = 0;
@@ -87,7 +91,8 @@ TEST(RenderCli, ExportedSceneLoadsInMujocoWithoutWarnings) {
   static std::vector<std::string> warnings;
   mju_user_warning = [](const char* msg) { warnings.emplace_back(msg); };
   char error[1000] = "";
-  mjModel* m = mj_loadXML((dir / "scene/scene.xml").string().c_str(), nullptr, error, sizeof(error));
+  mjModel* m =
+      mj_loadXML((dir / "scene/scene.xml").string().c_str(), nullptr, error, sizeof(error));
   ASSERT_NE(m, nullptr) << error;
   EXPECT_EQ(m->ncam, 3);
   EXPECT_EQ(m->ntex, 2);

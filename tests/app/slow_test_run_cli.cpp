@@ -28,15 +28,17 @@ TEST(RunCli, WritesResultsStepsAndFigure) {
   for (const auto& t : result["trials"]) {
     ASSERT_EQ(t["status"], "placed");
     // Equation (9) from the reported final position and target, recomputed here.
-    const Eigen::Vector3d final_mm(t["final_position_mm"][0], t["final_position_mm"][1], t["final_position_mm"][2]);
+    const Eigen::Vector3d final_mm(t["final_position_mm"][0], t["final_position_mm"][1],
+                                   t["final_position_mm"][2]);
     const Eigen::Vector3d target_mm(t["target_mm"][0], t["target_mm"][1], t["target_mm"][2]);
     const Eigen::Vector3d e = final_mm - target_mm;
     EXPECT_NEAR(t["placement_error_rms_mm"].get<double>(), std::sqrt(e.squaredNorm() / 3.0), 1e-12);
     EXPECT_NEAR(t["placement_error_mm"].get<double>(), e.norm(), 1e-12);
     // The final position is equation (1) of the reported final joints.
     const auto& q = t["final_joints"];
-    const controller::JointSet j{q["theta1_deg"].get<double>() * M_PI / 180, q["theta2_deg"].get<double>() * M_PI / 180,
-                                 q["d3_mm"], q["theta4_deg"].get<double>() * M_PI / 180};
+    const controller::JointSet j{q["theta1_deg"].get<double>() * M_PI / 180,
+                                 q["theta2_deg"].get<double>() * M_PI / 180, q["d3_mm"],
+                                 q["theta4_deg"].get<double>() * M_PI / 180};
     EXPECT_LE((controller::forward_kinematics(j) - final_mm).norm(), 1e-9);
     // A broken loop misses by centimetres; the camera-space method with perspective cameras places
     // P to about half a millimetre here, so 2 mm flags a regression without being tuned to a value.
@@ -62,8 +64,10 @@ TEST(RunCli, WritesResultsStepsAndFigure) {
 
 TEST(RunCli, JobsDoNotChangeTheResults) {
   const ScratchDir dir("jobs");
-  const auto one = run_cli("run '" + kScene + "' --trials 3 --jobs 1 -o '" + (dir / "one").string() + "'");
-  const auto two = run_cli("run '" + kScene + "' --trials 3 --jobs 2 -o '" + (dir / "two").string() + "'");
+  const auto one =
+      run_cli("run '" + kScene + "' --trials 3 --jobs 1 -o '" + (dir / "one").string() + "'");
+  const auto two =
+      run_cli("run '" + kScene + "' --trials 3 --jobs 2 -o '" + (dir / "two").string() + "'");
   ASSERT_EQ(one.exit_code, 0) << one.err;
   ASSERT_EQ(two.exit_code, 0) << two.err;
   EXPECT_EQ(read_text(dir / "one/result.json"), read_text(dir / "two/result.json"));

@@ -108,8 +108,8 @@ INSTANTIATE_TEST_SUITE_P(
              replace(valid_spec(), "theta1_deg: [-20, 60], theta2_deg: [-120, 0]",
                      "theta1_deg: [100, 110], theta2_deg: [0, 5]"),
              "poses: sample 0: no pose in 1000 draws"}),
-    [](const ::testing::TestParamInfo<Case>& info) {
-      std::string name = info.param.what;
+    [](const ::testing::TestParamInfo<Case>& param) {
+      std::string name = param.param.what;
       for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
       return name;
     });

@@ -22,7 +22,9 @@ namespace fs = std::filesystem;
 // A scratch folder per test, and `sm7sim fit-camera --samples csv` run through the shared helper.
 class FitCameraCli : public ::testing::Test {
  protected:
-  std::string write(const std::string& name, const std::string& text) { return dir_.write(name, text).string(); }
+  std::string write(const std::string& name, const std::string& text) {
+    return dir_.write(name, text).string();
+  }
   static testing::CliResult run_cli(const std::string& csv) {
     return testing::run_cli("fit-camera --samples '" + csv + "'");
   }

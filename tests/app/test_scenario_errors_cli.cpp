@@ -2,8 +2,8 @@
 // and what was expected; exit status 2; and no output written.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <cctype>
+#include <filesystem>
 
 #include "support_cli.hpp"
 
@@ -60,9 +60,12 @@ void expect_rejected(const Case& c, const std::string& command) {
   const fs::path out = dir / "out";
   const auto r = run_cli(command + " '" + file.string() + "' -o '" + out.string() + "'");
   EXPECT_EQ(r.exit_code, 2) << c.what << "\n" << r.err;
-  EXPECT_NE(r.err.find(file.string()), std::string::npos) << c.what << ": no file name in: " << r.err;
-  EXPECT_NE(r.err.find(c.key), std::string::npos) << c.what << ": no key '" << c.key << "' in: " << r.err;
-  EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.what << ": no '" << c.expected << "' in: " << r.err;
+  EXPECT_NE(r.err.find(file.string()), std::string::npos)
+      << c.what << ": no file name in: " << r.err;
+  EXPECT_NE(r.err.find(c.key), std::string::npos)
+      << c.what << ": no key '" << c.key << "' in: " << r.err;
+  EXPECT_NE(r.err.find(c.expected), std::string::npos)
+      << c.what << ": no '" << c.expected << "' in: " << r.err;
   // One message: a single line on stderr.
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_FALSE(fs::exists(out)) << c.what << ": output written";
@@ -77,52 +80,79 @@ TEST_P(ScenarioErrors, ExitTwoNamingFileAndKeyWithNoOutput) {
 INSTANTIATE_TEST_SUITE_P(
     Cli, ScenarioErrors,
     ::testing::Values(
-        Case{"unknown key", replace(kValid, "seed: 3", "seed: 3\ncolour: red"), "colour", "known keys"},
-        Case{"unknown nested key", replace(kValid, "fovy_deg: 18\n    resolution_px: [640, 480]\n  - name: side",
-                                           "fovy_deg: 18\n    zoom: 2\n    resolution_px: [640, 480]\n  - name: side"),
+        Case{"unknown key", replace(kValid, "seed: 3", "seed: 3\ncolour: red"), "colour",
+             "known keys"},
+        Case{"unknown nested key",
+             replace(kValid, "fovy_deg: 18\n    resolution_px: [640, 480]\n  - name: side",
+                     "fovy_deg: 18\n    zoom: 2\n    resolution_px: [640, 480]\n  - name: side"),
              "cameras[0].zoom", "known keys"},
-        Case{"wrong type", replace(kValid, "fovy_deg: 18", "fovy_deg: wide"), "cameras[0].fovy_deg", "a number"},
-        Case{"missing key", replace(kValid, "    look_at_mm: [450, -50, 200]\n    fovy_deg: 18\n    resolution_px: [640, 480]\n  - name: side",
-                                    "    fovy_deg: 18\n    resolution_px: [640, 480]\n  - name: side"),
+        Case{"wrong type", replace(kValid, "fovy_deg: 18", "fovy_deg: wide"), "cameras[0].fovy_deg",
+             "a number"},
+        Case{"missing key",
+             replace(kValid,
+                     "    look_at_mm: [450, -50, 200]\n    fovy_deg: 18\n    resolution_px: [640, "
+                     "480]\n  - name: side",
+                     "    fovy_deg: 18\n    resolution_px: [640, 480]\n  - name: side"),
              "cameras[0].look_at_mm", "missing"},
-        Case{"zero field of view", replace(kValid, "fovy_deg: 18", "fovy_deg: 0"), "cameras[0].fovy_deg", "(0, 180)"},
-        Case{"negative field of view", replace(kValid, "fovy_deg: 18", "fovy_deg: -5"), "cameras[0].fovy_deg", "(0, 180)"},
-        Case{"180 degree field of view", replace(kValid, "fovy_deg: 18", "fovy_deg: 180"), "cameras[0].fovy_deg", "(0, 180)"},
-        Case{"camera looking away", replace(kValid, "look_at_mm: [450, -50, 200]", "look_at_mm: [4000, -50, 800]"),
+        Case{"zero field of view", replace(kValid, "fovy_deg: 18", "fovy_deg: 0"),
+             "cameras[0].fovy_deg", "(0, 180)"},
+        Case{"negative field of view", replace(kValid, "fovy_deg: 18", "fovy_deg: -5"),
+             "cameras[0].fovy_deg", "(0, 180)"},
+        Case{"180 degree field of view", replace(kValid, "fovy_deg: 18", "fovy_deg: 180"),
+             "cameras[0].fovy_deg", "(0, 180)"},
+        Case{"camera looking away",
+             replace(kValid, "look_at_mm: [450, -50, 200]", "look_at_mm: [4000, -50, 800]"),
              "cameras[0].look_at_mm", "sees the target"},
-        Case{"zero resolution", replace(kValid, "resolution_px: [640, 480]", "resolution_px: [0, 480]"),
+        Case{"zero resolution",
+             replace(kValid, "resolution_px: [640, 480]", "resolution_px: [0, 480]"),
              "cameras[0].resolution_px[0]", "[1, 8192]"},
-        Case{"joint target outside the limits", replace(kValid, "theta2_deg: -95", "theta2_deg: -150"),
-             "trajectory.start.theta2_deg", "limits [-145, 145]"},
-        Case{"stroke outside the limits", replace(kValid, "d3_mm: 40", "d3_mm: 250"), "trajectory.start.d3_mm",
-             "limits [0, 200]"},
-        Case{"one camera", replace(kValid, "  - name: side\n    position_mm: [2300, 900, 700]\n    look_at_mm: [450, -50, 200]\n    fovy_deg: 18\n    resolution_px: [640, 480]\n", ""),
+        Case{"joint target outside the limits",
+             replace(kValid, "theta2_deg: -95", "theta2_deg: -150"), "trajectory.start.theta2_deg",
+             "limits [-145, 145]"},
+        Case{"stroke outside the limits", replace(kValid, "d3_mm: 40", "d3_mm: 250"),
+             "trajectory.start.d3_mm", "limits [0, 200]"},
+        Case{"one camera",
+             replace(kValid,
+                     "  - name: side\n    position_mm: [2300, 900, 700]\n    look_at_mm: [450, "
+                     "-50, 200]\n    fovy_deg: 18\n    resolution_px: [640, 480]\n",
+                     ""),
              "cameras", "at least 2 cameras"},
-        Case{"unreachable target", replace(kValid, "position_mm: [512.949, -243.686, 132.3]", "position_mm: [900, 0, 132.3]"),
+        Case{"unreachable target",
+             replace(kValid, "position_mm: [512.949, -243.686, 132.3]",
+                     "position_mm: [900, 0, 132.3]"),
              "target.position_mm", "can reach"},
-        Case{"duplicate camera", replace(kValid, "name: side", "name: front"), "cameras[1].name", "no other camera"},
+        Case{"duplicate camera", replace(kValid, "name: side", "name: front"), "cameras[1].name",
+             "no other camera"},
         Case{"not a number", replace(kValid, "seed: 3", "seed: [3]"), "seed", "whole number"},
-        Case{"obstacle on no step", kValid + std::string("obstacles:\n  - {steps: []}\n"), "obstacles[0].steps",
-             "at least one step"},
-        Case{"every step occluded", kValid + std::string("obstacles:\n  - {steps: [0, 1, 2, 3, 4]}\n"), "obstacles",
+        Case{"obstacle on no step", kValid + std::string("obstacles:\n  - {steps: []}\n"),
+             "obstacles[0].steps", "at least one step"},
+        Case{"every step occluded",
+             kValid + std::string("obstacles:\n  - {steps: [0, 1, 2, 3, 4]}\n"), "obstacles",
              "some steps with vision data"},
         Case{"obstacle step out of range", kValid + std::string("obstacles:\n  - {steps: [7]}\n"),
              "obstacles[0].steps[0]", "[0, 4]"},
-        Case{"obstacle for an unknown camera", kValid + std::string("obstacles:\n  - {region: B, type: 1, cameras: [top]}\n"),
+        Case{"obstacle for an unknown camera",
+             kValid + std::string("obstacles:\n  - {region: B, type: 1, cameras: [top]}\n"),
              "obstacles[0].cameras[0]", "one of the scenario's cameras"},
-        Case{"region and steps", kValid + std::string("obstacles:\n  - {region: A, type: 1, steps: [1]}\n"),
+        Case{"region and steps",
+             kValid + std::string("obstacles:\n  - {region: A, type: 1, steps: [1]}\n"),
              "obstacles[0]", "either region"},
-        Case{"unknown region", kValid + std::string("obstacles:\n  - {region: C, type: 1}\n"), "obstacles[0].region",
-             "A (the middle"},
-        Case{"approach out of reach", replace(kValid, "approach_mm: [510, -240, 135]", "approach_mm: [800, 0, 135]"),
+        Case{"unknown region", kValid + std::string("obstacles:\n  - {region: C, type: 1}\n"),
+             "obstacles[0].region", "A (the middle"},
+        Case{"approach out of reach",
+             replace(kValid, "approach_mm: [510, -240, 135]", "approach_mm: [800, 0, 135]"),
              "trajectory.approach_mm", "reaches within its joint limits"},
         Case{"explicit trajectory outside the limits",
-             replace(kValid, "  steps: 5\n  start: {theta1_deg: 40, theta2_deg: -95, d3_mm: 40, theta4_deg: 55}\n  approach_mm: [510, -240, 135]\n",
-                     "  joints:\n    - {theta1_deg: 40, theta2_deg: -95, d3_mm: 40, theta4_deg: 55}\n"
-                     "    - {theta1_deg: 20, theta2_deg: -80, d3_mm: 80, theta4_deg: 60}\n"
-                     "    - {theta1_deg: 0, theta2_deg: -60, d3_mm: 120, theta4_deg: 400}\n"),
+             replace(
+                 kValid,
+                 "  steps: 5\n  start: {theta1_deg: 40, theta2_deg: -95, d3_mm: 40, theta4_deg: "
+                 "55}\n  approach_mm: [510, -240, 135]\n",
+                 "  joints:\n    - {theta1_deg: 40, theta2_deg: -95, d3_mm: 40, theta4_deg: 55}\n"
+                 "    - {theta1_deg: 20, theta2_deg: -80, d3_mm: 80, theta4_deg: 60}\n"
+                 "    - {theta1_deg: 0, theta2_deg: -60, d3_mm: 120, theta4_deg: 400}\n"),
              "trajectory.joints[2].theta4_deg", "limits [-360, 360]"},
-        Case{"malformed YAML", replace(kValid, "seed: 3", "seed: [3"), "bad.yaml", "not valid YAML"}),
+        Case{"malformed YAML", replace(kValid, "seed: 3", "seed: [3"), "bad.yaml",
+             "not valid YAML"}),
     [](const ::testing::TestParamInfo<Case>& param) {
       std::string name = param.param.what;
       for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
@@ -131,7 +161,8 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(ScenarioErrorsCli, MissingFile) {
   const ScratchDir dir("scenario");
-  const auto r = run_cli("render '" + (dir / "nope.yaml").string() + "' -o '" + (dir / "out").string() + "'");
+  const auto r =
+      run_cli("render '" + (dir / "nope.yaml").string() + "' -o '" + (dir / "out").string() + "'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("nope.yaml: no such file"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
@@ -140,7 +171,8 @@ TEST(ScenarioErrorsCli, MissingFile) {
 TEST(ScenarioErrorsCli, StepOutOfRange) {
   const ScratchDir dir("scenario");
   const fs::path file = dir.write("ok.yaml", kValid);
-  const auto r = run_cli("render '" + file.string() + "' --step 5 -o '" + (dir / "out").string() + "'");
+  const auto r =
+      run_cli("render '" + file.string() + "' --step 5 -o '" + (dir / "out").string() + "'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--step"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("0..4"), std::string::npos) << r.err;

@@ -9,7 +9,9 @@
 namespace sm7::app {
 namespace {
 
-Eigen::Vector2d px(const Json& j) { return {j[0].get<double>(), j[1].get<double>()}; }
+Eigen::Vector2d px(const Json& j) {
+  return {j[0].get<double>(), j[1].get<double>()};
+}
 
 TEST(TargetPixels, ObservedAndProjectedAgreeWithGroundTruth) {
   Scenario s = load_scenario(std::string(SM7_SOURCE_DIR) + "/scenes/paper/no_obstacle.yaml");

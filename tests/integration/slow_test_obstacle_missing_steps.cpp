@@ -13,14 +13,16 @@ namespace sm7::app {
 namespace {
 
 TEST(ObstacleMissingSteps, EqualTheConditionsSpecification) {
-  const Scenario base = load_scenario(std::string(SM7_SOURCE_DIR) + "/scenes/paper/no_obstacle.yaml");
+  const Scenario base =
+      load_scenario(std::string(SM7_SOURCE_DIR) + "/scenes/paper/no_obstacle.yaml");
   const auto conditions = paper_conditions(base);
   ASSERT_EQ(conditions.size(), 15u);  // none, A1..A11, B1..B3
   for (const PaperCondition& c : conditions) {
     SCOPED_TRACE(c.name);
     Cell cell(c.scenario);
     const Json trial = run_trial(cell, 0);
-    const std::vector<int> expected = c.region == '-' ? std::vector<int>{} : region_steps(c.region, c.type, 21);
+    const std::vector<int> expected =
+        c.region == '-' ? std::vector<int>{} : region_steps(c.region, c.type, 21);
     ASSERT_EQ(trial["cameras"].size(), 3u);
     for (const Json& camera : trial["cameras"]) {
       EXPECT_EQ(camera["missing_steps"].get<std::vector<int>>(), expected) << camera["name"];
@@ -28,7 +30,8 @@ TEST(ObstacleMissingSteps, EqualTheConditionsSpecification) {
     }
     // The ground truth agrees: at hidden steps the tag's centre is behind an obstacle for every camera.
     for (const Json& step : trial["steps"]) {
-      const bool hidden = std::find(expected.begin(), expected.end(), step["step"].get<int>()) != expected.end();
+      const bool hidden =
+          std::find(expected.begin(), expected.end(), step["step"].get<int>()) != expected.end();
       for (const Json& cam : step["cameras"]) EXPECT_EQ(cam["truth_visible"].get<bool>(), !hidden);
     }
     EXPECT_EQ(trial["status"], "placed");
@@ -45,7 +48,8 @@ TEST(ObstacleMissingSteps, AnObstacleForOneCameraHidesTheTagFromThatCameraOnly) 
   Cell cell(s);
   const Json trial = run_trial(cell, 0);
   for (const Json& camera : trial["cameras"]) {
-    const auto expected = camera["name"] == "cam_centre" ? std::vector<int>{4, 5, 6} : std::vector<int>{};
+    const auto expected =
+        camera["name"] == "cam_centre" ? std::vector<int>{4, 5, 6} : std::vector<int>{};
     EXPECT_EQ(camera["missing_steps"].get<std::vector<int>>(), expected) << camera["name"];
   }
 }

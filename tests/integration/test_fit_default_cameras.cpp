@@ -18,7 +18,8 @@ namespace sm7 {
 namespace {
 
 TEST(FitDefaultCameras, ConvergesOnThePapersTrajectoryAndMatchesTheCli) {
-  const app::Scenario s = app::load_scenario(std::string(SM7_SOURCE_DIR) + "/scenes/paper/no_obstacle.yaml");
+  const app::Scenario s =
+      app::load_scenario(std::string(SM7_SOURCE_DIR) + "/scenes/paper/no_obstacle.yaml");
   sim::World world(app::scene_spec_for(s));
   for (int c = 0; c < world.camera_count(); ++c) {
     const sim::CameraGeometry g = sim::camera_geometry(world, c);
@@ -32,8 +33,8 @@ TEST(FitDefaultCameras, ConvergesOnThePapersTrajectoryAndMatchesTheCli) {
     // The orthographic model cannot follow perspective exactly: what is left is the model's error,
     // reported here (paper: 0.001-1.134 px with real cameras). Bound: a few pixels would mean a
     // wrong fit, since the tag moves ~180 px and the depth varies by ~10 % along the trajectory.
-    std::cout << g.name << ": fit rms (8) on exact perspective projections " << fit.rms_px << " px in "
-              << fit.iterations << " iterations\n";
+    std::cout << g.name << ": fit rms (8) on exact perspective projections " << fit.rms_px
+              << " px in " << fit.iterations << " iterations\n";
     EXPECT_LT(fit.rms_px, 2.0);
 
     // The same samples through the CLI, written with round-trip precision.
@@ -43,8 +44,8 @@ TEST(FitDefaultCameras, ConvergesOnThePapersTrajectoryAndMatchesTheCli) {
       out.precision(17);
       out << "Fx_mm,Fy_mm,Fz_mm,Xc_px,Yc_px\n";
       for (const auto& smp : samples) {
-        out << smp.F_mm.x() << ',' << smp.F_mm.y() << ',' << smp.F_mm.z() << ',' << smp.pixel_px.x() << ','
-            << smp.pixel_px.y() << '\n';
+        out << smp.F_mm.x() << ',' << smp.F_mm.y() << ',' << smp.F_mm.z() << ',' << smp.pixel_px.x()
+            << ',' << smp.pixel_px.y() << '\n';
       }
     }
     const std::string command = std::string("'") + SM7_CLI + "' fit-camera --samples '" + csv + "'";

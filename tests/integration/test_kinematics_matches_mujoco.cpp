@@ -76,7 +76,8 @@ TEST(KinematicsMatchesMujoco, ModelLoadsWithoutWarnings) {
   sim::World world(minimal_scene());
   mj_step(world.model(), world.data());
   EXPECT_TRUE(sim::take_mujoco_warnings().empty());
-  for (int w = 0; w < mjNWARNING; ++w) EXPECT_EQ(world.data()->warning[w].number, 0) << "warning " << w;
+  for (int w = 0; w < mjNWARNING; ++w)
+    EXPECT_EQ(world.data()->warning[w].number, 0) << "warning " << w;
 }
 
 TEST(KinematicsMatchesMujoco, NothingInTheCellMakesContact) {

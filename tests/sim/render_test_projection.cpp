@@ -20,7 +20,9 @@ using testing::NoMujocoWarnings;
 constexpr double kMarkerRadiusMm = 8.0;
 
 // A camera looking away from the robot at bare floor, so every marker stands on a uniform background.
-CameraSpec floor_camera() { return {"probe", {-1000.0, 0.0, 1000.0}, {-2500.0, 300.0, 0.0}, 30.0, 640, 480}; }
+CameraSpec floor_camera() {
+  return {"probe", {-1000.0, 0.0, 1000.0}, {-2500.0, 300.0, 0.0}, 30.0, 640, 480};
+}
 
 // World point seen at pixel (u, v) at depth z_mm along the optical axis.
 Eigen::Vector3d back_project(const CameraGeometry& g, double u, double v, double z_mm) {
@@ -29,14 +31,16 @@ Eigen::Vector3d back_project(const CameraGeometry& g, double u, double v, double
 }
 
 // Centroid of the pixels brighter than the midpoint between the window's darkest and brightest.
-Eigen::Vector2d bright_centroid(const vision::GrayImage& img, const Eigen::Vector2d& around, int half) {
+Eigen::Vector2d bright_centroid(const vision::GrayImage& img, const Eigen::Vector2d& around,
+                                int half) {
   const int x0 = std::max(0, static_cast<int>(around.x()) - half);
   const int y0 = std::max(0, static_cast<int>(around.y()) - half);
   const int x1 = std::min(img.width - 1, static_cast<int>(around.x()) + half);
   const int y1 = std::min(img.height - 1, static_cast<int>(around.y()) + half);
   int lo = 255, hi = 0;
   for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) lo = std::min<int>(lo, img.at(x, y)), hi = std::max<int>(hi, img.at(x, y));
+    for (int x = x0; x <= x1; ++x)
+      lo = std::min<int>(lo, img.at(x, y)), hi = std::max<int>(hi, img.at(x, y));
   const int threshold = (lo + hi) / 2;
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   int n = 0;
@@ -60,7 +64,8 @@ TEST_F(Projection, RenderedMarkerCentroidsMatchGroundTruthProjection) {
   }();
   std::vector<Eigen::Vector3d> points;
   for (double u : {40.3, 180.0, 319.5, 461.7, 600.2})
-    for (double v : {40.8, 170.1, 310.4, 440.6}) points.push_back(back_project(g, u, v, 700.0 + 0.6 * u));
+    for (double v : {40.8, 170.1, 310.4, 440.6})
+      points.push_back(back_project(g, u, v, 700.0 + 0.6 * u));
   for (std::size_t i = 0; i < points.size(); ++i) {
     ObstacleSpec m;
     m.name = "marker" + std::to_string(i);
@@ -71,7 +76,8 @@ TEST_F(Projection, RenderedMarkerCentroidsMatchGroundTruthProjection) {
     spec.obstacles.push_back(m);
   }
   World world(spec);
-  for (std::size_t i = 0; i < points.size(); ++i) world.place_mocap("marker" + std::to_string(i), points[i]);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    world.place_mocap("marker" + std::to_string(i), points[i]);
   world.forward();
   const CameraGeometry truth = camera_geometry(world, 0);
   Renderer renderer(world);
@@ -85,7 +91,8 @@ TEST_F(Projection, RenderedMarkerCentroidsMatchGroundTruthProjection) {
     // 0.25 px: the bound. Expected error: a disk of ~7 px radius sampled at pixel centres
     // has a centroid error of a few hundredths of a pixel; the perspective shift of a sphere's
     // outline centroid is ~1e-5 px here.
-    EXPECT_LE((rendered - expected).norm(), 0.25) << "marker at " << p.transpose() << " px " << expected.transpose();
+    EXPECT_LE((rendered - expected).norm(), 0.25)
+        << "marker at " << p.transpose() << " px " << expected.transpose();
     worst = std::max(worst, (rendered - expected).norm());
     bias += (rendered - expected) / static_cast<double>(points.size());
   }

@@ -46,7 +46,8 @@ TEST_F(TagVisibility, TagSeenUntilAnObstacleComesBetween) {
     ASSERT_TRUE(g.in_image(px));
     EXPECT_TRUE(point_visible(world, c, tag.centre_mm, tag.body));
     EXPECT_EQ(geom_at(renderer.render_geom_ids(c), g, px), tool_tag) << g.name;
-    for (const auto& corner : tag.corners_mm) EXPECT_TRUE(point_visible(world, c, corner, tag.body));
+    for (const auto& corner : tag.corners_mm)
+      EXPECT_TRUE(point_visible(world, c, corner, tag.body));
   }
 
   // A screen 400 mm in front of the tag, square to camera 0's line of sight.

@@ -32,7 +32,8 @@ TEST_F(RobotServo, ReachesAndHoldsCommandedJointSets) {
     const MoveResult move = robot.move_to(command);
     ASSERT_TRUE(move.settled) << "trial " << trial << " residual " << move.residual.transpose();
     // Settling means within the stated tolerance of the command (see ServoOptions).
-    for (int i : {0, 1, 3}) EXPECT_LE(std::abs(move.residual[i]), o.position_tol_rad) << "joint " << i;
+    for (int i : {0, 1, 3})
+      EXPECT_LE(std::abs(move.residual[i]), o.position_tol_rad) << "joint " << i;
     EXPECT_LE(std::abs(move.residual[2]), o.position_tol_mm);
     // Encoders read the settled joints to within half a count.
     const double half_count = M_PI / o.encoder_counts_per_rev;
@@ -57,7 +58,8 @@ TEST_F(RobotServo, GravityDroopIsRemovedByIntegralAction) {
   World world(testing::two_camera_scene());
   SimRobot robot(world, proportional_only);
   const MoveResult move = robot.move_to({0.3, -0.8, 100.0, 0.5});
-  EXPECT_NEAR(move.residual[2], 1.9 * 9.81 / 40000.0 * 1000.0, 0.02);  // mm; 0.02: armature, damping
+  EXPECT_NEAR(move.residual[2], 1.9 * 9.81 / 40000.0 * 1000.0,
+              0.02);  // mm; 0.02: armature, damping
 
   World world2(testing::two_camera_scene());
   SimRobot robot2(world2);
