@@ -102,6 +102,16 @@ void SimRig::park_obstacles() {
   for (const auto& o : world_.spec().obstacles) world_.park_mocap(o.name);
 }
 
+// Where camera sees the tag's centre, and whether a ray cast reaches it (nothing detected yet).
+Exposure SimRig::ground_truth(int camera, const sim::TagPose& tag) const {
+  const sim::CameraGeometry g = sim::camera_geometry(world_, camera);
+  Exposure e;
+  e.truth_px = g.project(tag.centre_mm);
+  e.centre_visible = e.truth_px && g.in_image(*e.truth_px) &&
+                     sim::point_visible(world_, camera, tag.centre_mm, tag.body);
+  return e;
+}
+
 std::vector<controller::Observation> SimRig::observe_tool(int step) {
   const ScopedTimer timer(field(times_, &StageTimes::observe_s));
   world_.forward();
@@ -111,11 +121,7 @@ std::vector<controller::Observation> SimRig::observe_tool(int step) {
   std::vector<controller::Observation> observations;
   std::vector<Exposure> record;
   for (int c = 0; c < camera_count(); ++c) {
-    const sim::CameraGeometry g = sim::camera_geometry(world_, c);
-    Exposure e;
-    e.truth_px = g.project(tag.centre_mm);
-    e.centre_visible = e.truth_px && g.in_image(*e.truth_px) &&
-                       sim::point_visible(world_, c, tag.centre_mm, tag.body);
+    Exposure e = ground_truth(c, tag);
     // The tag where the track predicts it, else anywhere in the image: a prediction only saves time.
     const vision::GrayImage image = expose(c, SeedStream::kToolImage, step);
     const std::optional<vision::Roi> roi = predicted_roi(c);
@@ -143,11 +149,7 @@ std::vector<controller::Observation> SimRig::observe_target() {
   std::normal_distribution<double> noise(0.0, scenario_.target_projection_noise_px);
   const sim::TagPose marker = sim::tag_pose(world_, sim::kTargetTagGeom);
   for (int c = 0; c < camera_count(); ++c) {
-    const sim::CameraGeometry g = sim::camera_geometry(world_, c);
-    Exposure e;
-    e.truth_px = g.project(marker.centre_mm);
-    e.centre_visible = e.truth_px && g.in_image(*e.truth_px) &&
-                       sim::point_visible(world_, c, marker.centre_mm, marker.body);
+    Exposure e = ground_truth(c, marker);
     if (scenario_.target_pixels == TargetPixels::kObserved) {
       e.detected_px = detect(expose(c, SeedStream::kTargetImage, 0), kTargetTagId);
     } else if (e.truth_px) {

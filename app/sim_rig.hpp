@@ -17,6 +17,7 @@
 #include "controller/interfaces.hpp"
 #include "sim/renderer.hpp"
 #include "sim/robot.hpp"
+#include "sim/tag_geometry.hpp"
 #include "sim/world.hpp"
 #include "vision/sensor_model.hpp"
 #include "vision/tag_detector.hpp"
@@ -72,6 +73,7 @@ class SimRig : public controller::CameraRig {
 
  private:
   vision::GrayImage expose(int camera, SeedStream stream, int step);
+  Exposure ground_truth(int camera, const sim::TagPose& tag) const;
   std::optional<Eigen::Vector2d> detect(const vision::GrayImage& image, int id,
                                         const std::optional<vision::Roi>& roi = {});
   // Where to look for the tool tag in camera's next image: around the constant-velocity prediction
