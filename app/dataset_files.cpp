@@ -57,6 +57,17 @@ std::string tmp_sample_name(int index) {
          std::to_string(::getpid());
 }
 
+// A fresh, empty temporary folder for sample `index` inside dir's samples folder.
+fs::path fresh_tmp_sample_dir(const fs::path& dir, int index) {
+  const fs::path samples = dir / kSamplesDir;
+  make_dirs(samples);
+  const fs::path tmp = samples / tmp_sample_name(index);
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  make_dirs(tmp);
+  return tmp;
+}
+
 }  // namespace
 
 std::string sample_dir_name(int index) {
@@ -84,12 +95,7 @@ std::string read_bytes(const fs::path& path) {
 }
 
 void write_sample(const fs::path& dir, int index, const std::vector<NamedFile>& files) {
-  const fs::path samples = dir / kSamplesDir;
-  make_dirs(samples);
-  const fs::path tmp = samples / tmp_sample_name(index);
-  std::error_code ec;
-  fs::remove_all(tmp, ec);
-  make_dirs(tmp);
+  const fs::path tmp = fresh_tmp_sample_dir(dir, index);
   Json manifest;
   manifest["index"] = index;
   manifest["files"] = Json::array();
@@ -101,6 +107,7 @@ void write_sample(const fs::path& dir, int index, const std::vector<NamedFile>& 
     }
     write_whole(tmp / kManifestFile, manifest.dump(1) + "\n");  // last: the sample is complete
   } catch (const UserError& e) {
+    std::error_code ec;
     fs::remove_all(tmp, ec);
     // Name the sample's folder, not the temporary one.
     std::string message = e.what();
@@ -170,12 +177,7 @@ Json read_sample_labels(const fs::path& dir, int index) {
 }
 
 void copy_sample(const fs::path& from, const fs::path& to, int index) {
-  const fs::path samples = to / kSamplesDir;
-  make_dirs(samples);
-  const fs::path tmp = samples / tmp_sample_name(index);
-  std::error_code ec;
-  fs::remove_all(tmp, ec);
-  make_dirs(tmp);
+  const fs::path tmp = fresh_tmp_sample_dir(to, index);
   const fs::path src = from / sample_dir_name(index);
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(src)) names.push_back(e.path().filename().string());
@@ -186,6 +188,7 @@ void copy_sample(const fs::path& from, const fs::path& to, int index) {
   try {
     for (const auto& n : names) write_whole(tmp / n, read_bytes(src / n));
   } catch (...) {
+    std::error_code ec;
     fs::remove_all(tmp, ec);
     throw;
   }
