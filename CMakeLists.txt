@@ -54,18 +54,20 @@ set_target_properties(apriltag::apriltag PROPERTIES
 # Where the robot model lives; the binary can be pointed elsewhere with SM7_MODELS_DIR.
 set(SM7_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
 
+# The folders are the architecture (docs/architecture.md): one library each, declared in the order
+# of the arrows between them, which the build enforces (cmake/Sm7Layering.cmake).
+include(cmake/Sm7Layering.cmake)
+add_subdirectory(core)
 add_subdirectory(vision)
 add_subdirectory(controller)
 add_subdirectory(sim)
 add_subdirectory(app)
+add_subdirectory(bench)
+add_subdirectory(app/cli)
 
 if(SM7_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
-endif()
-if(SM7_BUILD_BENCH)
-  find_package(benchmark REQUIRED)
-  add_subdirectory(bench)
 endif()

@@ -1,13 +1,7 @@
-# app/: everything a user touches: scenario files, commands, outputs, exit codes.
-file(GLOB SM7_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM SM7_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-add_library(sm7_app STATIC ${SM7_APP_SOURCES})
-target_include_directories(sm7_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sm7_app PUBLIC sm7_sim sm7_controller sm7_vision yaml-cpp nlohmann_json::nlohmann_json
-                                     CLI11::CLI11 opencv_imgcodecs)
-target_compile_definitions(sm7_app PUBLIC SM7_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-
-add_executable(sm7sim main.cpp)
-target_link_libraries(sm7sim PRIVATE sm7_app)
-# The CLI is left at build/sm7sim.
-set_target_properties(sm7sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# app/: everything a user touches, one folder and one library per job (docs/architecture.md).
+add_subdirectory(infra)     # errors, process pool, progress, staged output, JSON and PNG helpers
+add_subdirectory(scenario)  # scenario and dataset-spec files, the paper's conditions
+add_subdirectory(rig)       # the controller's interfaces implemented on the simulator; trials
+add_subdirectory(report)    # result files and figures of run and paper
+add_subdirectory(dataset)   # labelled occlusion datasets
+# cli/ (the sm7sim program) is added from the top level after bench/, whose gate it runs.

@@ -1,5 +1,7 @@
 #include "controller/sm7_kinematics.hpp"
 
+#include "core/units.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -7,7 +9,6 @@
 namespace sm7::controller {
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
 }  // namespace
 
 bool JointLimits::contains(const JointSet& q, double slack) const {
@@ -19,14 +20,14 @@ bool JointLimits::contains(const JointSet& q, double slack) const {
 
 JointLimits sm7_joint_limits() {
   JointLimits l{};
-  l.theta1_min_rad = -110.0 * kDeg;
-  l.theta1_max_rad = 110.0 * kDeg;
-  l.theta2_min_rad = -145.0 * kDeg;
-  l.theta2_max_rad = 145.0 * kDeg;
+  l.theta1_min_rad = -110.0 * kRadPerDeg;
+  l.theta1_max_rad = 110.0 * kRadPerDeg;
+  l.theta2_min_rad = -145.0 * kRadPerDeg;
+  l.theta2_max_rad = 145.0 * kRadPerDeg;
   l.d3_min_mm = 0.0;
   l.d3_max_mm = 200.0;
-  l.theta4_min_rad = -360.0 * kDeg;
-  l.theta4_max_rad = 360.0 * kDeg;
+  l.theta4_min_rad = -360.0 * kRadPerDeg;
+  l.theta4_max_rad = 360.0 * kRadPerDeg;
   return l;
 }
 

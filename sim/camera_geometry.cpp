@@ -1,5 +1,7 @@
 #include "sim/camera_geometry.hpp"
 
+#include "core/units.hpp"
+
 #include <cmath>
 
 #include "sim/units.hpp"
@@ -31,7 +33,7 @@ CameraGeometry camera_geometry(const World& world, int camera) {
   g.width_px = spec.width_px;
   g.height_px = spec.height_px;
   // MuJoCo's perspective frustum spans fovy vertically with square pixels.
-  const double fovy_rad = m->cam_fovy[camera] * M_PI / 180.0;
+  const double fovy_rad = deg_times_pi_over_180(m->cam_fovy[camera]);
   g.fy_px = 0.5 * g.height_px / std::tan(0.5 * fovy_rad);
   g.fx_px = g.fy_px;
   g.cx_px = 0.5 * (g.width_px - 1);

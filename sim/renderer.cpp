@@ -60,10 +60,10 @@ void Renderer::draw(int camera, int width, int height, bool offscreen) {
   mjr_finish();
 }
 
-vision::GrayImage Renderer::render(int camera, RenderPath path) {
+sm7::GrayImage Renderer::render(int camera, RenderPath path) {
   const int width = camera_width(world_, camera);
   const int height = camera_height(world_, camera);
-  vision::GrayImage image(width, height);
+  sm7::GrayImage image(width, height);
   if (path == RenderPath::kDirect) {
     draw(camera, width, height, false);
     const std::uint8_t* rgba = gl_->rgba();

@@ -13,7 +13,7 @@
 
 #include "sim/gl_context.hpp"
 #include "sim/world.hpp"
-#include "vision/image.hpp"
+#include "core/gray_image.hpp"
 
 namespace sm7::sim {
 
@@ -27,7 +27,7 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // The world's current state (call World::forward() after moving things by hand) seen by camera.
-  vision::GrayImage render(int camera, RenderPath path = RenderPath::kDirect);
+  sm7::GrayImage render(int camera, RenderPath path = RenderPath::kDirect);
 
   // Segmentation: per pixel the geom id drawn there (−1 for background), row 0 at the top.
   std::vector<int> render_geom_ids(int camera);

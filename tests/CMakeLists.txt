@@ -1,17 +1,36 @@
 # Tests mirror the source tree: tests/<folder>/ tests <folder>/ and links only that folder's library
-# (tests/integration/ links everything). Every file is its own test executable, and its name gives
-# its ctest label:
+# (tests/integration/ links the simulator adapter and everything below it). Every file is its own
+# test executable, and its name gives its ctest label:
 #   test_*.cpp         label `unit`    renders nothing, milliseconds to seconds
 #   render_test_*.cpp  label `render`  renders through OSMesa
 #   slow_test_*.cpp    label `slow`    long end-to-end runs
-# So adding a test is adding a file; nobody edits this list.
+# So adding a test is adding a file; nobody edits this list. support_*.cpp beside the tests are
+# compiled into each test of their folder; tests/support/ (running the real sm7sim, scratch
+# folders) into every test.
+set(SM7_TEST_FOLDERS core vision controller sim app/infra app/scenario app/rig app/report app/dataset
+                     app/cli bench integration)
+set(SM7_TEST_LIBS_core sm7_core)
 set(SM7_TEST_LIBS_vision sm7_vision)
 set(SM7_TEST_LIBS_controller sm7_controller)
 set(SM7_TEST_LIBS_sim sm7_sim)
-set(SM7_TEST_LIBS_app sm7_app)
-set(SM7_TEST_LIBS_integration sm7_app)
+set(SM7_TEST_LIBS_app/infra sm7_infra)
+set(SM7_TEST_LIBS_app/scenario sm7_scenario)
+set(SM7_TEST_LIBS_app/rig sm7_rig)
+set(SM7_TEST_LIBS_app/report sm7_report)
+set(SM7_TEST_LIBS_app/dataset sm7_dataset)
+set(SM7_TEST_LIBS_app/cli sm7_cli)
+set(SM7_TEST_LIBS_bench sm7_bench_suite)
+set(SM7_TEST_LIBS_integration sm7_rig)
 
-foreach(folder vision controller sim app integration)
+add_library(sm7_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/support_cli.cpp)
+target_include_directories(sm7_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(sm7_test_support PUBLIC SM7_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   SM7_CLI="${PROJECT_BINARY_DIR}/sm7sim")
+
+foreach(folder ${SM7_TEST_FOLDERS})
+  string(REPLACE "/" "_" folder_id ${folder})
+  # A test may include only from the folders its library may (and its neighbours in tests/).
+  sm7_check_layering(tests_${folder_id} FOLDERS tests/${folder} DEPENDS ${SM7_TEST_LIBS_${folder}})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*test_*.cpp)
   file(GLOB helpers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/support_*.cpp)
   foreach(source ${sources})
@@ -25,16 +44,15 @@ foreach(folder vision controller sim app integration)
     else()
       continue()
     endif()
-    set(target ${folder}_${stem})
+    set(target ${folder_id}_${stem})
     add_executable(${target} ${source} ${helpers})
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(${target} PRIVATE ${SM7_TEST_LIBS_${folder}} GTest::gtest GTest::gtest_main)
-    target_compile_definitions(${target} PRIVATE SM7_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                 SM7_CLI="${PROJECT_BINARY_DIR}/sm7sim")
-    if(folder STREQUAL "app" OR folder STREQUAL "integration")
-      add_dependencies(${target} sm7sim)
-    endif()
-    gtest_discover_tests(${target} TEST_PREFIX "${folder}." PROPERTIES LABELS ${label}
+    target_link_libraries(${target} PRIVATE ${SM7_TEST_LIBS_${folder}} sm7_test_support
+                                            GTest::gtest GTest::gtest_main)
+    # Tests that run the real program need it built first; every test, its folder's include check.
+    add_dependencies(${target} sm7sim tests_${folder_id}_layering)
+    string(REPLACE "/" "." prefix ${folder})
+    gtest_discover_tests(${target} TEST_PREFIX "${prefix}." PROPERTIES LABELS ${label}
                          DISCOVERY_TIMEOUT 60)
   endforeach()
 endforeach()

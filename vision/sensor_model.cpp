@@ -11,6 +11,9 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/random.hpp"
+#include "core/seeds.hpp"
+
 namespace sm7::vision {
 namespace {
 
@@ -18,45 +21,6 @@ namespace {
   std::ostringstream msg;
   msg << "SensorModelParams." << name << " = " << value << ": expected " << expected;
   throw std::invalid_argument(msg.str());
-}
-
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-// Inverse normal CDF: Acklam's rational approximation (|rel err| < 1.2e-9) and one Halley step.
-double inverse_normal_cdf(double p) {
-  static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02,
-                                 -2.759285104469687e+02, 1.383577518672690e+02,
-                                 -3.066479806614716e+01, 2.506628277459239e+00};
-  static constexpr double b[] = {-5.447609879822406e+01, 1.615858368580409e+02,
-                                 -1.556989798598866e+02, 6.680131188771972e+01,
-                                 -1.328068155288572e+01};
-  static constexpr double c[] = {-7.784894002430293e-03, -3.223964580411365e-01,
-                                 -2.400758277161838e+00, -2.549732539343734e+00,
-                                 4.374664141464968e+00,  2.938163982698783e+00};
-  static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01,
-                                 2.445134137142996e+00, 3.754408661907416e+00};
-  double x;
-  if (p < 0.02425) {
-    const double q = std::sqrt(-2 * std::log(p));
-    x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
-  } else if (p <= 1 - 0.02425) {
-    const double q = p - 0.5, r = q * q;
-    x = (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
-        (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
-  } else {
-    const double q = std::sqrt(-2 * std::log(1 - p));
-    x = -(((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
-  }
-  const double e = 0.5 * std::erfc(-x / std::sqrt(2.0)) - p;
-  const double u = e * std::sqrt(2 * 3.14159265358979323846) * std::exp(x * x / 2);
-  return x - u / (1 + x * u / 2);
 }
 
 // A fast standard normal: 16 random bits index the normal's quantiles at (k + 0.5) / 2^16, scaled
@@ -92,7 +56,7 @@ struct NoiseStream {
 
   float z(std::size_t k) {
     if ((k & 3u) == 0)
-      bits = splitmix64(key ^ (static_cast<std::uint64_t>(k) >> 2) * 0xd1b54a32d192ed03ULL);
+      bits = mix64(key ^ (static_cast<std::uint64_t>(k) >> 2) * 0xd1b54a32d192ed03ULL);
     const float v = table[bits & 0xffffu];
     bits >>= kNormalBits;
     return v;
@@ -133,7 +97,7 @@ void SensorModel::apply_in_place(GrayImage& image, std::uint64_t seed) const {
     throw std::invalid_argument(msg.str());
   }
   if (image.empty()) return;
-  NoiseStream noise{splitmix64(seed)};
+  NoiseStream noise{mix64(seed)};
   const std::size_t n = image.pixels.size();
   std::uint8_t* px = image.pixels.data();
 

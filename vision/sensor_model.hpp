@@ -16,7 +16,7 @@
 // DN rms at mid-grey and ~1.8 DN at white. No blur by default (the renderer's focus is ideal).
 #include <cstdint>
 
-#include "vision/image.hpp"
+#include "core/gray_image.hpp"
 
 namespace sm7::vision {
 

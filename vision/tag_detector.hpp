@@ -14,7 +14,7 @@
 
 #include <Eigen/Core>
 
-#include "vision/image.hpp"
+#include "core/gray_image.hpp"
 
 namespace sm7::vision {
 

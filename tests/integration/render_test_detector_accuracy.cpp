@@ -27,8 +27,8 @@
 #include <string>
 #include <vector>
 
-#include "app/scenario.hpp"
-#include "app/sim_setup.hpp"
+#include "app/scenario/scenario.hpp"
+#include "app/rig/sim_setup.hpp"
 #include "controller/sm7_kinematics.hpp"
 #include "sim/camera_geometry.hpp"
 #include "sim/renderer.hpp"
@@ -212,7 +212,7 @@ Measurement measure() {
       const Eigen::Vector2d centre_px = *geometry[c].project(tag.centre_mm);
       std::array<Eigen::Vector2d, 4> corners_px;
       for (int k = 0; k < 4; ++k) corners_px[k] = *geometry[c].project(tag.corners_mm[k]);
-      const vision::GrayImage image = renderer.render(c);
+      const sm7::GrayImage image = renderer.render(c);
       accumulate(m.clean[c], detector.detect(image), centre_px, corners_px);
       const std::uint64_t noise_seed = scenario.seed + 1000 * i + static_cast<std::uint64_t>(c);
       accumulate(m.noisy[c], detector.detect(sensor.apply(image, noise_seed)), centre_px,

@@ -31,7 +31,7 @@ Eigen::Vector3d back_project(const CameraGeometry& g, double u, double v, double
 }
 
 // Centroid of the pixels brighter than the midpoint between the window's darkest and brightest.
-Eigen::Vector2d bright_centroid(const vision::GrayImage& img, const Eigen::Vector2d& around,
+Eigen::Vector2d bright_centroid(const sm7::GrayImage& img, const Eigen::Vector2d& around,
                                 int half) {
   const int x0 = std::max(0, static_cast<int>(around.x()) - half);
   const int y0 = std::max(0, static_cast<int>(around.y()) - half);
@@ -81,7 +81,7 @@ TEST_F(Projection, RenderedMarkerCentroidsMatchGroundTruthProjection) {
   world.forward();
   const CameraGeometry truth = camera_geometry(world, 0);
   Renderer renderer(world);
-  const vision::GrayImage image = renderer.render(0);
+  const sm7::GrayImage image = renderer.render(0);
 
   double worst = 0.0;
   Eigen::Vector2d bias = Eigen::Vector2d::Zero();
@@ -124,12 +124,12 @@ TEST_F(Projection, RenderingIsDeterministic) {
   robot.move_to({0.2, -0.9, 80.0, 0.7});
   world.forward();
   Renderer a(world);
-  const vision::GrayImage first = a.render(0);
-  const vision::GrayImage again = a.render(0);
+  const sm7::GrayImage first = a.render(0);
+  const sm7::GrayImage again = a.render(0);
   a.render(1);  // another camera in between changes nothing
-  const vision::GrayImage third = a.render(0);
+  const sm7::GrayImage third = a.render(0);
   Renderer b(world);  // a second context in the same process
-  const vision::GrayImage fourth = b.render(0);
+  const sm7::GrayImage fourth = b.render(0);
   EXPECT_EQ(first.pixels, again.pixels);
   EXPECT_EQ(first.pixels, third.pixels);
   EXPECT_EQ(first.pixels, fourth.pixels);

@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include "vision/image.hpp"
+#include "core/gray_image.hpp"
 
 namespace sm7::vision::test_support {
 

@@ -1,0 +1,10 @@
+# app/cli/: the sm7sim program: main, the CLI11 registration (one file per command family) and the
+# commands that are not a folder's own (run, paper, render, export-scene, fit-camera). Built as a
+# library (for the tests) and the program from main.cpp.
+sm7_add_library(sm7_cli FOLDER app/cli EXCLUDE main.cpp
+                DEPENDS sm7_bench_suite sm7_dataset sm7_report sm7_rig sm7_scenario sm7_infra
+                LIBS CLI11::CLI11)
+add_executable(sm7sim main.cpp)
+target_link_libraries(sm7sim PRIVATE sm7_cli)
+# The CLI is left at build/sm7sim.
+set_target_properties(sm7sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

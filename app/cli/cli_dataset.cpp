@@ -1,0 +1,53 @@
+// `dataset` and `dataset-merge`.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/cli/cli.hpp"
+#include "app/dataset/command.hpp"
+
+namespace sm7::app {
+namespace {
+
+struct DatasetArgs {
+  std::string spec, out_dir, shard;
+  DatasetOptions options;
+  std::vector<std::string> inputs;
+};
+
+}  // namespace
+
+void add_dataset_commands(CLI::App& cli, Action& action) {
+  auto a = std::make_shared<DatasetArgs>();
+  auto* ds = cli.add_subcommand(
+      "dataset",
+      "Labelled images with ground-truth tag visibility, drawn from a dataset spec "
+      "(scenes/README.md); resumes an interrupted run");
+  ds->add_option("spec", a->spec, "Dataset spec YAML file")->required();
+  ds->add_option("-o,--out", a->out_dir, "Output folder")->required();
+  ds->add_option("--shard", a->shard,
+                 "K/N: make shard K of N (the samples K, K+N, ...); merge with dataset-merge");
+  ds->add_option("--jobs", a->options.jobs, "Worker processes on this machine")
+      ->default_val(1)
+      ->check(CLI::Range(1, 256));
+  ds->add_flag("--force", a->options.force,
+               "Write into a folder that holds something else (its dataset files are replaced)");
+  ds->callback([a, &action] {
+    action = [a] {
+      if (!a->shard.empty()) parse_shard(a->shard, a->options);
+      return run_dataset(a->spec, a->out_dir, a->options);
+    };
+  });
+
+  auto m = std::make_shared<DatasetArgs>();
+  auto* merge = cli.add_subcommand(
+      "dataset-merge", "Merge dataset shards into one dataset (identical to one unsharded run)");
+  merge->add_option("dirs", m->inputs, "Shard folders")->required();
+  merge->add_option("-o,--out", m->out_dir, "Output folder")->required();
+  merge->add_flag("--force", m->options.force, "Write into a folder that holds something else");
+  merge->callback([m, &action] {
+    action = [m] { return run_dataset_merge(m->inputs, m->out_dir, m->options.force); };
+  });
+}
+
+}  // namespace sm7::app

@@ -1,0 +1,60 @@
+// `run` and `paper`.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "app/cli/cli.hpp"
+#include "app/cli/cmd_run.hpp"
+#include "app/scenario/paper_conditions.hpp"
+
+namespace sm7::app {
+namespace {
+
+struct RunArgs {
+  std::string scenario, out_dir;
+  RunOptions options;
+  std::uint64_t seed = 0;
+};
+
+// The options run and paper share; each applies its own default number of trials.
+CLI::App* add_run_like(CLI::App& cli, const std::string& name, const std::string& help,
+                       int default_trials, const std::shared_ptr<RunArgs>& a) {
+  auto* sub = cli.add_subcommand(name, help);
+  sub->add_option("-o,--out", a->out_dir, "Output folder")->required();
+  sub->add_option("--trials", a->options.trials,
+                  "Noise trials (per condition), default " + std::to_string(default_trials))
+      ->check(CLI::Range(1, 100000));
+  sub->add_option("--jobs", a->options.jobs, "Worker processes on this machine")
+      ->default_val(1)
+      ->check(CLI::Range(1, 256));
+  sub->add_option("--seed", a->seed, "Override the scenario's seed");
+  sub->preparse_callback([a, default_trials](std::size_t) { a->options.trials = default_trials; });
+  return sub;
+}
+
+}  // namespace
+
+void add_run_commands(CLI::App& cli, Action& action) {
+  auto r = std::make_shared<RunArgs>();
+  auto* run =
+      add_run_like(cli, "run", "Run the vision control loop on a scenario (N noise trials)", 1, r);
+  run->add_option("scenario", r->scenario, "Scenario YAML file")->required();
+  run->callback([r, run, &action] {
+    if (run->count("--seed")) r->options.seed = r->seed;
+    action = [r] { return run_run(r->scenario, r->out_dir, r->options); };
+  });
+
+  auto p = std::make_shared<RunArgs>();
+  auto* paper = add_run_like(
+      cli, "paper", "The paper's experiments: no obstacle, region A types 1-11, region B 1-3", 10,
+      p);
+  paper->add_option("--scenario", p->scenario,
+                    "Base scenario (default scenes/paper/no_obstacle.yaml)");
+  paper->callback([p, paper, &action] {
+    if (paper->count("--seed")) p->options.seed = p->seed;
+    if (p->scenario.empty()) p->scenario = default_paper_scenario();
+    action = [p] { return run_paper(p->scenario, p->out_dir, p->options); };
+  });
+}
+
+}  // namespace sm7::app

@@ -1,0 +1,106 @@
+#include "app/cli/cmd_render.hpp"
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "app/infra/errors.hpp"
+#include "app/infra/json_util.hpp"
+#include "core/gray_image.hpp"
+#include "app/scenario/joint_fields.hpp"
+#include "app/infra/png.hpp"
+#include "app/scenario/scenario.hpp"
+#include "app/rig/sim_setup.hpp"
+#include "app/infra/staged_output.hpp"
+#include "controller/sm7_kinematics.hpp"
+#include "sim/camera_geometry.hpp"
+#include "sim/renderer.hpp"
+#include "sim/robot.hpp"
+#include "sim/tag_geometry.hpp"
+#include "sim/visibility.hpp"
+#include "sim/world.hpp"
+
+namespace sm7::app {
+namespace {
+
+nlohmann::ordered_json point_json(const sim::World& world, const sim::CameraGeometry& g, int camera,
+                                  const Eigen::Vector3d& p_mm, int tag_body) {
+  const auto px = g.project(p_mm);
+  nlohmann::ordered_json j;
+  j["position_mm"] = to_json_vec(p_mm);
+  j["pixel_px"] = px ? to_json_vec(*px) : nlohmann::ordered_json(nullptr);
+  j["in_image"] = px && g.in_image(*px);
+  j["visible"] = px && g.in_image(*px) && sim::point_visible(world, camera, p_mm, tag_body);
+  return j;
+}
+
+}  // namespace
+
+int run_render(const std::string& scenario_path, int step, const std::string& out_dir) {
+  const Scenario scenario = load_scenario(scenario_path);
+  const int n = static_cast<int>(scenario.trajectory.size());
+  if (step < 0 || step >= n) {
+    throw UserError("--step: expected a step of " + scenario_path + "'s trajectory, 0.." +
+                    std::to_string(n - 1) + ", got " + std::to_string(step));
+  }
+  sim::World world(scene_spec_for(scenario));
+  sim::SimRobot robot(world);
+  const sim::MoveResult move = robot.move_to(to_sim(scenario.trajectory[step]));
+  world.forward();
+  sim::Renderer renderer(world);
+  const controller::JointSet encoders = from_sim(move.encoders);
+  const sim::TagPose tag = sim::tag_pose(world, sim::kToolTagGeom);
+
+  StagedOutput out(out_dir);
+  nlohmann::ordered_json frame;
+  frame["scenario"] = scenario_path;
+  frame["step"] = step;
+  frame["settled"] = move.settled;
+  frame["settle_time_s"] = move.sim_time_s;
+  frame["commanded_joints"] = joints_json(scenario.trajectory[step]);
+  frame["joints"] = joints_json(encoders);
+  frame["P_mm"] = to_json_vec(controller::forward_kinematics(encoders));
+  frame["P_simulated_mm"] = to_json_vec(world.tool_point_mm());
+  frame["pixel_convention"] = kPixelConvention;
+  frame["cameras"] = nlohmann::ordered_json::array();
+  for (int c = 0; c < world.camera_count(); ++c) {
+    const sim::CameraGeometry g = sim::camera_geometry(world, c);
+    const std::string image_name = g.name + ".png";
+    out.write_bytes(image_name, encode_png(renderer.render(c)));
+    nlohmann::ordered_json cam;
+    cam["name"] = g.name;
+    cam["image"] = image_name;
+    cam["width_px"] = g.width_px;
+    cam["height_px"] = g.height_px;
+    cam["fx_px"] = g.fx_px;
+    cam["fy_px"] = g.fy_px;
+    cam["cx_px"] = g.cx_px;
+    cam["cy_px"] = g.cy_px;
+    cam["R_CW"] = to_json_vec(Eigen::VectorXd(Eigen::Map<const Eigen::Matrix<double, 9, 1>>(
+        Eigen::Matrix<double, 3, 3, Eigen::RowMajor>(g.R_CW).data())));
+    cam["position_mm"] = to_json_vec(g.p_WC_mm);
+    cam["P"] = point_json(world, g, c, tag.centre_mm, tag.body);
+    cam["tag_corners"] = nlohmann::ordered_json::array();
+    for (const auto& corner : tag.corners_mm)
+      cam["tag_corners"].push_back(point_json(world, g, c, corner, tag.body));
+    frame["cameras"].push_back(cam);
+  }
+  out.write_text("frame.json", frame.dump(2) + "\n");
+  out.commit();
+  std::cout << "rendered step " << step << " of " << scenario_path << " (" << world.camera_count()
+            << " cameras" << (move.settled ? "" : ", robot NOT settled")
+            << "): images and frame.json in " << out_dir << "\n";
+  return move.settled ? 0 : 1;
+}
+
+int run_export_scene(const std::string& scenario_path, const std::string& out_dir) {
+  const Scenario scenario = load_scenario(scenario_path);
+  sim::World world(scene_spec_for(scenario));
+  StagedOutput out(out_dir);
+  for (const auto& [name, bytes] : world.files()) out.write_bytes(name, bytes);
+  out.commit();
+  std::cout << "scene written to " << out_dir << "/scene.xml; view it with: mujoco-simulate "
+            << out_dir << "/scene.xml\n";
+  return 0;
+}
+
+}  // namespace sm7::app

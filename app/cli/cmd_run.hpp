@@ -1,0 +1,26 @@
+#pragma once
+// `sm7sim run SCENARIO -o DIR [--trials N] [--seed S] [--jobs J]`: the vision control loop closed on
+// the simulated robot, N noise trials; DIR/result.json, DIR/steps.csv, DIR/tracks.png.
+//
+// `sm7sim paper -o DIR [--trials N] [--jobs J]`: the paper's experiments (no obstacle, region A types
+// 1-11, region B types 1-3) with N trials each; a table beside the paper's values on stdout,
+// DIR/summary.json, DIR/summary.csv, DIR/fig8_region_A.png, DIR/fig9_region_B.png, and each
+// condition's run outputs in DIR/<condition>/.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace sm7::app {
+
+struct RunOptions {
+  int trials = 1;
+  int jobs = 1;
+  std::optional<std::uint64_t> seed;  // overrides the scenario's
+};
+
+int run_run(const std::string& scenario_path, const std::string& out_dir,
+            const RunOptions& options);
+int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
+              const RunOptions& options);
+
+}  // namespace sm7::app

@@ -1,0 +1,47 @@
+// sm7sim: the command-line entry point. Each family of subcommands registers itself (app/cli_*.cpp);
+// the work lives in app/cmd_*.cpp.
+//
+// Exit status: 0 success; 1 a failure of the run itself (a bug, an environment problem, or a result
+// the command reports as failed, such as a fit that did not converge); 2 bad input (the message
+// names the file, the key and what was expected; nothing is written).
+#include <exception>
+#include <iostream>
+
+#include "app/cli/cli.hpp"
+#include "app/infra/errors.hpp"
+#include "app/infra/version.hpp"
+
+int main(int argc, char** argv) {
+  using namespace sm7::app;
+  CLI::App cli{"sm7sim: the SM7 vision-control testbed (camera-space manipulation, simulated)"};
+  cli.set_version_flag("--version", kVersion);
+  cli.require_subcommand(1);
+  Action action;
+  add_scene_commands(cli, action);
+  add_fit_commands(cli, action);
+  add_run_commands(cli, action);
+  add_bench_commands(cli, action);
+  add_dataset_commands(cli, action);
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    cli.exit(e);
+    return 2;
+  }
+  try {
+    return action();
+  } catch (const UserError& e) {
+    std::cerr << "sm7sim: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "sm7sim: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,210 @@
+#include "app/dataset/command.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <regex>
+
+#include "app/dataset/files.hpp"
+#include "app/dataset/reports.hpp"
+#include "app/dataset/sample.hpp"
+#include "app/scenario/dataset_spec.hpp"
+#include "app/infra/errors.hpp"
+#include "app/infra/process_pool.hpp"
+#include "app/infra/progress.hpp"
+
+namespace sm7::app {
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+constexpr const char* kFormat = "sm7sim-dataset-1";
+
+Json dataset_json(const DatasetSpec& spec) {
+  Json d;
+  d["format"] = kFormat;
+  d["name"] = spec.name;
+  d["spec_identity"] = dataset_spec_identity(spec);
+  d["spec_file"] =
+      fs::path(spec.file).filename().string();  // not the path: shards may run from anywhere
+  d["samples"] = spec.samples;
+  d["seed"] = spec.seed;
+  d["occluded_share"] = spec.occluded_share;
+  d["cameras"] = Json::array();
+  for (const auto& c : spec.scene.cameras) d["cameras"].push_back(c.name);
+  return d;
+}
+
+std::vector<Json> all_labels(const fs::path& dir, const std::vector<int>& indices) {
+  std::vector<Json> labels;
+  for (int i : indices) labels.push_back(read_sample_labels(dir, i));
+  return labels;
+}
+
+void print_summary(const DatasetSummary& s, const fs::path& dir, const Json& dataset) {
+  std::cout << "detection against the tag's visible fraction (" << s.images_with_tag
+            << " images with the tag):\n"
+            << s.table
+            << "samples with the tag partly or fully hidden in some camera: " << s.occluded_samples
+            << " of " << s.samples << " ("
+            << (s.samples ? 100.0 * s.occluded_samples / s.samples : 0.0) << " %, spec "
+            << 100.0 * dataset.value("occluded_share", 0.0) << " %)\n"
+            << "files: " << (dir / "annotations.json").string()
+            << ", labels.csv, summary.csv, summary.json, summary.png\n";
+}
+
+// Test hook: kill this process (as an interruption would) after it has written this many samples.
+int interrupt_after() {
+  const char* v = std::getenv("SM7_DATASET_INTERRUPT_AFTER");
+  return v != nullptr ? std::atoi(v) : -1;
+}
+
+// Makes and writes the samples `pending` in `jobs` worker processes; on_done(index) as each is
+// written.
+void run_dataset_samples(const DatasetSpec& spec, const fs::path& dir,
+                         const std::vector<int>& pending, int jobs,
+                         const std::function<void(const std::string&)>& on_done) {
+  std::optional<vision::TagDetector> detector;  // one per worker process
+  int written_here = 0;
+  const int interrupt = interrupt_after();
+  run_process_pool(
+      static_cast<int>(pending.size()), jobs,
+      [&](int task) {
+        if (!detector) detector.emplace(make_dataset_detector());
+        const int index = pending[task];
+        SampleFiles sample = make_sample(spec, index, *detector);
+        std::vector<NamedFile> files;
+        for (auto& [name, bytes] : sample.images)
+          files.emplace_back(name, std::string(bytes.begin(), bytes.end()));
+        files.emplace_back(kLabelsFile, sample.labels.dump(1) + "\n");
+        write_sample(dir, index, files);
+        if (interrupt >= 0 && ++written_here >= interrupt) ::kill(::getpid(), SIGKILL);
+        return std::to_string(index);
+      },
+      [&](int, const std::string& index) { on_done(index); });
+}
+
+}  // namespace
+
+void parse_shard(const std::string& text, DatasetOptions& o) {
+  static const std::regex kShard("([0-9]{1,9})/([0-9]{1,9})");
+  std::smatch m;
+  if (std::regex_match(text, m, kShard)) {
+    o.shard = std::stoi(m[1]);
+    o.shard_count = std::stoi(m[2]);
+    if (o.shard_count >= 1 && o.shard < o.shard_count) return;
+  }
+  throw UserError(
+      "--shard: expected K/N with 0 <= K < N (shard K makes the samples K, K+N, K+2N, ...), got '" +
+      text + "'");
+}
+
+int run_dataset(const std::string& spec_path, const std::string& out_dir,
+                const DatasetOptions& options) {
+  const DatasetSpec spec = load_dataset_spec(spec_path);
+  const Json dataset = dataset_json(spec);
+  const fs::path dir(out_dir);
+  std::error_code ec;
+  const bool fresh = !fs::exists(dir, ec);
+  prepare_dataset_dir(dir, dataset, options.force, dataset_report_files());
+
+  // Resume: keep the complete samples, make the rest of this shard.
+  const std::vector<int> complete = scan_samples(dir, true);
+  std::vector<int> pending;
+  int resumed = 0;
+  for (int i = options.shard; i < spec.samples; i += options.shard_count) {
+    if (std::binary_search(complete.begin(), complete.end(), i)) {
+      ++resumed;
+    } else {
+      pending.push_back(i);
+    }
+  }
+  const int cameras = static_cast<int>(spec.scene.cameras.size());
+  const auto start = std::chrono::steady_clock::now();
+  Progress progress("dataset " + spec.name, static_cast<int>(pending.size()));
+  int done = 0;
+  // A run that fails before any sample exists (an impossible draw at sample 0, a full disk) leaves
+  // no dataset behind in a folder it created.
+  const auto forget_fresh_folder = [&] {
+    if (fresh && scan_samples(dir, false).empty()) fs::remove_all(dir, ec);
+  };
+  try {
+    run_dataset_samples(spec, dir, pending, options.jobs, [&](const std::string& index) {
+      progress.update(++done, "sample " + index);
+    });
+  } catch (...) {
+    progress.finish();
+    forget_fresh_folder();
+    throw;
+  }
+  progress.finish();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  const std::vector<int> present = scan_samples(dir, false);
+  const DatasetSummary summary = write_dataset_reports(dir, all_labels(dir, present), dataset);
+  const int images = static_cast<int>(pending.size()) * cameras;
+  std::cout << "dataset " << spec.name << ", shard " << options.shard << "/" << options.shard_count
+            << ": " << pending.size() << " samples made, " << resumed << " already complete; "
+            << present.size() << " of " << spec.samples << " samples in " << dir.string() << "\n";
+  print_summary(summary, dir, dataset);
+  char rate[160];
+  std::snprintf(rate, sizeof(rate), "%d images in %.1f s: %.2f images/s with %d job%s\n", images,
+                seconds, seconds > 0 ? images / seconds : 0.0, options.jobs,
+                options.jobs == 1 ? "" : "s");
+  std::cout << rate;
+  return 0;
+}
+
+int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& out_dir,
+                      bool force) {
+  if (dirs.empty()) throw UserError("dataset-merge: expected at least one dataset folder");
+  std::optional<Json> dataset;
+  std::string first;
+  std::map<int, fs::path> source;  // index -> the folder it comes from
+  for (const auto& d : dirs) {
+    const Json here = read_dataset_file(d);
+    if (!dataset) {
+      dataset = here, first = d;
+    } else if (here.value("spec_identity", "") != dataset->value("spec_identity", "")) {
+      throw UserError(d + ": made from another spec than " + first + " (spec identity " +
+                      here.value("spec_identity", "?") + " against " +
+                      dataset->value("spec_identity", "?") + "); only shards of one spec merge");
+    }
+    for (int i : scan_samples(d, false)) source.emplace(i, d);
+  }
+  const int n = dataset->at("samples").get<int>();
+  std::vector<int> missing;
+  for (int i = 0; i < n; ++i) {
+    if (!source.count(i)) missing.push_back(i);
+  }
+  if (!missing.empty()) {
+    throw UserError("dataset-merge: " + std::to_string(missing.size()) + " of " +
+                    std::to_string(n) + " samples are missing from the folders given (the first: " +
+                    std::to_string(missing.front()) +
+                    "); make or finish the missing shards (a run resumes) and merge again");
+  }
+  const fs::path out(out_dir);
+  prepare_dataset_dir(out, *dataset, force, dataset_report_files());
+  const std::vector<int> already = scan_samples(out, true);
+  for (const auto& [i, from] : source) {
+    if (!std::binary_search(already.begin(), already.end(), i)) copy_sample(from, out, i);
+  }
+  const std::vector<int> present = scan_samples(out, false);
+  const DatasetSummary summary = write_dataset_reports(out, all_labels(out, present), *dataset);
+  std::cout << "merged " << dirs.size() << " folders: " << present.size() << " samples in "
+            << out.string() << "\n";
+  print_summary(summary, out, *dataset);
+  return 0;
+}
+
+}  // namespace sm7::app

@@ -1,0 +1,228 @@
+#include "app/dataset/reports.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "app/dataset/coco.hpp"
+#include "app/dataset/files.hpp"
+#include "app/report/plot.hpp"
+
+namespace sm7::app {
+using Json = nlohmann::ordered_json;
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int kBins = 10;  // [0, 0.1), ..., [0.9, 1), and 1 exactly in its own bin
+
+std::string num(double v, int decimals = 6) {
+  if (!std::isfinite(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
+  return buf;
+}
+std::string num(const Json& v, int decimals = 6) {
+  return v.is_null() ? "" : num(v.get<double>(), decimals);
+}
+
+struct Bin {
+  double lo = 0, hi = 0;
+  int images = 0, detected = 0;
+  std::vector<double> errors;
+};
+
+int bin_of(double visib) {
+  return visib >= 1.0 ? kBins : std::clamp(static_cast<int>(visib * kBins), 0, kBins - 1);
+}
+
+std::string labels_csv(const std::vector<Json>& labels) {
+  std::ostringstream s;
+  s << "sample,camera,image,width_px,height_px,fx_px,fy_px,cx_px,cy_px,camera_x_mm,camera_y_mm,"
+       "camera_z_mm,"
+       "theta1_deg,theta2_deg,d3_mm,theta4_deg,P_x_mm,P_y_mm,P_z_mm,P_u_px,P_v_px,P_in_image,P_"
+       "visible";
+  for (int k = 0; k < 4; ++k)
+    s << ",corner" << k << "_u_px,corner" << k << "_v_px,corner" << k << "_visible";
+  s << ",tag_pixels_unoccluded,tag_pixels_visible,visib_fract,occluders,detected,detected_u_px,"
+       "detected_v_px,"
+       "centre_error_px,corner_error_max_px,headlight_scale,read_noise_dn,obstacles,occluded_by_"
+       "design\n";
+  for (const Json& L : labels) {
+    const Json& q = L.at("joints");
+    for (const Json& cam : L.at("cameras")) {
+      const Json& K = cam.at("K");
+      const Json& P = cam.at("P");
+      s << L.at("index").get<int>() << ',' << cam.at("name").get<std::string>() << ','
+        << sample_dir_name(L.at("index").get<int>()) << '/' << cam.at("image").get<std::string>()
+        << ',' << cam.at("width_px").get<int>() << ',' << cam.at("height_px").get<int>() << ','
+        << num(K[0][0]) << ',' << num(K[1][1]) << ',' << num(K[0][2]) << ',' << num(K[1][2]);
+      for (int i = 0; i < 3; ++i) s << ',' << num(cam.at("position_mm")[i]);
+      s << ',' << num(q.at("theta1_deg")) << ',' << num(q.at("theta2_deg")) << ','
+        << num(q.at("d3_mm")) << ',' << num(q.at("theta4_deg"));
+      for (int i = 0; i < 3; ++i) s << ',' << num(P.at("position_mm")[i]);
+      const auto pixel = [&](const Json& p) {
+        s << ',' << (p.at("pixel_px").is_null() ? "" : num(p["pixel_px"][0])) << ','
+          << (p.at("pixel_px").is_null() ? "" : num(p["pixel_px"][1]));
+      };
+      pixel(P);
+      s << ',' << P.at("in_image").get<bool>() << ',' << P.at("visible").get<bool>();
+      for (const Json& c : cam.at("tag_corners")) {
+        pixel(c);
+        s << ',' << c.at("visible").get<bool>();
+      }
+      std::string occluders;
+      for (const Json& o : cam.at("occluders"))
+        occluders += (occluders.empty() ? "" : ";") + o.at("name").get<std::string>();
+      const Json& det = cam.at("detection");
+      s << ',' << cam.at("tag_pixels_unoccluded").get<long>() << ','
+        << cam.at("tag_pixels_visible").get<long>() << ',' << num(cam.at("visib_fract")) << ','
+        << occluders << ',' << !det.is_null() << ','
+        << (det.is_null() ? "" : num(det["centre_px"][0])) << ','
+        << (det.is_null() ? "" : num(det["centre_px"][1])) << ','
+        << (det.is_null() ? "" : num(det["centre_error_px"])) << ','
+        << (det.is_null() ? "" : num(det["corner_error_max_px"])) << ','
+        << num(L.at("lighting").at("headlight_scale")) << ','
+        << num(L.at("sensor").at("read_noise_dn")) << ',' << L.at("obstacles").size() << ','
+        << L.at("occluded_by_design").get<bool>() << '\n';
+    }
+  }
+  return s.str();
+}
+
+double mean(const std::vector<double>& v) {
+  if (v.empty()) return kNaN;
+  double sum = 0;
+  for (double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
+double median(std::vector<double> v) {
+  if (v.empty()) return kNaN;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+double max_of(const std::vector<double>& v) {
+  return v.empty() ? kNaN : *std::max_element(v.begin(), v.end());
+}
+Json json_or_null(double v) {
+  return std::isfinite(v) ? Json(v) : Json(nullptr);
+}
+
+}  // namespace
+
+const std::vector<std::string>& dataset_report_files() {
+  static const std::vector<std::string> files{"annotations.json", "labels.csv", "summary.csv",
+                                              "summary.json", "summary.png"};
+  return files;
+}
+
+DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
+                                     const std::vector<Json>& labels, const Json& dataset) {
+  std::vector<Bin> bins;
+  for (int b = 0; b <= kBins; ++b) {
+    bins.emplace_back();
+    bins.back().lo = b / double(kBins);
+    bins.back().hi = b < kBins ? (b + 1) / double(kBins) : 1.0;
+  }
+  DatasetSummary sum;
+  sum.samples = static_cast<int>(labels.size());
+  int designed = 0, partly = 0, fully = 0, detected = 0;
+  for (const Json& L : labels) {
+    bool hidden = false;
+    designed += L.at("occluded_by_design").get<bool>() ? 1 : 0;
+    for (const Json& cam : L.at("cameras")) {
+      ++sum.images;
+      if (cam.at("visib_fract").is_null()) continue;
+      ++sum.images_with_tag;
+      const double v = cam["visib_fract"].get<double>();
+      hidden = hidden || v < 1.0;
+      partly += v > 0.0 && v < 1.0 ? 1 : 0;
+      fully += v == 0.0 ? 1 : 0;
+      Bin& bin = bins[bin_of(v)];
+      ++bin.images;
+      if (!cam.at("detection").is_null()) {
+        ++bin.detected, ++detected;
+        if (!cam["detection"]["centre_error_px"].is_null())
+          bin.errors.push_back(cam["detection"]["centre_error_px"].get<double>());
+      }
+    }
+    sum.occluded_samples += hidden ? 1 : 0;
+  }
+  sum.detection_rate = sum.images_with_tag ? double(detected) / sum.images_with_tag : 0.0;
+
+  std::ostringstream csv, table;
+  csv << "visib_fract_lo,visib_fract_hi,images,detected,detection_rate,centre_error_mean_px,centre_"
+         "error_median_px,"
+         "centre_error_max_px\n";
+  table << "  visib_fract   images  detected  rate    centre error mean / median / max (px)\n";
+  Json bins_json = Json::array();
+  plot::Series rate, err_mean, err_median;
+  rate.label = "detection rate", err_mean.label = "mean", err_median.label = "median";
+  rate.line = err_mean.line = err_median.line = true;
+  for (const Bin& b : bins) {
+    const double r = b.images ? double(b.detected) / b.images : kNaN;
+    csv << num(b.lo, 1) << ',' << num(b.hi, 1) << ',' << b.images << ',' << b.detected << ','
+        << num(r) << ',' << num(mean(b.errors)) << ',' << num(median(b.errors)) << ','
+        << num(max_of(b.errors)) << '\n';
+    char line[200];
+    std::snprintf(line, sizeof(line), "  %-11s %6d %9d  %-6s  %s / %s / %s\n",
+                  b.lo == b.hi ? "1 (whole)  " : (num(b.lo, 1) + " - <" + num(b.hi, 1)).c_str(),
+                  b.images, b.detected, b.images ? num(r, 3).c_str() : "-",
+                  b.errors.empty() ? "-" : num(mean(b.errors), 3).c_str(),
+                  b.errors.empty() ? "-" : num(median(b.errors), 3).c_str(),
+                  b.errors.empty() ? "-" : num(max_of(b.errors), 3).c_str());
+    table << line;
+    bins_json.push_back({{"visib_fract_lo", b.lo},
+                         {"visib_fract_hi", b.hi},
+                         {"images", b.images},
+                         {"detected", b.detected},
+                         {"detection_rate", json_or_null(r)},
+                         {"centre_error_mean_px", json_or_null(mean(b.errors))},
+                         {"centre_error_median_px", json_or_null(median(b.errors))},
+                         {"centre_error_max_px", json_or_null(max_of(b.errors))}});
+    const double x = b.lo == b.hi ? 1.0 : 0.5 * (b.lo + b.hi);
+    rate.x.push_back(x), rate.y.push_back(r);
+    err_mean.x.push_back(x), err_mean.y.push_back(mean(b.errors));
+    err_median.x.push_back(x), err_median.y.push_back(median(b.errors));
+  }
+  sum.table = table.str();
+
+  Json summary;
+  summary["name"] = dataset.value("name", "");
+  summary["samples"] = sum.samples;
+  summary["images"] = sum.images;
+  summary["images_with_tag"] = sum.images_with_tag;
+  summary["occluded_share_spec"] = dataset.value("occluded_share", 0.0);
+  summary["samples_occluded_by_design"] = designed;
+  summary["samples_with_tag_hidden"] = sum.occluded_samples;
+  summary["occluded_share_achieved"] =
+      sum.samples ? double(sum.occluded_samples) / sum.samples : 0.0;
+  summary["images_partly_hidden"] = partly;
+  summary["images_fully_hidden"] = fully;
+  summary["detection_rate"] = sum.detection_rate;
+  summary["by_visib_fract"] = bins_json;
+
+  plot::Chart c1, c2;
+  c1.title = "Detection rate against visible fraction";
+  c1.x_label = c2.x_label = "visible fraction of the tag";
+  c1.y_label = "detection rate";
+  c1.series = {rate};
+  c1.x_range = {{0.0, 1.05}}, c1.y_range = {{0.0, 1.05}}, c1.legend = plot::LegendPosition::kNone;
+  c2.title = "Centre error of detections";
+  c2.y_label = "centre error (px)";
+  c2.series = {err_mean, err_median};
+  c2.x_range = {{0.0, 1.05}};
+  const auto png =
+      plot::render_grid_png({c1, c2}, 1, 900, 400, "sm7sim dataset " + dataset.value("name", ""));
+
+  write_bytes_atomically(dir / "annotations.json", coco_annotations(labels, dataset).dump() + "\n");
+  write_bytes_atomically(dir / "labels.csv", labels_csv(labels));
+  write_bytes_atomically(dir / "summary.csv", csv.str());
+  write_bytes_atomically(dir / "summary.json", summary.dump(2) + "\n");
+  write_bytes_atomically(dir / "summary.png", std::string(png.begin(), png.end()));
+  return sum;
+}
+
+}  // namespace sm7::app

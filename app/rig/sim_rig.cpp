@@ -1,0 +1,168 @@
+#include "app/rig/sim_rig.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "app/rig/seed_streams.hpp"
+#include "app/rig/sim_setup.hpp"
+#include "sim/camera_geometry.hpp"
+#include "sim/obstacle_placement.hpp"
+#include "sim/tag_geometry.hpp"
+#include "sim/visibility.hpp"
+
+namespace sm7::app {
+
+controller::JointSet SimArm::move_to(const controller::JointSet& command) {
+  const sim::MoveResult r = [&] {
+    const ScopedTimer timer(field(times_, &StageTimes::physics_s));
+    return robot_.move_to(to_sim(command));
+  }();
+  if (!r.settled) ++unsettled_;
+  sim_time_s_ += r.sim_time_s;
+  return from_sim(r.encoders);
+}
+
+SimRig::SimRig(sim::World& world, sim::Renderer& renderer, const Scenario& scenario,
+               std::uint64_t trial_seed)
+    : world_(world),
+      renderer_(renderer),
+      scenario_(scenario),
+      trial_seed_(trial_seed),
+      sensor_(scenario.sensor) {}
+
+int SimRig::camera_count() const {
+  return world_.camera_count();
+}
+std::string SimRig::camera_name(int camera) const {
+  return scenario_.cameras.at(camera).name;
+}
+
+sm7::GrayImage SimRig::expose(int camera, SeedStream stream, int step) {
+  if (times_) ++times_->frames;
+  sm7::GrayImage image = [&] {
+    const ScopedTimer timer(field(times_, &StageTimes::render_s));
+    return renderer_.render(camera);
+  }();
+  const ScopedTimer timer(field(times_, &StageTimes::sensor_s));
+  sensor_.apply_in_place(image, derive_seed(trial_seed_, {static_cast<std::uint64_t>(stream),
+                                                          static_cast<std::uint64_t>(step),
+                                                          static_cast<std::uint64_t>(camera)}));
+  return image;
+}
+
+// The centre of the one detection of tag `id`; none when it is missing or ambiguous (two of them).
+std::optional<Eigen::Vector2d> SimRig::detect(const sm7::GrayImage& image, int id,
+                                              const std::optional<vision::Roi>& roi) {
+  if (times_) ++times_->detections, times_->full_frame_detections += roi ? 0 : 1;
+  const std::vector<vision::Detection> detections = [&] {
+    const ScopedTimer timer(field(times_, &StageTimes::detect_s));
+    return detector_.detect(image, roi);
+  }();
+  std::optional<Eigen::Vector2d> found;
+  for (const auto& d : detections) {
+    if (d.id != id) continue;
+    if (found) return std::nullopt;
+    found = d.centre;
+  }
+  return found;
+}
+
+std::optional<vision::Roi> SimRig::predicted_roi(int camera) const {
+  if (static_cast<int>(track_.size()) <= camera || track_[camera].empty()) return std::nullopt;
+  const auto& t = track_[camera];
+  const Eigen::Vector2d velocity =
+      t.size() >= 2 ? Eigen::Vector2d(t.back() - t[t.size() - 2]) : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d centre = t.back() + velocity;
+  const int half = kRoiHalfPx + static_cast<int>(std::ceil(2.0 * velocity.norm()));
+  return vision::Roi{static_cast<int>(std::floor(centre.x())) - half,
+                     static_cast<int>(std::floor(centre.y())) - half, 2 * half + 1, 2 * half + 1};
+}
+
+void SimRig::place_obstacles(int step, const Eigen::Vector3d& tag_mm) {
+  for (int r = 0; r < static_cast<int>(scenario_.obstacles.size()); ++r) {
+    const ObstacleRule& rule = scenario_.obstacles[r];
+    const bool active = std::binary_search(rule.steps.begin(), rule.steps.end(), step);
+    for (int c = 0; c < camera_count(); ++c) {
+      const std::string& name = scenario_.cameras[c].name;
+      if (!rule.cameras.empty() &&
+          std::find(rule.cameras.begin(), rule.cameras.end(), name) == rule.cameras.end()) {
+        continue;
+      }
+      const std::string body = obstacle_body_name(r, name);
+      if (active) {
+        sim::place_across_line_of_sight(world_, body, c, tag_mm, kScreenDistanceMm);
+      } else {
+        world_.park_mocap(body);
+      }
+    }
+  }
+}
+
+void SimRig::park_obstacles() {
+  for (const auto& o : world_.spec().obstacles) world_.park_mocap(o.name);
+}
+
+// Where camera sees the tag's centre, and whether a ray cast reaches it (nothing detected yet).
+Exposure SimRig::ground_truth(int camera, const sim::TagPose& tag) const {
+  const sim::CameraGeometry g = sim::camera_geometry(world_, camera);
+  Exposure e;
+  e.truth_px = g.project(tag.centre_mm);
+  e.centre_visible = e.truth_px && g.in_image(*e.truth_px) &&
+                     sim::point_visible(world_, camera, tag.centre_mm, tag.body);
+  return e;
+}
+
+std::vector<controller::Observation> SimRig::observe_tool(int step) {
+  const ScopedTimer timer(field(times_, &StageTimes::observe_s));
+  world_.forward();
+  const sim::TagPose tag = sim::tag_pose(world_, sim::kToolTagGeom);
+  place_obstacles(step, tag.centre_mm);
+  world_.forward();
+  std::vector<controller::Observation> observations;
+  std::vector<Exposure> record;
+  for (int c = 0; c < camera_count(); ++c) {
+    Exposure e = ground_truth(c, tag);
+    // The tag where the track predicts it, else anywhere in the image: a prediction only saves time.
+    const sm7::GrayImage image = expose(c, SeedStream::kToolImage, step);
+    const std::optional<vision::Roi> roi = predicted_roi(c);
+    e.detected_px = roi ? detect(image, kToolTagId, roi) : std::nullopt;
+    if (!e.detected_px) e.detected_px = detect(image, kToolTagId);
+    if (e.detected_px) track_.resize(camera_count()), track_[c].push_back(*e.detected_px);
+    observations.push_back(e.detected_px);
+    record.push_back(e);
+  }
+  park_obstacles();
+  world_.forward();
+  if (static_cast<int>(exposures_.size()) <= step) exposures_.resize(step + 1);
+  exposures_[step] = std::move(record);
+  return observations;
+}
+
+std::vector<controller::Observation> SimRig::observe_target() {
+  const ScopedTimer timer(field(times_, &StageTimes::observe_s));
+  world_.place_mocap("target_marker", scenario_.target_mm);
+  world_.forward();
+  std::vector<controller::Observation> observations;
+  target_.clear();
+  std::mt19937_64 rng(
+      derive_seed(trial_seed_, {static_cast<std::uint64_t>(SeedStream::kTargetProjection)}));
+  std::normal_distribution<double> noise(0.0, scenario_.target_projection_noise_px);
+  const sim::TagPose marker = sim::tag_pose(world_, sim::kTargetTagGeom);
+  for (int c = 0; c < camera_count(); ++c) {
+    Exposure e = ground_truth(c, marker);
+    if (scenario_.target_pixels == TargetPixels::kObserved) {
+      e.detected_px = detect(expose(c, SeedStream::kTargetImage, 0), kTargetTagId);
+    } else if (e.truth_px) {
+      const double dx = noise(rng);
+      const double dy = noise(rng);
+      e.detected_px = *e.truth_px + Eigen::Vector2d(dx, dy);
+    }
+    observations.push_back(e.detected_px);
+    target_.push_back(e);
+  }
+  world_.park_mocap("target_marker");
+  world_.forward();
+  return observations;
+}
+
+}  // namespace sm7::app

@@ -1,0 +1,97 @@
+#pragma once
+// The controller's Robot and CameraRig, implemented with the simulator: the robot moves through
+// MuJoCo physics; a camera "looks" by rendering the scene, applying the sensor model and running the
+// tag detector. Obstacles are real bodies placed across lines of sight at the scenario's occluded
+// steps; a step has no data for a camera exactly when the detector finds nothing in its image.
+//
+// Besides the observations it returns, the rig records the ground truth of every exposure (for
+// reports and tests; the controller never sees it).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/scenario/scenario.hpp"
+#include "app/rig/seed_streams.hpp"
+#include "app/infra/stage_times.hpp"
+#include "controller/interfaces.hpp"
+#include "sim/renderer.hpp"
+#include "sim/robot.hpp"
+#include "sim/tag_geometry.hpp"
+#include "sim/world.hpp"
+#include "vision/sensor_model.hpp"
+#include "vision/tag_detector.hpp"
+
+namespace sm7::app {
+
+inline constexpr int kToolTagId = 0;
+inline constexpr int kTargetTagId = 1;
+// Obstacle screens stand this far in front of the tag, towards the camera they hide it from: far
+// enough that a screen for one camera leaves the others' lines of sight free (the paper's cameras
+// are ≥ 25° apart: 400 mm × tan 25° = 187 mm > 70 mm screen half-width + 53 mm tag half-diagonal).
+inline constexpr double kScreenDistanceMm = 400.0;
+// The region of interest around a predicted tag centre: this many pixels each side, plus twice the
+// last step's image motion. The paper's tag is ~45 px wide in its cameras.
+inline constexpr int kRoiHalfPx = 60;
+
+class SimArm : public controller::Robot {
+ public:
+  explicit SimArm(sim::SimRobot& robot) : robot_(robot) {}
+  controller::JointSet move_to(const controller::JointSet& command) override;
+  int unsettled_moves() const { return unsettled_; }
+  double sim_time_s() const { return sim_time_s_; }
+  void set_stage_times(StageTimes* times) { times_ = times; }  // null: no timing
+
+ private:
+  sim::SimRobot& robot_;
+  StageTimes* times_ = nullptr;
+  int unsettled_ = 0;
+  double sim_time_s_ = 0.0;
+};
+
+// The ground truth of one camera's exposure of the tool tag.
+struct Exposure {
+  std::optional<Eigen::Vector2d> truth_px;     // projection of the tag centre (P)
+  bool centre_visible = false;                 // ray cast, tag centre
+  std::optional<Eigen::Vector2d> detected_px;  // what the detector found (also the observation)
+};
+
+class SimRig : public controller::CameraRig {
+ public:
+  SimRig(sim::World& world, sim::Renderer& renderer, const Scenario& scenario,
+         std::uint64_t trial_seed);
+
+  int camera_count() const override;
+  std::string camera_name(int camera) const override;
+  std::vector<controller::Observation> observe_tool(int step) override;
+  std::vector<controller::Observation> observe_target() override;
+
+  // exposures()[step][camera], for every step observed so far.
+  const std::vector<std::vector<Exposure>>& exposures() const { return exposures_; }
+  const std::vector<Exposure>& target_exposure() const { return target_; }
+  void set_stage_times(StageTimes* times) { times_ = times; }  // null: no timing
+
+ private:
+  sm7::GrayImage expose(int camera, SeedStream stream, int step);
+  Exposure ground_truth(int camera, const sim::TagPose& tag) const;
+  std::optional<Eigen::Vector2d> detect(const sm7::GrayImage& image, int id,
+                                        const std::optional<vision::Roi>& roi = {});
+  // Where to look for the tool tag in camera's next image: around the constant-velocity prediction
+  // from its last two detections (nullopt: the whole image).
+  std::optional<vision::Roi> predicted_roi(int camera) const;
+  void place_obstacles(int step, const Eigen::Vector3d& tag_mm);
+  void park_obstacles();
+
+  sim::World& world_;
+  sim::Renderer& renderer_;
+  const Scenario& scenario_;
+  std::uint64_t trial_seed_;
+  vision::SensorModel sensor_;
+  vision::TagDetector detector_;
+  std::vector<std::vector<Exposure>> exposures_;
+  std::vector<std::vector<Eigen::Vector2d>> track_;  // per camera, its tool-tag detections so far
+  std::vector<Exposure> target_;
+  StageTimes* times_ = nullptr;
+};
+
+}  // namespace sm7::app

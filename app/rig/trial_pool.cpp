@@ -1,0 +1,37 @@
+#include "app/rig/trial_pool.hpp"
+
+#include <memory>
+
+#include "app/infra/process_pool.hpp"
+
+namespace sm7::app {
+
+std::vector<Json> run_trial_tasks(const std::vector<Scenario>& scenarios,
+                                  const std::vector<TrialTask>& tasks, int jobs,
+                                  const TrialDone& on_done) {
+  std::vector<Json> results(tasks.size());
+  int done = 0;
+  // Each worker process (a fork) has its own copy of these: one simulated cell at a time, rebuilt
+  // when its tasks move on to the next scenario (tasks come grouped by scenario).
+  std::unique_ptr<Cell> cell;
+  int cell_scenario = -1;
+  run_process_pool(
+      static_cast<int>(tasks.size()), jobs,
+      [&](int i) {
+        const TrialTask& t = tasks[i];
+        if (t.scenario != cell_scenario) {
+          cell.reset();
+          cell = std::make_unique<Cell>(scenarios.at(t.scenario));
+          cell_scenario = t.scenario;
+        }
+        // One line of JSON text: the same path for every `jobs`, so the numbers cannot differ.
+        return run_trial(*cell, t.trial).dump();
+      },
+      [&](int i, const std::string& line) {
+        results.at(i) = Json::parse(line);
+        if (on_done) on_done(++done, tasks[i]);
+      });
+  return results;
+}
+
+}  // namespace sm7::app

@@ -1,0 +1,28 @@
+#pragma once
+// Runs trials in parallel on one machine: `jobs` worker processes, each with its own MuJoCo world and
+// OSMesa context (one llvmpipe rasterizer is shared by every context in a process, so threads would
+// serialise on it; processes do not). Trial k always has the same seed, whichever worker runs it, and
+// results come back as JSON in task order, so the output is identical for every `jobs`.
+//
+// Across machines, run independent shards on an existing engine (Slurm array, GNU parallel): see
+// README; nothing here schedules work across machines.
+#include <functional>
+#include <vector>
+
+#include "app/scenario/scenario.hpp"
+#include "app/rig/trial.hpp"
+
+namespace sm7::app {
+
+struct TrialTask {
+  int scenario = 0;  // index into the scenarios given
+  int trial = 0;
+};
+
+using TrialDone = std::function<void(int done, const TrialTask& task)>;
+
+std::vector<Json> run_trial_tasks(const std::vector<Scenario>& scenarios,
+                                  const std::vector<TrialTask>& tasks, int jobs,
+                                  const TrialDone& on_done = {});
+
+}  // namespace sm7::app

@@ -1,0 +1,228 @@
+#include "app/scenario/dataset_spec.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "app/infra/errors.hpp"
+#include "app/scenario/yaml_reader.hpp"
+#include "sim/scene_builder.hpp"
+
+namespace sm7::app {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr int kMaxSamples = 1000000;  // sample folders are named with six digits
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UserError(path + ": cannot be read");
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A number, or [lo, hi] with lo <= hi, each inside [min, max].
+Range read_range(const YamlValue& v, double min, double max, const std::string& unit) {
+  if (!v.is_sequence()) {
+    const double x = v.number_in(min, max, false, false, unit);
+    return {x, x};
+  }
+  const auto items = v.sequence();
+  if (items.size() != 2) v.fail("a number or [lo, hi]");
+  Range r{items[0].number_in(min, max, false, false, unit),
+          items[1].number_in(min, max, false, false, unit)};
+  if (r.lo > r.hi) v.fail("[lo, hi] with lo <= hi");
+  return r;
+}
+
+void read_range_key(const YamlValue& map, const std::string& key, Range& r, double min, double max,
+                    const std::string& unit) {
+  if (const auto v = map.find(key)) r = read_range(*v, min, max, unit);
+}
+
+// Paths in a spec are relative to the spec's folder.
+std::string relative_to(const std::string& spec_path, const std::string& path) {
+  const fs::path p(path);
+  if (p.is_absolute()) return path;
+  return (fs::path(spec_path).parent_path() / p).lexically_normal().string();
+}
+
+void read_poses(const YamlValue& v, DatasetSpec& s) {
+  const std::string mode = v.at("mode").string();
+  if (mode == "joint_limits") {
+    s.pose_mode = PoseMode::kJointLimits;
+    read_range_key(v, "theta1_deg", s.theta1_deg, -110, 110, "degrees (the SM7's limits)");
+    read_range_key(v, "theta2_deg", s.theta2_deg, -145, 145, "degrees (the SM7's limits)");
+    read_range_key(v, "d3_mm", s.d3_mm, 0, 200, "mm (the SM7's limits)");
+    read_range_key(v, "tool_yaw_deg", s.tool_yaw_deg, -180, 180, "degrees");
+  } else if (mode == "trajectory") {
+    s.pose_mode = PoseMode::kTrajectory;
+    const auto list = v.find("scenarios");
+    if (list) {
+      const auto items = list->sequence();
+      if (items.empty()) list->fail("a list of at least one scenario file");
+      for (const auto& item : items)
+        s.trajectory_files.push_back(relative_to(s.file, item.string()));
+    } else {
+      s.trajectory_files.push_back(s.scene_file);
+    }
+    for (const auto& f : s.trajectory_files) s.trajectories.push_back(load_scenario(f));
+  } else {
+    v.at("mode").fail("joint_limits or trajectory");
+  }
+  v.expect_no_other_keys();
+}
+
+void read_cameras(const YamlValue& v, DatasetSpec& s) {
+  s.position_jitter_mm = v.number_or("position_jitter_mm", 0.0);
+  if (s.position_jitter_mm < 0 || s.position_jitter_mm > 500) {
+    v.at("position_jitter_mm").number_in(0, 500, false, false, "mm");
+  }
+  s.look_at_jitter_mm = v.number_or("look_at_jitter_mm", 0.0);
+  if (s.look_at_jitter_mm < 0 || s.look_at_jitter_mm > 500) {
+    v.at("look_at_jitter_mm").number_in(0, 500, false, false, "mm");
+  }
+  read_range_key(v, "fovy_scale", s.fovy_scale, 0.5, 2.0, "(times each camera's fovy_deg)");
+  if (const auto res = v.find("resolution_px")) {
+    const auto wh = res->sequence();
+    if (wh.size() != 2) res->fail("[width, height] in pixels");
+    const int w = static_cast<int>(wh[0].integer_in(16, 8192)),
+              h = static_cast<int>(wh[1].integer_in(16, 8192));
+    for (auto& c : s.scene.cameras) c.width_px = w, c.height_px = h;
+  }
+  for (const auto& c : s.scene.cameras) {
+    if (c.fovy_deg * s.fovy_scale.hi >= 179.0)
+      v.at("fovy_scale").fail("a scale that keeps every fovy_deg below 179");
+  }
+  v.expect_no_other_keys();
+}
+
+void read_sensor(const YamlValue& v, DatasetSpec& s) {
+  read_range_key(v, "read_noise_dn", s.read_noise_dn, 0, 64, "DN");
+  read_range_key(v, "shot_noise_gain_dn", s.shot_noise_gain_dn, 0, 10, "DN per electron");
+  read_range_key(v, "blur_sigma_px", s.blur_sigma_px, 0, 20, "px");
+  v.expect_no_other_keys();
+}
+
+sim::ObstacleShape read_shape(const YamlValue& v) {
+  const std::string name = v.string();
+  if (name == "box") return sim::ObstacleShape::kBox;
+  if (name == "sphere") return sim::ObstacleShape::kSphere;
+  if (name == "cylinder") return sim::ObstacleShape::kCylinder;
+  v.fail("box, sphere or cylinder");
+}
+
+void read_obstacles(const YamlValue& v, DatasetSpec& s) {
+  const YamlValue count = v.at("count");
+  if (count.is_sequence()) {
+    const auto items = count.sequence();
+    if (items.size() != 2) count.fail("a whole number or [min, max]");
+    s.count_min = static_cast<int>(items[0].integer_in(0, 8));
+    s.count_max = static_cast<int>(items[1].integer_in(0, 8));
+    if (s.count_min > s.count_max) count.fail("[min, max] with min <= max");
+  } else {
+    s.count_min = s.count_max = static_cast<int>(count.integer_in(0, 8));
+  }
+  if (const auto shapes = v.find("shapes")) {
+    s.shapes.clear();
+    const auto items = shapes->sequence();
+    if (items.empty()) shapes->fail("a list of at least one of box, sphere, cylinder");
+    for (const auto& item : items) s.shapes.push_back(read_shape(item));
+  }
+  read_range_key(v, "size_mm", s.size_mm, 1, 2000, "mm");
+  read_range_key(v, "distance_mm", s.distance_mm, 1, 5000, "mm");
+  read_range_key(v, "lateral_offset", s.lateral_offset, 0, 3, "(1 = the silhouettes just touch)");
+  read_range_key(v, "grey", s.grey, 0, 1, "(albedo)");
+  s.occluded_share = v.number_or("occluded_share", 0.0);
+  if (s.occluded_share < 0 || s.occluded_share > 1)
+    v.at("occluded_share").number_in(0, 1, false, false, "");
+  if (s.occluded_share > 0 && s.count_max == 0) {
+    v.at("count").fail(
+        "at least one obstacle when occluded_share > 0 (an occluded sample needs an occluder)");
+  }
+  // An obstacle in front of the tag must clear the tag plate: its bounding radius (half the space
+  // diagonal of a box of the smallest size) plus the tag's half-diagonal must fit in the distance.
+  const double min_radius = 0.5 * s.size_mm.lo;  // the smallest possible bounding radius (a sphere)
+  const double tag_half_diagonal = sim::kTagFaceHalfMm * std::sqrt(2.0);
+  if (s.count_max > 0 && s.distance_mm.hi <= min_radius + tag_half_diagonal + 5.0) {
+    std::ostringstream m;
+    m << s.file
+      << ": obstacles.distance_mm: an obstacle can never be placed: even the smallest (size_mm "
+      << s.size_mm.lo << ", bounding radius " << min_radius
+      << " mm) would cut into the tag (half-diagonal " << tag_half_diagonal
+      << " mm) at the largest distance " << s.distance_mm.hi
+      << " mm; raise distance_mm or lower size_mm";
+    throw UserError(m.str());
+  }
+  v.expect_no_other_keys();
+}
+
+}  // namespace
+
+std::string shape_name(sim::ObstacleShape shape) {
+  switch (shape) {
+    case sim::ObstacleShape::kBox:
+      return "box";
+    case sim::ObstacleShape::kSphere:
+      return "sphere";
+    case sim::ObstacleShape::kCylinder:
+      return "cylinder";
+  }
+  return "box";
+}
+
+DatasetSpec load_dataset_spec(const std::string& path) {
+  const YamlValue root = YamlValue::load_file(path);
+  DatasetSpec s;
+  s.file = path;
+  s.name = root.string_or("name", fs::path(path).stem().string());
+  if (const auto seed = root.find("seed"))
+    s.seed = static_cast<std::uint64_t>(seed->integer_in(0, 1L << 62));
+  const YamlValue samples = root.at("samples");
+  s.samples = static_cast<int>(samples.integer());
+  if (s.samples < 1 || s.samples > kMaxSamples) {
+    samples.fail("a number of samples in [1, " + std::to_string(kMaxSamples) +
+                 "] (zero samples make no dataset)");
+  }
+  s.scene_file = relative_to(path, root.at("scene").string());
+  if (!fs::is_regular_file(s.scene_file))
+    root.at("scene").fail("a scenario file (relative to the spec's folder)");
+  s.scene = load_scenario(s.scene_file);
+  read_poses(root.at("poses"), s);
+  if (const auto v = root.find("cameras")) read_cameras(*v, s);
+  if (const auto v = root.find("lighting")) {
+    read_range_key(*v, "headlight_scale", s.headlight_scale, 0.0, 3.0,
+                   "(times the model's headlight)");
+    v->expect_no_other_keys();
+  }
+  const vision::SensorModelParams base = s.scene.sensor;
+  s.read_noise_dn = {base.read_noise_sigma_dn, base.read_noise_sigma_dn};
+  s.shot_noise_gain_dn = {base.shot_noise_gain_dn, base.shot_noise_gain_dn};
+  s.blur_sigma_px = {base.defocus_blur_sigma_px, base.defocus_blur_sigma_px};
+  if (const auto v = root.find("sensor")) read_sensor(*v, s);
+  if (const auto v = root.find("obstacles")) read_obstacles(*v, s);
+  root.expect_no_other_keys();
+  return s;
+}
+
+std::string fnv1a64_hex(const std::string& bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const unsigned char c : bytes) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::string dataset_spec_identity(const DatasetSpec& spec) {
+  std::string all = read_text(spec.file);
+  all += '\0' + read_text(spec.scene_file);
+  for (const auto& f : spec.trajectory_files) all += '\0' + read_text(f);
+  return fnv1a64_hex(all);
+}
+
+}  // namespace sm7::app

@@ -1,0 +1,73 @@
+#pragma once
+// A dataset spec: how many labelled samples to make and how every sample is drawn (robot pose,
+// obstacles, camera jitter, lighting, sensor noise), loaded strictly from YAML (schema:
+// scenes/README.md, "Dataset specs"). A sample is a pure function of (spec, index): every draw
+// comes from derive_seed(spec seed, index, stream).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "app/scenario/scenario.hpp"
+#include "sim/scene_spec.hpp"
+
+namespace sm7::app {
+
+// A closed interval [lo, hi]; a single number in the file is lo == hi.
+struct Range {
+  double lo = 0.0, hi = 0.0;
+};
+
+enum class PoseMode { kJointLimits, kTrajectory };
+
+struct DatasetSpec {
+  std::string file;
+  std::string name;
+  std::uint64_t seed = 1;
+  int samples = 0;
+
+  // The cell: cameras and sensor defaults from a scenario file (`scene`), optionally resized.
+  std::string scene_file;
+  Scenario scene;
+
+  // Robot poses.
+  PoseMode pose_mode = PoseMode::kJointLimits;
+  Range theta1_deg{-110, 110}, theta2_deg{-145, 145}, d3_mm{0, 200};
+  Range tool_yaw_deg{-20, 20};                // θ1 + θ2 + θ4: the tag's facing
+  std::vector<std::string> trajectory_files;  // kTrajectory: scenarios whose steps are drawn from
+  std::vector<Scenario> trajectories;
+
+  // Camera variation (every camera independently).
+  double position_jitter_mm = 0.0;  // uniform in ±this per axis
+  double look_at_jitter_mm = 0.0;   // uniform in ±this per axis
+  Range fovy_scale{1.0, 1.0};       // multiplies each camera's fovy_deg
+  Range headlight_scale{1.0, 1.0};  // lighting (sim::SceneSpec::headlight_scale), per sample
+
+  // Sensor noise levels, drawn per sample (vision::SensorModelParams).
+  Range read_noise_dn{1.0, 1.0}, shot_noise_gain_dn{0.0125, 0.0125}, blur_sigma_px{0.0, 0.0};
+
+  // Obstacles, drawn per sample.
+  int count_min = 0, count_max = 0;
+  std::vector<sim::ObstacleShape> shapes{sim::ObstacleShape::kBox};
+  Range size_mm{60, 140};       // box edges, sphere diameter, cylinder diameter and length
+  Range distance_mm{200, 500};  // from the tag towards the camera it is put in front of
+  Range lateral_offset{0.0,
+                       1.0};  // 0: on the line of sight; 1: its silhouette just touches the tag's
+  Range grey{0.15, 0.6};
+  double occluded_share =
+      0.0;  // share of samples with an obstacle across some camera's line of sight
+};
+
+// Loads and validates; any problem (including an impossible draw that can be seen from the spec
+// alone) is a UserError naming the file, the key and what was expected.
+DatasetSpec load_dataset_spec(const std::string& path);
+
+// The identity of a spec: a hash of its own text and of every file it refers to (scene,
+// trajectories). A folder written from one spec is resumed only by the same identity.
+std::string dataset_spec_identity(const DatasetSpec& spec);
+
+// A 64-bit FNV-1a hash as 16 hex digits (file checksums in manifests; not cryptographic).
+std::string fnv1a64_hex(const std::string& bytes);
+
+std::string shape_name(sim::ObstacleShape shape);
+
+}  // namespace sm7::app

@@ -1,0 +1,287 @@
+#include "app/scenario/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "app/infra/errors.hpp"
+#include "core/units.hpp"
+#include "app/scenario/yaml_reader.hpp"
+#include "controller/trajectory.hpp"
+
+namespace sm7::app {
+namespace {
+
+constexpr int kMinCameras = 2;
+constexpr int kMaxResolutionPx = 8192;
+
+std::string deg(double rad) {
+  std::ostringstream s;
+  s << rad * kDegPerRad;
+  return s.str();
+}
+
+sim::CameraSpec read_camera(const YamlValue& v) {
+  sim::CameraSpec c;
+  c.name = v.at("name").string();
+  static const std::regex kName("[A-Za-z0-9_-]{1,64}");
+  if (!std::regex_match(c.name, kName)) {
+    v.at("name").fail(
+        "a name of 1-64 letters, digits, '_' or '-' (it names the camera's image file)");
+  }
+  c.position_mm = v.at("position_mm").vector3();
+  c.look_at_mm = v.at("look_at_mm").vector3();
+  if ((c.look_at_mm - c.position_mm).norm() < 1.0) {
+    v.at("look_at_mm").fail("a point at least 1 mm away from position_mm");
+  }
+  c.fovy_deg = v.at("fovy_deg").number_in(0.0, 180.0, true, true, "degrees");
+  const YamlValue res = v.at("resolution_px");
+  const auto wh = res.sequence();
+  if (wh.size() != 2) res.fail("[width, height] in pixels");
+  c.width_px = static_cast<int>(wh[0].integer_in(1, kMaxResolutionPx));
+  c.height_px = static_cast<int>(wh[1].integer_in(1, kMaxResolutionPx));
+  v.expect_no_other_keys();
+  return c;
+}
+
+// The target must be in front of the camera and inside its image: otherwise the camera is not
+// looking at the workspace.
+void check_camera_sees(const sim::CameraSpec& c, const Eigen::Vector3d& p_mm, const YamlValue& v) {
+  const Eigen::Vector3d p_C = sim::camera_rotation_CW(c) * (p_mm - c.position_mm);
+  const double f = 0.5 * c.height_px / std::tan(0.5 * c.fovy_deg / kDegPerRad);
+  const double u = 0.5 * (c.width_px - 1) + f * p_C.x() / p_C.z();
+  const double w = 0.5 * (c.height_px - 1) + f * p_C.y() / p_C.z();
+  if (p_C.z() <= 0.0 || u < 0.0 || w < 0.0 || u > c.width_px - 1 || w > c.height_px - 1) {
+    std::ostringstream s;
+    s << "a camera that sees the target at (" << p_mm.transpose()
+      << ") mm (it falls outside its image or behind it; point look_at_mm at the workspace or "
+         "widen "
+         "fovy_deg)";
+    v.at("look_at_mm").fail(s.str());
+  }
+}
+
+controller::JointSet read_joint_set(const YamlValue& v) {
+  controller::JointSet q;
+  q.theta1_rad = v.at("theta1_deg").number() / kDegPerRad;
+  q.theta2_rad = v.at("theta2_deg").number() / kDegPerRad;
+  q.d3_mm = v.at("d3_mm").number();
+  q.theta4_rad = v.at("theta4_deg").number() / kDegPerRad;
+  v.expect_no_other_keys();
+  return q;
+}
+
+// Names the first joint of q outside the limits, with the limits, or passes.
+void check_joint_limits(const controller::JointSet& q, const YamlValue& v) {
+  const auto lim = controller::sm7_joint_limits();
+  auto check = [&](const char* key, double value, double lo, double hi, bool angle) {
+    if (value < lo || value > hi) {
+      std::ostringstream s;
+      if (angle) {
+        s << "an angle within the SM7's limits [" << deg(lo) << ", " << deg(hi) << "] degrees";
+      } else {
+        s << "a stroke within the SM7's limits [" << lo << ", " << hi << "] mm";
+      }
+      v.at(key).fail(s.str());
+    }
+  };
+  check("theta1_deg", q.theta1_rad, lim.theta1_min_rad, lim.theta1_max_rad, true);
+  check("theta2_deg", q.theta2_rad, lim.theta2_min_rad, lim.theta2_max_rad, true);
+  check("d3_mm", q.d3_mm, lim.d3_min_mm, lim.d3_max_mm, false);
+  check("theta4_deg", q.theta4_rad, lim.theta4_min_rad, lim.theta4_max_rad, true);
+}
+
+std::vector<controller::JointSet> read_trajectory(const YamlValue& v) {
+  controller::Trajectory t;
+  if (v.has("joints")) {
+    const auto items = v.at("joints").sequence();
+    if (items.size() < 3) v.at("joints").fail("a list of at least 3 joint sets");
+    std::vector<controller::JointSet> steps;
+    for (const auto& item : items) {
+      steps.push_back(read_joint_set(item));
+      check_joint_limits(steps.back(), item);
+    }
+    v.expect_no_other_keys();
+    t = controller::from_joint_sets(std::move(steps));
+  } else {
+    const YamlValue start_v = v.at("start");
+    const controller::JointSet start = read_joint_set(start_v);
+    check_joint_limits(start, start_v);
+    controller::TrajectoryOptions options;
+    options.steps = static_cast<int>(v.find("steps") ? v.at("steps").integer_in(3, 1000) : 21);
+    if (const auto e = v.find("elbow")) {
+      const std::string elbow = e->string();
+      if (elbow == "positive_theta2") {
+        options.elbow = controller::Elbow::kPositiveTheta2;
+      } else if (elbow == "negative_theta2") {
+        options.elbow = controller::Elbow::kNegativeTheta2;
+      } else {
+        e->fail("positive_theta2 or negative_theta2");
+      }
+    }
+    const YamlValue approach = v.at("approach_mm");
+    const Eigen::Vector3d approach_mm = approach.vector3();
+    v.expect_no_other_keys();
+    t = controller::make_trajectory(start, approach_mm, options);
+    if (t.status == controller::TrajectoryStatus::kApproachUnreachable) {
+      approach.fail(
+          "a point the SM7 reaches within its joint limits with the start's tool yaw and "
+          "the chosen elbow (" +
+          t.message + ")");
+    }
+  }
+  if (!t.ok()) {
+    v.fail("a trajectory inside the SM7's joint limits (" + std::string(to_string(t.status)) +
+           (t.bad_step >= 0 ? ", step " + std::to_string(t.bad_step) : "") + ": " + t.message +
+           ")");
+  }
+  return t.steps;
+}
+
+ObstacleRule read_obstacle(const YamlValue& v, int n_steps,
+                           const std::vector<sim::CameraSpec>& cams) {
+  ObstacleRule o;
+  o.key = v.key();
+  const bool has_region = v.has("region");
+  const bool has_steps = v.has("steps");
+  if (has_region == has_steps) v.fail("either region (with type) or steps, not both or neither");
+  if (has_region) {
+    const YamlValue r = v.at("region");
+    const std::string region = r.string();
+    if (region != "A" && region != "B")
+      r.fail("A (the middle of the trajectory) or B (near the target)");
+    o.region = region[0];
+    o.type = static_cast<int>(v.at("type").integer_in(1, n_steps - 1));
+    o.steps = region_steps(*o.region, o.type, n_steps);
+  } else {
+    const YamlValue list = v.at("steps");
+    for (const auto& item : list.sequence())
+      o.steps.push_back(static_cast<int>(item.integer_in(0, n_steps - 1)));
+    if (o.steps.empty())
+      list.fail("a list of at least one step (an obstacle on no step hides nothing)");
+    std::sort(o.steps.begin(), o.steps.end());
+    o.steps.erase(std::unique(o.steps.begin(), o.steps.end()), o.steps.end());
+  }
+  if (const auto c = v.find("cameras")) {
+    for (const auto& item : c->sequence()) {
+      const std::string name = item.string();
+      if (std::none_of(cams.begin(), cams.end(), [&](const auto& k) { return k.name == name; })) {
+        item.fail("the name of one of the scenario's cameras");
+      }
+      o.cameras.push_back(name);
+    }
+    if (o.cameras.empty())
+      c->fail("a list of at least one camera name (omit the key for every camera)");
+  }
+  if (const auto s = v.find("size_mm")) {
+    o.size_mm = s->vector3();
+    if ((o.size_mm.array() <= 0.0).any()) s->fail("three positive lengths [x, y, z] in mm");
+  }
+  v.expect_no_other_keys();
+  return o;
+}
+
+vision::SensorModelParams read_sensor(const YamlValue& v) {
+  vision::SensorModelParams s;
+  if (const auto x = v.find("read_noise_dn"))
+    s.read_noise_sigma_dn = x->number_in(0.0, 64.0, false, false, "DN");
+  if (const auto x = v.find("shot_noise_gain_dn"))
+    s.shot_noise_gain_dn = x->number_in(0.0, 10.0, false, false, "DN per electron");
+  if (const auto x = v.find("blur_sigma_px"))
+    s.defocus_blur_sigma_px = x->number_in(0.0, 20.0, false, false, "px");
+  v.expect_no_other_keys();
+  return s;
+}
+
+}  // namespace
+
+std::vector<int> region_steps(char region, int type, int n) {
+  if (type < 1 || type > n) return {};
+  const int first = region == 'A' ? (n - 1) / 2 - (type - 1) / 2 : n - type;
+  std::vector<int> steps;
+  for (int k = 0; k < type; ++k) steps.push_back(first + k);
+  return steps;
+}
+
+std::vector<int> hidden_steps(const Scenario& s, const std::string& camera) {
+  std::set<int> steps;
+  for (const auto& o : s.obstacles) {
+    if (o.cameras.empty() ||
+        std::find(o.cameras.begin(), o.cameras.end(), camera) != o.cameras.end()) {
+      steps.insert(o.steps.begin(), o.steps.end());
+    }
+  }
+  return {steps.begin(), steps.end()};
+}
+
+Scenario load_scenario(const std::string& path) {
+  const YamlValue root = YamlValue::load_file(path);
+  Scenario s;
+  s.file = path;
+  s.name =
+      root.find("name") ? root.at("name").string() : std::filesystem::path(path).stem().string();
+  if (const auto seed = root.find("seed"))
+    s.seed = static_cast<std::uint64_t>(seed->integer_in(0, 1L << 62));
+
+  const YamlValue cams = root.at("cameras");
+  std::set<std::string> names;
+  for (const auto& item : cams.sequence()) {
+    s.cameras.push_back(read_camera(item));
+    if (!names.insert(s.cameras.back().name).second)
+      item.at("name").fail("a name no other camera has");
+  }
+  if (static_cast<int>(s.cameras.size()) < kMinCameras) {
+    cams.fail("a list of at least " + std::to_string(kMinCameras) +
+              " cameras (the joint-angle estimate (6) needs two views)");
+  }
+
+  const YamlValue target = root.at("target");
+  s.target_mm = target.at("position_mm").vector3();
+  const std::string pixels = target.string_or("pixels", "observed");
+  if (pixels == "observed") {
+    s.target_pixels = TargetPixels::kObserved;
+  } else if (pixels == "projection") {
+    s.target_pixels = TargetPixels::kProjection;
+  } else {
+    target.at("pixels").fail(
+        "observed (detect the target tag) or projection (ground truth + noise)");
+  }
+  if (const auto noise = target.find("projection_noise_px")) {
+    s.target_projection_noise_px = noise->number_in(0.0, 10.0, false, false, "px");
+  }
+  target.expect_no_other_keys();
+  const bool reachable =
+      controller::inverse_kinematics(s.target_mm, 0.0, controller::Elbow::kPositiveTheta2) ||
+      controller::inverse_kinematics(s.target_mm, 0.0, controller::Elbow::kNegativeTheta2);
+  if (!reachable) {
+    target.at("position_mm")
+        .fail(
+            "a point the SM7 can reach within its joint limits (reach 150-650 mm "
+            "from the base axis, height set by d3 in [0, 200] mm)");
+  }
+  for (std::size_t i = 0; i < s.cameras.size(); ++i)
+    check_camera_sees(s.cameras[i], s.target_mm, cams.sequence()[i]);
+
+  s.trajectory = read_trajectory(root.at("trajectory"));
+  const int n = static_cast<int>(s.trajectory.size());
+
+  if (const auto obs = root.find("obstacles")) {
+    for (const auto& item : obs->sequence())
+      s.obstacles.push_back(read_obstacle(item, n, s.cameras));
+  }
+  for (const auto& c : s.cameras) {
+    if (static_cast<int>(hidden_steps(s, c.name).size()) >= n) {
+      root.at("obstacles")
+          .fail("obstacles that leave camera '" + c.name +
+                "' some steps with vision data (every step is hidden)");
+    }
+  }
+  if (const auto sensor = root.find("sensor")) s.sensor = read_sensor(*sensor);
+  root.expect_no_other_keys();
+  return s;
+}
+
+}  // namespace sm7::app

@@ -1,0 +1,172 @@
+#include "app/scenario/yaml_reader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/infra/errors.hpp"
+
+namespace sm7::app {
+namespace {
+
+std::string join_key(const std::string& parent, const std::string& child) {
+  return parent.empty() ? child : parent + "." + child;
+}
+
+}  // namespace
+
+YamlValue::YamlValue(YAML::Node node, std::shared_ptr<const std::string> file, std::string key)
+    : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)) {}
+
+YamlValue YamlValue::load_file(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw UserError(path + ": no such file (expected a YAML file)");
+  }
+  std::ifstream in(path);
+  if (!in) throw UserError(path + ": cannot be read");
+  try {
+    YAML::Node root = YAML::Load(in);
+    YamlValue value(root, std::make_shared<const std::string>(path), "");
+    if (!root.IsMap()) value.fail("a YAML map at the top of the file");
+    return value;
+  } catch (const YAML::ParserException& e) {
+    throw UserError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+}
+
+void YamlValue::fail(const std::string& expected) const {
+  std::ostringstream s;
+  s << file();
+  if (!node_.Mark().is_null()) s << ':' << node_.Mark().line + 1;
+  s << ": " << (key_.empty() ? "(top level)" : key_) << ": expected " << expected << ", got "
+    << describe();
+  throw UserError(s.str());
+}
+
+std::string YamlValue::describe() const {
+  if (!node_.IsDefined() || node_.IsNull()) return "nothing";
+  if (node_.IsScalar()) return "'" + node_.Scalar() + "'";
+  if (node_.IsSequence()) return "a list of " + std::to_string(node_.size());
+  if (node_.IsMap()) return "a map";
+  return "an unknown node";
+}
+
+bool YamlValue::has(const std::string& key) const {
+  return node_.IsMap() && node_[key];
+}
+
+YamlValue YamlValue::at(const std::string& key) const {
+  if (!node_.IsMap()) fail("a map with key '" + key + "'");
+  read_keys_->insert(key);
+  const YAML::Node child = node_[key];
+  if (!child) {
+    std::ostringstream s;
+    s << file();
+    if (!node_.Mark().is_null()) s << ':' << node_.Mark().line + 1;
+    s << ": " << join_key(key_, key) << ": missing (required key)";
+    throw UserError(s.str());
+  }
+  return YamlValue(child, file_, join_key(key_, key));
+}
+
+std::optional<YamlValue> YamlValue::find(const std::string& key) const {
+  if (!node_.IsMap()) fail("a map");
+  read_keys_->insert(key);
+  const YAML::Node child = node_[key];
+  if (!child) return std::nullopt;
+  return YamlValue(child, file_, join_key(key_, key));
+}
+
+void YamlValue::expect_no_other_keys() const {
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.as<std::string>();
+    if (read_keys_->count(key) == 0) {
+      std::ostringstream known;
+      for (const auto& k : *read_keys_) known << (known.tellp() > 0 ? ", " : "") << k;
+      YamlValue(entry.first, file_, join_key(key_, key))
+          .fail("one of the known keys (" + known.str() + ")");
+    }
+  }
+}
+
+double YamlValue::number() const {
+  if (!node_.IsScalar()) fail("a number");
+  double v = 0.0;
+  try {
+    v = node_.as<double>();
+  } catch (const YAML::Exception&) {
+    fail("a number");
+  }
+  if (!std::isfinite(v)) fail("a finite number");
+  return v;
+}
+
+double YamlValue::number_in(double lo, double hi, bool lo_open, bool hi_open,
+                            const std::string& unit) const {
+  const double v = number();
+  if ((lo_open ? v <= lo : v < lo) || (hi_open ? v >= hi : v > hi)) {
+    std::ostringstream s;
+    s << "a number in " << (lo_open ? '(' : '[') << lo << ", " << hi << (hi_open ? ')' : ']');
+    if (!unit.empty()) s << ' ' << unit;
+    fail(s.str());
+  }
+  return v;
+}
+
+long YamlValue::integer() const {
+  if (!node_.IsScalar()) fail("a whole number");
+  try {
+    return node_.as<long>();
+  } catch (const YAML::Exception&) {
+    fail("a whole number");
+  }
+}
+
+long YamlValue::integer_in(long lo, long hi) const {
+  const long v = integer();
+  if (v < lo || v > hi)
+    fail("a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return v;
+}
+
+std::string YamlValue::string() const {
+  if (!node_.IsScalar()) fail("a string");
+  return node_.Scalar();
+}
+
+bool YamlValue::boolean() const {
+  if (!node_.IsScalar()) fail("true or false");
+  try {
+    return node_.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail("true or false");
+  }
+}
+
+std::vector<YamlValue> YamlValue::sequence() const {
+  if (!node_.IsSequence()) fail("a list");
+  std::vector<YamlValue> items;
+  for (std::size_t i = 0; i < node_.size(); ++i) {
+    items.push_back(YamlValue(node_[i], file_, key_ + "[" + std::to_string(i) + "]"));
+  }
+  return items;
+}
+
+Eigen::Vector3d YamlValue::vector3() const {
+  if (!node_.IsSequence() || node_.size() != 3) fail("a list of 3 numbers [x, y, z]");
+  const auto items = sequence();
+  return {items[0].number(), items[1].number(), items[2].number()};
+}
+
+double YamlValue::number_or(const std::string& key, double fallback) const {
+  const auto v = find(key);
+  return v ? v->number() : fallback;
+}
+
+std::string YamlValue::string_or(const std::string& key, const std::string& fallback) const {
+  const auto v = find(key);
+  return v ? v->string() : fallback;
+}
+
+}  // namespace sm7::app

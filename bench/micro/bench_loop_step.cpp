@@ -1,0 +1,114 @@
+// One whole step of the vision control loop for three cameras, as app::SimRig and the loop do it:
+// the robot moves one trajectory step and settles through physics, every camera renders, the sensor
+// model adds noise, the detector searches the predicted region of interest, then every camera's fit
+// (4)-(5) and the joint estimate (6)-(7) are redone. The counters split the step into its parts
+// (ms per step); BM_LoopStep_ThreeRendersAlone is the reference of the 1.15x target (README).
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "app/rig/sim_rig.hpp"
+#include "app/rig/sim_setup.hpp"
+#include "bench/micro/bench_fixture.hpp"
+#include "controller/joint_estimator.hpp"
+#include "sim/camera_geometry.hpp"
+#include "vision/parameter_estimator.hpp"
+#include "vision/sensor_model.hpp"
+#include "vision/tag_detector.hpp"
+
+namespace sm7::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+void BM_LoopStep_ThreeCameras(benchmark::State& state) {
+  BenchCell& b = default_cell();
+  sim::World& world = b.cell->world();
+  const int cameras = world.camera_count();
+  const auto& traj = b.scenario.trajectory;
+  const vision::SensorModel sensor(b.scenario.sensor);
+  vision::TagDetector detector;
+  // Samples so far (the steps before kMidStep, exact projections) per camera, and the target
+  // pixels.
+  std::vector<std::vector<vision::Sample>> samples(cameras);
+  std::vector<controller::Observation> target;
+  for (int c = 0; c < cameras; ++c) {
+    const sim::CameraGeometry g = sim::camera_geometry(world, c);
+    for (int k = 0; k < kMidStep; ++k) {
+      const Eigen::Vector3d F = controller::forward_kinematics(traj[k]);
+      samples[c].push_back({F, *g.project(F), 1.0});
+    }
+    target.push_back(g.project(b.scenario.target_mm));
+  }
+  double physics = 0, render = 0, noise = 0, detect = 0, estimate = 0;
+  int step = kMidStep, found = 0;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    step = step == kMidStep ? kMidStep + 1 : kMidStep;  // one trajectory step, back and forth
+    auto t = Clock::now();
+    const sim::MoveResult move = b.robot->move_to(app::to_sim(traj[step]));
+    world.forward();
+    physics += ms_since(t);
+    const Eigen::Vector3d F = controller::forward_kinematics(app::from_sim(move.encoders));
+    std::vector<std::optional<vision::CameraParams>> models;
+    for (int c = 0; c < cameras; ++c) {
+      t = Clock::now();
+      sm7::GrayImage image = b.cell->renderer().render(c);
+      render += ms_since(t);
+      t = Clock::now();
+      sensor.apply_in_place(image, seed++);
+      noise += ms_since(t);
+      // The ROI as the loop predicts it: the motion of one step, around the tag's last position.
+      const sim::CameraGeometry g = sim::camera_geometry(world, c);
+      const Eigen::Vector2d p = *g.project(controller::forward_kinematics(traj[step]));
+      const Eigen::Vector2d v =
+          p - *g.project(controller::forward_kinematics(traj[2 * kMidStep + 1 - step]));
+      const int half = app::kRoiHalfPx + static_cast<int>(std::ceil(2.0 * v.norm()));
+      const vision::Roi roi{static_cast<int>(std::floor(p.x() + 0.3 * v.x())) - half,
+                            static_cast<int>(std::floor(p.y() + 0.3 * v.y())) - half, 2 * half + 1,
+                            2 * half + 1};
+      t = Clock::now();
+      const auto d = detector.detect(image, roi);
+      detect += ms_since(t);
+      t = Clock::now();
+      std::vector<vision::Sample> s = samples[c];
+      if (!d.empty()) ++found, s.push_back({F, d.front().centre, 1.0});
+      models.push_back(vision::fit_camera(s).C);
+      estimate += ms_since(t);
+    }
+    t = Clock::now();
+    benchmark::DoNotOptimize(controller::estimate_joints(models, target, traj[step]).joints);
+    estimate += ms_since(t);
+  }
+  b.robot->move_to(app::to_sim(traj[kMidStep]));
+  world.forward();
+  const double n = static_cast<double>(state.iterations());
+  state.counters["physics_ms"] = physics / n;
+  state.counters["render_ms"] = render / n;
+  state.counters["sensor_ms"] = noise / n;
+  state.counters["detect_ms"] = detect / n;
+  state.counters["estimate_ms"] = estimate / n;
+  state.counters["step_over_renders"] = (physics + render + noise + detect + estimate) / render;
+  state.counters["detected"] = found / (n * cameras);
+}
+
+void BM_LoopStep_ThreeRendersAlone(benchmark::State& state) {
+  BenchCell& b = default_cell();
+  for (auto _ : state) {
+    for (int c = 0; c < b.cell->world().camera_count(); ++c) {
+      benchmark::DoNotOptimize(b.cell->renderer().render(c).pixels.data());
+    }
+  }
+}
+
+BENCHMARK(BM_LoopStep_ThreeCameras)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LoopStep_ThreeRendersAlone)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace sm7::bench
+
+BENCHMARK_MAIN();

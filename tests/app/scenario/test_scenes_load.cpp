@@ -1,0 +1,54 @@
+// Every scenario shipped in scenes/ is a documentation example: each must load and validate.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "app/scenario/scenario.hpp"
+
+namespace sm7::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(ShippedScenes, EveryScenarioLoads) {
+  int loaded = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(fs::path(SM7_SOURCE_DIR) / "scenes")) {
+    if (entry.path().extension() != ".yaml") continue;
+    if (entry.path().parent_path().filename() == "datasets")
+      continue;  // dataset specs, not scenarios
+    SCOPED_TRACE(entry.path().string());
+    const Scenario s = load_scenario(entry.path().string());
+    EXPECT_GE(s.cameras.size(), 2u);
+    EXPECT_GE(s.trajectory.size(), 3u);
+    ++loaded;
+  }
+  EXPECT_GE(loaded, 1);
+}
+
+TEST(ShippedScenes, PaperDefaultSceneIsThePapersSetup) {
+  const Scenario s = load_scenario(std::string(SM7_SOURCE_DIR) + "/scenes/paper/no_obstacle.yaml");
+  ASSERT_EQ(s.cameras.size(), 3u);  // the paper's pre-study: three cameras
+  for (const auto& c : s.cameras) {
+    const double distance_mm = (c.position_mm - c.look_at_mm).norm();
+    EXPECT_GE(distance_mm, 2000.0) << c.name;  // 2.0 - 2.5 m from the robot
+    EXPECT_LE(distance_mm, 2500.0) << c.name;
+    EXPECT_EQ(c.width_px, 640);  // Sony XC-ES51: 640 x 480
+    EXPECT_EQ(c.height_px, 480);
+  }
+  EXPECT_EQ(s.trajectory.size(), 21u);  // 21 movement steps
+  EXPECT_LE((s.target_mm - Eigen::Vector3d(512.949, -243.686, 132.300)).norm(), 1e-9);  // Table III
+}
+
+TEST(Regions, TypesCoverTheRightSteps) {
+  // Region A: centred on the middle step (10 of 0..20); type 11 covers 11 of 21 steps (52 %).
+  EXPECT_EQ(region_steps('A', 1, 21), (std::vector<int>{10}));
+  EXPECT_EQ(region_steps('A', 3, 21), (std::vector<int>{9, 10, 11}));
+  EXPECT_EQ(region_steps('A', 11, 21).front(), 5);
+  EXPECT_EQ(region_steps('A', 11, 21).back(), 15);
+  // Region B: ending at the last step before the target.
+  EXPECT_EQ(region_steps('B', 1, 21), (std::vector<int>{20}));
+  EXPECT_EQ(region_steps('B', 3, 21), (std::vector<int>{18, 19, 20}));
+}
+
+}  // namespace
+}  // namespace sm7::app
