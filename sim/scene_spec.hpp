@@ -30,11 +30,15 @@ struct ObstacleSpec {
   bool emissive = false;  // lit by itself: drawn in its own grey whatever the lighting (markers)
 };
 
+// The tag36h11 ids the scene puts on the tool and on the target marker, one home for both.
+inline constexpr int kToolTagId = 0;
+inline constexpr int kTargetTagId = 1;
+
 struct SceneSpec {
   std::vector<CameraSpec> cameras;
   std::vector<ObstacleSpec> obstacles;
-  int tool_tag_id = 0;    // tag36h11 id on the tool (the model's tool_tag geom)
-  int target_tag_id = 1;  // tag36h11 id of the visual-only target marker
+  int tool_tag_id = kToolTagId;      // tag36h11 id on the tool (the model's tool_tag geom)
+  int target_tag_id = kTargetTagId;  // tag36h11 id of the visual-only target marker
   bool target_marker = true;
   // Lighting: scales the headlight's ambient and diffuse light (models/sm7.xml: 0.35 and 0.45); 1
   // keeps the model's own lighting and writes the same scene.xml as before the option existed.

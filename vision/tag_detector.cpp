@@ -179,4 +179,14 @@ std::vector<Detection> TagDetector::detect(const GrayImage& image, const std::op
   return out;
 }
 
+std::optional<Detection> unique_detection(const std::vector<Detection>& detections, int id) {
+  std::optional<Detection> found;
+  for (const Detection& d : detections) {
+    if (d.id != id) continue;
+    if (found) return std::nullopt;
+    found = d;
+  }
+  return found;
+}
+
 }  // namespace sm7::vision

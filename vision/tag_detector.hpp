@@ -95,4 +95,8 @@ class TagDetector {
   std::unique_ptr<Impl> impl_;
 };
 
+// The rule for "the tag was seen": the one detection of tag `id`; none when it is missing or
+// ambiguous (found twice in one image).
+std::optional<Detection> unique_detection(const std::vector<Detection>& detections, int id);
+
 }  // namespace sm7::vision

@@ -3,14 +3,15 @@
 #include <string>
 
 #include "app/cli/cli.hpp"
-#include "bench/suite/gate.hpp"
+#include "bench/suite/measure.hpp"
+#include "bench/suite/suite.hpp"
 
 namespace sm7::app {
 
 void add_bench_commands(CLI::App& cli, Action& action) {
-  auto o = std::make_shared<BenchOptions>();
+  auto o = std::make_shared<bench::BenchOptions>();
   std::string suite;
-  for (const auto& name : bench_suite()) suite += (suite.empty() ? "" : ", ") + name;
+  for (const auto& name : bench::bench_suite()) suite += (suite.empty() ? "" : ", ") + name;
   auto* bench = cli.add_subcommand(
       "bench", "Scenario benchmark: accuracy and time of a fixed suite (" + suite +
                    "; default scene and seed, 3 trials each), gated against a baseline");
@@ -30,7 +31,7 @@ void add_bench_commands(CLI::App& cli, Action& action) {
     if (o->update_baseline && o->baseline.empty()) {
       throw CLI::ValidationError("--update-baseline", "needs --baseline FILE to write");
     }
-    action = [o] { return run_bench(*o); };
+    action = [o] { return bench::run_bench(*o); };
   });
 }
 

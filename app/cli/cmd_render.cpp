@@ -5,6 +5,7 @@
 
 #include "app/infra/errors.hpp"
 #include "app/infra/json_util.hpp"
+#include "app/report/ground_truth_json.hpp"
 #include "core/gray_image.hpp"
 #include "app/scenario/joint_fields.hpp"
 #include "app/infra/png.hpp"
@@ -16,25 +17,9 @@
 #include "sim/renderer.hpp"
 #include "sim/robot.hpp"
 #include "sim/tag_geometry.hpp"
-#include "sim/visibility.hpp"
 #include "sim/world.hpp"
 
 namespace sm7::app {
-namespace {
-
-nlohmann::ordered_json point_json(const sim::World& world, const sim::CameraGeometry& g, int camera,
-                                  const Eigen::Vector3d& p_mm, int tag_body) {
-  const auto px = g.project(p_mm);
-  nlohmann::ordered_json j;
-  j["position_mm"] = to_json_vec(p_mm);
-  j["pixel_px"] = px ? to_json_vec(*px) : nlohmann::ordered_json(nullptr);
-  j["in_image"] = px && g.in_image(*px);
-  j["visible"] = px && g.in_image(*px) && sim::point_visible(world, camera, p_mm, tag_body);
-  return j;
-}
-
-}  // namespace
-
 int run_render(const std::string& scenario_path, int step, const std::string& out_dir) {
   const Scenario scenario = load_scenario(scenario_path);
   const int n = static_cast<int>(scenario.trajectory.size());
@@ -51,7 +36,7 @@ int run_render(const std::string& scenario_path, int step, const std::string& ou
   const sim::TagPose tag = sim::tag_pose(world, sim::kToolTagGeom);
 
   StagedOutput out(out_dir);
-  nlohmann::ordered_json frame;
+  Json frame;
   frame["scenario"] = scenario_path;
   frame["step"] = step;
   frame["settled"] = move.settled;
@@ -61,25 +46,14 @@ int run_render(const std::string& scenario_path, int step, const std::string& ou
   frame["P_mm"] = to_json_vec(controller::forward_kinematics(encoders));
   frame["P_simulated_mm"] = to_json_vec(world.tool_point_mm());
   frame["pixel_convention"] = kPixelConvention;
-  frame["cameras"] = nlohmann::ordered_json::array();
+  frame["cameras"] = Json::array();
   for (int c = 0; c < world.camera_count(); ++c) {
     const sim::CameraGeometry g = sim::camera_geometry(world, c);
     const std::string image_name = g.name + ".png";
     out.write_bytes(image_name, encode_png(renderer.render(c)));
-    nlohmann::ordered_json cam;
-    cam["name"] = g.name;
-    cam["image"] = image_name;
-    cam["width_px"] = g.width_px;
-    cam["height_px"] = g.height_px;
-    cam["fx_px"] = g.fx_px;
-    cam["fy_px"] = g.fy_px;
-    cam["cx_px"] = g.cx_px;
-    cam["cy_px"] = g.cy_px;
-    cam["R_CW"] = to_json_vec(Eigen::VectorXd(Eigen::Map<const Eigen::Matrix<double, 9, 1>>(
-        Eigen::Matrix<double, 3, 3, Eigen::RowMajor>(g.R_CW).data())));
-    cam["position_mm"] = to_json_vec(g.p_WC_mm);
+    Json cam = camera_json(world, g, c, image_name);
     cam["P"] = point_json(world, g, c, tag.centre_mm, tag.body);
-    cam["tag_corners"] = nlohmann::ordered_json::array();
+    cam["tag_corners"] = Json::array();
     for (const auto& corner : tag.corners_mm)
       cam["tag_corners"].push_back(point_json(world, g, c, corner, tag.body));
     frame["cameras"].push_back(cam);

@@ -1,11 +1,7 @@
 #include "app/dataset/command.hpp"
 
-#include <signal.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -62,20 +58,12 @@ void print_summary(const DatasetSummary& s, const fs::path& dir, const Json& dat
             << ", labels.csv, summary.csv, summary.json, summary.png\n";
 }
 
-// Test hook: kill this process (as an interruption would) after it has written this many samples.
-int interrupt_after() {
-  const char* v = std::getenv("SM7_DATASET_INTERRUPT_AFTER");
-  return v != nullptr ? std::atoi(v) : -1;
-}
-
 // Makes and writes the samples `pending` in `jobs` worker processes; on_done(index) as each is
 // written.
 void run_dataset_samples(const DatasetSpec& spec, const fs::path& dir,
                          const std::vector<int>& pending, int jobs,
                          const std::function<void(const std::string&)>& on_done) {
   std::optional<vision::TagDetector> detector;  // one per worker process
-  int written_here = 0;
-  const int interrupt = interrupt_after();
   run_process_pool(
       static_cast<int>(pending.size()), jobs,
       [&](int task) {
@@ -87,7 +75,6 @@ void run_dataset_samples(const DatasetSpec& spec, const fs::path& dir,
           files.emplace_back(name, std::string(bytes.begin(), bytes.end()));
         files.emplace_back(kLabelsFile, sample.labels.dump(1) + "\n");
         write_sample(dir, index, files);
-        if (interrupt >= 0 && ++written_here >= interrupt) ::kill(::getpid(), SIGKILL);
         return std::to_string(index);
       },
       [&](int, const std::string& index) { on_done(index); });

@@ -11,20 +11,18 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-double coordinate(const Json& px, int axis) {
-  return px.is_null() ? kNaN : px[axis].get<double>();
+double coordinate(const std::optional<Eigen::Vector2d>& px, int axis) {
+  return px ? (*px)[axis] : kNaN;
 }
 
 }  // namespace
 
-std::vector<std::uint8_t> pixel_tracks_png(const Scenario& scenario, const Json& trial) {
+std::vector<std::uint8_t> pixel_tracks_png(const Scenario& scenario, const TrialResult& trial) {
   const plot::Marker measured[] = {plot::Marker::kSquare, plot::Marker::kCircle,
                                    plot::Marker::kDiamond, plot::Marker::kTriangle};
   const plot::Marker model[] = {plot::Marker::kPlus, plot::Marker::kCross, plot::Marker::kStar};
   std::set<int> missing;
-  for (const Json& c : trial["cameras"]) {
-    for (int s : c["missing_steps"]) missing.insert(s);
-  }
+  for (const TrialCamera& c : trial.cameras) missing.insert(c.missing_steps.begin(), c.missing_steps.end());
   std::vector<plot::Chart> charts(2);
   for (int axis = 0; axis < 2; ++axis) {
     plot::Chart& chart = charts[axis];
@@ -33,30 +31,30 @@ std::vector<std::uint8_t> pixel_tracks_png(const Scenario& scenario, const Json&
     chart.x_label = "step";
     chart.y_label = axis == 0 ? "Xc, Xm (px)" : "Yc, Ym (px)";
     chart.x_range =
-        std::pair<double, double>(-0.5, static_cast<double>(trial["steps"].size()) - 0.5);
+        std::pair<double, double>(-0.5, static_cast<double>(trial.steps.size()) - 0.5);
     for (int s : missing) chart.shaded_x.emplace_back(s - 0.5, s + 0.5);
     if (!missing.empty()) chart.shaded_label = "no vision data";
-    for (std::size_t c = 0; c < trial["cameras"].size(); ++c) {
+    for (std::size_t c = 0; c < trial.cameras.size(); ++c) {
       plot::Series meas, mod;
-      meas.label = trial["cameras"][c]["name"].get<std::string>() + " measured";
-      mod.label = trial["cameras"][c]["name"].get<std::string>() + " model";
+      meas.label = trial.cameras[c].name + " measured";
+      mod.label = trial.cameras[c].name + " model";
       meas.marker = measured[c % 4];
       mod.marker = model[c % 3];
       meas.filled = false;
       meas.colour = mod.colour = plot::palette(static_cast<int>(c));
-      for (const Json& step : trial["steps"]) {
-        const double x = step["step"].get<double>();
+      for (const TrialStep& step : trial.steps) {
+        const double x = step.step;
         meas.x.push_back(x);
         mod.x.push_back(x);
-        meas.y.push_back(coordinate(step["cameras"][c]["detected_px"], axis));
-        mod.y.push_back(coordinate(step["cameras"][c]["model_px"], axis));
+        meas.y.push_back(coordinate(step.cameras[c].detected_px, axis));
+        mod.y.push_back(coordinate(step.cameras[c].model_px, axis));
       }
       chart.series.push_back(meas);
       chart.series.push_back(mod);
     }
   }
   return plot::render_grid_png(
-      charts, 1, 1000, 420, scenario.name + ", trial " + std::to_string(trial["trial"].get<int>()));
+      charts, 1, 1000, 420, scenario.name + ", trial " + std::to_string(trial.trial));
 }
 
 std::vector<std::uint8_t> placement_bars_png(const std::string& title,

@@ -4,14 +4,14 @@
 #include <string>
 #include <vector>
 
+#include "app/rig/trial_result.hpp"
 #include "app/scenario/scenario.hpp"
-#include "app/rig/trial.hpp"
 
 namespace sm7::app {
 
 // Figs 5-7: per camera, the measured pixel track of the tool tag beside the final model's (3)
 // pixels for the same F, X above Y, steps without vision data shaded.
-std::vector<std::uint8_t> pixel_tracks_png(const Scenario& scenario, const Json& trial);
+std::vector<std::uint8_t> pixel_tracks_png(const Scenario& scenario, const TrialResult& trial);
 
 // Figs 8-9: placement error (9) per condition, simulated mean ± std beside the paper's value.
 struct BarEntry {

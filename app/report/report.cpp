@@ -1,75 +1,106 @@
 #include "app/report/report.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <sstream>
 
 #include "app/report/figures.hpp"
-#include "app/infra/json_util.hpp"
+#include "app/scenario/joint_fields.hpp"
 #include "core/gray_image.hpp"
 
 namespace sm7::app {
 namespace {
 
-std::string csv_number(const Json& v) {
-  if (v.is_null()) return "";
+std::string csv_number(double v) {
   std::ostringstream s;
   s.precision(10);
-  s << v.get<double>();
+  s << v;
   return s.str();
 }
 
-std::string csv_pair(const Json& v) {
-  if (v.is_null()) return ",";
-  return csv_number(v[0]) + "," + csv_number(v[1]);
+template <int N>
+std::string csv_numbers(const std::optional<Eigen::Matrix<double, N, 1>>& v) {
+  std::string out;
+  for (int i = 0; i < N; ++i) out += (i ? "," : "") + (v ? csv_number((*v)[i]) : std::string());
+  return out;
 }
 
 }  // namespace
 
-Stats stats_of(const std::vector<double>& values) {
-  Stats s;
-  s.n = static_cast<int>(values.size());
-  if (s.n == 0) return s;
-  s.min = *std::min_element(values.begin(), values.end());
-  s.max = *std::max_element(values.begin(), values.end());
-  double sum = 0.0;
-  for (double v : values) sum += v;
-  s.mean = sum / s.n;
-  double ss = 0.0;
-  for (double v : values) ss += (v - s.mean) * (v - s.mean);
-  s.std = s.n > 1 ? std::sqrt(ss / (s.n - 1)) : 0.0;
-  return s;
-}
-
-Json to_json(const Stats& s) {
-  if (s.n == 0)
-    return Json{{"n", 0}, {"mean", nullptr}, {"std", nullptr}, {"min", nullptr}, {"max", nullptr}};
-  return Json{{"n", s.n}, {"mean", s.mean}, {"std", s.std}, {"min", s.min}, {"max", s.max}};
-}
-
-Json summarize_trials(const std::vector<Json>& trials) {
+TrialsSummary summarize_trials(const std::vector<TrialResult>& trials) {
   std::vector<double> rms, euclid, fit;
-  int placed = 0;
-  for (const Json& t : trials) {
-    if (!t["placement_error_rms_mm"].is_null()) {
-      ++placed;
-      rms.push_back(t["placement_error_rms_mm"]);
-      euclid.push_back(t["placement_error_mm"]);
+  TrialsSummary s;
+  s.trials = static_cast<int>(trials.size());
+  for (const TrialResult& t : trials) {
+    if (t.placement) {
+      ++s.placed;
+      rms.push_back(t.placement->error_rms_mm);
+      euclid.push_back(t.placement->error_mm);
     }
-    for (const Json& c : t["cameras"]) {
-      if (!c["fit_rms_px"].is_null()) fit.push_back(c["fit_rms_px"]);
+    for (const TrialCamera& c : t.cameras) {
+      if (c.fit_rms_px) fit.push_back(*c.fit_rms_px);
     }
   }
-  Json s;
-  s["trials"] = trials.size();
-  s["trials_placed"] = placed;
-  s["placement_error_rms_mm"] = to_json(stats_of(rms));
-  s["placement_error_mm"] = to_json(stats_of(euclid));
-  s["fit_rms_px"] = to_json(stats_of(fit));
+  s.placement_rms_mm = stats_of(rms);
+  s.placement_mm = stats_of(euclid);
+  s.fit_rms_px = stats_of(fit);
   return s;
 }
 
-Json result_document(const Scenario& scenario, const std::vector<Json>& trials) {
+Json to_json(const TrialsSummary& s) {
+  Json j;
+  j["trials"] = s.trials;
+  j["trials_placed"] = s.placed;
+  j["placement_error_rms_mm"] = to_json(s.placement_rms_mm);
+  j["placement_error_mm"] = to_json(s.placement_mm);
+  j["fit_rms_px"] = to_json(s.fit_rms_px);
+  return j;
+}
+
+Json trial_json(const TrialResult& t) {
+  Json j;
+  j["trial"] = t.trial;
+  j["seed"] = t.seed;
+  j["status"] = controller::to_string(t.status);
+  j["message"] = t.message;
+  j["target_mm"] = to_json_vec(t.target_mm);
+  if (t.placement) {
+    j["placement_error_rms_mm"] = t.placement->error_rms_mm;
+    j["placement_error_mm"] = t.placement->error_mm;
+    j["final_joints"] = joints_json(t.placement->final_joints);
+    j["final_position_mm"] = to_json_vec(t.placement->final_position_mm);
+    j["final_command"] = joints_json(t.placement->final_command);
+  } else {
+    for (const char* k : {"placement_error_rms_mm", "placement_error_mm", "final_joints",
+                          "final_position_mm", "final_command"}) {
+      j[k] = nullptr;
+    }
+  }
+  if (t.final_estimate) {
+    j["target_estimate_status"] = controller::to_string(t.final_estimate->status);
+    j["target_residual_rms_px"] = t.final_estimate->residual_rms_px;
+  }
+  j["unsettled_moves"] = t.unsettled_moves;
+  j["simulated_time_s"] = t.simulated_time_s;
+  j["cameras"] = Json::array();
+  for (const TrialCamera& c : t.cameras) {
+    Json jc;
+    jc["name"] = c.name;
+    jc["fit_status"] = vision::to_string(c.fit_status);
+    jc["C"] = c.C ? to_json_vec(Eigen::VectorXd(*c.C)) : Json(nullptr);
+    jc["fit_rms_px"] = c.fit_rms_px ? Json(*c.fit_rms_px) : Json(nullptr);
+    jc["fit_iterations"] = c.fit_iterations;
+    jc["samples_used"] = c.samples_used;
+    jc["missing_steps"] = c.missing_steps;
+    jc["target_px"] = optional_json(c.target_px);
+    jc["target_truth_px"] = optional_json(c.target_truth_px);
+    j["cameras"].push_back(jc);
+  }
+  Json estimates = Json::array();
+  for (const TrialStep& step : t.steps) estimates.push_back(optional_json(step.target_estimate_mm));
+  j["target_estimate_by_step_mm"] = estimates;
+  return j;
+}
+
+Json result_document(const Scenario& scenario, const std::vector<TrialResult>& trials) {
   Json doc;
   doc["scenario"] = scenario.file;
   doc["name"] = scenario.name;
@@ -77,43 +108,31 @@ Json result_document(const Scenario& scenario, const std::vector<Json>& trials) 
   doc["steps"] = scenario.trajectory.size();
   doc["pixel_convention"] = kPixelConvention;
   doc["trials"] = Json::array();
-  for (const Json& t : trials) {
-    Json copy = t;
-    copy.erase("steps");
-    Json estimates = Json::array();
-    for (const Json& step : t["steps"]) estimates.push_back(step["target_estimate_mm"]);
-    copy["target_estimate_by_step_mm"] = estimates;
-    doc["trials"].push_back(copy);
-  }
-  doc["summary"] = summarize_trials(trials);
+  for (const TrialResult& t : trials) doc["trials"].push_back(trial_json(t));
+  doc["summary"] = to_json(summarize_trials(trials));
   return doc;
 }
 
-std::string steps_csv(const std::vector<Json>& trials) {
+std::string steps_csv(const std::vector<TrialResult>& trials) {
   std::ostringstream csv;
   csv << "trial,step,camera,theta1_deg,theta2_deg,d3_mm,theta4_deg,Fx_mm,Fy_mm,Fz_mm,"
          "detected_x_px,detected_y_px,truth_x_px,truth_y_px,truth_visible,model_x_px,model_y_px,"
          "target_estimate_x_mm,target_estimate_y_mm,target_estimate_z_mm\n";
-  for (const Json& t : trials) {
-    for (const Json& step : t["steps"]) {
-      const Json& q = step["joints"];
-      const Json& F = step["F_mm"];
-      const Json& est = step["target_estimate_mm"];
-      for (std::size_t c = 0; c < step["cameras"].size(); ++c) {
-        const Json& cam = step["cameras"][c];
-        csv << t["trial"].get<int>() << ',' << step["step"].get<int>() << ','
-            << t["cameras"][c]["name"].get<std::string>() << ',' << csv_number(q["theta1_deg"])
-            << ',' << csv_number(q["theta2_deg"]) << ',' << csv_number(q["d3_mm"]) << ','
-            << csv_number(q["theta4_deg"]) << ',' << csv_number(F[0]) << ',' << csv_number(F[1])
-            << ',' << csv_number(F[2]) << ',' << csv_pair(cam["detected_px"]) << ','
-            << csv_pair(cam["truth_px"]) << ',' << (cam["truth_visible"].get<bool>() ? 1 : 0) << ','
-            << csv_pair(cam["model_px"]) << ',';
-        if (est.is_null()) {
-          csv << ",,";
-        } else {
-          csv << csv_number(est[0]) << ',' << csv_number(est[1]) << ',' << csv_number(est[2]);
-        }
-        csv << '\n';
+  for (const TrialResult& t : trials) {
+    for (const TrialStep& step : t.steps) {
+      // The joints as the files spell them (degrees), the same numbers as result.json's.
+      const Json q = joints_json(step.joints);
+      for (std::size_t c = 0; c < step.cameras.size(); ++c) {
+        const StepCamera& cam = step.cameras[c];
+        csv << t.trial << ',' << step.step << ',' << t.cameras[c].name << ','
+            << csv_number(q["theta1_deg"].get<double>()) << ','
+            << csv_number(q["theta2_deg"].get<double>()) << ','
+            << csv_number(q["d3_mm"].get<double>()) << ','
+            << csv_number(q["theta4_deg"].get<double>()) << ','
+            << csv_numbers<3>(std::optional<Eigen::Vector3d>(step.F_mm)) << ','
+            << csv_numbers<2>(cam.detected_px) << ',' << csv_numbers<2>(cam.truth_px) << ','
+            << (cam.truth_visible ? 1 : 0) << ',' << csv_numbers<2>(cam.model_px) << ','
+            << csv_numbers<3>(step.target_estimate_mm) << '\n';
       }
     }
   }
@@ -121,7 +140,7 @@ std::string steps_csv(const std::vector<Json>& trials) {
 }
 
 void write_run_outputs(StagedOutput& out, const std::string& prefix, const Scenario& scenario,
-                       const std::vector<Json>& trials) {
+                       const std::vector<TrialResult>& trials) {
   out.write_text(prefix + "result.json", result_document(scenario, trials).dump(2) + "\n");
   out.write_text(prefix + "steps.csv", steps_csv(trials));
   if (!trials.empty())

@@ -1,10 +1,10 @@
 #include "app/rig/sim_rig.hpp"
 
 #include <cmath>
-#include <random>
 
 #include "app/rig/seed_streams.hpp"
 #include "app/rig/sim_setup.hpp"
+#include "core/random.hpp"
 #include "sim/camera_geometry.hpp"
 #include "sim/obstacle_placement.hpp"
 #include "sim/tag_geometry.hpp"
@@ -50,7 +50,7 @@ sm7::GrayImage SimRig::expose(int camera, SeedStream stream, int step) {
   return image;
 }
 
-// The centre of the one detection of tag `id`; none when it is missing or ambiguous (two of them).
+// The centre of the one detection of tag `id` (vision::unique_detection).
 std::optional<Eigen::Vector2d> SimRig::detect(const sm7::GrayImage& image, int id,
                                               const std::optional<vision::Roi>& roi) {
   if (times_) ++times_->detections, times_->full_frame_detections += roi ? 0 : 1;
@@ -58,13 +58,9 @@ std::optional<Eigen::Vector2d> SimRig::detect(const sm7::GrayImage& image, int i
     const ScopedTimer timer(field(times_, &StageTimes::detect_s));
     return detector_.detect(image, roi);
   }();
-  std::optional<Eigen::Vector2d> found;
-  for (const auto& d : detections) {
-    if (d.id != id) continue;
-    if (found) return std::nullopt;
-    found = d.centre;
-  }
-  return found;
+  const std::optional<vision::Detection> found = vision::unique_detection(detections, id);
+  if (!found) return std::nullopt;
+  return found->centre;
 }
 
 std::optional<vision::Roi> SimRig::predicted_roi(int camera) const {
@@ -84,10 +80,7 @@ void SimRig::place_obstacles(int step, const Eigen::Vector3d& tag_mm) {
     const bool active = std::binary_search(rule.steps.begin(), rule.steps.end(), step);
     for (int c = 0; c < camera_count(); ++c) {
       const std::string& name = scenario_.cameras[c].name;
-      if (!rule.cameras.empty() &&
-          std::find(rule.cameras.begin(), rule.cameras.end(), name) == rule.cameras.end()) {
-        continue;
-      }
+      if (!rule.hides_from(name)) continue;
       const std::string body = obstacle_body_name(r, name);
       if (active) {
         sim::place_across_line_of_sight(world_, body, c, tag_mm, kScreenDistanceMm);
@@ -125,8 +118,8 @@ std::vector<controller::Observation> SimRig::observe_tool(int step) {
     // The tag where the track predicts it, else anywhere in the image: a prediction only saves time.
     const sm7::GrayImage image = expose(c, SeedStream::kToolImage, step);
     const std::optional<vision::Roi> roi = predicted_roi(c);
-    e.detected_px = roi ? detect(image, kToolTagId, roi) : std::nullopt;
-    if (!e.detected_px) e.detected_px = detect(image, kToolTagId);
+    e.detected_px = roi ? detect(image, world_.spec().tool_tag_id, roi) : std::nullopt;
+    if (!e.detected_px) e.detected_px = detect(image, world_.spec().tool_tag_id);
     if (e.detected_px) track_.resize(camera_count()), track_[c].push_back(*e.detected_px);
     observations.push_back(e.detected_px);
     record.push_back(e);
@@ -144,17 +137,18 @@ std::vector<controller::Observation> SimRig::observe_target() {
   world_.forward();
   std::vector<controller::Observation> observations;
   target_.clear();
-  std::mt19937_64 rng(
+  // Platform-independent noise (core/random.hpp): the same pixels with every standard library.
+  CounterRng rng(
       derive_seed(trial_seed_, {static_cast<std::uint64_t>(SeedStream::kTargetProjection)}));
-  std::normal_distribution<double> noise(0.0, scenario_.target_projection_noise_px);
+  const double sigma_px = scenario_.target_projection_noise_px;
   const sim::TagPose marker = sim::tag_pose(world_, sim::kTargetTagGeom);
   for (int c = 0; c < camera_count(); ++c) {
     Exposure e = ground_truth(c, marker);
     if (scenario_.target_pixels == TargetPixels::kObserved) {
-      e.detected_px = detect(expose(c, SeedStream::kTargetImage, 0), kTargetTagId);
+      e.detected_px = detect(expose(c, SeedStream::kTargetImage, 0), world_.spec().target_tag_id);
     } else if (e.truth_px) {
-      const double dx = noise(rng);
-      const double dy = noise(rng);
+      const double dx = sigma_px * rng.normal();
+      const double dy = sigma_px * rng.normal();
       e.detected_px = *e.truth_px + Eigen::Vector2d(dx, dy);
     }
     observations.push_back(e.detected_px);

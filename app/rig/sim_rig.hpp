@@ -24,8 +24,6 @@
 
 namespace sm7::app {
 
-inline constexpr int kToolTagId = 0;
-inline constexpr int kTargetTagId = 1;
 // Obstacle screens stand this far in front of the tag, towards the camera they hide it from: far
 // enough that a screen for one camera leaves the others' lines of sight free (the paper's cameras
 // are ≥ 25° apart: 400 mm × tan 25° = 187 mm > 70 mm screen half-width + 53 mm tag half-diagonal).

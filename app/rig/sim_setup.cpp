@@ -12,9 +12,7 @@ sim::SceneSpec scene_spec_for(const Scenario& s) {
   for (int r = 0; r < static_cast<int>(s.obstacles.size()); ++r) {
     const ObstacleRule& rule = s.obstacles[r];
     for (const auto& camera : s.cameras) {
-      const bool hides = rule.cameras.empty() || std::find(rule.cameras.begin(), rule.cameras.end(),
-                                                           camera.name) != rule.cameras.end();
-      if (!hides) continue;
+      if (!rule.hides_from(camera.name)) continue;
       sim::ObstacleSpec o;
       o.name = obstacle_body_name(r, camera.name);
       // A dark screen across the camera's line of sight (placed by sim/obstacle_placement).

@@ -1,19 +1,16 @@
 #pragma once
 // One trial of a scenario: a fresh start of the simulated cell, the vision control loop closed on it,
-// and everything measured, as JSON (the one form in which trial results travel between worker
-// processes and into reports, so `--jobs` cannot change a number).
+// and everything measured (app/rig/trial_result.hpp).
 #include <cstdint>
 #include <memory>
-#include <nlohmann/json.hpp>
 
-#include "app/scenario/scenario.hpp"
 #include "app/infra/stage_times.hpp"
+#include "app/rig/trial_result.hpp"
+#include "app/scenario/scenario.hpp"
 #include "sim/renderer.hpp"
 #include "sim/world.hpp"
 
 namespace sm7::app {
-
-using Json = nlohmann::ordered_json;
 
 // A scenario's simulated cell, built once and reset for every trial.
 class Cell {
@@ -32,8 +29,8 @@ class Cell {
 // The seed of trial k of a scenario.
 std::uint64_t trial_seed(const Scenario& scenario, int trial);
 
-// Runs trial `trial` (0-based) in `cell`. See README for the fields. With `times`, adds where the
-// trial's wall time went (nothing of it enters the JSON, which stays deterministic).
-Json run_trial(Cell& cell, int trial, StageTimes* times = nullptr);
+// Runs trial `trial` (0-based) in `cell`. With `times`, adds where the trial's wall time went
+// (nothing of it enters the result, which stays deterministic).
+TrialResult run_trial(Cell& cell, int trial, StageTimes* times = nullptr);
 
 }  // namespace sm7::app

@@ -3,13 +3,14 @@
 #include <memory>
 
 #include "app/infra/process_pool.hpp"
+#include "app/rig/trial_wire.hpp"
 
 namespace sm7::app {
 
-std::vector<Json> run_trial_tasks(const std::vector<Scenario>& scenarios,
+std::vector<TrialResult> run_trial_tasks(const std::vector<Scenario>& scenarios,
                                   const std::vector<TrialTask>& tasks, int jobs,
                                   const TrialDone& on_done) {
-  std::vector<Json> results(tasks.size());
+  std::vector<TrialResult> results(tasks.size());
   int done = 0;
   // Each worker process (a fork) has its own copy of these: one simulated cell at a time, rebuilt
   // when its tasks move on to the next scenario (tasks come grouped by scenario).
@@ -24,11 +25,11 @@ std::vector<Json> run_trial_tasks(const std::vector<Scenario>& scenarios,
           cell = std::make_unique<Cell>(scenarios.at(t.scenario));
           cell_scenario = t.scenario;
         }
-        // One line of JSON text: the same path for every `jobs`, so the numbers cannot differ.
-        return run_trial(*cell, t.trial).dump();
+        // One line of text, exact: the same path for every `jobs`, so the numbers cannot differ.
+        return to_wire(run_trial(*cell, t.trial));
       },
       [&](int i, const std::string& line) {
-        results.at(i) = Json::parse(line);
+        results.at(i) = from_wire(line);
         if (on_done) on_done(++done, tasks[i]);
       });
   return results;

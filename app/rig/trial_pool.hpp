@@ -2,10 +2,10 @@
 // Runs trials in parallel on one machine: `jobs` worker processes, each with its own MuJoCo world and
 // OSMesa context (one llvmpipe rasterizer is shared by every context in a process, so threads would
 // serialise on it; processes do not). Trial k always has the same seed, whichever worker runs it, and
-// results come back as JSON in task order, so the output is identical for every `jobs`.
+// results come back in task order (through app/rig/trial_wire.hpp), so the output is identical for every `jobs`.
 //
 // Across machines, run independent shards on an existing engine (Slurm array, GNU parallel): see
-// README; nothing here schedules work across machines.
+// docs/performance.md; nothing here schedules work across machines.
 #include <functional>
 #include <vector>
 
@@ -21,7 +21,7 @@ struct TrialTask {
 
 using TrialDone = std::function<void(int done, const TrialTask& task)>;
 
-std::vector<Json> run_trial_tasks(const std::vector<Scenario>& scenarios,
+std::vector<TrialResult> run_trial_tasks(const std::vector<Scenario>& scenarios,
                                   const std::vector<TrialTask>& tasks, int jobs,
                                   const TrialDone& on_done = {});
 

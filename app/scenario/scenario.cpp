@@ -206,13 +206,14 @@ std::vector<int> region_steps(char region, int type, int n) {
   return steps;
 }
 
+bool ObstacleRule::hides_from(const std::string& camera) const {
+  return cameras.empty() || std::find(cameras.begin(), cameras.end(), camera) != cameras.end();
+}
+
 std::vector<int> hidden_steps(const Scenario& s, const std::string& camera) {
   std::set<int> steps;
   for (const auto& o : s.obstacles) {
-    if (o.cameras.empty() ||
-        std::find(o.cameras.begin(), o.cameras.end(), camera) != o.cameras.end()) {
-      steps.insert(o.steps.begin(), o.steps.end());
-    }
+    if (o.hides_from(camera)) steps.insert(o.steps.begin(), o.steps.end());
   }
   return {steps.begin(), steps.end()};
 }

@@ -26,6 +26,10 @@ struct ObstacleRule {
   std::vector<int> steps;            // resolved steps (also for regions), ascending
   std::vector<std::string> cameras;  // the cameras it hides the tag from; empty = every camera
   Eigen::Vector3d size_mm{0, 0, 0};  // 0 = the default screen size
+
+  // The rule: the obstacle hides the tag from `camera` (at its steps) when it names no cameras or
+  // names this one.
+  bool hides_from(const std::string& camera) const;
 };
 
 struct Scenario {

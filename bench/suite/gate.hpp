@@ -1,17 +1,16 @@
 #pragma once
-// `sm7sim bench -o DIR [--baseline FILE] [--update-baseline]`: the scenario benchmark that gates
-// algorithm changes in CI. A fixed suite (bench_suite()) runs in this process, one trial after the
-// other, and DIR/bench.json gets per condition the placement error (9), the fit error (8), the
-// detector's centre error against ground truth, frames per second and where the time went.
-//
-// Against a baseline (bench/baseline.json is the committed one) it prints old, new and change and
-// fails (exit 1) when accuracy regresses beyond kAccuracyRelTol / kAccuracyAbsTol, or when a
-// condition's time per trial, as a ratio to a reference workload timed in the same run, grew by
-// more than kTimeRatioFactor. --update-baseline writes this run as the new baseline instead.
+// The scenario benchmark's gate: a run's measurements (bench/suite/measure.hpp) against a baseline
+// (bench/baseline.json is the committed one). Prints old, new and change per metric and counts the
+// failures: accuracy that regressed beyond kAccuracyRelTol / kAccuracyAbsTol, counts that dropped,
+// or a condition's time per trial, as a ratio to the reference workload timed in the same run, that
+// grew by more than kTimeRatioFactor.
 #include <string>
-#include <vector>
 
-namespace sm7::app {
+#include "app/infra/json_util.hpp"
+
+namespace sm7::bench {
+
+using app::Json;
 
 // Accuracy gate: a metric where larger is worse fails when new > old + kAccuracyAbsTol +
 // kAccuracyRelTol * |old|. The results are deterministic for a given build (same seeds, same
@@ -27,17 +26,13 @@ inline constexpr double kAccuracyAbsTol = 0.0005;  // mm or px
 // reference uses one).
 inline constexpr double kTimeRatioFactor = 3.0;
 
-struct BenchOptions {
-  std::string out_dir;
-  std::string baseline;  // empty: no comparison
-  bool update_baseline = false;
-  int trials = 3;                       // per condition; part of the suite (a baseline must match)
-  std::vector<std::string> conditions;  // a subset of the suite's conditions; empty = all
-};
+// The baseline file (UserError when missing or not JSON).
+Json load_baseline(const std::string& path);
 
-// The suite's condition names (paper conditions of the default scene).
-std::vector<std::string> bench_suite();
+// Compares a run (new_doc) with a baseline (old_doc, read from baseline_path); prints the table to
+// stdout, fills `comparison` (what bench.json records) and returns the number of failed checks.
+// UserError when the two are not runs of the same suite.
+int compare(const Json& old_doc, const Json& new_doc, const std::string& baseline_path,
+            Json& comparison);
 
-int run_bench(const BenchOptions& options);
-
-}  // namespace sm7::app
+}  // namespace sm7::bench

@@ -9,10 +9,6 @@
 namespace sm7::app {
 namespace {
 
-Eigen::Vector2d px(const Json& j) {
-  return {j[0].get<double>(), j[1].get<double>()};
-}
-
 TEST(TargetPixels, ObservedAndProjectedAgreeWithGroundTruth) {
   Scenario s = load_scenario(std::string(SM7_SOURCE_DIR) + "/scenes/paper/no_obstacle.yaml");
   s.trajectory.resize(6);  // a short run is enough for the target's pixels; keep the test quick
@@ -20,16 +16,17 @@ TEST(TargetPixels, ObservedAndProjectedAgreeWithGroundTruth) {
     SCOPED_TRACE(mode == TargetPixels::kObserved ? "observed" : "projection");
     s.target_pixels = mode;
     Cell cell(s);
-    const Json trial = run_trial(cell, 0);
-    for (const Json& c : trial["cameras"]) {
-      ASSERT_FALSE(c["target_px"].is_null()) << c["name"];
-      const double error = (px(c["target_px"]) - px(c["target_truth_px"])).norm();
+    const TrialResult trial = run_trial(cell, 0);
+    for (const TrialCamera& c : trial.cameras) {
+      ASSERT_TRUE(c.target_px.has_value()) << c.name;
+      ASSERT_TRUE(c.target_truth_px.has_value()) << c.name;
+      const double error = (*c.target_px - *c.target_truth_px).norm();
       // Observed: the detector's centre error on renders is <= 0.2 px (render_test_detector_accuracy);
       // projection: 0.035 px per axis of Gaussian noise, so 0.25 px is > 5 sigma.
-      EXPECT_LT(error, 0.25) << c["name"];
+      EXPECT_LT(error, 0.25) << c.name;
       EXPECT_GT(error, 0.0) << "noise or detection leaves some error";
     }
-    EXPECT_EQ(trial["status"], "placed");
+    EXPECT_EQ(trial.status, controller::LoopStatus::kPlaced);
   }
 }
 

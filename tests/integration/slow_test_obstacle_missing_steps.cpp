@@ -20,21 +20,20 @@ TEST(ObstacleMissingSteps, EqualTheConditionsSpecification) {
   for (const PaperCondition& c : conditions) {
     SCOPED_TRACE(c.name);
     Cell cell(c.scenario);
-    const Json trial = run_trial(cell, 0);
+    const TrialResult trial = run_trial(cell, 0);
     const std::vector<int> expected =
         c.region == '-' ? std::vector<int>{} : region_steps(c.region, c.type, 21);
-    ASSERT_EQ(trial["cameras"].size(), 3u);
-    for (const Json& camera : trial["cameras"]) {
-      EXPECT_EQ(camera["missing_steps"].get<std::vector<int>>(), expected) << camera["name"];
-      EXPECT_EQ(camera["samples_used"].get<int>(), 21 - static_cast<int>(expected.size()));
+    ASSERT_EQ(trial.cameras.size(), 3u);
+    for (const TrialCamera& camera : trial.cameras) {
+      EXPECT_EQ(camera.missing_steps, expected) << camera.name;
+      EXPECT_EQ(camera.samples_used, 21 - static_cast<int>(expected.size()));
     }
     // The ground truth agrees: at hidden steps the tag's centre is behind an obstacle for every camera.
-    for (const Json& step : trial["steps"]) {
-      const bool hidden =
-          std::find(expected.begin(), expected.end(), step["step"].get<int>()) != expected.end();
-      for (const Json& cam : step["cameras"]) EXPECT_EQ(cam["truth_visible"].get<bool>(), !hidden);
+    for (const TrialStep& step : trial.steps) {
+      const bool hidden = std::find(expected.begin(), expected.end(), step.step) != expected.end();
+      for (const StepCamera& cam : step.cameras) EXPECT_EQ(cam.truth_visible, !hidden);
     }
-    EXPECT_EQ(trial["status"], "placed");
+    EXPECT_EQ(trial.status, controller::LoopStatus::kPlaced);
   }
   EXPECT_TRUE(sim::take_mujoco_warnings().empty());
 }
@@ -46,11 +45,11 @@ TEST(ObstacleMissingSteps, AnObstacleForOneCameraHidesTheTagFromThatCameraOnly) 
   rule.cameras = {"cam_centre"};
   s.obstacles = {rule};
   Cell cell(s);
-  const Json trial = run_trial(cell, 0);
-  for (const Json& camera : trial["cameras"]) {
+  const TrialResult trial = run_trial(cell, 0);
+  for (const TrialCamera& camera : trial.cameras) {
     const auto expected =
-        camera["name"] == "cam_centre" ? std::vector<int>{4, 5, 6} : std::vector<int>{};
-    EXPECT_EQ(camera["missing_steps"].get<std::vector<int>>(), expected) << camera["name"];
+        camera.name == "cam_centre" ? std::vector<int>{4, 5, 6} : std::vector<int>{};
+    EXPECT_EQ(camera.missing_steps, expected) << camera.name;
   }
 }
 

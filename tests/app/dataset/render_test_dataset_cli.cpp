@@ -1,18 +1,25 @@
 // The dataset command end to end on a small spec (6 samples, 18 images): three shards merged give
-// exactly the files of one unsharded run, whatever --jobs; an interrupted run (killed after two
-// samples, one of them then damaged, a half-written sample folder left behind) resumes to the same
-// files; a full disk is a clear error that leaves no half-written sample; --force replaces a folder
+// exactly the files of one unsharded run, whatever --jobs; an interrupted run (killed from outside
+// once two samples are complete, one of them then damaged, a half-written sample folder left behind)
+// resumes to the same files; a full disk is a clear error that leaves no half-written sample; --force replaces a folder
 // of another spec.
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "app/dataset/files.hpp"
 #include "support_cli.hpp"
 
 namespace sm7::app {
@@ -172,14 +179,37 @@ TEST_F(DatasetCli, ShardsMergeToTheUnshardedRun) {
 
 TEST_F(DatasetCli, ResumesAnInterruptedRun) {
   const ScratchDir dir("dataset-resume");
-  // Killed (SIGKILL, as a lost node would be) right after its second sample (a test hook).
-  const int status = std::system(("SM7_DATASET_INTERRUPT_AFTER=2 '" SM7_CLI "' dataset " +
-                                  q(spec_) + " -o " + q(dir / "cut") + " >/dev/null 2>&1")
-                                     .c_str());
-  ASSERT_NE(status, 0);
   const fs::path cut = dir / "cut";
-  EXPECT_TRUE(fs::is_regular_file(cut / "samples" / "000001" / "manifest.json"));
-  EXPECT_FALSE(fs::exists(cut / "samples" / "000002"));
+  // A real run, killed from outside (SIGKILL, as a lost node would be) as soon as its second sample
+  // is complete: a sample folder appears whole, by a rename, once its manifest is written.
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    ::execl(SM7_CLI, SM7_CLI, "dataset", spec_.c_str(), "-o", cut.c_str(), nullptr);
+    ::_exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  int status = 0;
+  bool exited = false;
+  while (!fs::exists(cut / "samples" / "000001" / "manifest.json") &&
+         std::chrono::steady_clock::now() < deadline) {
+    if (::waitpid(pid, &status, WNOHANG) == pid) {
+      exited = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  if (!exited) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+  }
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it could be interrupted";
+  int complete = 0;
+  for (int i = 0; i < 6; ++i) complete += fs::exists(cut / sample_dir_name(i) / "manifest.json");
+  ASSERT_GE(complete, 2);
+  ASSERT_LT(complete, 6);
   EXPECT_FALSE(fs::exists(cut / "annotations.json"));
   // A sample whose image no longer matches its labels, and a half-written sample folder.
   { std::ofstream(cut / "samples" / "000001" / "cam_left.png", std::ios::app) << "x"; }
@@ -187,7 +217,10 @@ TEST_F(DatasetCli, ResumesAnInterruptedRun) {
   { std::ofstream(cut / "samples" / ".tmp-000003-999" / "cam_left.png") << "half"; }
   const auto r = run_cli("dataset " + q(spec_) + " -o " + q(cut));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("5 samples made, 1 already complete"), std::string::npos) << r.out;
+  // Sample 1 was damaged, so it is made again with the samples the kill left undone.
+  const std::string expected = std::to_string(6 - (complete - 1)) + " samples made, " +
+                               std::to_string(complete - 1) + " already complete";
+  EXPECT_NE(r.out.find(expected), std::string::npos) << r.out;
   expect_same_files(full(), cut);
   // Run again: nothing to do, same files.
   const auto again = run_cli("dataset " + q(spec_) + " -o " + q(cut));

@@ -1,0 +1,64 @@
+#pragma once
+// Everything random about one dataset sample, a pure function of (spec, index): the cameras'
+// jitter, the lighting, the sensor's noise levels, the obstacles (shape, size, role, placement) and
+// the robot pose. Each purpose draws from its own stream of derived seeds (DrawStream), so adding a
+// draw of one kind never shifts another, and nothing depends on the shard or the worker.
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "app/infra/json_util.hpp"
+#include "app/scenario/dataset_spec.hpp"
+#include "controller/sm7_kinematics.hpp"
+#include "core/random.hpp"
+#include "sim/camera_geometry.hpp"
+#include "sim/scene_spec.hpp"
+#include "sim/world.hpp"
+#include "vision/sensor_model.hpp"
+
+namespace sm7::app {
+
+// Streams of derived seeds for the dataset's draws, one per purpose (see core/seeds.hpp): adding a
+// draw of one kind never shifts another. Values far from SeedStream's.
+enum class DrawStream : std::uint64_t {
+  kCameras = 1001,
+  kLighting,
+  kSensorLevels,
+  kObstacles,
+  kPose,
+  kPlacement,
+  kImageNoise
+};
+
+struct ObstacleDraw {
+  sim::ObstacleSpec spec;
+  bool occluder = false;  // put across a line of sight
+  int camera = -1;        // occluder: the camera whose line of sight it crosses
+  Eigen::Vector3d p_W_mm = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_WB = Eigen::Matrix3d::Identity();
+  double distance_mm = 0, lateral_offset = 0;
+};
+
+// Shapes, sizes and roles of the sample's obstacles; positions come after the pose
+// (place_obstacles).
+std::vector<ObstacleDraw> draw_obstacles(const DatasetSpec& spec, int index, int camera_count);
+// The scene's cameras, each moved and zoomed by the spec's jitter.
+std::vector<sim::CameraSpec> draw_cameras(const DatasetSpec& spec, int index);
+// The headlight's scale (sim::SceneSpec::headlight_scale).
+double draw_headlight_scale(const DatasetSpec& spec, int index);
+// The sensor's noise levels and blur.
+vision::SensorModelParams draw_sensor(const DatasetSpec& spec, int index);
+// A pose within the spec's ranges that puts the whole tag inside every camera's image, or a step of
+// one of the spec's trajectories; `source` says which ({"mode", ...}). UserError when no draw fits.
+controller::JointSet draw_pose(const DatasetSpec& spec, int index, const sim::World& world,
+                               Json& source);
+// Puts each obstacle where it goes for the tag at tag_mm: occluders across their camera's line of
+// sight, distractors clear of every camera's view of the tag. UserError when one cannot be placed.
+void place_obstacles(const DatasetSpec& spec, int index,
+                     const std::vector<sim::CameraGeometry>& cams, const Eigen::Vector3d& tag_mm,
+                     std::vector<ObstacleDraw>& obstacles);
+// The seed of the sensor noise of camera `camera`'s image of sample `index`.
+std::uint64_t image_noise_seed(const DatasetSpec& spec, int index, int camera);
+
+}  // namespace sm7::app

@@ -1,0 +1,28 @@
+#pragma once
+// How the simulator's ground truth is written in every file that holds it (frame.json of `render`,
+// labels.json of a dataset sample): one camera block, one point block, written here only.
+//
+// Camera block: {"name", "image", "width_px", "height_px", "K" (3 x 3 intrinsics, rows, pixels in
+// core/gray_image.hpp's convention), "R_CW" (3 x 3, rows: takes world vectors into the camera
+// frame, x right, y down, z forward), "position_mm" (the camera's centre in the world), "fovy_deg"
+// (as MuJoCo compiled it)}.
+// Point block: {"position_mm", "pixel_px" (its projection, or null behind the camera), "in_image",
+// "visible" (in the image and reached by a MuJoCo ray cast from the camera)}.
+#include <string>
+
+#include <Eigen/Core>
+
+#include "app/infra/json_util.hpp"
+#include "sim/camera_geometry.hpp"
+#include "sim/world.hpp"
+
+namespace sm7::app {
+
+Json camera_json(const sim::World& world, const sim::CameraGeometry& g, int camera,
+                 const std::string& image_name);
+
+// Point p_mm on the tag (body tag_body) as camera `camera` sees it.
+Json point_json(const sim::World& world, const sim::CameraGeometry& g, int camera,
+                const Eigen::Vector3d& p_mm, int tag_body);
+
+}  // namespace sm7::app

@@ -1,0 +1,90 @@
+#include "app/report/paper_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "app/infra/format.hpp"
+#include "app/infra/stats.hpp"
+#include "app/report/figures.hpp"
+#include "app/report/report.hpp"
+
+namespace sm7::app {
+PaperReport write_paper_outputs(StagedOutput& out, const Scenario& base,
+                                const std::vector<PaperCondition>& conditions,
+                                const std::vector<TrialResult>& results,
+                                int trials_per_condition) {
+  Json summary;
+  summary["scenario"] = base.file;
+  summary["seed"] = base.seed;
+  summary["trials_per_condition"] = trials_per_condition;
+  summary["conditions"] = Json::array();
+  std::ostringstream csv;
+  csv << "condition,region,type,trials_placed,placement_error_mean_mm,placement_error_std_mm,"
+         "placement_error_min_mm,placement_error_max_mm,placement_error_euclidean_mean_mm,fit_"
+         "error_min_px,"
+         "fit_error_max_px,paper_placement_error_mm,paper_fit_error_px\n";
+  std::vector<BarEntry> bars_a, bars_b;
+  std::ostringstream table;
+  table << "condition     placed | placement error (9), mm:  mean    std    min    max | paper     "
+           "     "
+           "| fit error (8), px: min - max | paper\n";
+  bool all_placed = true;
+  for (std::size_t c = 0; c < conditions.size(); ++c) {
+    const PaperCondition& cond = conditions[c];
+    const std::vector<TrialResult> trials(results.begin() + static_cast<long>(c * trials_per_condition),
+                                   results.begin() + static_cast<long>((c + 1) * trials_per_condition));
+    write_run_outputs(out, cond.name + "/", cond.scenario, trials);
+    const TrialsSummary s = summarize_trials(trials);
+    const Stats& e = s.placement_rms_mm;
+    const Stats& f = s.fit_rms_px;
+    all_placed = all_placed && s.placed == trials_per_condition;
+    Json row;
+    row["condition"] = cond.name;
+    row["region"] = std::string(1, cond.region);
+    row["type"] = cond.type;
+    row["summary"] = to_json(s);
+    row["paper_placement_error_mm"] =
+        std::isfinite(cond.paper_placement_mm) ? Json(cond.paper_placement_mm) : Json(nullptr);
+    row["paper_placement_error_text"] = cond.paper_placement_text;
+    row["paper_fit_error_px"] = cond.paper_fit_text;
+    summary["conditions"].push_back(row);
+    csv << cond.name << ',' << cond.region << ',' << cond.type << ','
+        << s.placed << ',' << fixed(value_or_nan(e, e.mean), 6) << ','
+        << fixed(value_or_nan(e, e.std), 6) << ',' << fixed(value_or_nan(e, e.min), 6) << ','
+        << fixed(value_or_nan(e, e.max), 6) << ','
+        << fixed(value_or_nan(s.placement_mm, s.placement_mm.mean), 6) << ','
+        << fixed(value_or_nan(f, f.min), 6) << ',' << fixed(value_or_nan(f, f.max), 6) << ','
+        << (std::isfinite(cond.paper_placement_mm) ? fixed(cond.paper_placement_mm) : "") << ",\""
+        << cond.paper_fit_text << "\"\n";
+    char line[256];
+    std::snprintf(line, sizeof(line),
+                  "%-13s %3d/%-3d| %30s %6s %6s %6s | %-14s | %18s - %-7s | %s\n",
+                  cond.name.c_str(), s.placed, trials_per_condition,
+                  fixed(value_or_nan(e, e.mean)).c_str(), fixed(value_or_nan(e, e.std)).c_str(),
+                  fixed(value_or_nan(e, e.min)).c_str(), fixed(value_or_nan(e, e.max)).c_str(),
+                  (std::isfinite(cond.paper_placement_mm) ? fixed(cond.paper_placement_mm)
+                                                          : std::string("0.504-0.577"))
+                      .c_str(),
+                  fixed(value_or_nan(f, f.min)).c_str(), fixed(value_or_nan(f, f.max)).c_str(),
+                  cond.paper_fit_text.c_str());
+    table << line;
+    const BarEntry bar{cond.region == '-' ? "none" : std::to_string(cond.type),
+                       value_or_nan(e, e.mean), value_or_nan(e, e.std), cond.paper_placement_mm};
+    if (cond.region != 'B') bars_a.push_back(bar);
+    if (cond.region != 'A') bars_b.push_back(bar);
+  }
+  out.write_text("summary.json", summary.dump(2) + "\n");
+  out.write_text("summary.csv", csv.str());
+  out.write_bytes(
+      "fig8_region_A.png",
+      placement_bars_png("Region A (middle of the trajectory): placement error by obstacle type "
+                         "(paper: 0.504-0.577 mm over all types)",
+                         bars_a));
+  out.write_bytes(
+      "fig9_region_B.png",
+      placement_bars_png("Region B (near the target): placement error by obstacle type", bars_b));
+  return {table.str(), all_placed};
+}
+
+}  // namespace sm7::app

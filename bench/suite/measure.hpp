@@ -1,0 +1,28 @@
+#pragma once
+// The scenario benchmark's measurement: a fixed suite of the paper's conditions on the default
+// scene, each run for a few trials in this process, one after the other; per condition the accuracy
+// (placement error (9), fit error (8), the detector's centre error against ground truth, counts)
+// and where the time went (the stage timers), plus a reference workload timed in the same run so
+// that times compare across machines and loads as ratios.
+#include <string>
+#include <vector>
+
+#include "app/infra/json_util.hpp"
+#include "app/scenario/paper_conditions.hpp"
+
+namespace sm7::bench {
+
+using app::Json;
+
+// The suite's condition names (paper conditions of the default scene).
+std::vector<std::string> bench_suite();
+
+// Fixed single-threaded work that shares no code with the project; its time in seconds.
+double reference_workload_s();
+// How many times the reference runs before and after the suite (the median is used).
+inline constexpr int kReferenceRepeats = 5;
+
+// One condition's trials: accuracy from the typed trial results, time from the timers.
+Json measure_condition(const app::PaperCondition& condition, int trials);
+
+}  // namespace sm7::bench
