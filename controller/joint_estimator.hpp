@@ -1,5 +1,5 @@
 #pragma once
-// Joint-angle estimation, equations (6) and (7): the joint set θ that minimises
+// Joint-angle estimation, equations (6) and (7) (docs/paper.md): the joint set θ that minimises
 //
 //   J(θ) = Σ_q w_q [(Xm^q(F(θ); C^q) − Xt^q)² + (Ym^q(F(θ); C^q) − Yt^q)²]
 //

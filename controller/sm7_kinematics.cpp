@@ -8,8 +8,7 @@
 
 namespace sm7::controller {
 
-namespace {
-}  // namespace
+namespace {}  // namespace
 
 bool JointLimits::contains(const JointSet& q, double slack) const {
   return q.theta1_rad >= theta1_min_rad - slack && q.theta1_rad <= theta1_max_rad + slack &&

@@ -1,5 +1,5 @@
 #pragma once
-// Forward kinematics of the Samsung SM7 SCARA, the corrected equation (1) (see shared PAPER.md):
+// Forward kinematics of the Samsung SM7 SCARA, the corrected equation (1) (docs/paper.md):
 //
 //   Fx = a1 cos θ1 + a2 cos(θ1+θ2) + cos(θ1+θ2+θ4) Px − sin(θ1+θ2+θ4) Py
 //   Fy = a1 sin θ1 + a2 sin(θ1+θ2) + sin(θ1+θ2+θ4) Px + cos(θ1+θ2+θ4) Py

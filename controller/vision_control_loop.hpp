@@ -1,9 +1,9 @@
 #pragma once
-// The vision control loop of the paper: move along the trajectory; at each step read the encoders,
-// compute F by equation (1), let every camera look at the tool marker, and re-fit each camera's six
-// parameters C from its samples (4), (5); record the current estimate of the target joints (6),
-// (7). After the last step, command the robot to the estimated target joints and read where it
-// went.
+// The vision control loop of the paper (docs/paper.md): move along the trajectory; at each step
+// read the encoders, compute F by equation (1), let every camera look at the tool marker, and
+// re-fit each camera's six parameters C from its samples (4), (5); record the current estimate of
+// the target joints (6), (7). After the last step, command the robot to the estimated target joints
+// and read where it went.
 #include <Eigen/Core>
 #include <optional>
 #include <string>

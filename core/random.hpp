@@ -19,7 +19,9 @@ class CounterRng {
   // Uniform in [0, 1), 53 random bits.
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   // Standard normal (mean 0, sigma 1), by inversion of a uniform in (0, 1).
-  double normal() { return inverse_normal_cdf((static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53); }
+  double normal() {
+    return inverse_normal_cdf((static_cast<double>(next() >> 11) + 0.5) * 0x1.0p-53);
+  }
 
  private:
   std::uint64_t next() { return mix64(state_ += 0x9E3779B97F4A7C15ULL); }

@@ -1,5 +1,5 @@
 <!--
-  Samsung SM7 4-axis SCARA, after Son, Jang, Shim and Sung (see shared/PAPER.md).
+  Samsung SM7 4-axis SCARA, after Son, Jang, Shim and Sung (docs/paper.md).
 
   Frames are exact, geoms are plausible: the body frames realise the corrected equation (1),
       Fx = a1 cos θ1 + a2 cos(θ1+θ2),  Fy = a1 sin θ1 + a2 sin(θ1+θ2),  Fz = Pz + d1 − d3 − d4,

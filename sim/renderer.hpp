@@ -11,9 +11,9 @@
 #include <memory>
 #include <vector>
 
+#include "core/gray_image.hpp"
 #include "sim/gl_context.hpp"
 #include "sim/world.hpp"
-#include "core/gray_image.hpp"
 
 namespace sm7::sim {
 

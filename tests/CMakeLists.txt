@@ -56,3 +56,10 @@ foreach(folder ${SM7_TEST_FOLDERS})
                          DISCOVERY_TIMEOUT 60)
   endforeach()
 endforeach()
+
+# The build's include rule itself (cmake/Sm7Layering.cmake) can fail.
+add_test(NAME layering.RefusesAnIncludeAgainstTheArrows
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering-test -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/layering/test_layering.cmake)
+set_tests_properties(layering.RefusesAnIncludeAgainstTheArrows PROPERTIES LABELS unit)

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's six-parameter vision system model, equation (3):
+// The paper's six-parameter vision system model, equation (3) (docs/paper.md):
 //
 //   Xm = C11 Fx + C12 Fy + C13 Fz + C5        C11 = C1²+C2²−C3²−C4²   C12 = 2(C2C3+C1C4)   C13 = 2(C2C4−C1C3)
 //   Ym = C21 Fx + C22 Fy + C23 Fz + C6        C21 = 2(C2C3−C1C4)      C22 = C1²−C2²+C3²−C4²   C23 = 2(C3C4+C1C2)

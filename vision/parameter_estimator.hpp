@@ -1,6 +1,7 @@
 #pragma once
-// Parameter estimation, equations (4), (5) and (8): per camera, the six parameters C that minimise
-// J(C) = Σ_i w_i [(Xm^i − Xc^i)² + (Ym^i − Yc^i)²] by Gauss-Newton, C_{j+1} = C_j + (AᵀWA)⁻¹AᵀWR.
+// Parameter estimation, equations (4), (5) and (8) (docs/paper.md): per camera, the six parameters
+// C that minimise J(C) = Σ_i w_i [(Xm^i − Xc^i)² + (Ym^i − Yc^i)²] by Gauss-Newton,
+// C_{j+1} = C_j + (AᵀWA)⁻¹AᵀWR.
 #include <Eigen/Core>
 #include <span>
 #include <string>

@@ -7,14 +7,14 @@
 #include <sstream>
 
 #include "app/infra/format.hpp"
+#include "app/infra/progress.hpp"
+#include "app/infra/staged_output.hpp"
 #include "app/infra/stats.hpp"
 #include "app/report/paper_report.hpp"
-#include "app/scenario/paper_conditions.hpp"
-#include "app/infra/progress.hpp"
 #include "app/report/report.hpp"
-#include "app/scenario/scenario.hpp"
-#include "app/infra/staged_output.hpp"
 #include "app/rig/trial_pool.hpp"
+#include "app/scenario/paper_conditions.hpp"
+#include "app/scenario/scenario.hpp"
 
 namespace sm7::app {
 namespace {

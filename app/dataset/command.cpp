@@ -12,10 +12,10 @@
 #include "app/dataset/files.hpp"
 #include "app/dataset/reports.hpp"
 #include "app/dataset/sample.hpp"
-#include "app/scenario/dataset_spec.hpp"
 #include "app/infra/errors.hpp"
 #include "app/infra/process_pool.hpp"
 #include "app/infra/progress.hpp"
+#include "app/scenario/dataset_spec.hpp"
 
 namespace sm7::app {
 namespace fs = std::filesystem;

@@ -25,9 +25,6 @@ constexpr double kTagClearanceMm = 5.0;
 constexpr double kCameraClearanceMm = 50.0;
 const double kTagHalfDiagonalMm = sim::kTagFaceHalfMm * std::sqrt(2.0);
 
-
-
-
 double bounding_radius(const sim::ObstacleSpec& o) {
   const Eigen::Vector3d& h = o.half_size_mm;
   switch (o.shape) {
@@ -60,10 +57,6 @@ std::string sample_key(const DatasetSpec& spec, int index, const std::string& ke
   return spec.file + ": " + key + ": sample " + std::to_string(index) + ": ";
 }
 
-
-
-
-
 // A frame whose z is `axis`, x horizontal where possible.
 Eigen::Matrix3d frame_with_z(const Eigen::Vector3d& axis) {
   Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(axis);
@@ -91,8 +84,8 @@ namespace {
 class Draws {
  public:
   Draws(const DatasetSpec& spec, int index, DrawStream stream)
-      : rng_(derive_seed(spec.seed,
-                         {static_cast<std::uint64_t>(index), static_cast<std::uint64_t>(stream)})) {}
+      : rng_(derive_seed(
+            spec.seed, {static_cast<std::uint64_t>(index), static_cast<std::uint64_t>(stream)})) {}
   double uniform() { return rng_.uniform(); }
   double in(const Range& r) { return r.lo == r.hi ? r.lo : r.lo + (r.hi - r.lo) * uniform(); }
   double symmetric(double half) { return half * (2.0 * uniform() - 1.0); }

@@ -10,8 +10,8 @@
 #include <iterator>
 #include <system_error>
 
-#include "app/scenario/dataset_spec.hpp"
 #include "app/infra/errors.hpp"
+#include "app/scenario/dataset_spec.hpp"
 
 namespace sm7::app {
 namespace fs = std::filesystem;

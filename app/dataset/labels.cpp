@@ -30,14 +30,12 @@ void add_visibility_labels(Json& cam, const TagPixels& t,
   cam["tag_pixels_unoccluded"] = t.unoccluded;
   cam["tag_pixels_visible"] = t.visible;
   cam["visib_fract"] =
-      t.unoccluded > 0
-          ? Json(static_cast<double>(t.visible) / static_cast<double>(t.unoccluded))
-          : Json(nullptr);
+      t.unoccluded > 0 ? Json(static_cast<double>(t.visible) / static_cast<double>(t.unoccluded))
+                       : Json(nullptr);
   // [x, y, width, height] of the visible tag pixels, pixel edges (pixel i spans i - 0.5 .. i + 0.5).
   cam["tag_bbox_visible_px"] =
-      t.visible > 0
-          ? Json::array({t.x0 - 0.5, t.y0 - 0.5, t.x1 - t.x0 + 1.0, t.y1 - t.y0 + 1.0})
-          : Json(nullptr);
+      t.visible > 0 ? Json::array({t.x0 - 0.5, t.y0 - 0.5, t.x1 - t.x0 + 1.0, t.y1 - t.y0 + 1.0})
+                    : Json(nullptr);
   cam["occluders"] = Json::array();
   for (const auto& [k, pixels] : t.covered_by) {
     cam["occluders"].push_back({{"name", obstacles[k].spec.name}, {"tag_pixels_covered", pixels}});

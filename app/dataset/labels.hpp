@@ -18,8 +18,8 @@ namespace sm7::app {
 // with the obstacles parked, `occluded` the same with them in place. obstacle_of_geom maps an
 // obstacle's geom id to its index in the sample's obstacle list.
 struct TagPixels {
-  long unoccluded = 0;  // the tag's full (amodal) mask
-  long visible = 0;     // of those, still the tag with the obstacles in place
+  long unoccluded = 0;                   // the tag's full (amodal) mask
+  long visible = 0;                      // of those, still the tag with the obstacles in place
   int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // the visible pixels' extent (x1 < x0: none)
   std::map<int, long> covered_by;        // obstacle index -> tag pixels it covers
 };

@@ -1,14 +1,16 @@
 #pragma once
-// 8-bit grey images to and from PNG files (OpenCV's codec).
+// Images as PNG bytes: the one place the project encodes PNG (OpenCV's codec).
 #include <cstdint>
-#include <string>
 #include <vector>
+
+#include <opencv2/core.hpp>
 
 #include "core/gray_image.hpp"
 
 namespace sm7::app {
 
-std::vector<std::uint8_t> encode_png(const sm7::GrayImage& image);
-sm7::GrayImage read_png(const std::string& path);  // UserError if missing or not an image
+// An 8-bit image of 1 (grey) or 3 (BGR) channels; std::runtime_error when it cannot be encoded.
+std::vector<std::uint8_t> encode_png(const cv::Mat& image);
+std::vector<std::uint8_t> encode_png(const GrayImage& image);
 
 }  // namespace sm7::app

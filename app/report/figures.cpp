@@ -22,7 +22,8 @@ std::vector<std::uint8_t> pixel_tracks_png(const Scenario& scenario, const Trial
                                    plot::Marker::kDiamond, plot::Marker::kTriangle};
   const plot::Marker model[] = {plot::Marker::kPlus, plot::Marker::kCross, plot::Marker::kStar};
   std::set<int> missing;
-  for (const TrialCamera& c : trial.cameras) missing.insert(c.missing_steps.begin(), c.missing_steps.end());
+  for (const TrialCamera& c : trial.cameras)
+    missing.insert(c.missing_steps.begin(), c.missing_steps.end());
   std::vector<plot::Chart> charts(2);
   for (int axis = 0; axis < 2; ++axis) {
     plot::Chart& chart = charts[axis];
@@ -30,8 +31,7 @@ std::vector<std::uint8_t> pixel_tracks_png(const Scenario& scenario, const Trial
         std::string(axis == 0 ? "X" : "Y") + " of the tool tag per camera: measured vs model (3)";
     chart.x_label = "step";
     chart.y_label = axis == 0 ? "Xc, Xm (px)" : "Yc, Ym (px)";
-    chart.x_range =
-        std::pair<double, double>(-0.5, static_cast<double>(trial.steps.size()) - 0.5);
+    chart.x_range = std::pair<double, double>(-0.5, static_cast<double>(trial.steps.size()) - 0.5);
     for (int s : missing) chart.shaded_x.emplace_back(s - 0.5, s + 0.5);
     if (!missing.empty()) chart.shaded_label = "no vision data";
     for (std::size_t c = 0; c < trial.cameras.size(); ++c) {
@@ -53,8 +53,8 @@ std::vector<std::uint8_t> pixel_tracks_png(const Scenario& scenario, const Trial
       chart.series.push_back(mod);
     }
   }
-  return plot::render_grid_png(
-      charts, 1, 1000, 420, scenario.name + ", trial " + std::to_string(trial.trial));
+  return plot::render_grid_png(charts, 1, 1000, 420,
+                               scenario.name + ", trial " + std::to_string(trial.trial));
 }
 
 std::vector<std::uint8_t> placement_bars_png(const std::string& title,

@@ -12,8 +12,7 @@
 namespace sm7::app {
 PaperReport write_paper_outputs(StagedOutput& out, const Scenario& base,
                                 const std::vector<PaperCondition>& conditions,
-                                const std::vector<TrialResult>& results,
-                                int trials_per_condition) {
+                                const std::vector<TrialResult>& results, int trials_per_condition) {
   Json summary;
   summary["scenario"] = base.file;
   summary["seed"] = base.seed;
@@ -32,8 +31,9 @@ PaperReport write_paper_outputs(StagedOutput& out, const Scenario& base,
   bool all_placed = true;
   for (std::size_t c = 0; c < conditions.size(); ++c) {
     const PaperCondition& cond = conditions[c];
-    const std::vector<TrialResult> trials(results.begin() + static_cast<long>(c * trials_per_condition),
-                                   results.begin() + static_cast<long>((c + 1) * trials_per_condition));
+    const std::vector<TrialResult> trials(
+        results.begin() + static_cast<long>(c * trials_per_condition),
+        results.begin() + static_cast<long>((c + 1) * trials_per_condition));
     write_run_outputs(out, cond.name + "/", cond.scenario, trials);
     const TrialsSummary s = summarize_trials(trials);
     const Stats& e = s.placement_rms_mm;
@@ -49,10 +49,9 @@ PaperReport write_paper_outputs(StagedOutput& out, const Scenario& base,
     row["paper_placement_error_text"] = cond.paper_placement_text;
     row["paper_fit_error_px"] = cond.paper_fit_text;
     summary["conditions"].push_back(row);
-    csv << cond.name << ',' << cond.region << ',' << cond.type << ','
-        << s.placed << ',' << fixed(value_or_nan(e, e.mean), 6) << ','
-        << fixed(value_or_nan(e, e.std), 6) << ',' << fixed(value_or_nan(e, e.min), 6) << ','
-        << fixed(value_or_nan(e, e.max), 6) << ','
+    csv << cond.name << ',' << cond.region << ',' << cond.type << ',' << s.placed << ','
+        << fixed(value_or_nan(e, e.mean), 6) << ',' << fixed(value_or_nan(e, e.std), 6) << ','
+        << fixed(value_or_nan(e, e.min), 6) << ',' << fixed(value_or_nan(e, e.max), 6) << ','
         << fixed(value_or_nan(s.placement_mm, s.placement_mm.mean), 6) << ','
         << fixed(value_or_nan(f, f.min), 6) << ',' << fixed(value_or_nan(f, f.max), 6) << ','
         << (std::isfinite(cond.paper_placement_mm) ? fixed(cond.paper_placement_mm) : "") << ",\""

@@ -1,12 +1,13 @@
 #include "app/report/plot.hpp"
 
+#include "app/infra/png.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace sm7::app::plot {
@@ -778,13 +779,6 @@ std::vector<std::uint8_t> render_grid_png(const std::vector<Chart>& charts, int 
   std::vector<cv::Mat> panels;
   for (const Chart& c : charts) panels.push_back(draw_chart(c, panel_width_px, panel_height_px));
   return encode_png(compose_grid(panels, columns, title));
-}
-
-std::vector<std::uint8_t> encode_png(const cv::Mat& bgr) {
-  std::vector<std::uint8_t> png;
-  if (bgr.empty() || !cv::imencode(".png", bgr, png))
-    throw std::runtime_error("plot: PNG encoding failed");
-  return png;
 }
 
 }  // namespace sm7::app::plot

@@ -2,8 +2,8 @@
 // Small PNG charts for the app's reports (the paper's Figs 5-9): line/scatter charts with markers,
 // NaN gaps and shaded x bands; grouped bar charts with error bars; panels stacked into a grid.
 //
-// Drawn with OpenCV core/imgproc only (anti-aliased lines, FONT_HERSHEY_SIMPLEX text), encoded with
-// cv::imencode. No global state: the same input gives the same bytes. Text is ASCII only: any byte
+// Drawn with OpenCV core/imgproc only (anti-aliased lines, FONT_HERSHEY_SIMPLEX text), encoded by
+// app/infra/png.hpp. No global state: the same input gives the same bytes. Text is ASCII only: any byte
 // >= 0x80 is drawn as '?' (write "theta", not the Greek letter).
 //
 // Pixel convention (as OpenCV drawing): pixel (i, j) is the pixel whose centre is at (i, j); the
@@ -145,7 +145,5 @@ cv::Mat compose_grid(const std::vector<cv::Mat>& panels, int columns,
 std::vector<std::uint8_t> render_grid_png(const std::vector<Chart>& charts, int columns = 1,
                                           int panel_width_px = 900, int panel_height_px = 400,
                                           const std::string& title = "");
-
-std::vector<std::uint8_t> encode_png(const cv::Mat& bgr);  // throws std::runtime_error on failure
 
 }  // namespace sm7::app::plot

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "app/scenario/scenario.hpp"
-#include "app/rig/seed_streams.hpp"
 #include "app/infra/stage_times.hpp"
+#include "app/rig/seed_streams.hpp"
+#include "app/scenario/scenario.hpp"
 #include "controller/interfaces.hpp"
 #include "sim/renderer.hpp"
 #include "sim/robot.hpp"

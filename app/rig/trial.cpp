@@ -1,9 +1,9 @@
 #include "app/rig/trial.hpp"
 
-#include "core/seeds.hpp"
 #include "app/rig/sim_rig.hpp"
 #include "app/rig/sim_setup.hpp"
 #include "controller/vision_control_loop.hpp"
+#include "core/seeds.hpp"
 #include "vision/camera_model.hpp"
 
 namespace sm7::app {

@@ -8,8 +8,8 @@
 namespace sm7::app {
 
 std::vector<TrialResult> run_trial_tasks(const std::vector<Scenario>& scenarios,
-                                  const std::vector<TrialTask>& tasks, int jobs,
-                                  const TrialDone& on_done) {
+                                         const std::vector<TrialTask>& tasks, int jobs,
+                                         const TrialDone& on_done) {
   std::vector<TrialResult> results(tasks.size());
   int done = 0;
   // Each worker process (a fork) has its own copy of these: one simulated cell at a time, rebuilt

@@ -9,8 +9,8 @@
 #include <functional>
 #include <vector>
 
-#include "app/scenario/scenario.hpp"
 #include "app/rig/trial.hpp"
+#include "app/scenario/scenario.hpp"
 
 namespace sm7::app {
 
@@ -22,7 +22,7 @@ struct TrialTask {
 using TrialDone = std::function<void(int done, const TrialTask& task)>;
 
 std::vector<TrialResult> run_trial_tasks(const std::vector<Scenario>& scenarios,
-                                  const std::vector<TrialTask>& tasks, int jobs,
-                                  const TrialDone& on_done = {});
+                                         const std::vector<TrialTask>& tasks, int jobs,
+                                         const TrialDone& on_done = {});
 
 }  // namespace sm7::app

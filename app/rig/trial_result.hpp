@@ -27,8 +27,8 @@ struct StepCamera {
 
 struct TrialStep {
   int step = 0;
-  controller::JointSet joints;  // the encoders after the step's move
-  Eigen::Vector3d F_mm = Eigen::Vector3d::Zero();  // (1) of the encoders
+  controller::JointSet joints;                        // the encoders after the step's move
+  Eigen::Vector3d F_mm = Eigen::Vector3d::Zero();     // (1) of the encoders
   std::optional<Eigen::Vector3d> target_estimate_mm;  // (1) of the estimate (6)-(7) after the step
   std::vector<StepCamera> cameras;
 };
@@ -48,9 +48,9 @@ struct TrialCamera {
 
 // Where the final move went, when the loop placed.
 struct Placement {
-  double error_rms_mm = 0.0;  // (9)
-  double error_mm = 0.0;      // Euclidean
-  controller::JointSet final_joints;  // encoders after the final move
+  double error_rms_mm = 0.0;                                    // (9)
+  double error_mm = 0.0;                                        // Euclidean
+  controller::JointSet final_joints;                            // encoders after the final move
   Eigen::Vector3d final_position_mm = Eigen::Vector3d::Zero();  // (1) of final_joints
   controller::JointSet final_command;
 };

@@ -106,10 +106,10 @@ TrialResult from_wire(const std::string& line) {
     r.target_mm = vec_from<3>(w.at("target_mm"));
     if (w.contains("placement")) {
       const Wire& p = w["placement"];
-      r.placement = Placement{p.at("error_rms_mm").get<double>(), p.at("error_mm").get<double>(),
-                              joints_from(p.at("final_joints")),
-                              vec_from<3>(p.at("final_position_mm")),
-                              joints_from(p.at("final_command"))};
+      r.placement =
+          Placement{p.at("error_rms_mm").get<double>(), p.at("error_mm").get<double>(),
+                    joints_from(p.at("final_joints")), vec_from<3>(p.at("final_position_mm")),
+                    joints_from(p.at("final_command"))};
     }
     if (w.contains("final_estimate")) {
       const Wire& e = w["final_estimate"];

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's experimental conditions (its Table II and Figs 8-9) and reference values (PAPER.md).
+// The paper's experimental conditions (its Table II and Figs 8-9) and reference values (docs/paper.md).
 #include <string>
 #include <vector>
 

@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "app/infra/errors.hpp"
-#include "core/units.hpp"
 #include "app/scenario/yaml_reader.hpp"
 #include "controller/trajectory.hpp"
+#include "core/units.hpp"
 
 namespace sm7::app {
 namespace {

@@ -6,8 +6,8 @@
 #include <benchmark/benchmark.h>
 
 #include "app/dataset/sample.hpp"
-#include "app/scenario/dataset_spec.hpp"
 #include "app/rig/sim_setup.hpp"
+#include "app/scenario/dataset_spec.hpp"
 #include "sim/renderer.hpp"
 #include "sim/world.hpp"
 

@@ -4,8 +4,8 @@
 #include <memory>
 #include <string>
 
-#include "app/scenario/scenario.hpp"
 #include "app/rig/trial.hpp"
+#include "app/scenario/scenario.hpp"
 #include "sim/robot.hpp"
 
 namespace sm7::bench {

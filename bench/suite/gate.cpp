@@ -54,8 +54,8 @@ struct Gate {
     }
     char line[256];
     std::snprintf(line, sizeof(line), "%-12s %-34s %12s %12s %10s  %s\n", cond.c_str(),
-                  metric.c_str(), app::fixed(old_v, decimals).c_str(), app::fixed(new_v, decimals).c_str(),
-                  change.c_str(), verdict.c_str());
+                  metric.c_str(), app::fixed(old_v, decimals).c_str(),
+                  app::fixed(new_v, decimals).c_str(), change.c_str(), verdict.c_str());
     table << line;
     Json c;
     c["condition"] = cond;

@@ -21,11 +21,12 @@ int run_bench(const BenchOptions& options) {
   for (const auto& n : names) {
     if (std::find(suite.begin(), suite.end(), n) == suite.end()) {
       throw app::UserError("--conditions: " + n +
-                      " is not in the suite (expected some of the suite's conditions)");
+                           " is not in the suite (expected some of the suite's conditions)");
     }
   }
   Json old_doc;
-  if (!options.baseline.empty() && !options.update_baseline) old_doc = load_baseline(options.baseline);
+  if (!options.baseline.empty() && !options.update_baseline)
+    old_doc = load_baseline(options.baseline);
 
   const app::Scenario base = app::load_scenario(app::default_paper_scenario());
   const std::vector<app::PaperCondition> all = app::paper_conditions(base);
@@ -43,8 +44,8 @@ int run_bench(const BenchOptions& options) {
   doc["suite"] = s;
   doc["conditions"] = Json::array();
   for (const auto& n : names) {
-    const auto it =
-        std::find_if(all.begin(), all.end(), [&](const app::PaperCondition& c) { return c.name == n; });
+    const auto it = std::find_if(all.begin(), all.end(),
+                                 [&](const app::PaperCondition& c) { return c.name == n; });
     std::cerr << "bench: " << n << " (" << options.trials << " trials)\n";
     doc["conditions"].push_back(measure_condition(*it, options.trials));
   }
@@ -104,7 +105,8 @@ int run_bench(const BenchOptions& options) {
     app::write_file_atomically(options.baseline, baseline.dump(2) + "\n");
     std::cout << "baseline written: " << options.baseline << "\n";
   }
-  std::cout << "bench.json in " << options.out_dir << " (" << app::fixed(doc["wall_time_s"], 1) << " s)";
+  std::cout << "bench.json in " << options.out_dir << " (" << app::fixed(doc["wall_time_s"], 1)
+            << " s)";
   if (!old_doc.is_null()) {
     std::cout << (failures ? "; FAILED: " + std::to_string(failures) + " check(s) regressed"
                            : "; gate passed");

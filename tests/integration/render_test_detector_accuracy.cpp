@@ -11,7 +11,7 @@
 // the image).
 //
 // Clean images: every fully visible tag is detected, centre rms <= 0.15 px and |mean| <= 0.05 px
-// per axis (the bounds). With the scenario's default sensor noise the same figures are
+// per axis (the project's stated bounds). With the scenario's default sensor noise the same figures are
 // printed, and only the detection rate (>= 95 %) is asserted.
 #include <gtest/gtest.h>
 
@@ -27,8 +27,8 @@
 #include <string>
 #include <vector>
 
-#include "app/scenario/scenario.hpp"
 #include "app/rig/sim_setup.hpp"
+#include "app/scenario/scenario.hpp"
 #include "controller/sm7_kinematics.hpp"
 #include "sim/camera_geometry.hpp"
 #include "sim/renderer.hpp"
@@ -42,7 +42,7 @@
 namespace sm7 {
 namespace {
 
-// The bounds on clean rendered images.
+// The project's bounds on clean rendered images.
 constexpr double kMaxCentreRmsPx = 0.15;
 constexpr double kMaxCentreMeanPx = 0.05;  // per axis
 constexpr int kMinPoses = 60;

@@ -3,8 +3,8 @@
 // detector's accuracy and the noise, and both let the loop place the robot.
 #include <gtest/gtest.h>
 
-#include "app/scenario/scenario.hpp"
 #include "app/rig/trial.hpp"
+#include "app/scenario/scenario.hpp"
 
 namespace sm7::app {
 namespace {

@@ -4,9 +4,9 @@
 // the obstacles are real bodies placed across the lines of sight.
 #include <gtest/gtest.h>
 
+#include "app/rig/trial.hpp"
 #include "app/scenario/paper_conditions.hpp"
 #include "app/scenario/scenario.hpp"
-#include "app/rig/trial.hpp"
 #include "sim/world.hpp"
 
 namespace sm7::app {

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "app/scenario/scenario.hpp"
 #include "app/rig/sim_setup.hpp"
+#include "app/scenario/scenario.hpp"
 #include "controller/sm7_kinematics.hpp"
 #include "sim/camera_geometry.hpp"
 #include "sim/world.hpp"

@@ -45,7 +45,7 @@ TEST(KinematicsMatchesMujoco, ToolPointOverRandomJointSets) {
     mj_kinematics(m, d);
     const double error = (world.tool_point_mm() - controller::forward_kinematics(q)).norm();
     worst = std::max(worst, error);
-    // 1e-6 mm: the bound; double precision over 1 m chains of rotations gives ~1e-13 m.
+    // 1e-6 mm: the project's bound; double precision over 1 m chains of rotations gives ~1e-13 m.
     ASSERT_LE(error, 1e-6) << "at theta1 " << q.theta1_rad << " theta2 " << q.theta2_rad << " d3 "
                            << q.d3_mm << " theta4 " << q.theta4_rad;
   }

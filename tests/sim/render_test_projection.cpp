@@ -88,7 +88,7 @@ TEST_F(Projection, RenderedMarkerCentroidsMatchGroundTruthProjection) {
   for (const auto& p : points) {
     const Eigen::Vector2d expected = *truth.project(p);
     const Eigen::Vector2d rendered = bright_centroid(image, expected, 20);
-    // 0.25 px: the bound. Expected error: a disk of ~7 px radius sampled at pixel centres
+    // 0.25 px: the project's bound. Expected error: a disk of ~7 px radius sampled at pixel centres
     // has a centroid error of a few hundredths of a pixel; the perspective shift of a sphere's
     // outline centroid is ~1e-5 px here.
     EXPECT_LE((rendered - expected).norm(), 0.25)

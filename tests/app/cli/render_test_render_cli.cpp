@@ -1,5 +1,7 @@
 // `sm7sim render` and `sm7sim export-scene` on the paper's default scene, through the real CLI.
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
@@ -50,13 +52,23 @@ TEST(RenderCli, WritesOneGreyImagePerCameraAndGroundTruth) {
     EXPECT_EQ(image.rows, 480);
     EXPECT_EQ(cam["image"], cam["name"].get<std::string>() + ".png");
 
-    // The ground-truth pixel of P, recomputed here from K, R_CW and the camera position in the file.
-    Eigen::Matrix3d R;
-    for (int k = 0; k < 9; ++k) R(k / 3, k % 3) = cam["R_CW"][k];
+    // The ground-truth pixel of P, recomputed here from K, R_CW and the camera position in the file
+    // (the camera block: 3 x 3 matrices as three rows).
+    Eigen::Matrix3d R, K;
+    for (int k = 0; k < 9; ++k) R(k / 3, k % 3) = cam["R_CW"][k / 3][k % 3];
+    for (int k = 0; k < 9; ++k) K(k / 3, k % 3) = cam["K"][k / 3][k % 3];
     EXPECT_LE((R * R.transpose() - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+    EXPECT_EQ(K(2, 2), 1.0);
+    EXPECT_EQ(K(0, 1), 0.0);
+    // The principal point of a 640 x 480 image in the pixel convention, and fy from fovy_deg.
+    EXPECT_EQ(K(0, 2), 319.5);
+    EXPECT_EQ(K(1, 2), 239.5);
+    EXPECT_NEAR(K(1, 1), 240.0 / std::tan(0.5 * cam["fovy_deg"].get<double>() * M_PI / 180.0),
+                1e-9);
     const Eigen::Vector3d p_C = R * (vec3(cam["P"]["position_mm"]) - vec3(cam["position_mm"]));
-    const double u = cam["cx_px"].get<double>() + cam["fx_px"].get<double>() * p_C.x() / p_C.z();
-    const double v = cam["cy_px"].get<double>() + cam["fy_px"].get<double>() * p_C.y() / p_C.z();
+    const Eigen::Vector3d uvw = K * p_C;
+    const double u = uvw.x() / uvw.z();
+    const double v = uvw.y() / uvw.z();
     EXPECT_NEAR(cam["P"]["pixel_px"][0].get<double>(), u, 1e-9);
     EXPECT_NEAR(cam["P"]["pixel_px"][1].get<double>(), v, 1e-9);
     EXPECT_TRUE(cam["P"]["visible"]) << cam["name"];
