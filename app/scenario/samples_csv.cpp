@@ -14,6 +14,13 @@ namespace sm7::app {
 namespace {
 
 enum Column { kFx, kFy, kFz, kXc, kYc, kWeight, kColumnCount };
+
+// Where column c's number goes in a sample.
+double& field_of(vision::Sample& s, Column c) {
+  double* const fields[kColumnCount] = {&s.F_mm.x(),     &s.F_mm.y(),     &s.F_mm.z(),
+                                        &s.pixel_px.x(), &s.pixel_px.y(), &s.weight};
+  return *fields[c];
+}
 constexpr std::array<std::string_view, kColumnCount> kNames = {"Fx_mm", "Fy_mm", "Fz_mm",
                                                                "Xc_px", "Yc_px", "weight"};
 constexpr const char* kExpectedHeader = "a header of Fx_mm,Fy_mm,Fz_mm,Xc_px,Yc_px[,weight]";
@@ -131,28 +138,7 @@ std::vector<vision::Sample> parse_samples_csv(std::istream& in, const std::strin
     vision::Sample s;
     for (std::size_t k = 0; k < fields.size(); ++k) {
       const double v = reader.number(fields[k], columns[k], line_no);
-      switch (columns[k]) {
-        case kFx:
-          s.F_mm.x() = v;
-          break;
-        case kFy:
-          s.F_mm.y() = v;
-          break;
-        case kFz:
-          s.F_mm.z() = v;
-          break;
-        case kXc:
-          s.pixel_px.x() = v;
-          break;
-        case kYc:
-          s.pixel_px.y() = v;
-          break;
-        case kWeight:
-          s.weight = v;
-          break;
-        case kColumnCount:
-          break;
-      }
+      field_of(s, columns[k]) = v;
     }
     samples.push_back(s);
   }

@@ -90,14 +90,18 @@ void YamlValue::expect_no_other_keys() const {
   }
 }
 
-double YamlValue::number() const {
-  if (!node_.IsScalar()) fail("a number");
-  double v = 0.0;
+template <typename T>
+T YamlValue::scalar_as(const std::string& expected) const {
+  if (!node_.IsScalar()) fail(expected);
   try {
-    v = node_.as<double>();
+    return node_.as<T>();
   } catch (const YAML::Exception&) {
-    fail("a number");
+    fail(expected);
   }
+}
+
+double YamlValue::number() const {
+  const double v = scalar_as<double>("a number");
   if (!std::isfinite(v)) fail("a finite number");
   return v;
 }
@@ -115,12 +119,7 @@ double YamlValue::number_in(double lo, double hi, bool lo_open, bool hi_open,
 }
 
 long YamlValue::integer() const {
-  if (!node_.IsScalar()) fail("a whole number");
-  try {
-    return node_.as<long>();
-  } catch (const YAML::Exception&) {
-    fail("a whole number");
-  }
+  return scalar_as<long>("a whole number");
 }
 
 long YamlValue::integer_in(long lo, long hi) const {
@@ -136,12 +135,7 @@ std::string YamlValue::string() const {
 }
 
 bool YamlValue::boolean() const {
-  if (!node_.IsScalar()) fail("true or false");
-  try {
-    return node_.as<bool>();
-  } catch (const YAML::Exception&) {
-    fail("true or false");
-  }
+  return scalar_as<bool>("true or false");
 }
 
 std::vector<YamlValue> YamlValue::sequence() const {

@@ -50,6 +50,9 @@ class YamlValue {
  private:
   YamlValue(YAML::Node node, std::shared_ptr<const std::string> file, std::string key);
   std::string describe() const;  // what the value is, for "got ..."
+  // The scalar as T, or fail(expected) when it is not a scalar or does not convert.
+  template <typename T>
+  T scalar_as(const std::string& expected) const;
 
   YAML::Node node_;
   std::shared_ptr<const std::string> file_;

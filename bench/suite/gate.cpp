@@ -132,18 +132,16 @@ int compare(const Json& old_doc, const Json& new_doc, const std::string& baselin
                       " in the baseline; write one with --update-baseline");
     }
     g.count_metric(name, "trials placed", (*o)["trials_placed"], c["trials_placed"]);
-    g.error_metric(name, "placement error (9) mean, mm", (*o)["placement_error_rms_mm"]["mean"],
-                   c["placement_error_rms_mm"]["mean"]);
-    g.error_metric(name, "placement error (9) max, mm", (*o)["placement_error_rms_mm"]["max"],
-                   c["placement_error_rms_mm"]["max"]);
-    g.error_metric(name, "fit error (8) mean, px", (*o)["fit_rms_px"]["mean"],
-                   c["fit_rms_px"]["mean"]);
-    g.error_metric(name, "fit error (8) max, px", (*o)["fit_rms_px"]["max"],
-                   c["fit_rms_px"]["max"]);
-    g.error_metric(name, "detector centre error mean, px", (*o)["detector_centre_error_px"]["mean"],
-                   c["detector_centre_error_px"]["mean"]);
-    g.error_metric(name, "detector centre error max, px", (*o)["detector_centre_error_px"]["max"],
-                   c["detector_centre_error_px"]["max"]);
+    // The accuracy metrics where larger is worse: (label, field, statistic).
+    static const char* const kErrors[][3] = {
+        {"placement error (9) mean, mm", "placement_error_rms_mm", "mean"},
+        {"placement error (9) max, mm", "placement_error_rms_mm", "max"},
+        {"fit error (8) mean, px", "fit_rms_px", "mean"},
+        {"fit error (8) max, px", "fit_rms_px", "max"},
+        {"detector centre error mean, px", "detector_centre_error_px", "mean"},
+        {"detector centre error max, px", "detector_centre_error_px", "max"}};
+    for (const auto& [label, field, statistic] : kErrors)
+      g.error_metric(name, label, (*o)[field][statistic], c[field][statistic]);
     g.count_metric(name, "detections", (*o)["detections"], c["detections"]);
     g.time_metric(name, (*o)["time_ratio"], c["time_ratio"]);
   }

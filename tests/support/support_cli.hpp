@@ -11,6 +11,10 @@ struct CliResult {
   std::string err;  // stderr
 };
 
+// The paper's default scene in the source tree.
+inline const std::string kPaperScene =
+    std::string(SM7_SOURCE_DIR) + "/scenes/paper/no_obstacle.yaml";
+
 // Runs `sm7sim ARGS` (the build's binary) with a shell, capturing both streams.
 CliResult run_cli(const std::string& args);
 

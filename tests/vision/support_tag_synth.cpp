@@ -156,6 +156,26 @@ Eigen::Vector2d true_centre(const SynthTag& tag) {
   return apply_h(tag.H_image_tag, {5, 5});
 }
 
+namespace {
+
+// Paints each occluder over acc: pixel_value(polygon, occluder, i, j, value so far) gives the new
+// value of every pixel in the occluder's bounding box.
+template <typename PixelValue>
+void paint_occluders(const SynthScene& scene, std::vector<double>& acc, PixelValue pixel_value) {
+  for (const SynthQuad& occ : scene.occluders) {
+    const Polygon poly(occ.corners.begin(), occ.corners.end());
+    const Box box = bbox(poly, scene.width, scene.height);
+    for (int j = box.y0; j <= box.y1; ++j) {
+      for (int i = box.x0; i <= box.x1; ++i) {
+        double& out = acc[static_cast<std::size_t>(j) * scene.width + i];
+        out = pixel_value(poly, occ, i, j, out);
+      }
+    }
+  }
+}
+
+}  // namespace
+
 GrayImage render_exact(const SynthScene& scene) {
   std::vector<double> acc(static_cast<std::size_t>(scene.width) * scene.height,
                           scene.background_dn);
@@ -200,17 +220,11 @@ GrayImage render_exact(const SynthScene& scene) {
       }
     }
   }
-  for (const SynthQuad& occ : scene.occluders) {
-    const Polygon poly(occ.corners.begin(), occ.corners.end());
-    const Box box = bbox(poly, scene.width, scene.height);
-    for (int j = box.y0; j <= box.y1; ++j) {
-      for (int i = box.x0; i <= box.x1; ++i) {
-        double& out = acc[static_cast<std::size_t>(j) * scene.width + i];
-        const double a = coverage(poly, i, j);
-        out = a * occ.dn + (1.0 - a) * out;
-      }
-    }
-  }
+  paint_occluders(scene, acc,
+                  [](const Polygon& poly, const SynthQuad& occ, int i, int j, double out) {
+                    const double a = coverage(poly, i, j);
+                    return a * occ.dn + (1.0 - a) * out;
+                  });
   return quantise(acc, scene.width, scene.height);
 }
 
@@ -236,22 +250,16 @@ GrayImage render_supersampled(const SynthScene& scene, int samples) {
       }
     }
   }
-  for (const SynthQuad& occ : scene.occluders) {
-    const Polygon poly(occ.corners.begin(), occ.corners.end());
-    const Box box = bbox(poly, scene.width, scene.height);
-    for (int j = box.y0; j <= box.y1; ++j) {
-      for (int i = box.x0; i <= box.x1; ++i) {
-        double& out = acc[static_cast<std::size_t>(j) * scene.width + i];
+  paint_occluders(
+      scene, acc, [&](const Polygon& poly, const SynthQuad& occ, int i, int j, double out) {
         double sum = 0;
         for (int sy = 0; sy < samples; ++sy)
           for (int sx = 0; sx < samples; ++sx) {
             const Eigen::Vector2d p(i - 0.5 + (sx + 0.5) / samples, j - 0.5 + (sy + 0.5) / samples);
             sum += inside_convex(poly, p) ? occ.dn : out;
           }
-        out = sum / (samples * samples);
-      }
-    }
-  }
+        return sum / (samples * samples);
+      });
   return quantise(acc, scene.width, scene.height);
 }
 

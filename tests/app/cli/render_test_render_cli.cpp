@@ -14,12 +14,8 @@
 namespace sm7::app {
 namespace {
 
-using testing::read_text;
-using testing::run_cli;
-using testing::ScratchDir;
+using namespace testing;  // run_cli, ScratchDir, read_text, kPaperScene
 namespace fs = std::filesystem;
-
-const std::string kScene = std::string(SM7_SOURCE_DIR) + "/scenes/paper/no_obstacle.yaml";
 
 Eigen::Vector3d vec3(const nlohmann::json& j) {
   return Eigen::Vector3d(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
@@ -27,7 +23,7 @@ Eigen::Vector3d vec3(const nlohmann::json& j) {
 
 TEST(RenderCli, WritesOneGreyImagePerCameraAndGroundTruth) {
   const ScratchDir dir("render");
-  const auto r = run_cli("render '" + kScene + "' --step 0 -o '" + (dir / "out").string() + "'");
+  const auto r = run_cli("render '" + kPaperScene + "' --step 0 -o '" + (dir / "out").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json frame = nlohmann::json::parse(read_text(dir / "out/frame.json"));
   ASSERT_EQ(frame["cameras"].size(), 3u);
@@ -95,7 +91,7 @@ TEST(RenderCli, WritesOneGreyImagePerCameraAndGroundTruth) {
 
 TEST(RenderCli, ExportedSceneLoadsInMujocoWithoutWarnings) {
   const ScratchDir dir("export");
-  const auto r = run_cli("export-scene '" + kScene + "' -o '" + (dir / "scene").string() + "'");
+  const auto r = run_cli("export-scene '" + kPaperScene + "' -o '" + (dir / "scene").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* f : {"scene.xml", "sm7.xml", "tag_tool.png", "tag_target.png"}) {
     EXPECT_TRUE(fs::exists(dir / "scene" / f)) << f;

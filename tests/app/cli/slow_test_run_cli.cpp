@@ -12,16 +12,12 @@
 namespace sm7::app {
 namespace {
 
-using testing::read_text;
-using testing::run_cli;
-using testing::ScratchDir;
+using namespace testing;  // run_cli, ScratchDir, read_text, kPaperScene
 namespace fs = std::filesystem;
-
-const std::string kScene = std::string(SM7_SOURCE_DIR) + "/scenes/paper/no_obstacle.yaml";
 
 TEST(RunCli, WritesResultsStepsAndFigure) {
   const ScratchDir dir("run");
-  const auto r = run_cli("run '" + kScene + "' --trials 2 -o '" + (dir / "out").string() + "'");
+  const auto r = run_cli("run '" + kPaperScene + "' --trials 2 -o '" + (dir / "out").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json result = nlohmann::json::parse(read_text(dir / "out/result.json"));
   ASSERT_EQ(result["trials"].size(), 2u);
@@ -65,9 +61,9 @@ TEST(RunCli, WritesResultsStepsAndFigure) {
 TEST(RunCli, JobsDoNotChangeTheResults) {
   const ScratchDir dir("jobs");
   const auto one =
-      run_cli("run '" + kScene + "' --trials 3 --jobs 1 -o '" + (dir / "one").string() + "'");
+      run_cli("run '" + kPaperScene + "' --trials 3 --jobs 1 -o '" + (dir / "one").string() + "'");
   const auto two =
-      run_cli("run '" + kScene + "' --trials 3 --jobs 2 -o '" + (dir / "two").string() + "'");
+      run_cli("run '" + kPaperScene + "' --trials 3 --jobs 2 -o '" + (dir / "two").string() + "'");
   ASSERT_EQ(one.exit_code, 0) << one.err;
   ASSERT_EQ(two.exit_code, 0) << two.err;
   EXPECT_EQ(read_text(dir / "one/result.json"), read_text(dir / "two/result.json"));
@@ -79,9 +75,9 @@ TEST(RunCli, JobsDoNotChangeTheResults) {
 
 TEST(RunCli, SameSeedSameNumbersOtherSeedOtherNumbers) {
   const ScratchDir dir("seed");
-  const auto a = run_cli("run '" + kScene + "' --seed 5 -o '" + (dir / "a").string() + "'");
-  const auto b = run_cli("run '" + kScene + "' --seed 5 -o '" + (dir / "b").string() + "'");
-  const auto c = run_cli("run '" + kScene + "' --seed 6 -o '" + (dir / "c").string() + "'");
+  const auto a = run_cli("run '" + kPaperScene + "' --seed 5 -o '" + (dir / "a").string() + "'");
+  const auto b = run_cli("run '" + kPaperScene + "' --seed 5 -o '" + (dir / "b").string() + "'");
+  const auto c = run_cli("run '" + kPaperScene + "' --seed 6 -o '" + (dir / "c").string() + "'");
   ASSERT_EQ(a.exit_code, 0) << a.err;
   EXPECT_EQ(read_text(dir / "a/result.json"), read_text(dir / "b/result.json"));
   EXPECT_NE(read_text(dir / "a/steps.csv"), read_text(dir / "c/steps.csv"));

@@ -25,9 +25,7 @@
 namespace sm7::app {
 namespace {
 
-using testing::read_text;
-using testing::run_cli;
-using testing::ScratchDir;
+using namespace testing;  // run_cli, ScratchDir, read_text, kPaperScene
 namespace fs = std::filesystem;
 
 std::string small_spec(int seed = 5) {
