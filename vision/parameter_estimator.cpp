@@ -247,7 +247,7 @@ FitResult fit_camera(std::span<const Sample> samples, const FitOptions& options)
     if (s.weight > 0.0) used.push_back(s);
   }
   result.samples_used = static_cast<int>(used.size());
-  if (used.size() < 3) {
+  if (used.size() < static_cast<std::size_t>(kMinFitSamples)) {
     result.status = FitStatus::kTooFewSamples;
     return result;
   }

@@ -19,6 +19,9 @@ struct Sample {
   double weight = 1.0;
 };
 
+// Six unknowns, two equations per sample: (5) needs at least this many samples of positive weight.
+inline constexpr int kMinFitSamples = 3;
+
 enum class FitStatus {
   kConverged,          // stopping rule met; C is valid
   kMaxIterations,      // iteration cap hit before the stopping rule; C is the last iterate (finite)

@@ -6,6 +6,7 @@
 #include "app/cli/cli.hpp"
 #include "app/cli/cmd_run.hpp"
 #include "app/scenario/paper_conditions.hpp"
+#include "app/scenario/scenario.hpp"
 
 namespace sm7::app {
 namespace {
@@ -13,7 +14,7 @@ namespace {
 struct RunArgs {
   std::string scenario, out_dir;
   RunOptions options;
-  std::uint64_t seed = 0;
+  std::string seed;  // as typed: parsed by parse_seed, the one range of every seed
 };
 
 // The options run and paper share; each applies its own default number of trials.
@@ -27,7 +28,7 @@ CLI::App* add_run_like(CLI::App& cli, const std::string& name, const std::string
   sub->add_option("--jobs", a->options.jobs, "Worker processes on this machine")
       ->default_val(1)
       ->check(CLI::Range(1, 256));
-  sub->add_option("--seed", a->seed, "Override the scenario's seed");
+  sub->add_option("--seed", a->seed, "Override the scenario's seed (a whole number in [0, 2^62])");
   sub->preparse_callback([a, default_trials](std::size_t) { a->options.trials = default_trials; });
   return sub;
 }
@@ -40,8 +41,11 @@ void add_run_commands(CLI::App& cli, Action& action) {
       add_run_like(cli, "run", "Run the vision control loop on a scenario (N noise trials)", 1, r);
   run->add_option("scenario", r->scenario, "Scenario YAML file")->required();
   run->callback([r, run, &action] {
-    if (run->count("--seed")) r->options.seed = r->seed;
-    action = [r] { return run_run(r->scenario, r->out_dir, r->options); };
+    const bool seed = run->count("--seed") > 0;
+    action = [r, seed] {
+      if (seed) r->options.seed = parse_seed("--seed", r->seed);
+      return run_run(r->scenario, r->out_dir, r->options);
+    };
   });
 
   auto p = std::make_shared<RunArgs>();
@@ -51,9 +55,12 @@ void add_run_commands(CLI::App& cli, Action& action) {
   paper->add_option("--scenario", p->scenario,
                     "Base scenario (default scenes/paper/no_obstacle.yaml)");
   paper->callback([p, paper, &action] {
-    if (paper->count("--seed")) p->options.seed = p->seed;
+    const bool seed = paper->count("--seed") > 0;
     if (p->scenario.empty()) p->scenario = default_paper_scenario();
-    action = [p] { return run_paper(p->scenario, p->out_dir, p->options); };
+    action = [p, seed] {
+      if (seed) p->options.seed = parse_seed("--seed", p->seed);
+      return run_paper(p->scenario, p->out_dir, p->options);
+    };
   });
 }
 

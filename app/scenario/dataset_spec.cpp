@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/infra/errors.hpp"
+#include "app/infra/files.hpp"
 #include "app/scenario/yaml_reader.hpp"
 #include "sim/scene_builder.hpp"
 
@@ -179,16 +180,18 @@ DatasetSpec load_dataset_spec(const std::string& path) {
   s.file = path;
   s.name = root.string_or("name", fs::path(path).stem().string());
   if (const auto seed = root.find("seed"))
-    s.seed = static_cast<std::uint64_t>(seed->integer_in(0, 1L << 62));
+    s.seed = static_cast<std::uint64_t>(seed->integer_in(0, static_cast<long>(kMaxSeed)));
   const YamlValue samples = root.at("samples");
-  s.samples = static_cast<int>(samples.integer());
-  if (s.samples < 1 || s.samples > kMaxSamples) {
+  const long sample_count = samples.integer();  // checked before it is narrowed to int
+  if (sample_count < 1 || sample_count > kMaxSamples) {
     samples.fail("a number of samples in [1, " + std::to_string(kMaxSamples) +
                  "] (zero samples make no dataset)");
   }
+  s.samples = static_cast<int>(sample_count);
   s.scene_file = relative_to(path, root.at("scene").string());
-  if (!fs::is_regular_file(s.scene_file))
-    root.at("scene").fail("a scenario file (relative to the spec's folder)");
+  if (const std::string problem = file_problem(s.scene_file); !problem.empty())
+    root.at("scene").fail("a scenario file (relative to the spec's folder; " + s.scene_file + ": " +
+                          problem + ")");
   s.scene = load_scenario(s.scene_file);
   read_poses(root.at("poses"), s);
   if (const auto v = root.find("cameras")) read_cameras(*v, s);

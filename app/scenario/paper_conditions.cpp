@@ -2,11 +2,46 @@
 
 #include <limits>
 
+#include "app/infra/errors.hpp"
+#include "vision/parameter_estimator.hpp"
+
 namespace sm7::app {
 
 std::string default_paper_scenario() {
   return std::string(SM7_SOURCE_DIR) + "/scenes/paper/no_obstacle.yaml";
 }
+
+namespace {
+
+// A base trajectory hosts a condition when the condition's obstacle hides exactly `type` steps,
+// region A's lie strictly inside the trajectory (its middle: neither the first nor the last step),
+// and every camera keeps enough steps with vision data for the fit (4)-(5). A short base would
+// otherwise run conditions whose labels say something their obstacles do not do.
+void check_hosts(const Scenario& base, const PaperCondition& c) {
+  if (c.region == '-') return;
+  const int n = static_cast<int>(base.trajectory.size());
+  const std::vector<int>& steps = c.scenario.obstacles.front().steps;
+  std::string why;
+  if (static_cast<int>(steps.size()) != c.type) {
+    why = "it needs " + std::to_string(c.type) + " steps to hide";
+  } else if (c.region == 'A' && (steps.front() <= 0 || steps.back() >= n - 1)) {
+    why = "its " + std::to_string(c.type) +
+          " hidden steps would reach the trajectory's ends, not lie in its middle";
+  } else if (n - c.type < vision::kMinFitSamples) {
+    why = "it would leave " + std::to_string(n - c.type) +
+          " steps with vision data, and the fit (4)-(5) needs " +
+          std::to_string(vision::kMinFitSamples);
+  }
+  if (!why.empty()) {
+    throw UserError(base.file +
+                    ": trajectory: a base for the paper's conditions needs a trajectory "
+                    "that hosts each of them, but its " +
+                    std::to_string(n) + " steps cannot host " + c.name + ": " + why +
+                    " (the paper's trajectory has 21 steps)");
+  }
+}
+
+}  // namespace
 
 std::vector<PaperCondition> paper_conditions(const Scenario& base) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -44,6 +79,7 @@ std::vector<PaperCondition> paper_conditions(const Scenario& base) {
   with_region('B', 1, 0.639, "0.639", "0.006-0.931 (all types)");
   with_region('B', 2, 0.923, "0.923", "0.006-0.931 (all types)");
   with_region('B', 3, 1.218, "1.218", "0.006-0.931 (all types)");
+  for (const PaperCondition& c : conditions) check_hosts(base, c);
   return conditions;
 }
 

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "app/infra/errors.hpp"
+#include "app/infra/files.hpp"
 
 namespace sm7::app {
 namespace {
@@ -146,11 +147,11 @@ std::vector<vision::Sample> parse_samples_csv(std::istream& in, const std::strin
 }
 
 std::vector<vision::Sample> read_samples_csv(const std::string& path) {
+  std::string problem = file_problem(path);
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw UserError(path + ": no such file or not readable, expected a CSV file with " +
-                    kExpectedHeader);
-  }
+  if (problem.empty() && !in) problem = "cannot be read";
+  if (!problem.empty())
+    throw UserError(path + ": " + problem + ", expected a CSV file with " + kExpectedHeader);
   return parse_samples_csv(in, path);
 }
 

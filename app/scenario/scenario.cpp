@@ -206,6 +206,18 @@ std::vector<int> region_steps(char region, int type, int n) {
   return steps;
 }
 
+std::uint64_t parse_seed(const std::string& option, const std::string& text) {
+  const bool digits =
+      !text.empty() && text.size() <= 19 &&
+      std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (digits) {
+    const std::uint64_t v = std::stoull(text);  // at most 19 digits: no overflow in 64 bits
+    if (v <= kMaxSeed) return v;
+  }
+  throw UserError(option + ": expected a whole number in [0, " + std::to_string(kMaxSeed) +
+                  "] (2^62), got '" + text + "'");
+}
+
 bool ObstacleRule::hides_from(const std::string& camera) const {
   return cameras.empty() || std::find(cameras.begin(), cameras.end(), camera) != cameras.end();
 }
@@ -225,7 +237,7 @@ Scenario load_scenario(const std::string& path) {
   s.name =
       root.find("name") ? root.at("name").string() : std::filesystem::path(path).stem().string();
   if (const auto seed = root.find("seed"))
-    s.seed = static_cast<std::uint64_t>(seed->integer_in(0, 1L << 62));
+    s.seed = static_cast<std::uint64_t>(seed->integer_in(0, static_cast<long>(kMaxSeed)));
 
   const YamlValue cams = root.at("cameras");
   std::set<std::string> names;

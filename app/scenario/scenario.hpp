@@ -45,6 +45,12 @@ struct Scenario {
   vision::SensorModelParams sensor;  // applied to every rendered image
 };
 
+// Seeds: every seed a user gives (a scenario's or a spec's `seed`, `--seed`) lies in [0, kMaxSeed].
+inline constexpr std::uint64_t kMaxSeed = std::uint64_t{1} << 62;
+// `--seed TEXT`: a whole number in [0, kMaxSeed] in decimal digits, else UserError naming the
+// option.
+std::uint64_t parse_seed(const std::string& option, const std::string& text);
+
 // Loads and validates; any problem is a UserError naming the file, the key and what was expected.
 Scenario load_scenario(const std::string& path);
 

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "app/infra/errors.hpp"
+#include "app/infra/files.hpp"
 
 namespace sm7::app {
 namespace {
@@ -20,18 +22,56 @@ YamlValue::YamlValue(YAML::Node node, std::shared_ptr<const std::string> file, s
     : node_(std::move(node)), file_(std::move(file)), key_(std::move(key)) {}
 
 YamlValue YamlValue::load_file(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) {
-    throw UserError(path + ": no such file (expected a YAML file)");
+  if (const std::string problem = file_problem(path); !problem.empty()) {
+    throw UserError(path + ": " + problem + " (expected a YAML file)");
   }
   std::ifstream in(path);
-  if (!in) throw UserError(path + ": cannot be read");
+  if (!in) throw UserError(path + ": cannot be read (expected a YAML file)");
+  std::vector<YAML::Node> documents;
   try {
-    YAML::Node root = YAML::Load(in);
-    YamlValue value(root, std::make_shared<const std::string>(path), "");
-    if (!root.IsMap()) value.fail("a YAML map at the top of the file");
-    return value;
+    documents = YAML::LoadAll(in);
   } catch (const YAML::ParserException& e) {
     throw UserError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  const auto file = std::make_shared<const std::string>(path);
+  if (documents.size() > 1) {
+    // yaml-cpp's Load would read the first document and drop the rest without a word.
+    YamlValue(documents[1], file, "")
+        .fail("one YAML document (this file has " + std::to_string(documents.size()) +
+              "; a second one starts with '---')");
+  }
+  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+  YamlValue value(root, file, "");
+  if (!root.IsMap()) value.fail("a YAML map at the top of the file");
+  check_keys(root, file, "");
+  return value;
+}
+
+// yaml-cpp keeps a map's duplicate keys and answers lookups with the first, so a key given twice
+// would silently lose its second value; and a list or map used as a key cannot be read by name.
+// Both are refused for every map of the file, once, at load.
+void YamlValue::check_keys(const YAML::Node& node, const std::shared_ptr<const std::string>& file,
+                           const std::string& key) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i)
+      check_keys(node[i], file, key + "[" + std::to_string(i) + "]");
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> lines;  // key -> the line it first stands on
+  for (const auto& entry : node) {
+    if (!entry.first.IsScalar()) {
+      YamlValue(entry.first, file, key.empty() ? "(a key)" : key + ".(a key)")
+          .fail("a plain name as the key (a list or map cannot be a key)");
+    }
+    const std::string name = entry.first.Scalar();
+    const int line = entry.first.Mark().line + 1;
+    if (const auto [it, fresh] = lines.emplace(name, line); !fresh) {
+      YamlValue(entry.first, file, join_key(key, name))
+          .fail("each key once (it is given again here, first on line " +
+                std::to_string(it->second) + ")");
+    }
+    check_keys(entry.second, file, join_key(key, name));
   }
 }
 

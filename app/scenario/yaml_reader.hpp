@@ -50,6 +50,9 @@ class YamlValue {
  private:
   YamlValue(YAML::Node node, std::shared_ptr<const std::string> file, std::string key);
   std::string describe() const;  // what the value is, for "got ..."
+  // Refuses duplicate and non-scalar keys in every map below node.
+  static void check_keys(const YAML::Node& node, const std::shared_ptr<const std::string>& file,
+                         const std::string& key);
   // The scalar as T, or fail(expected) when it is not a scalar or does not convert.
   template <typename T>
   T scalar_as(const std::string& expected) const;

@@ -1,8 +1,8 @@
 // `sm7sim render` and `sm7sim export-scene` on the paper's default scene, through the real CLI.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <mujoco/mujoco.h>
+#include <cmath>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -23,7 +23,8 @@ Eigen::Vector3d vec3(const nlohmann::json& j) {
 
 TEST(RenderCli, WritesOneGreyImagePerCameraAndGroundTruth) {
   const ScratchDir dir("render");
-  const auto r = run_cli("render '" + kPaperScene + "' --step 0 -o '" + (dir / "out").string() + "'");
+  const auto r =
+      run_cli("render '" + kPaperScene + "' --step 0 -o '" + (dir / "out").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json frame = nlohmann::json::parse(read_text(dir / "out/frame.json"));
   ASSERT_EQ(frame["cameras"].size(), 3u);
@@ -91,7 +92,8 @@ TEST(RenderCli, WritesOneGreyImagePerCameraAndGroundTruth) {
 
 TEST(RenderCli, ExportedSceneLoadsInMujocoWithoutWarnings) {
   const ScratchDir dir("export");
-  const auto r = run_cli("export-scene '" + kPaperScene + "' -o '" + (dir / "scene").string() + "'");
+  const auto r =
+      run_cli("export-scene '" + kPaperScene + "' -o '" + (dir / "scene").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* f : {"scene.xml", "sm7.xml", "tag_tool.png", "tag_target.png"}) {
     EXPECT_TRUE(fs::exists(dir / "scene" / f)) << f;

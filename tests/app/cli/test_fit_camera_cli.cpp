@@ -99,6 +99,16 @@ TEST_F(FitCameraCli, MissingFileExitsTwo) {
   EXPECT_NE(run.err.find(csv), std::string::npos) << run.err;
 }
 
+// A folder given as the samples file is named as a folder (it used to read as an empty file).
+TEST_F(FitCameraCli, AFolderIsNotASamplesFile) {
+  const std::string folder = (dir_ / "samples_dir").string();
+  std::filesystem::create_directories(folder);
+  const testing::CliResult run = run_cli(folder);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find(folder + ": a directory"), std::string::npos) << run.err;
+  EXPECT_EQ(run.err.find("empty file"), std::string::npos) << run.err;
+}
+
 TEST_F(FitCameraCli, FailedFitExitsOneWithStatusAndNullC) {
   // collinear tool points: a well-formed file, but no camera can be fitted to it.
   std::string text = "Fx_mm,Fy_mm,Fz_mm,Xc_px,Yc_px\n";

@@ -82,6 +82,12 @@ INSTANTIATE_TEST_SUITE_P(
              "colour: expected one of the known keys"},
         Case{"zero samples", replace(valid_spec(), "samples: 4", "samples: 0"),
              "samples: expected a number of samples"},
+        // 2^32 + 1 narrowed to int before the range check was 1 sample.
+        Case{"samples that overflow an int",
+             replace(valid_spec(), "samples: 4", "samples: 4294967297"),
+             "samples: expected a number of samples in [1, 1000000]"},
+        Case{"samples twice", replace(valid_spec(), "samples: 4", "samples: 2\nsamples: 5"),
+             "samples: expected each key once"},
         Case{"missing samples", replace(valid_spec(), "samples: 4\n", ""), "samples: missing"},
         Case{"missing scene file",
              replace(valid_spec(), "scenes/paper/no_obstacle.yaml", "nowhere.yaml"),

@@ -152,12 +152,80 @@ INSTANTIATE_TEST_SUITE_P(
                  "    - {theta1_deg: 0, theta2_deg: -60, d3_mm: 120, theta4_deg: 400}\n"),
              "trajectory.joints[2].theta4_deg", "limits [-360, 360]"},
         Case{"malformed YAML", replace(kValid, "seed: 3", "seed: [3"), "bad.yaml",
-             "not valid YAML"}),
+             "not valid YAML"},
+        // yaml-cpp itself accepts all of the following; each used to run with a silently
+        // chosen value or end in an internal error.
+        Case{"duplicate key in a camera",
+             replace(kValid, "fovy_deg: 18\n    resolution_px: [640, 480]\n  - name: side",
+                     "fovy_deg: 18\n    fovy_deg: 179\n    resolution_px: [640, 480]\n  - name: "
+                     "side"),
+             "cameras[0].fovy_deg", "each key once (it is given again here, first on line 7)"},
+        Case{"duplicate top-level key", kValid + std::string("seed: 4\n"), "seed", "each key once"},
+        Case{"duplicate map", kValid + std::string("target:\n  position_mm: [500, -240, 130]\n"),
+             "target", "each key once"},
+        Case{"second YAML document", kValid + std::string("---\nseed: 9\n"), "(top level)",
+             "one YAML document"},
+        Case{"list as a key", kValid + std::string("? [a, b]\n: 1\n"), "(a key)",
+             "a plain name as the key"},
+        Case{"map as a key inside a camera",
+             replace(kValid, "    fovy_deg: 18\n    resolution_px: [640, 480]\n  - name: side",
+                     "    fovy_deg: 18\n    ? {a: 1}\n    : 2\n    resolution_px: [640, 480]\n"
+                     "  - name: side"),
+             "cameras[0].(a key)", "a plain name as the key"},
+        Case{"seed above 2^62", replace(kValid, "seed: 3", "seed: 4611686018427387905"), "seed",
+             "[0, 4611686018427387904]"}),
     [](const ::testing::TestParamInfo<Case>& param) {
       std::string name = param.param.what;
       for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
       return name;
     });
+
+// A path the filesystem itself cannot resolve is bad input too, named as the user gave it.
+TEST(ScenarioErrorsCli, UnreadablePathsExitTwo) {
+  const ScratchDir dir("scenario-paths");
+  fs::create_symlink(dir / "loop_b.yaml", dir / "loop_a.yaml");
+  fs::create_symlink(dir / "loop_a.yaml", dir / "loop_b.yaml");
+  const std::string too_long = (dir / std::string(300, 'x')).string() + ".yaml";
+  fs::create_directories(dir / "folder.yaml");
+  for (const std::string& path :
+       {(dir / "loop_a.yaml").string(), too_long, (dir / "folder.yaml").string()}) {
+    const auto r = run_cli("run '" + path + "' -o '" + (dir / "out").string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(path), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("expected a YAML file"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out"));
+  }
+}
+
+// --seed has the range of a scenario's own seed, [0, 2^62]; nothing is saturated or wrapped.
+TEST(ScenarioErrorsCli, SeedOutOfRangeOnTheCommandLine) {
+  const ScratchDir dir("scenario-seed");
+  const fs::path file = dir.write("ok.yaml", kValid);
+  for (const char* seed : {"-1", "18446744073709551615", "18446744073709551616",
+                           "99999999999999999999999", "4611686018427387905", "1e3", "0x10", ""}) {
+    for (const char* command : {"run", "paper --scenario"}) {
+      const auto r = run_cli(std::string(command) + " '" + file.string() + "' --seed '" + seed +
+                             "' -o '" + (dir / "out").string() + "'");
+      EXPECT_EQ(r.exit_code, 2) << command << " --seed " << seed << ": " << r.err;
+      EXPECT_NE(r.err.find("--seed"), std::string::npos) << r.err;
+      EXPECT_FALSE(fs::exists(dir / "out"));
+    }
+  }
+}
+
+// kValid has 5 steps: too few for region A type 11 (and others); paper refuses the base, naming
+// the condition, before any trial.
+TEST(ScenarioErrorsCli, PaperRefusesABaseThatCannotHostItsConditions) {
+  const ScratchDir dir("scenario-short");
+  const fs::path file = dir.write("short.yaml", kValid);
+  const auto r = run_cli("paper --scenario '" + file.string() + "' --trials 1 -o '" +
+                         (dir / "out").string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find(file.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot host A_type_"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
 
 TEST(ScenarioErrorsCli, MissingFile) {
   const ScratchDir dir("scenario");
