@@ -1,6 +1,7 @@
 #include "app/infra/process_pool.hpp"
 
 #include <poll.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -69,6 +70,55 @@ void take_line(const std::string& line, const PoolResult& on_result, Failure& fa
   }
 }
 
+volatile sig_atomic_t g_signal = 0;
+extern "C" void record_signal(int signal_number) {
+  g_signal = signal_number;
+}
+
+// While it lives: SIGINT and SIGTERM are recorded instead of ending the process, and blocked except
+// inside wait_for_input (so a signal cannot slip in between a check of g_signal and the wait).
+class SignalGuard {
+ public:
+  SignalGuard() {
+    g_signal = 0;
+    struct sigaction action {};
+    action.sa_handler = record_signal;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGINT, &action, &old_int_);
+    ::sigaction(SIGTERM, &action, &old_term_);
+    sigset_t block;
+    sigemptyset(&block);
+    sigaddset(&block, SIGINT);
+    sigaddset(&block, SIGTERM);
+    ::sigprocmask(SIG_BLOCK, &block, &old_mask_);
+  }
+  ~SignalGuard() {
+    ::sigprocmask(SIG_SETMASK, &old_mask_, nullptr);
+    ::sigaction(SIGINT, &old_int_, nullptr);
+    ::sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  SignalGuard(const SignalGuard&) = delete;
+  SignalGuard& operator=(const SignalGuard&) = delete;
+
+  // poll with the two signals let through; false when one arrived.
+  bool wait_for_input(std::vector<pollfd>& p) const {
+    if (g_signal) return false;
+    const int r = ::ppoll(p.data(), p.size(), nullptr, &old_mask_);
+    if (r < 0 && errno != EINTR) throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
+    return !g_signal;
+  }
+  // What a forked worker must do first: the caller's actions and mask back.
+  void restore_in_child() const {
+    ::sigaction(SIGINT, &old_int_, nullptr);
+    ::sigaction(SIGTERM, &old_term_, nullptr);
+    ::sigprocmask(SIG_SETMASK, &old_mask_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+  sigset_t old_mask_{};
+};
+
 void rethrow(const Failure& f) {
   if (f.task == INT_MAX) return;
   if (f.user) throw UserError(f.message);
@@ -90,6 +140,7 @@ void run_process_pool(int task_count, int jobs, const PoolTask& work, const Pool
   }
 
   std::fflush(nullptr);  // nothing buffered may be written twice by the children
+  const SignalGuard signals;
   std::vector<pid_t> pids;
   std::vector<int> fds;
   for (int w = 0; w < jobs; ++w) {
@@ -98,6 +149,7 @@ void run_process_pool(int task_count, int jobs, const PoolTask& work, const Pool
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
     if (pid == 0) {
+      signals.restore_in_child();
       ::close(fd[0]);
       for (int other : fds) ::close(other);
       run_share(task_count, w, jobs, work,
@@ -119,9 +171,15 @@ void run_process_pool(int task_count, int jobs, const PoolTask& work, const Pool
     for (int w = 0; w < jobs; ++w) {
       if (open[w]) p.push_back({fds[w], POLLIN, 0}), which.push_back(w);
     }
-    if (::poll(p.data(), p.size(), -1) < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
+    if (!signals.wait_for_input(p)) {
+      // Forward, then wait: no worker may outlive the parent or write after it.
+      const int signal_number = g_signal;
+      for (pid_t pid : pids) ::kill(pid, signal_number);
+      for (int w = 0; w < jobs; ++w) {
+        if (open[w]) ::close(fds[w]);
+      }
+      for (pid_t pid : pids) ::waitpid(pid, nullptr, 0);
+      throw Interrupted(signal_number);
     }
     for (std::size_t k = 0; k < p.size(); ++k) {
       if (!(p[k].revents & (POLLIN | POLLHUP | POLLERR))) continue;
