@@ -21,6 +21,7 @@
 
 namespace sm7::app {
 int run_render(const std::string& scenario_path, int step, const std::string& out_dir) {
+  check_output_dir(out_dir);
   const Scenario scenario = load_scenario(scenario_path);
   const int n = static_cast<int>(scenario.trajectory.size());
   if (step < 0 || step >= n) {
@@ -67,6 +68,7 @@ int run_render(const std::string& scenario_path, int step, const std::string& ou
 }
 
 int run_export_scene(const std::string& scenario_path, const std::string& out_dir) {
+  check_output_dir(out_dir);
   const Scenario scenario = load_scenario(scenario_path);
   sim::World world(scene_spec_for(scenario));
   StagedOutput out(out_dir);

@@ -30,6 +30,7 @@ std::vector<TrialTask> tasks_for(int scenarios, int trials) {
 
 int run_run(const std::string& scenario_path, const std::string& out_dir,
             const RunOptions& options) {
+  check_output_dir(out_dir);
   Scenario scenario = load_scenario(scenario_path);
   if (options.seed) scenario.seed = *options.seed;
   const auto start = std::chrono::steady_clock::now();
@@ -58,6 +59,7 @@ int run_run(const std::string& scenario_path, const std::string& out_dir,
 
 int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
               const RunOptions& options) {
+  check_output_dir(out_dir);
   Scenario base = load_scenario(base_scenario_path);
   if (options.seed) base.seed = *options.seed;
   const std::vector<PaperCondition> conditions = paper_conditions(base);

@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
   try {
     return action();
   } catch (const Interrupted& e) {
-    std::cerr << "sm7sim: " << e.what() << ": every worker stopped, no partial output written (a "
+    std::cerr << "sm7sim: " << e.what()
+              << ": every worker stopped, no partial output written (a "
                  "dataset resumes from its complete samples)\n";
     return 128 + e.signal;
   } catch (const UserError& e) {

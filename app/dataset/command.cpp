@@ -15,6 +15,7 @@
 #include "app/infra/errors.hpp"
 #include "app/infra/process_pool.hpp"
 #include "app/infra/progress.hpp"
+#include "app/infra/staged_output.hpp"
 #include "app/scenario/dataset_spec.hpp"
 
 namespace sm7::app {
@@ -97,6 +98,7 @@ void parse_shard(const std::string& text, DatasetOptions& o) {
 
 int run_dataset(const std::string& spec_path, const std::string& out_dir,
                 const DatasetOptions& options) {
+  check_output_dir(out_dir);
   const DatasetSpec spec = load_dataset_spec(spec_path);
   const Json dataset = dataset_json(spec);
   const fs::path dir(out_dir);
@@ -155,6 +157,7 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir,
 int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& out_dir,
                       bool force) {
   if (dirs.empty()) throw UserError("dataset-merge: expected at least one dataset folder");
+  check_output_dir(out_dir);
   std::optional<Json> dataset;
   std::string first;
   std::map<int, fs::path> source;  // index -> the folder it comes from

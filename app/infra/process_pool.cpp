@@ -104,7 +104,8 @@ class SignalGuard {
   bool wait_for_input(std::vector<pollfd>& p) const {
     if (g_signal) return false;
     const int r = ::ppoll(p.data(), p.size(), nullptr, &old_mask_);
-    if (r < 0 && errno != EINTR) throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
+    if (r < 0 && errno != EINTR)
+      throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
     return !g_signal;
   }
   // What a forked worker must do first: the caller's actions and mask back.
@@ -115,7 +116,8 @@ class SignalGuard {
   }
 
  private:
-  struct sigaction old_int_ {}, old_term_ {};
+  struct sigaction old_int_ {
+  }, old_term_{};
   sigset_t old_mask_{};
 };
 

@@ -19,7 +19,10 @@ std::string csv_number(double v) {
 template <int N>
 std::string csv_numbers(const std::optional<Eigen::Matrix<double, N, 1>>& v) {
   std::string out;
-  for (int i = 0; i < N; ++i) out += (i ? "," : "") + (v ? csv_number((*v)[i]) : std::string());
+  for (int i = 0; i < N; ++i) {
+    if (i > 0) out += ',';
+    if (v) out += csv_number((*v)[i]);
+  }
   return out;
 }
 

@@ -16,6 +16,7 @@
 
 namespace sm7::bench {
 int run_bench(const BenchOptions& options) {
+  app::check_output_dir(options.out_dir);
   std::vector<std::string> names = options.conditions.empty() ? bench_suite() : options.conditions;
   const std::vector<std::string> suite = bench_suite();
   for (const auto& n : names) {

@@ -19,9 +19,9 @@ std::string read_text(const fs::path& path) {
   return s.str();
 }
 
-CliResult run_cli(const std::string& args) {
+CliResult run_cli(const std::string& args, const std::string& env) {
   const ScratchDir capture("cli");
-  const std::string command = std::string("'") + SM7_CLI + "' " + args + " >'" +
+  const std::string command = env + (env.empty() ? "" : " ") + "'" + SM7_CLI + "' " + args + " >'" +
                               (capture / "out").string() + "' 2>'" + (capture / "err").string() +
                               "' </dev/null";
   const int status = std::system(command.c_str());

@@ -16,7 +16,8 @@ inline const std::string kPaperScene =
     std::string(SM7_SOURCE_DIR) + "/scenes/paper/no_obstacle.yaml";
 
 // Runs `sm7sim ARGS` (the build's binary) with a shell, capturing both streams.
-CliResult run_cli(const std::string& args);
+// env: variable assignments put before the program ("HOME=/tmp/x"), or "".
+CliResult run_cli(const std::string& args, const std::string& env = "");
 
 // A fresh folder under the system's temp dir, removed with everything in it on destruction.
 class ScratchDir {

@@ -1,0 +1,54 @@
+// How run and render commit their output: a write that fails (a full disk) names the file the user
+// asked for, never a staging copy, and leaves no folder the run created; a staging folder left by
+// a killed run is removed by the next run into the same folder.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "support_cli.hpp"
+
+namespace sm7::app {
+namespace {
+
+using namespace testing;  // run_cli, ScratchDir, read_text, kPaperScene
+namespace fs = std::filesystem;
+
+TEST(OutputCommitCli, AFullDiskNamesTheUsersFileAndLeavesNoFolder) {
+  const ScratchDir dir("commit-full");
+  const fs::path out = dir / "out";
+  // Files limited to 16 KiB (tracks.png is larger): its write fails as on a full disk (EFBIG, with
+  // SIGXFSZ ignored so that the write returns the error).
+  const std::string command = "bash -c \"trap '' XFSZ; ulimit -f 16; '" SM7_CLI "' run '" +
+                              kPaperScene + "' --trials 1 -o '" + out.string() + "'\" >'" +
+                              (dir / "log").string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string log = read_text(dir / "log");
+  EXPECT_NE(log.find((out / "tracks.png").string() + ": cannot be written"), std::string::npos)
+      << log;
+  EXPECT_EQ(log.find(".sm7-staging"), std::string::npos) << "a staging name leaked: " << log;
+  EXPECT_FALSE(fs::exists(out)) << "the run created the folder and wrote nothing into it";
+}
+
+TEST(OutputCommitCli, AStagingFolderOfADeadProcessIsRemoved) {
+  const ScratchDir dir("commit-stale");
+  const fs::path out = dir / "out";
+  // PIDs above the kernel's limit (pid_max is at most 2^22) belong to no process.
+  const fs::path stale = out / ".sm7-staging-9999999";
+  fs::create_directories(stale);
+  dir.write("out/.sm7-staging-9999999/frame.json", "left by a killed run");
+  dir.write("out/mine.txt", "the user's own file");
+  const auto r = run_cli("render '" + kPaperScene + "' --step 2 -o '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_TRUE(fs::is_regular_file(out / "frame.json"));
+  EXPECT_EQ(read_text(out / "mine.txt"), "the user's own file");
+}
+
+}  // namespace
+}  // namespace sm7::app

@@ -1,0 +1,66 @@
+// An output folder that can never be written is refused before any work, with exit status 2 and a
+// message naming it: a file, a path under a file, the root folder, the home folder itself.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "support_cli.hpp"
+
+namespace sm7::app {
+namespace {
+
+using namespace testing;  // run_cli, ScratchDir, kPaperScene
+namespace fs = std::filesystem;
+
+// Every command that writes a folder, with the rest of its arguments.
+const char* const kCommands[] = {"run SCENE",    "paper --scenario SCENE",
+                                 "render SCENE", "export-scene SCENE",
+                                 "bench",        "dataset SPEC"};
+
+std::string command_line(std::string command, const std::string& out) {
+  const std::string spec = std::string(SM7_SOURCE_DIR) + "/scenes/datasets/occlusion.yaml";
+  if (const auto at = command.find("SCENE"); at != std::string::npos)
+    command.replace(at, 5, "'" + kPaperScene + "'");
+  if (const auto at = command.find("SPEC"); at != std::string::npos)
+    command.replace(at, 4, "'" + spec + "'");
+  return command + " -o '" + out + "'";
+}
+
+void expect_refused(const std::string& out, const std::string& why, const std::string& env = "") {
+  for (const char* command : kCommands) {
+    SCOPED_TRACE(command);
+    const auto r = run_cli(command_line(command, out), env);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(out + ": -o:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(why), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << "no work before the check: " << r.out;
+  }
+}
+
+TEST(OutputDirCli, AFileIsRefused) {
+  const ScratchDir dir("out-file");
+  const fs::path file = dir.write("taken.txt", "mine");
+  expect_refused(file.string(), "it is a file");
+  EXPECT_EQ(read_text(file), "mine");
+}
+
+TEST(OutputDirCli, APathUnderAFileIsRefused) {
+  const ScratchDir dir("out-under-file");
+  const fs::path file = dir.write("taken.txt", "mine");
+  expect_refused((file / "sub").string(), file.string() + " is a file");
+}
+
+TEST(OutputDirCli, TheRootFolderIsRefused) {
+  expect_refused("/", "not the root folder itself");
+}
+
+TEST(OutputDirCli, TheHomeFolderItselfIsRefused) {
+  const ScratchDir dir("out-home");
+  expect_refused(dir.path().string(), "not the home folder itself",
+                 "HOME='" + dir.path().string() + "'");
+  EXPECT_TRUE(fs::is_empty(dir.path())) << "nothing written into it";
+}
+
+}  // namespace
+}  // namespace sm7::app
