@@ -30,6 +30,13 @@ struct ObstacleSpec {
   bool emissive = false;  // lit by itself: drawn in its own grey whatever the lighting (markers)
 };
 
+// The pixel budget of one camera's image. A render holds several buffers of the image's size (the
+// off-screen framebuffer with depth, the RGB read-back, the grey image, segmentation ids, the
+// detector's copy: about 20 bytes per pixel, ~340 MB at the limit), and libOSMesa crashes instead
+// of failing when an allocation does not succeed, so the budget is enforced when a file is loaded.
+inline constexpr int kMaxImageSidePx = 8192;
+inline constexpr long kMaxImagePixels = 4096L * 4096L;
+
 // The tag36h11 ids the scene puts on the tool and on the target marker, one home for both.
 inline constexpr int kToolTagId = 0;
 inline constexpr int kTargetTagId = 1;

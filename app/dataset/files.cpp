@@ -208,11 +208,31 @@ Json read_dataset_file(const fs::path& dir) {
   }
 }
 
+// The temporaries of the layout's own top-level files (".tmp-<file>-<pid>", written by
+// write_bytes_atomically) that a killed run left: removed before anything else, so a resumed folder
+// holds only what a clean run writes, and a folder that held nothing but them counts as empty.
+void remove_own_temporaries(const fs::path& dir, const std::vector<std::string>& report_files) {
+  std::vector<std::string> own = report_files;
+  own.push_back(kDatasetFile);
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    for (const auto& file : own) {
+      const std::string prefix = std::string(kTmpPrefix) + file + "-";
+      if (name.size() > prefix.size() && name.rfind(prefix, 0) == 0 &&
+          name.find_first_not_of("0123456789", prefix.size()) == std::string::npos) {
+        fs::remove(entry.path(), ec);
+      }
+    }
+  }
+}
+
 void prepare_dataset_dir(const fs::path& dir, const Json& dataset, bool force,
                          const std::vector<std::string>& report_files) {
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
     throw UserError(dir.string() + ": exists and is not a folder");
+  if (fs::is_directory(dir, ec)) remove_own_temporaries(dir, report_files);
   const bool empty = !fs::exists(dir, ec) || fs::is_empty(dir, ec);
   bool same = false;
   std::string previous;

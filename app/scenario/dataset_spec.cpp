@@ -89,8 +89,9 @@ void read_cameras(const YamlValue& v, DatasetSpec& s) {
   if (const auto res = v.find("resolution_px")) {
     const auto wh = res->sequence();
     if (wh.size() != 2) res->fail("[width, height] in pixels");
-    const int w = static_cast<int>(wh[0].integer_in(16, 8192)),
-              h = static_cast<int>(wh[1].integer_in(16, 8192));
+    const int w = static_cast<int>(wh[0].integer_in(16, sim::kMaxImageSidePx)),
+              h = static_cast<int>(wh[1].integer_in(16, sim::kMaxImageSidePx));
+    check_pixel_budget(w, h, *res);
     for (auto& c : s.scene.cameras) c.width_px = w, c.height_px = h;
   }
   for (const auto& c : s.scene.cameras) {

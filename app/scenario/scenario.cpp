@@ -16,7 +16,6 @@ namespace sm7::app {
 namespace {
 
 constexpr int kMinCameras = 2;
-constexpr int kMaxResolutionPx = 8192;
 
 std::string deg(double rad) {
   std::ostringstream s;
@@ -41,8 +40,9 @@ sim::CameraSpec read_camera(const YamlValue& v) {
   const YamlValue res = v.at("resolution_px");
   const auto wh = res.sequence();
   if (wh.size() != 2) res.fail("[width, height] in pixels");
-  c.width_px = static_cast<int>(wh[0].integer_in(1, kMaxResolutionPx));
-  c.height_px = static_cast<int>(wh[1].integer_in(1, kMaxResolutionPx));
+  c.width_px = static_cast<int>(wh[0].integer_in(1, sim::kMaxImageSidePx));
+  c.height_px = static_cast<int>(wh[1].integer_in(1, sim::kMaxImageSidePx));
+  check_pixel_budget(c.width_px, c.height_px, res);
   v.expect_no_other_keys();
   return c;
 }
@@ -204,6 +204,13 @@ std::vector<int> region_steps(char region, int type, int n) {
   std::vector<int> steps;
   for (int k = 0; k < type; ++k) steps.push_back(first + k);
   return steps;
+}
+
+void check_pixel_budget(int width_px, int height_px, const YamlValue& key) {
+  if (static_cast<long>(width_px) * height_px > sim::kMaxImagePixels) {
+    key.fail("an image of at most " + std::to_string(sim::kMaxImagePixels) +
+             " pixels (4096 x 4096: the renderer's memory budget per camera)");
+  }
 }
 
 std::uint64_t parse_seed(const std::string& option, const std::string& text) {

@@ -54,6 +54,10 @@ std::uint64_t parse_seed(const std::string& option, const std::string& text);
 // Loads and validates; any problem is a UserError naming the file, the key and what was expected.
 Scenario load_scenario(const std::string& path);
 
+class YamlValue;
+// The pixel budget (sim::kMaxImagePixels) of a camera's image read at `key`; fails naming it.
+void check_pixel_budget(int width_px, int height_px, const YamlValue& key);
+
 // Steps hidden by obstacles from camera `camera` (ascending, unique).
 std::vector<int> hidden_steps(const Scenario& s, const std::string& camera);
 

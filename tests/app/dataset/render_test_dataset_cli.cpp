@@ -227,6 +227,33 @@ TEST_F(DatasetCli, ResumesAnInterruptedRun) {
   expect_same_files(full(), cut);
 }
 
+// Killed in the report phase (after the samples, before or while the dataset-level files are
+// renamed into place): the folder holds a temporary of a report and lacks the report itself. The
+// re-run removes its own temporaries and gives the files of a clean run.
+TEST_F(DatasetCli, ResumesAKillDuringTheReportPhase) {
+  const ScratchDir dir("dataset-report-kill");
+  const fs::path out = dir / "out";
+  fs::copy(full(), out, fs::copy_options::recursive);
+  fs::remove(out / "annotations.json");
+  fs::remove(out / "summary.json");
+  dir.write("out/.tmp-annotations.json-4242", "{\"images\": [");
+  dir.write("out/.tmp-summary.csv-4243", "visib");
+  const auto r = run_cli("dataset " + q(spec_) + " -o " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_files(full(), out);
+}
+
+// Killed just before the first dataset.json was renamed into place: the folder holds only its
+// temporary. The re-run recognises its own half-made folder and makes the dataset.
+TEST_F(DatasetCli, ResumesAKillBeforeTheDatasetFileWasCommitted) {
+  const ScratchDir dir("dataset-first-kill");
+  const fs::path out = dir / "out";
+  dir.write("out/.tmp-dataset.json-4242", "{\"format\":");
+  const auto r = run_cli("dataset " + q(spec_) + " -o " + q(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_files(full(), out);
+}
+
 TEST_F(DatasetCli, AnotherSpecIsRefusedUnlessForced) {
   const ScratchDir dir("dataset-force");
   const fs::path other = dir.write("other.yaml", small_spec(6));

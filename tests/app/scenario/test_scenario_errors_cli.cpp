@@ -172,6 +172,9 @@ INSTANTIATE_TEST_SUITE_P(
                      "    fovy_deg: 18\n    ? {a: 1}\n    : 2\n    resolution_px: [640, 480]\n"
                      "  - name: side"),
              "cameras[0].(a key)", "a plain name as the key"},
+        Case{"image over the pixel budget",
+             replace(kValid, "resolution_px: [640, 480]", "resolution_px: [8192, 8192]"),
+             "cameras[0].resolution_px", "at most 16777216 pixels"},
         Case{"seed above 2^62", replace(kValid, "seed: 3", "seed: 4611686018427387905"), "seed",
              "[0, 4611686018427387904]"}),
     [](const ::testing::TestParamInfo<Case>& param) {
