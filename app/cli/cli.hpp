@@ -1,6 +1,6 @@
 #pragma once
-// The sm7sim command line: each family of subcommands registers itself from its own app/cli_*.cpp,
-// so adding a command touches one file and one line of app/main.cpp.
+// The sm7sim command line: each family of subcommands registers itself from its own
+// app/cli/cli_*.cpp, so adding a command touches one file and one line of app/cli/main.cpp.
 #include <CLI/CLI.hpp>
 
 #include <functional>

@@ -22,7 +22,7 @@ void add_dataset_commands(CLI::App& cli, Action& action) {
   auto* ds = cli.add_subcommand(
       "dataset",
       "Labelled images with ground-truth tag visibility, drawn from a dataset spec "
-      "(scenes/README.md); resumes an interrupted run");
+      "(docs/datasets.md); resumes an interrupted run");
   ds->add_option("spec", a->spec, "Dataset spec YAML file")->required();
   ds->add_option("-o,--out", a->out_dir, "Output folder")->required();
   ds->add_option("--shard", a->shard,

@@ -1,5 +1,5 @@
-// sm7sim: the command-line entry point. Each family of subcommands registers itself (app/cli_*.cpp);
-// the work lives in app/cmd_*.cpp.
+// sm7sim: the command-line entry point. Each family of subcommands registers itself
+// (app/cli/cli_*.cpp); the work lives in the folder whose job it is (docs/architecture.md).
 //
 // Exit status: 0 success; 1 a failure of the run itself (a bug, an environment problem, or a result
 // the command reports as failed, such as a fit that did not converge); 2 bad input (the message

@@ -1,7 +1,7 @@
 #pragma once
 // `sm7sim dataset SPEC.yaml -o DIR [--shard K/N] [--jobs J] [--force]`: labelled images of the
-// simulated cell with ground-truth visibility (spec schema: scenes/README.md; files: README,
-// "Datasets"). `sm7sim dataset-merge DIR1 DIR2 ... -o OUT`: shards into one dataset, the same files
+// simulated cell with ground-truth visibility (spec schema and files: docs/datasets.md).
+// `sm7sim dataset-merge DIR1 DIR2 ... -o OUT`: shards into one dataset, the same files
 // as one unsharded run.
 #include <string>
 #include <vector>

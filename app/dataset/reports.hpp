@@ -1,7 +1,7 @@
 #pragma once
 // The dataset-level files, made from every complete sample's labels (ascending index), so that they
 // depend only on the set of samples, not on the shard or the worker that made each:
-//   annotations.json  COCO keypoints (app/dataset_coco.hpp)
+//   annotations.json  COCO keypoints (app/dataset/coco.hpp)
 //   labels.csv        one row per image
 //   summary.csv       detection rate and centre error per visible-fraction bin
 //   summary.json      the same, plus the achieved share of occluded samples

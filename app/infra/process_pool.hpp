@@ -6,7 +6,7 @@
 //
 // A task that throws stops its worker; once every worker has finished, the failure of the lowest
 // task index is rethrown in the parent: a UserError as a UserError (bad input, exit status 2),
-// anything else as std::runtime_error. Across machines, use an existing scheduler (README).
+// anything else as std::runtime_error. Across machines, use an existing scheduler (docs/datasets.md).
 //
 // SIGINT and SIGTERM sent to the parent alone (as Slurm and CI runners do) are forwarded to every
 // worker; the parent waits for them all and throws Interrupted, so no worker outlives it and the

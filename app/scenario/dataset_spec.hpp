@@ -1,7 +1,7 @@
 #pragma once
 // A dataset spec: how many labelled samples to make and how every sample is drawn (robot pose,
 // obstacles, camera jitter, lighting, sensor noise), loaded strictly from YAML (schema:
-// scenes/README.md, "Dataset specs"). A sample is a pure function of (spec, index): every draw
+// docs/datasets.md). A sample is a pure function of (spec, index): every draw
 // comes from derive_seed(spec seed, index, stream).
 #include <cstdint>
 #include <string>

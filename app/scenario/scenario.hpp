@@ -1,6 +1,6 @@
 #pragma once
 // A scenario: one experiment's cell, robot motion, target, obstacles and sensor, loaded strictly from
-// a YAML file (schema: scenes/README.md). Lengths are mm and angles degrees in the file, with the
+// a YAML file (schema: docs/scenarios.md). Lengths are mm and angles degrees in the file, with the
 // unit in the key; in memory joint sets use the controller's units (rad, mm).
 #include <Eigen/Core>
 #include <cstdint>

@@ -2,7 +2,8 @@
 // the robot moves one trajectory step and settles through physics, every camera renders, the sensor
 // model adds noise, the detector searches the predicted region of interest, then every camera's fit
 // (4)-(5) and the joint estimate (6)-(7) are redone. The counters split the step into its parts
-// (ms per step); BM_LoopStep_ThreeRendersAlone is the reference of the 1.15x target (README).
+// (ms per step); BM_LoopStep_ThreeRendersAlone is the reference for the loop step's cost as a
+// multiple of its renders (docs/performance.md).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
