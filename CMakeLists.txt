@@ -51,8 +51,10 @@ set_target_properties(apriltag::apriltag PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES "${APRILTAG_INCLUDE_DIR}"
   INTERFACE_LINK_LIBRARIES "${APRILTAG_UTILS_LIBRARY}")
 
-# Where the robot model lives; the binary can be pointed elsewhere with SM7_MODELS_DIR.
-set(SM7_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
+# The data folder (models/, scenes/) is found at run time (core/data_dir.hpp): beside an installed
+# program, or through this file in a build tree, which names the source tree; nothing compiled
+# names it.
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/sm7sim-source-dir.txt CONTENT "${PROJECT_SOURCE_DIR}\n")
 
 # The folders are the architecture (docs/architecture.md): one library each, declared in the order
 # of the arrows between them, which the build enforces (cmake/Sm7Layering.cmake).

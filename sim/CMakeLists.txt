@@ -2,4 +2,3 @@
 sm7_add_library(sm7_sim FOLDER sim DEPENDS sm7_core
                 LIBS mujoco::mujoco PkgConfig::OSMESA Eigen3::Eigen opencv_core opencv_imgproc
                      opencv_imgcodecs apriltag::apriltag)
-target_compile_definitions(sm7_sim PUBLIC SM7_DEFAULT_MODELS_DIR="${SM7_MODELS_DIR}")

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -10,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include "core/data_dir.hpp"
 #include "sim/tag_texture.hpp"
 #include "sim/units.hpp"
 
@@ -138,8 +138,7 @@ Eigen::Matrix3d camera_rotation_CW(const CameraSpec& c) {
 
 std::string resolve_models_dir(const std::string& models_dir) {
   if (!models_dir.empty()) return models_dir;
-  if (const char* env = std::getenv("SM7_MODELS_DIR"); env != nullptr && *env != '\0') return env;
-  return SM7_DEFAULT_MODELS_DIR;
+  return sm7::models_dir();
 }
 
 SceneFiles build_scene_files(const SceneSpec& spec) {

@@ -43,7 +43,7 @@ struct SceneSpec {
   // Lighting: scales the headlight's ambient and diffuse light (models/sm7.xml: 0.35 and 0.45); 1
   // keeps the model's own lighting and writes the same scene.xml as before the option existed.
   double headlight_scale = 1.0;
-  std::string models_dir;  // folder holding sm7.xml; empty: SM7_MODELS_DIR or the built-in default
+  std::string models_dir;  // folder holding sm7.xml; empty: core/data_dir.hpp's models_dir()
 };
 
 // The rotation R_CW (world into the OpenCV-style camera frame: x right, y down, z forward) of a
@@ -51,7 +51,8 @@ struct SceneSpec {
 // straight up or down). The scene's MuJoCo camera is built from it.
 Eigen::Matrix3d camera_rotation_CW(const CameraSpec& camera);
 
-// The folder holding sm7.xml: spec.models_dir, else $SM7_MODELS_DIR, else the source tree's models/.
+// The folder holding sm7.xml: spec.models_dir, else models_dir() ($SM7_MODELS_DIR, else the data
+// folder's models/: core/data_dir.hpp).
 std::string resolve_models_dir(const std::string& models_dir);
 
 }  // namespace sm7::sim

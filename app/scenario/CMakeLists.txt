@@ -2,5 +2,3 @@
 # the samples CSV, and the paper's conditions built on a base scenario.
 sm7_add_library(sm7_scenario FOLDER app/scenario
                 DEPENDS sm7_infra sm7_sim sm7_controller sm7_vision LIBS yaml-cpp)
-# The default base scenario of `paper` and `bench` lives in the source tree.
-target_compile_definitions(sm7_scenario PRIVATE SM7_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,10 +2,12 @@
 
 #include <limits>
 
+#include "core/data_dir.hpp"
+
 namespace sm7::app {
 
 std::string default_paper_scenario() {
-  return std::string(SM7_SOURCE_DIR) + "/scenes/paper/no_obstacle.yaml";
+  return data_dir() + "/scenes/paper/no_obstacle.yaml";
 }
 
 std::vector<PaperCondition> paper_conditions(const Scenario& base) {

@@ -17,7 +17,7 @@ struct PaperCondition {
   std::string paper_fit_text;  // the paper's fit error range (8), px
 };
 
-// The paper's default scene, scenes/paper/no_obstacle.yaml in the source tree.
+// The paper's default scene: scenes/paper/no_obstacle.yaml in the data folder (core/data_dir.hpp).
 std::string default_paper_scenario();
 
 // No obstacle; region A types 1-11; region B types 1-3; each hiding the tag from every camera.

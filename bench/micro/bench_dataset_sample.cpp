@@ -8,6 +8,7 @@
 #include "app/dataset/sample.hpp"
 #include "app/rig/sim_setup.hpp"
 #include "app/scenario/dataset_spec.hpp"
+#include "core/data_dir.hpp"
 #include "sim/renderer.hpp"
 #include "sim/world.hpp"
 
@@ -16,7 +17,7 @@ namespace {
 
 void BM_DatasetSample_ThreeCameras(benchmark::State& state) {
   const app::DatasetSpec spec =
-      app::load_dataset_spec(std::string(SM7_SOURCE_DIR) + "/scenes/datasets/occlusion.yaml");
+      app::load_dataset_spec(data_dir() + "/scenes/datasets/occlusion.yaml");
   auto detector = app::make_dataset_detector();
   int index = 0, images = 0;
   for (auto _ : state) {
@@ -38,7 +39,7 @@ BENCHMARK(BM_DatasetSample_ThreeCameras)
 // uploaded).
 void BM_DatasetSample_SceneBuild(benchmark::State& state) {
   const app::DatasetSpec spec =
-      app::load_dataset_spec(std::string(SM7_SOURCE_DIR) + "/scenes/datasets/occlusion.yaml");
+      app::load_dataset_spec(data_dir() + "/scenes/datasets/occlusion.yaml");
   const sim::SceneSpec scene = app::scene_spec_for(spec.scene);
   for (auto _ : state) {
     sim::World world(scene);
