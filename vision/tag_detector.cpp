@@ -27,6 +27,11 @@ constexpr double kApriltagToImagePx = -0.5;
 // libapriltag 3.3's threshold tile (apriltag_quad_thresh.c, threshold(): tilesz = 4).
 constexpr int kThresholdTilePx = 4;
 
+// The narrowest search window that can hold a tag: tag36h11's black square alone is 8 cells
+// across, and decoding needs at least a pixel a cell. Smaller windows find nothing without asking
+// libapriltag 3.3, which crashes on images 1 or 2 px high (measured) and never returns on 2 x 2.
+constexpr int kMinWindowPx = 8;
+
 [[noreturn]] void bad_option(const std::string& name, double value, const std::string& expected) {
   std::ostringstream msg;
   msg << "TagDetectorOptions." << name << " = " << value << ": expected " << expected;
@@ -131,6 +136,7 @@ std::vector<Detection> TagDetector::detect(const GrayImage& image, const std::op
     if (x1 <= x0 || y1 <= y0) return {};
     r = {x0, y0, x1 - x0, y1 - y0};
   }
+  if (r.width < kMinWindowPx || r.height < kMinWindowPx) return {};
   // libapriltag thresholds in 4x4-px tiles counted from its image's origin: with the window's
   // origin on that grid of the full image, an ROI gives the full frame's coordinates (measured on
   // noisy images: 0.03 px apart otherwise, ~2e-5 px, i.e. float rounding, with the alignment).

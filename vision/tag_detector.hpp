@@ -83,8 +83,8 @@ class TagDetector {
 
   const TagDetectorOptions& options() const;
 
-  // Detects tags in `image`, or only inside `roi` (clipped to the image; empty => nothing found;
-  // every corner must lie inside it). Coordinates are full-image pixels in every case, and an ROI
+  // Detects tags in `image`, or only inside `roi` (clipped to the image; empty, or under 8 px
+  // either way, => nothing found; every corner must lie inside it). Coordinates are full-image pixels in every case, and an ROI
   // containing a tag gives the full frame's coordinates (to ~1e-4 px, libapriltag's float
   // precision). Detections come in libapriltag's order; the
   // same id may appear more than once (e.g. two tags), the caller decides.

@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -338,6 +339,19 @@ TEST(TagDetector, RoiExcludingOrCuttingTheTagFindsNothing) {
     EXPECT_TRUE(detector.detect(img, Roi{img.width, 0, 50, 50}).empty());
     EXPECT_TRUE(detector.detect(img, Roi{10, 10, 0, 0}).empty());
   }
+}
+
+// Images and windows too small for a tag find nothing (libapriltag itself would crash or hang on
+// some of them).
+TEST(TagDetector, TinyImagesAndWindowsFindNothing) {
+  TagDetector detector;
+  for (const auto& [w, h] : {std::pair{1, 1}, {2, 2}, {2, 3}, {100, 1}, {100, 2}, {1, 100}, {7, 7}})
+    EXPECT_TRUE(detector.detect(GrayImage(w, h, 200)).empty()) << w << " x " << h;
+  const auto t = test_support::make_poses({.count = 1, .seed = 61}, kTagId)[0];
+  const GrayImage img = render({t});
+  EXPECT_TRUE(detector.detect(img, Roi{img.width - 2, img.height - 2, 10, 10}).empty());
+  EXPECT_TRUE(detector.detect(img, Roi{0, 0, img.width, 2}).empty());
+  EXPECT_EQ(detector.detect(img).size(), 1u);  // the same detector still finds the tag
 }
 
 TEST(TagDetector, ExpectedIdFilter) {
