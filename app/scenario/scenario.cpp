@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/infra/errors.hpp"
+#include "app/scenario/joint_fields.hpp"
 #include "app/scenario/yaml_reader.hpp"
 #include "controller/trajectory.hpp"
 #include "core/units.hpp"
@@ -17,12 +18,6 @@ namespace {
 
 constexpr int kMinCameras = 2;
 constexpr int kMaxResolutionPx = 8192;
-
-std::string deg(double rad) {
-  std::ostringstream s;
-  s << rad * kDegPerRad;
-  return s.str();
-}
 
 sim::CameraSpec read_camera(const YamlValue& v) {
   sim::CameraSpec c;
@@ -76,22 +71,7 @@ controller::JointSet read_joint_set(const YamlValue& v) {
 
 // Names the first joint of q outside the limits, with the limits, or passes.
 void check_joint_limits(const controller::JointSet& q, const YamlValue& v) {
-  const auto lim = controller::sm7_joint_limits();
-  auto check = [&](const char* key, double value, double lo, double hi, bool angle) {
-    if (value < lo || value > hi) {
-      std::ostringstream s;
-      if (angle) {
-        s << "an angle within the SM7's limits [" << deg(lo) << ", " << deg(hi) << "] degrees";
-      } else {
-        s << "a stroke within the SM7's limits [" << lo << ", " << hi << "] mm";
-      }
-      v.at(key).fail(s.str());
-    }
-  };
-  check("theta1_deg", q.theta1_rad, lim.theta1_min_rad, lim.theta1_max_rad, true);
-  check("theta2_deg", q.theta2_rad, lim.theta2_min_rad, lim.theta2_max_rad, true);
-  check("d3_mm", q.d3_mm, lim.d3_min_mm, lim.d3_max_mm, false);
-  check("theta4_deg", q.theta4_rad, lim.theta4_min_rad, lim.theta4_max_rad, true);
+  if (const auto outside = joint_limit_violation(q)) v.at(outside->key).fail(outside->expected);
 }
 
 std::vector<controller::JointSet> read_trajectory(const YamlValue& v) {
