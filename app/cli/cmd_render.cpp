@@ -16,7 +16,6 @@
 #include "sim/camera_geometry.hpp"
 #include "sim/renderer.hpp"
 #include "sim/robot.hpp"
-#include "sim/tag_geometry.hpp"
 #include "sim/world.hpp"
 
 namespace sm7::app {
@@ -33,7 +32,6 @@ int run_render(const std::string& scenario_path, int step, const std::string& ou
   world.forward();
   sim::Renderer renderer(world);
   const controller::JointSet encoders = from_sim(move.encoders);
-  const sim::TagPose tag = sim::tag_pose(world, sim::kToolTagGeom);
 
   StagedOutput out(out_dir);
   Json frame;
@@ -48,15 +46,9 @@ int run_render(const std::string& scenario_path, int step, const std::string& ou
   frame["pixel_convention"] = kPixelConvention;
   frame["cameras"] = Json::array();
   for (int c = 0; c < world.camera_count(); ++c) {
-    const sim::CameraGeometry g = sim::camera_geometry(world, c);
-    const std::string image_name = g.name + ".png";
+    const std::string image_name = sim::camera_geometry(world, c).name + ".png";
     out.write_bytes(image_name, encode_png(renderer.render(c)));
-    Json cam = camera_json(world, g, c, image_name);
-    cam["P"] = point_json(world, g, c, tag.centre_mm, tag.body);
-    cam["tag_corners"] = Json::array();
-    for (const auto& corner : tag.corners_mm)
-      cam["tag_corners"].push_back(point_json(world, g, c, corner, tag.body));
-    frame["cameras"].push_back(cam);
+    frame["cameras"].push_back(frame_camera_json(world, c, image_name));
   }
   out.write_text("frame.json", frame.dump(2) + "\n");
   out.commit();

@@ -1,5 +1,6 @@
 #include "app/report/ground_truth_json.hpp"
 
+#include "sim/tag_geometry.hpp"
 #include "sim/visibility.hpp"
 
 namespace sm7::app {
@@ -28,6 +29,17 @@ Json point_json(const sim::World& world, const sim::CameraGeometry& g, int camer
   j["in_image"] = in_image;
   j["visible"] = in_image && sim::point_visible(world, camera, p_mm, tag_body);
   return j;
+}
+
+Json frame_camera_json(const sim::World& world, int camera, const std::string& image_name) {
+  const sim::CameraGeometry g = sim::camera_geometry(world, camera);
+  const sim::TagPose tag = sim::tag_pose(world, sim::kToolTagGeom);
+  Json cam = camera_json(world, g, camera, image_name);
+  cam["P"] = point_json(world, g, camera, tag.centre_mm, tag.body);
+  cam["tag_corners"] = Json::array();
+  for (const auto& corner : tag.corners_mm)
+    cam["tag_corners"].push_back(point_json(world, g, camera, corner, tag.body));
+  return cam;
 }
 
 }  // namespace sm7::app

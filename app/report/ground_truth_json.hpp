@@ -25,4 +25,9 @@ Json camera_json(const sim::World& world, const sim::CameraGeometry& g, int came
 Json point_json(const sim::World& world, const sim::CameraGeometry& g, int camera,
                 const Eigen::Vector3d& p_mm, int tag_body);
 
+// One camera of a rendered frame in the world's current state, as frame.json of `render` holds it
+// (and the Python module's ground truth): the camera block, then "P" (the tool tag's centre, the
+// tool point) and "tag_corners" (the tool tag's four corners), point blocks.
+Json frame_camera_json(const sim::World& world, int camera, const std::string& image_name);
+
 }  // namespace sm7::app
