@@ -15,41 +15,14 @@ if(SM7_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
+# Static libraries that may also go into shared objects (users', a Python module).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 # Every dependency is a Debian 12 package (scripts/setup.sh installs them); nothing is downloaded.
-# MuJoCo 2.2.2 (libmujoco-dev). Its CMake package names build-only include folders (libqhull_r) that
-# the -dev package does not install, so the library and header are found directly.
-find_library(MUJOCO_LIBRARY NAMES mujoco REQUIRED)
-find_path(MUJOCO_INCLUDE_DIR NAMES mujoco/mujoco.h REQUIRED)
-add_library(mujoco::mujoco UNKNOWN IMPORTED)
-set_target_properties(mujoco::mujoco PROPERTIES
-  IMPORTED_LOCATION "${MUJOCO_LIBRARY}"
-  INTERFACE_INCLUDE_DIRECTORIES "${MUJOCO_INCLUDE_DIR}")
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-# OpenCV: only core, imgproc and imgcodecs are needed. Their Debian -dev packages ship the libraries
-# and headers but not OpenCVConfig.cmake (that comes with the 100-package libopencv-dev), so they are
-# found directly.
-find_path(OPENCV_INCLUDE_DIR NAMES opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-foreach(component core imgproc imgcodecs)
-  find_library(OPENCV_${component}_LIBRARY NAMES opencv_${component} REQUIRED)
-  add_library(opencv_${component} UNKNOWN IMPORTED)
-  set_target_properties(opencv_${component} PROPERTIES
-    IMPORTED_LOCATION "${OPENCV_${component}_LIBRARY}"
-    INTERFACE_INCLUDE_DIRECTORIES "${OPENCV_INCLUDE_DIR}")
-endforeach()
-find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json 3.11 REQUIRED)
+# The libraries' own are found in one file, which the installed package's config uses too.
+include(cmake/sm7simDependencies.cmake)
 find_package(CLI11 REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-# libapriltag 3.3: the detector is in libapriltag, the image_u8 helpers in libapriltag-utils.
-find_library(APRILTAG_LIBRARY NAMES apriltag REQUIRED)
-find_library(APRILTAG_UTILS_LIBRARY NAMES apriltag-utils libapriltag-utils.so.3 REQUIRED)
-find_path(APRILTAG_INCLUDE_DIR NAMES apriltag/apriltag.h REQUIRED)
-add_library(apriltag::apriltag UNKNOWN IMPORTED)
-set_target_properties(apriltag::apriltag PROPERTIES
-  IMPORTED_LOCATION "${APRILTAG_LIBRARY}"
-  INTERFACE_INCLUDE_DIRECTORIES "${APRILTAG_INCLUDE_DIR}"
-  INTERFACE_LINK_LIBRARIES "${APRILTAG_UTILS_LIBRARY}")
 
 # The data folder (models/, scenes/) is found at run time (core/data_dir.hpp): beside an installed
 # program, or through this file in a build tree, which names the source tree; nothing compiled
@@ -58,6 +31,7 @@ file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/sm7sim-source-dir.txt CONTENT "${PRO
 
 # The folders are the architecture (docs/architecture.md): one library each, declared in the order
 # of the arrows between them, which the build enforces (cmake/Sm7Layering.cmake).
+include(cmake/Sm7Install.cmake)
 include(cmake/Sm7Layering.cmake)
 add_subdirectory(core)
 add_subdirectory(vision)
@@ -66,6 +40,9 @@ add_subdirectory(sim)
 add_subdirectory(app)
 add_subdirectory(bench)
 add_subdirectory(app/cli)
+
+# Install rules and the CMake and pkg-config packages (cmake/Sm7Install.cmake).
+sm7_install_package()
 
 if(SM7_BUILD_TESTS)
   enable_testing()

@@ -1,9 +1,13 @@
 # One folder, one library, and the folders' arrows enforced by the build.
 #
 # sm7_add_library(<target> FOLDER <dir> [DEPENDS <sm7 targets>...] [LIBS <other libraries>...]
-#                 [EXCLUDE <files of dir>...])
+#                 [EXCLUDE <files of dir>...] [PACKAGE <name>])
 #   A static library of <dir>/*.cpp (less EXCLUDE) whose link dependencies are exactly the arrows
-#   from <dir> to other folders (DEPENDS) plus third-party libraries (LIBS).
+#   from <dir> to other folders (DEPENDS) plus third-party libraries (LIBS). Its users include
+#   "<dir>/<name>.hpp": from the source tree in the build, from include/sm7/ once installed.
+#   PACKAGE: installed (the library, and <dir>/*.hpp as include/sm7/<dir>/) and exported as
+#   sm7::<name> in the sm7sim CMake package (cmake/Sm7Install.cmake); sm7::<name> also names it in
+#   the build.
 # sm7_check_layering(<name> FOLDERS <dirs>... [DEPENDS <sm7 targets>...])
 #   For executables (tests, benchmarks): the same include rule for the files of <dirs>, as the
 #   target <name>_layering, which the executables of those folders depend on.
@@ -51,19 +55,24 @@ function(_sm7_add_include_check target allowed)
 endfunction()
 
 function(sm7_add_library target)
-  cmake_parse_arguments(A "" "FOLDER" "DEPENDS;LIBS;EXCLUDE" ${ARGN})
+  cmake_parse_arguments(A "" "FOLDER;PACKAGE" "DEPENDS;LIBS;EXCLUDE" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${A_FOLDER}/*.cpp)
   foreach(excluded ${A_EXCLUDE})
     list(REMOVE_ITEM sources ${PROJECT_SOURCE_DIR}/${A_FOLDER}/${excluded})
   endforeach()
   if(sources)
     add_library(${target} STATIC ${sources})
-    target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
-    target_link_libraries(${target} PUBLIC ${A_DEPENDS} ${A_LIBS})
+    set(scope PUBLIC)
   else()
     add_library(${target} INTERFACE)
-    target_include_directories(${target} INTERFACE ${PROJECT_SOURCE_DIR})
-    target_link_libraries(${target} INTERFACE ${A_DEPENDS} ${A_LIBS})
+    set(scope INTERFACE)
+  endif()
+  target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/sm7>)
+  target_link_libraries(${target} ${scope} ${A_DEPENDS} ${A_LIBS})
+  target_compile_features(${target} ${scope} cxx_std_20)  # the headers' language, for their users
+  if(A_PACKAGE)
+    sm7_install_library(${target} ${A_PACKAGE} ${A_FOLDER})
   endif()
   _sm7_allowed_folders(allowed ${A_FOLDER} ${A_DEPENDS})
   set_property(TARGET ${target} PROPERTY SM7_ALLOWED_FOLDERS ${allowed})

@@ -63,3 +63,16 @@ add_test(NAME layering.RefusesAnIncludeAgainstTheArrows
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering-test -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/layering/test_layering.cmake)
 set_tests_properties(layering.RefusesAnIncludeAgainstTheArrows PROPERTIES LABELS unit)
+
+# The installed package, used as a user would (tests/package/test_package.cmake): installed into a
+# scratch prefix, run from there, and built against by tests/consumer/. Not under the sanitizers:
+# the consumer is an ordinary build.
+if(NOT SM7_SANITIZE)
+  set(package_args -DROOT=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package-test -DLIBDIR=${CMAKE_INSTALL_LIBDIR})
+  add_test(NAME package.InstallsRunsAndBuildsAConsumer
+           COMMAND ${CMAKE_COMMAND} ${package_args} -P
+                   ${CMAKE_CURRENT_SOURCE_DIR}/package/test_package.cmake)
+  set_tests_properties(package.InstallsRunsAndBuildsAConsumer PROPERTIES LABELS slow TIMEOUT 1200)
+endif()
+

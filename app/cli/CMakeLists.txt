@@ -8,3 +8,4 @@ add_executable(sm7sim main.cpp)
 target_link_libraries(sm7sim PRIVATE sm7_cli)
 # The CLI is left at build/sm7sim.
 set_target_properties(sm7sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+install(TARGETS sm7sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,73 @@
+# The installed package works without the source or build tree. Run by ctest:
+#   cmake -DROOT=<source tree> -DBUILD=<build tree> -DWORK=<scratch> -DLIBDIR=<lib dir>
+#         [-DPYTHON=<python3> -DPYTHONDIR=<module dir>] -P test_package.cmake
+# `cmake --install` into WORK/prefix; no installed file names the source tree (so none names the
+# build tree or the prefix either: the package is relocatable); the installed sm7sim renders a frame
+# from its own share/sm7sim, and the installed Python module finds it too; then tests/consumer/, a
+# user's project, is configured, built and run against the prefix with find_package(sm7sim) and
+# with pkg-config. Fails (a CMake error) at the first step that does not; WORK is kept then.
+cmake_minimum_required(VERSION 3.25)  # policies of a script: empty list elements kept
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(prefix ${WORK}/prefix)
+# Nothing may come from the caller's environment: the data is found from where the program is.
+set(clean_env ${CMAKE_COMMAND} -E env --unset=SM7_DATA_DIR --unset=SM7_MODELS_DIR)
+
+# Runs a command in WORK; its stdout in last_output. (No ';' in arguments: CMake splits lists there.)
+function(run what)
+  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc
+                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+  message(STATUS "${what}: ok")
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+
+run("cmake --install" ${CMAKE_COMMAND} --install ${BUILD} --prefix ${prefix})
+
+file(GLOB_RECURSE installed LIST_DIRECTORIES false ${prefix}/*)
+foreach(file ${installed})
+  file(STRINGS ${file} lines)
+  string(FIND "${lines}" "${ROOT}" at)
+  if(NOT at EQUAL -1)
+    file(RELATIVE_PATH rel ${prefix} ${file})
+    message(FATAL_ERROR "the installed ${rel} names the source tree ${ROOT}")
+  endif()
+endforeach()
+foreach(expected bin/sm7sim share/sm7sim/models/sm7.xml share/sm7sim/scenes/paper/no_obstacle.yaml
+                 include/sm7/vision/camera_model.hpp include/sm7/app/infra/version.hpp
+                 ${LIBDIR}/cmake/sm7sim/sm7simConfig.cmake ${LIBDIR}/pkgconfig/sm7sim.pc)
+  if(NOT EXISTS ${prefix}/${expected})
+    message(FATAL_ERROR "the install has no ${expected}")
+  endif()
+endforeach()
+
+run("installed sm7sim render" ${clean_env} ${prefix}/bin/sm7sim render
+    ${prefix}/share/sm7sim/scenes/paper/no_obstacle.yaml --step 0 -o ${WORK}/render)
+if(NOT EXISTS ${WORK}/render/frame.json OR NOT EXISTS ${WORK}/render/cam_centre.png)
+  message(FATAL_ERROR "the installed sm7sim render wrote no frame.json or cam_centre.png")
+endif()
+
+if(PYTHON)
+  run("installed Python module" ${clean_env} PYTHONPATH=${prefix}/${PYTHONDIR}
+      PYTHONDONTWRITEBYTECODE=1 ${PYTHON} -c "import sm7\nprint(sm7.__file__)\nprint(sm7.data_dir())")
+  string(REPLACE "\n" ";" printed "${last_output}")
+  list(GET printed 0 module)
+  list(GET printed 1 data)
+  string(FIND "${module}" "${prefix}/${PYTHONDIR}/sm7" at)
+  if(NOT at EQUAL 0 OR NOT data STREQUAL "${prefix}/share/sm7sim")
+    message(FATAL_ERROR "the installed module is not the one imported, or it does not find the "
+                        "installed share/sm7sim:\n${last_output}")
+  endif()
+endif()
+
+run("consumer: configure" ${CMAKE_COMMAND} -E env PKG_CONFIG_PATH=${prefix}/${LIBDIR}/pkgconfig
+    ${CMAKE_COMMAND} -S ${ROOT}/tests/consumer -B ${WORK}/consumer -DCMAKE_BUILD_TYPE=Release
+    -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON)
+run("consumer: build" ${CMAKE_COMMAND} --build ${WORK}/consumer -j 2)
+foreach(program fit_known_camera fit_known_camera_pkgconfig render_one_frame)
+  run("consumer: ${program}" ${clean_env} ${WORK}/consumer/${program})
+  message(STATUS "  ${last_output}")
+endforeach()
+file(REMOVE_RECURSE ${WORK})
