@@ -41,8 +41,10 @@ add_subdirectory(app)
 add_subdirectory(bench)
 add_subdirectory(app/cli)
 
-# Install rules and the CMake and pkg-config packages (cmake/Sm7Install.cmake).
+# Install rules, the CMake and pkg-config packages (cmake/Sm7Install.cmake) and the Debian package
+# (cmake/Sm7Packaging.cmake: `cpack -G DEB` in build/).
 sm7_install_package()
+include(cmake/Sm7Packaging.cmake)
 
 if(SM7_BUILD_TESTS)
   enable_testing()
