@@ -8,6 +8,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 option(SM7_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SM7_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SM7_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(SM7_BUILD_PYTHON "Build the Python module sm7 (python/)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(SM7_SANITIZE)
@@ -16,7 +17,7 @@ if(SM7_SANITIZE)
 endif()
 
 include(GNUInstallDirs)
-# Static libraries that may also go into shared objects (users', a Python module).
+# Static libraries that also go into the Python module (python/) and into users' shared objects.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Every dependency is a Debian 12 package (scripts/setup.sh installs them); nothing is downloaded.
@@ -40,6 +41,9 @@ add_subdirectory(sim)
 add_subdirectory(app)
 add_subdirectory(bench)
 add_subdirectory(app/cli)
+if(SM7_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # Install rules, the CMake and pkg-config packages (cmake/Sm7Install.cmake) and the Debian package
 # (cmake/Sm7Packaging.cmake: `cpack -G DEB` in build/).

@@ -5,6 +5,7 @@
 #   include/sm7/<folder>/*.hpp              their headers, included as in the tree: "vision/camera_model.hpp"
 #   lib/cmake/sm7sim/                       the CMake package: find_package(sm7sim CONFIG), sm7::<name>
 #   lib/pkgconfig/sm7sim.pc                 the same libraries for pkg-config
+#   lib/python3/dist-packages/sm7*.so       the Python module (python/)
 #   share/sm7sim/models, share/sm7sim/scenes the data the programs find beside themselves
 #                                           (core/data_dir.hpp)
 #   share/doc/sm7sim/                       README.md, LICENSE, NOTICE
@@ -16,6 +17,8 @@ include(CMakePackageConfigHelpers)
 
 set(SM7_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/sm7sim)
 set(SM7_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/sm7sim)
+set(SM7_INSTALL_PYTHONDIR lib/python3/dist-packages
+    CACHE STRING "Where the Python module sm7 is installed, relative to the prefix")
 
 # Installs library `target` and its folder's headers, exported as sm7::<name> (Sm7Layering.cmake).
 function(sm7_install_library target name folder)

@@ -1,7 +1,8 @@
 # The Debian package: `cpack -G DEB` in build/ makes build/sm7sim_<version>_<arch>.deb of everything
 # cmake/Sm7Install.cmake installs, under /usr. Depends: the Debian 12 runtime libraries the programs
-# load (readelf -d: their NEEDED entries, and dpkg -S of each). Building against the installed
-# libraries also needs the -dev packages of scripts/setup.sh (Suggests).
+# and the Python module load (readelf -d: their NEEDED entries, and dpkg -S of each), Python 3.11 and
+# NumPy. Building against the installed libraries also needs the -dev packages of scripts/setup.sh
+# (Suggests).
 set(CPACK_PACKAGE_NAME sm7sim)
 set(CPACK_PACKAGE_VENDOR "The SM7 testbed authors")
 set(CPACK_PACKAGE_CONTACT "The SM7 testbed authors")
@@ -11,14 +12,14 @@ set(CPACK_PACKAGE_DESCRIPTION
     "A headless, reproducible MuJoCo simulation of a Samsung SM7 SCARA placed by an uncalibrated
 vision control algorithm (camera-space manipulation) with three simulated cameras rendered through
 OSMesa and an AprilTag found by libapriltag. The programs sm7sim and sm7bench, the static libraries
-with their headers, CMake package (find_package(sm7sim)) and pkg-config file, and the robot model
-and scenarios in /usr/share/sm7sim.")
+with their headers, CMake package (find_package(sm7sim)) and pkg-config file, the Python module sm7,
+and the robot model and scenarios in /usr/share/sm7sim.")
 set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # sm7sim_<version>_<arch>.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libc6 (>= 2.34), libstdc++6 (>= 12), libgcc-s1, libmujoco2.2.2, libosmesa6, libopencv-core406, libopencv-imgproc406, libopencv-imgcodecs406, libapriltag3, libyaml-cpp0.7, libbenchmark1debian")
+    "libc6 (>= 2.34), libstdc++6 (>= 12), libgcc-s1, libmujoco2.2.2, libosmesa6, libopencv-core406, libopencv-imgproc406, libopencv-imgcodecs406, libapriltag3, libyaml-cpp0.7, libbenchmark1debian, python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS
     "libmujoco-dev, libosmesa6-dev, libeigen3-dev, libopencv-core-dev, libopencv-imgproc-dev, libopencv-imgcodecs-dev, libapriltag-dev, libyaml-cpp-dev, nlohmann-json3-dev, pkg-config, cmake")
 set(CPACK_GENERATOR DEB)

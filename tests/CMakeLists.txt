@@ -70,9 +70,23 @@ set_tests_properties(layering.RefusesAnIncludeAgainstTheArrows PROPERTIES LABELS
 if(NOT SM7_SANITIZE)
   set(package_args -DROOT=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package-test -DLIBDIR=${CMAKE_INSTALL_LIBDIR})
+  if(SM7_BUILD_PYTHON)
+    list(APPEND package_args -DPYTHON=${Python3_EXECUTABLE} -DPYTHONDIR=${SM7_INSTALL_PYTHONDIR})
+  endif()
   add_test(NAME package.InstallsRunsAndBuildsAConsumer
            COMMAND ${CMAKE_COMMAND} ${package_args} -P
                    ${CMAKE_CURRENT_SOURCE_DIR}/package/test_package.cmake)
   set_tests_properties(package.InstallsRunsAndBuildsAConsumer PROPERTIES LABELS slow TIMEOUT 1200)
 endif()
 
+# The Python module (tests/python/, pytest) with the interpreter it is built for. pytest and NumPy
+# are required: without them the test fails, it is never skipped. Nothing is written into the
+# source tree (no .pytest_cache, no __pycache__).
+if(SM7_BUILD_PYTHON)
+  add_test(NAME python.pytest
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES
+    LABELS render
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;SM7_CLI=${PROJECT_BINARY_DIR}/sm7sim")
+endif()
