@@ -3,12 +3,13 @@
 #include <limits>
 
 #include "app/infra/errors.hpp"
+#include "core/data_dir.hpp"
 #include "vision/parameter_estimator.hpp"
 
 namespace sm7::app {
 
 std::string default_paper_scenario() {
-  return std::string(SM7_SOURCE_DIR) + "/scenes/paper/no_obstacle.yaml";
+  return data_dir() + "/scenes/paper/no_obstacle.yaml";
 }
 
 namespace {
