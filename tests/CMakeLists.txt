@@ -63,3 +63,11 @@ add_test(NAME layering.RefusesAnIncludeAgainstTheArrows
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering-test -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/layering/test_layering.cmake)
 set_tests_properties(layering.RefusesAnIncludeAgainstTheArrows PROPERTIES LABELS unit)
+
+# The figure scripts (python/sm7_figures) under pytest (tests/python/), with Debian's interpreter,
+# the one python3-matplotlib is installed for. Without pytest, matplotlib or numpy this test fails
+# (it does not skip): scripts/setup.sh installs them.
+set(SM7_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "The Python that runs tests/python (pytest)")
+add_test(NAME python.figures
+         COMMAND ${SM7_TEST_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(python.figures PROPERTIES LABELS unit ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)

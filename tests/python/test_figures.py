@@ -1,0 +1,175 @@
+"""The figure scripts (python/sm7_figures) on small fixed data: every figure function draws, in
+every format, the same bytes each time; what the figures must show is there; bad input is refused
+with exit status 2 and nothing written; a Python without matplotlib exits 3."""
+
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from matplotlib.collections import PolyCollection
+
+from conftest import DATA_DIR, PYTHON_DIR
+from sm7_figures.__main__ import main
+from sm7_figures.data import read_table
+from sm7_figures.figures import FIGURES
+
+MAGIC = {"png": b"\x89PNG\r\n\x1a\n", "svg": b"<?xml", "pdf": b"%PDF-"}
+
+
+def figure(name):
+    draw, columns = FIGURES[name]
+    return draw(read_table(os.path.join(DATA_DIR, f"{name}_data.csv"), columns))
+
+
+def test_every_figure_has_fixed_data():
+    assert sorted(f"{name}_data.csv" for name in FIGURES) == sorted(os.listdir(DATA_DIR))
+
+
+@pytest.mark.parametrize("fmt", ["png", "svg", "pdf"])
+@pytest.mark.parametrize("name", sorted(FIGURES))
+def test_draws_each_figure_in_each_format(data, name, fmt):
+    assert main(["--formats", fmt, str(data / f"{name}_data.csv")]) == 0
+    with open(data / f"{name}.{fmt}", "rb") as f:
+        assert f.read(len(MAGIC[fmt])) == MAGIC[fmt]
+    others = {"png", "svg", "pdf"} - {fmt}
+    assert not any((data / f"{name}.{o}").exists() for o in others)
+    assert not [p for p in os.listdir(data) if ".tmp-" in p]
+
+
+def test_a_folder_draws_all_of_its_figures_the_same_each_time(data):
+    assert main(["--formats", "png,svg,pdf", str(data)]) == 0
+    first = {p: (data / p).read_bytes() for p in os.listdir(data) if not p.endswith(".csv")}
+    assert len(first) == 3 * len(FIGURES)
+    assert main(["--formats", "png,svg,pdf", str(data)]) == 0
+    for p, content in first.items():
+        assert (data / p).read_bytes() == content, p
+    # No date in the vector formats' metadata.
+    for name in FIGURES:
+        assert b"<dc:date>" not in first[f"{name}.svg"]
+        assert b"/CreationDate" not in first[f"{name}.pdf"]
+
+
+def test_svg_has_the_real_symbols(data):
+    # SVG draws text as glyph paths named after the code point: ± is U+00B1, θ U+03B8, − U+2212.
+    assert main(["--formats", "svg", str(data)]) == 0
+    assert b"DejaVuSans-b1" in (data / "fig8_region_A.svg").read_bytes()
+    tracks = (data / "tracks.svg").read_bytes()
+    assert b"DejaVuSans-3b8" in tracks and b"DejaVuSans-2212" in tracks
+
+
+def test_region_a_shows_the_papers_range_as_a_band():
+    ax = figure("fig8_region_A").axes[0]
+    bands = [c for c in ax.collections if isinstance(c, PolyCollection)]
+    assert len(bands) == 1
+    ys = bands[0].get_paths()[0].vertices[:, 1]
+    assert ys.min() == pytest.approx(0.504) and ys.max() == pytest.approx(0.577)
+    # Across region A's types (groups 1-3), not the no-obstacle group (0).
+    xs = bands[0].get_paths()[0].vertices[:, 0]
+    assert xs.min() == pytest.approx(0.5) and xs.max() == pytest.approx(3.5)
+    # Error bars (std) on the simulated bars, whose legend entry says so.
+    simulated = [c for c in ax.containers if c.get_label().startswith("simulated")]
+    assert simulated[-1].errorbar is not None
+    std = simulated[-1].errorbar.lines[2][0].get_segments()
+    assert [round(y1 - y0, 6) for (_, y0), (_, y1) in std] == [0.022346, 0.024381, 0.024749,
+                                                                0.018979]
+    labels = ax.get_legend_handles_labels()[1]
+    assert any("mean ± std" in label for label in labels)
+    assert any("0.504–0.577" in label for label in labels)
+
+
+def test_region_b_has_no_band_and_the_papers_bars():
+    ax = figure("fig9_region_B").axes[0]
+    assert not [c for c in ax.collections if isinstance(c, PolyCollection)]
+    paper = [c for c in ax.containers if c.get_label() == "paper"]
+    assert [round(p.get_height(), 3) for p in paper[0]] == [0.505, 0.639, 0.923, 1.218]
+
+
+def test_tracks_have_a_residual_panel_under_each_coordinate():
+    fig = figure("tracks")
+    axes = fig.axes
+    assert len(axes) == 4
+    assert [ax.get_ylabel() for ax in axes] == ["Xc, Xm (px)", "Xc − Xm (px)", "Yc, Ym (px)",
+                                                "Yc − Ym (px)"]
+    assert all(ax.get_shared_x_axes().joined(axes[0], ax) for ax in axes)
+    # The residual drawn is measured minus model, per camera.
+    t = read_table(os.path.join(DATA_DIR, "tracks_data.csv"), FIGURES["tracks"][1])
+    left = np.array(t.text("camera")) == "cam_left"
+    drawn = axes[1].get_lines()[0].get_ydata()
+    expected = (t.numbers("measured_x_px") - t.numbers("model_x_px"))[left]
+    np.testing.assert_allclose(np.asarray(drawn, float), expected, rtol=1e-12, equal_nan=True)
+    # Steps 8-12 have no vision data (the obstacle of A_type_5): shaded on every panel.
+    for ax in axes:
+        spans = [p.get_xy()[:, 0] for p in ax.patches]
+        assert sorted(round(x.min() + 0.5) for x in spans) == [8, 9, 10, 11, 12]
+        assert all(x.max() - x.min() == 1.0 for x in spans)
+
+
+def test_dataset_summary_counts_images_per_bin_on_shared_axes():
+    fig = figure("summary")
+    axes = fig.axes
+    assert len(axes) == 3
+    assert all(ax.get_shared_x_axes().joined(axes[0], ax) for ax in axes)
+    detected, missed = axes[0].containers[:2]
+    totals = [d.get_height() + m.get_height() for d, m in zip(detected, missed)]
+    assert totals == [5, 2, 0, 4, 1, 1, 5, 4, 4, 3, 60]
+    assert [t.get_text() for t in axes[2].get_xticklabels()][-1] == "1 (whole)"
+
+
+@pytest.mark.parametrize("broken, message", [
+    ("condition,bar\nA,simulated\n", "lacks the column"),
+    ("", "empty"),
+])
+def test_a_bad_data_file_exits_2_and_writes_nothing(data, capsys, broken, message):
+    (data / "fig9_region_B_data.csv").write_text(broken)
+    with pytest.raises(SystemExit) as exit:
+        main(["--formats", "png", str(data)])
+    assert exit.value.code == 2
+    err = capsys.readouterr().err
+    assert "fig9_region_B_data.csv" in err and message in err
+    assert not [p for p in os.listdir(data) if not p.endswith(".csv")]
+
+
+def test_a_number_that_is_no_number_is_named(data, capsys):
+    path = data / "summary_data.csv"
+    path.write_text(path.read_text().replace("0.25", "a quarter"))
+    with pytest.raises(SystemExit) as exit:
+        main([str(path)])
+    assert exit.value.code == 2
+    assert "line 9, column detection_rate" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("args", [["EMPTY"], ["EMPTY/notes.csv"], ["--formats", "gif", "DATA"]])
+def test_bad_arguments_exit_2(data, tmp_path_factory, args):
+    empty = tmp_path_factory.mktemp("empty")
+    (empty / "notes.csv").write_text("a\n1\n")
+    args = [a.replace("EMPTY", str(empty)).replace("DATA", str(data)) for a in args]
+    with pytest.raises(SystemExit) as exit:
+        main(args)
+    assert exit.value.code == 2
+
+
+def test_restyled_through_the_environment(data, monkeypatch, tmp_path):
+    style = tmp_path / "big.mplstyle"
+    style.write_text("figure.dpi: 50\nsavefig.dpi: 50\n")
+    monkeypatch.setenv("SM7_FIGURE_STYLE", str(style))
+    assert main(["--formats", "png", str(data / "summary_data.csv")]) == 0
+    png = (data / "summary.png").read_bytes()
+    width = int.from_bytes(png[16:20], "big")
+    assert width == 9 * 50  # the figure is 9 inches wide
+    monkeypatch.setenv("SM7_FIGURE_STYLE", "no-such-style")
+    with pytest.raises(SystemExit) as exit:
+        main(["--formats", "png", str(data / "summary_data.csv")])
+    assert exit.value.code == 2
+
+
+@pytest.mark.parametrize("quiet", [True, False])
+def test_without_matplotlib_exit_3(data, quiet):
+    # -S leaves out site-packages (Debian's dist-packages): a Python without matplotlib or numpy.
+    args = [sys.executable, "-S", "-m", "sm7_figures"] + (["--quiet-if-missing"] if quiet else [])
+    env = dict(os.environ, PYTHONPATH=PYTHON_DIR, PYTHONDONTWRITEBYTECODE="1")
+    r = subprocess.run(args + [str(data)], env=env, capture_output=True, text=True)
+    assert r.returncode == 3
+    assert (r.stderr == "") == quiet
+    assert not [p for p in os.listdir(data) if not p.endswith(".csv")]
