@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <string>
 
 namespace sm7::app {
 
@@ -15,6 +16,12 @@ void add_fit_commands(CLI::App& cli, Action& action);    // fit-camera (cli_fit.
 void add_run_commands(CLI::App& cli, Action& action);    // run, paper (cli_run.cpp)
 void add_bench_commands(CLI::App& cli, Action& action);  // bench (cli_bench.cpp)
 void add_dataset_commands(CLI::App& cli,
-                          Action& action);  // dataset, dataset-merge (cli_dataset.cpp)
+                          Action& action);              // dataset, dataset-merge (cli_dataset.cpp)
+void add_plot_commands(CLI::App& cli, Action& action);  // plot (cli_plot.cpp)
+
+// --figures png,svg,pdf|none, the same for every command that draws figures (cli_plot.cpp). The
+// text is parsed (app/report/figures.hpp) when the command runs, before any work: bad input stops
+// it with nothing written.
+CLI::Option* add_figures_option(CLI::App* command, std::string& text);
 
 }  // namespace sm7::app

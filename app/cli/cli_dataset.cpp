@@ -5,12 +5,13 @@
 
 #include "app/cli/cli.hpp"
 #include "app/dataset/command.hpp"
+#include "app/report/figures.hpp"
 
 namespace sm7::app {
 namespace {
 
 struct DatasetArgs {
-  std::string spec, out_dir, shard;
+  std::string spec, out_dir, shard, figures = kDefaultFigures;
   DatasetOptions options;
   std::vector<std::string> inputs;
 };
@@ -32,9 +33,11 @@ void add_dataset_commands(CLI::App& cli, Action& action) {
       ->check(CLI::Range(1, 256));
   ds->add_flag("--force", a->options.force,
                "Write into a folder that holds something else (its dataset files are replaced)");
+  add_figures_option(ds, a->figures);
   ds->callback([a, &action] {
     action = [a] {
       if (!a->shard.empty()) parse_shard(a->shard, a->options);
+      a->options.figure_formats = parse_figure_formats(a->figures);
       return run_dataset(a->spec, a->out_dir, a->options);
     };
   });
@@ -45,8 +48,12 @@ void add_dataset_commands(CLI::App& cli, Action& action) {
   merge->add_option("dirs", m->inputs, "Shard folders")->required();
   merge->add_option("-o,--out", m->out_dir, "Output folder")->required();
   merge->add_flag("--force", m->options.force, "Write into a folder that holds something else");
+  add_figures_option(merge, m->figures);
   merge->callback([m, &action] {
-    action = [m] { return run_dataset_merge(m->inputs, m->out_dir, m->options.force); };
+    action = [m] {
+      m->options.figure_formats = parse_figure_formats(m->figures);
+      return run_dataset_merge(m->inputs, m->out_dir, m->options);
+    };
   });
 }
 

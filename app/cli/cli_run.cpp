@@ -5,13 +5,14 @@
 
 #include "app/cli/cli.hpp"
 #include "app/cli/cmd_run.hpp"
+#include "app/report/figures.hpp"
 #include "app/scenario/paper_conditions.hpp"
 
 namespace sm7::app {
 namespace {
 
 struct RunArgs {
-  std::string scenario, out_dir;
+  std::string scenario, out_dir, figures = kDefaultFigures;
   RunOptions options;
   std::uint64_t seed = 0;
 };
@@ -28,6 +29,7 @@ CLI::App* add_run_like(CLI::App& cli, const std::string& name, const std::string
       ->default_val(1)
       ->check(CLI::Range(1, 256));
   sub->add_option("--seed", a->seed, "Override the scenario's seed");
+  add_figures_option(sub, a->figures);
   sub->preparse_callback([a, default_trials](std::size_t) { a->options.trials = default_trials; });
   return sub;
 }
@@ -41,7 +43,10 @@ void add_run_commands(CLI::App& cli, Action& action) {
   run->add_option("scenario", r->scenario, "Scenario YAML file")->required();
   run->callback([r, run, &action] {
     if (run->count("--seed")) r->options.seed = r->seed;
-    action = [r] { return run_run(r->scenario, r->out_dir, r->options); };
+    action = [r] {
+      r->options.figure_formats = parse_figure_formats(r->figures);
+      return run_run(r->scenario, r->out_dir, r->options);
+    };
   });
 
   auto p = std::make_shared<RunArgs>();
@@ -53,7 +58,10 @@ void add_run_commands(CLI::App& cli, Action& action) {
   paper->callback([p, paper, &action] {
     if (paper->count("--seed")) p->options.seed = p->seed;
     if (p->scenario.empty()) p->scenario = default_paper_scenario();
-    action = [p] { return run_paper(p->scenario, p->out_dir, p->options); };
+    action = [p] {
+      p->options.figure_formats = parse_figure_formats(p->figures);
+      return run_paper(p->scenario, p->out_dir, p->options);
+    };
   });
 }
 

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -10,6 +11,7 @@
 #include "app/infra/progress.hpp"
 #include "app/infra/staged_output.hpp"
 #include "app/infra/stats.hpp"
+#include "app/report/figures.hpp"
 #include "app/report/paper_report.hpp"
 #include "app/report/report.hpp"
 #include "app/rig/trial_pool.hpp"
@@ -26,6 +28,13 @@ std::vector<TrialTask> tasks_for(int scenarios, int trials) {
   return tasks;
 }
 
+std::vector<std::filesystem::path> in_folder(const std::string& dir,
+                                             const std::vector<std::string>& names) {
+  std::vector<std::filesystem::path> paths;
+  for (const auto& n : names) paths.push_back(std::filesystem::path(dir) / n);
+  return paths;
+}
+
 }  // namespace
 
 int run_run(const std::string& scenario_path, const std::string& out_dir,
@@ -40,8 +49,9 @@ int run_run(const std::string& scenario_path, const std::string& out_dir,
       });
   progress.finish();
   StagedOutput out(out_dir);
-  write_run_outputs(out, "", scenario, trials);
+  const std::vector<std::string> figure_data = write_run_outputs(out, "", scenario, trials);
   out.commit();
+  draw_figures(in_folder(out_dir, figure_data), options.figure_formats, out_dir);
 
   const TrialsSummary summary = summarize_trials(trials);
   const Stats& e = summary.placement_rms_mm;
@@ -79,6 +89,7 @@ int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
   StagedOutput out(out_dir);
   const PaperReport report = write_paper_outputs(out, base, conditions, results, options.trials);
   out.commit();
+  draw_figures(in_folder(out_dir, report.figure_data), options.figure_formats, out_dir);
   std::cout << report.table << "\n"
             << conditions.size() << " conditions x " << options.trials << " trials in "
             << fixed(seconds, 1) << " s; results in " << out_dir << "\n";

@@ -1,21 +1,30 @@
 #pragma once
-// `sm7sim run SCENARIO -o DIR [--trials N] [--seed S] [--jobs J]`: the vision control loop closed on
-// the simulated robot, N noise trials; DIR/result.json, DIR/steps.csv, DIR/tracks.png.
+// `sm7sim run SCENARIO -o DIR [--trials N] [--seed S] [--jobs J] [--figures F]`: the vision control
+// loop closed on the simulated robot, N noise trials; DIR/result.json, DIR/steps.csv,
+// DIR/tracks_data.csv and its figure DIR/tracks.png.
 //
-// `sm7sim paper -o DIR [--trials N] [--jobs J]`: the paper's experiments (no obstacle, region A types
-// 1-11, region B types 1-3) with N trials each; a table beside the paper's values on stdout,
-// DIR/summary.json, DIR/summary.csv, DIR/fig8_region_A.png, DIR/fig9_region_B.png, and each
-// condition's run outputs in DIR/<condition>/.
+// `sm7sim paper -o DIR [--trials N] [--jobs J] [--figures F]`: the paper's experiments (no obstacle,
+// region A types 1-11, region B types 1-3) with N trials each; a table beside the paper's values on
+// stdout, DIR/summary.json, DIR/summary.csv, the data and figures of Figs 8-9
+// (DIR/fig8_region_A_data.csv, DIR/fig8_region_A.png, fig9_region_B likewise), and each condition's
+// run outputs in DIR/<condition>/.
+//
+// The figures are drawn from their data once every file is in place, by one Python process
+// (app/report/figures.hpp).
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include "app/report/figures.hpp"
 
 namespace sm7::app {
 
 struct RunOptions {
   int trials = 1;
   int jobs = 1;
-  std::optional<std::uint64_t> seed;  // overrides the scenario's
+  std::optional<std::uint64_t> seed;                         // overrides the scenario's
+  std::vector<std::string> figure_formats{kDefaultFigures};  // --figures; empty: none
 };
 
 int run_run(const std::string& scenario_path, const std::string& out_dir,

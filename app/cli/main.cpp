@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   add_run_commands(cli, action);
   add_bench_commands(cli, action);
   add_dataset_commands(cli, action);
+  add_plot_commands(cli, action);
 
   try {
     cli.parse(argc, argv);

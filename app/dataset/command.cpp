@@ -15,6 +15,7 @@
 #include "app/infra/errors.hpp"
 #include "app/infra/process_pool.hpp"
 #include "app/infra/progress.hpp"
+#include "app/report/figures.hpp"
 #include "app/scenario/dataset_spec.hpp"
 
 namespace sm7::app {
@@ -46,7 +47,16 @@ std::vector<Json> all_labels(const fs::path& dir, const std::vector<int>& indice
   return labels;
 }
 
-void print_summary(const DatasetSummary& s, const fs::path& dir, const Json& dataset) {
+// The summary figure from its data, now that every file is in place.
+void draw_summary_figure(const fs::path& dir, const DatasetOptions& options) {
+  draw_figures({dir / figure_data_file(kDatasetFigure)}, options.figure_formats, dir);
+}
+
+void print_summary(const DatasetSummary& s, const fs::path& dir, const Json& dataset,
+                   const DatasetOptions& options) {
+  std::string figures;
+  for (const std::string& format : options.figure_formats)
+    figures += std::string(", ") + kDatasetFigure + "." + format;
   std::cout << "detection against the tag's visible fraction (" << s.images_with_tag
             << " images with the tag):\n"
             << s.table
@@ -55,7 +65,8 @@ void print_summary(const DatasetSummary& s, const fs::path& dir, const Json& dat
             << (s.samples ? 100.0 * s.occluded_samples / s.samples : 0.0) << " %, spec "
             << 100.0 * dataset.value("occluded_share", 0.0) << " %)\n"
             << "files: " << (dir / "annotations.json").string()
-            << ", labels.csv, summary.csv, summary.json, summary.png\n";
+            << ", labels.csv, summary.csv, summary.json, " << figure_data_file(kDatasetFigure)
+            << figures << "\n";
 }
 
 // Makes and writes the samples `pending` in `jobs` worker processes; on_done(index) as each is
@@ -139,11 +150,12 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir,
 
   const std::vector<int> present = scan_samples(dir, false);
   const DatasetSummary summary = write_dataset_reports(dir, all_labels(dir, present), dataset);
+  draw_summary_figure(dir, options);
   const int images = static_cast<int>(pending.size()) * cameras;
   std::cout << "dataset " << spec.name << ", shard " << options.shard << "/" << options.shard_count
             << ": " << pending.size() << " samples made, " << resumed << " already complete; "
             << present.size() << " of " << spec.samples << " samples in " << dir.string() << "\n";
-  print_summary(summary, dir, dataset);
+  print_summary(summary, dir, dataset, options);
   char rate[160];
   std::snprintf(rate, sizeof(rate), "%d images in %.1f s: %.2f images/s with %d job%s\n", images,
                 seconds, seconds > 0 ? images / seconds : 0.0, options.jobs,
@@ -153,7 +165,7 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir,
 }
 
 int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& out_dir,
-                      bool force) {
+                      const DatasetOptions& options) {
   if (dirs.empty()) throw UserError("dataset-merge: expected at least one dataset folder");
   std::optional<Json> dataset;
   std::string first;
@@ -181,16 +193,17 @@ int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& o
                     "); make or finish the missing shards (a run resumes) and merge again");
   }
   const fs::path out(out_dir);
-  prepare_dataset_dir(out, *dataset, force, dataset_report_files());
+  prepare_dataset_dir(out, *dataset, options.force, dataset_report_files());
   const std::vector<int> already = scan_samples(out, true);
   for (const auto& [i, from] : source) {
     if (!std::binary_search(already.begin(), already.end(), i)) copy_sample(from, out, i);
   }
   const std::vector<int> present = scan_samples(out, false);
   const DatasetSummary summary = write_dataset_reports(out, all_labels(out, present), *dataset);
+  draw_summary_figure(out, options);
   std::cout << "merged " << dirs.size() << " folders: " << present.size() << " samples in "
             << out.string() << "\n";
-  print_summary(summary, out, *dataset);
+  print_summary(summary, out, *dataset, options);
   return 0;
 }
 

@@ -1,10 +1,12 @@
 #pragma once
-// `sm7sim dataset SPEC.yaml -o DIR [--shard K/N] [--jobs J] [--force]`: labelled images of the
-// simulated cell with ground-truth visibility (spec schema: scenes/README.md; files: README,
-// "Datasets"). `sm7sim dataset-merge DIR1 DIR2 ... -o OUT`: shards into one dataset, the same files
-// as one unsharded run.
+// `sm7sim dataset SPEC.yaml -o DIR [--shard K/N] [--jobs J] [--force] [--figures F]`: labelled
+// images of the simulated cell with ground-truth visibility (spec schema and files:
+// docs/datasets.md). `sm7sim dataset-merge DIR1 DIR2 ... -o OUT`: shards into one dataset, the same
+// files as one unsharded run. Both draw the summary figure from its data once the files are written.
 #include <string>
 #include <vector>
+
+#include "app/report/figures.hpp"
 
 namespace sm7::app {
 
@@ -13,6 +15,8 @@ struct DatasetOptions {
   int shard_count = 1;  // N
   int jobs = 1;
   bool force = false;
+  std::vector<std::string> figure_formats{
+      "png"};  // --figures (app/report/figures.hpp); empty: none
 };
 
 // "K/N" with 0 <= K < N; UserError otherwise.
@@ -20,6 +24,7 @@ void parse_shard(const std::string& text, DatasetOptions& options);
 
 int run_dataset(const std::string& spec_path, const std::string& out_dir,
                 const DatasetOptions& options);
-int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& out_dir, bool force);
+int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& out_dir,
+                      const DatasetOptions& options);
 
 }  // namespace sm7::app

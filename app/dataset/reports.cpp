@@ -8,7 +8,8 @@
 
 #include "app/dataset/coco.hpp"
 #include "app/dataset/files.hpp"
-#include "app/report/plot.hpp"
+#include "app/infra/format.hpp"
+#include "app/report/figures.hpp"
 
 namespace sm7::app {
 using Json = nlohmann::ordered_json;
@@ -73,8 +74,11 @@ std::string labels_csv(const std::vector<Json>& labels) {
         s << ',' << c.at("visible").get<bool>();
       }
       std::string occluders;
-      for (const Json& o : cam.at("occluders"))
-        occluders += (occluders.empty() ? "" : ";") + o.at("name").get<std::string>();
+      for (const Json& o : cam.at("occluders")) {
+        // Appended in two steps: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
+        if (!occluders.empty()) occluders += ';';
+        occluders += o.at("name").get<std::string>();
+      }
       const Json& det = cam.at("detection");
       s << ',' << cam.at("tag_pixels_unoccluded").get<long>() << ','
         << cam.at("tag_pixels_visible").get<long>() << ',' << num(cam.at("visib_fract")) << ','
@@ -113,8 +117,13 @@ Json json_or_null(double v) {
 }  // namespace
 
 const std::vector<std::string>& dataset_report_files() {
-  static const std::vector<std::string> files{"annotations.json", "labels.csv", "summary.csv",
-                                              "summary.json", "summary.png"};
+  static const std::vector<std::string> files = [] {
+    std::vector<std::string> f{"annotations.json", "labels.csv", "summary.csv", "summary.json",
+                               figure_data_file(kDatasetFigure)};
+    for (const std::string& format : figure_formats())
+      f.push_back(std::string(kDatasetFigure) + "." + format);
+    return f;
+  }();
   return files;
 }
 
@@ -158,9 +167,10 @@ DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
          "centre_error_max_px\n";
   table << "  visib_fract   images  detected  rate    centre error mean / median / max (px)\n";
   Json bins_json = Json::array();
-  plot::Series rate, err_mean, err_median;
-  rate.label = "detection rate", err_mean.label = "mean", err_median.label = "median";
-  rate.line = err_mean.line = err_median.line = true;
+  // The summary figure's data: one row per bin (a bar of images, a point of each curve).
+  std::ostringstream figure;
+  figure << "dataset,visib_fract_lo,visib_fract_hi,images,detected,detection_rate,"
+            "centre_error_mean_px,centre_error_median_px,centre_error_max_px\n";
   for (const Bin& b : bins) {
     const double r = b.images ? double(b.detected) / b.images : kNaN;
     csv << num(b.lo, 1) << ',' << num(b.hi, 1) << ',' << b.images << ',' << b.detected << ','
@@ -182,10 +192,10 @@ DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
                          {"centre_error_mean_px", json_or_null(mean(b.errors))},
                          {"centre_error_median_px", json_or_null(median(b.errors))},
                          {"centre_error_max_px", json_or_null(max_of(b.errors))}});
-    const double x = b.lo == b.hi ? 1.0 : 0.5 * (b.lo + b.hi);
-    rate.x.push_back(x), rate.y.push_back(r);
-    err_mean.x.push_back(x), err_mean.y.push_back(mean(b.errors));
-    err_median.x.push_back(x), err_median.y.push_back(median(b.errors));
+    figure << csv_field(dataset.value("name", "")) << ',' << exact(b.lo) << ',' << exact(b.hi)
+           << ',' << b.images << ',' << b.detected << ',' << exact(r) << ','
+           << exact(mean(b.errors)) << ',' << exact(median(b.errors)) << ','
+           << exact(max_of(b.errors)) << '\n';
   }
   sum.table = table.str();
 
@@ -204,24 +214,11 @@ DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
   summary["detection_rate"] = sum.detection_rate;
   summary["by_visib_fract"] = bins_json;
 
-  plot::Chart c1, c2;
-  c1.title = "Detection rate against visible fraction";
-  c1.x_label = c2.x_label = "visible fraction of the tag";
-  c1.y_label = "detection rate";
-  c1.series = {rate};
-  c1.x_range = {{0.0, 1.05}}, c1.y_range = {{0.0, 1.05}}, c1.legend = plot::LegendPosition::kNone;
-  c2.title = "Centre error of detections";
-  c2.y_label = "centre error (px)";
-  c2.series = {err_mean, err_median};
-  c2.x_range = {{0.0, 1.05}};
-  const auto png =
-      plot::render_grid_png({c1, c2}, 1, 900, 400, "sm7sim dataset " + dataset.value("name", ""));
-
   write_bytes_atomically(dir / "annotations.json", coco_annotations(labels, dataset).dump() + "\n");
   write_bytes_atomically(dir / "labels.csv", labels_csv(labels));
   write_bytes_atomically(dir / "summary.csv", csv.str());
   write_bytes_atomically(dir / "summary.json", summary.dump(2) + "\n");
-  write_bytes_atomically(dir / "summary.png", std::string(png.begin(), png.end()));
+  write_bytes_atomically(dir / figure_data_file(kDatasetFigure), figure.str());
   return sum;
 }
 

@@ -5,7 +5,8 @@
 //   labels.csv        one row per image
 //   summary.csv       detection rate and centre error per visible-fraction bin
 //   summary.json      the same, plus the achieved share of occluded samples
-//   summary.png       detection rate and centre error against visible fraction
+//   summary_data.csv  the summary figure's data: per bin images, detections, centre errors
+// (the figure itself, summary.png, is drawn from it by the command: app/report/figures.hpp)
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -14,7 +15,7 @@
 
 namespace sm7::app {
 
-// The files above, by name (for --force, which removes them).
+// The files above and the summary figure's drawings, by name (for --force, which removes them).
 const std::vector<std::string>& dataset_report_files();
 
 struct DatasetSummary {

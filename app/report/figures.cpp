@@ -1,77 +1,157 @@
 #include "app/report/figures.hpp"
 
-#include <cmath>
-#include <limits>
-#include <set>
+#include <unistd.h>
 
-#include "app/report/plot.hpp"
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <set>
+#include <stdexcept>
+
+#include "app/infra/errors.hpp"
+#include "app/report/figure_scripts.hpp"
 
 namespace sm7::app {
+namespace fs = std::filesystem;
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr const char* kDataSuffix = "_data.csv";
+std::string joined(const std::vector<std::string>& items, const std::string& separator = ", ") {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : separator) + s;
+  return out;
+}
 
-double coordinate(const std::optional<Eigen::Vector2d>& px, int axis) {
-  return px ? (*px)[axis] : kNaN;
+// Why no figure was drawn (which interpreters or folders were tried), and what to do about it.
+std::string why_not_drawn(const FigureScriptsRun& run) {
+  if (run.status == FigureScriptsRun::Status::kNoScripts)
+    return "the figure scripts (sm7_figures/) are in none of " + joined(run.tried);
+  return "no Python with matplotlib and numpy (tried " + joined(run.tried) + ")";
+}
+std::string remedy(const FigureScriptsRun& run) {
+  if (run.status == FigureScriptsRun::Status::kNoScripts)
+    return "set SM7_PYTHON_DIR to the folder holding sm7_figures/";
+  return "apt-get install python3-matplotlib python3-numpy (or set SM7_PYTHON to a Python that has "
+         "them)";
+}
+
+std::string figure_of(const fs::path& data_file) {
+  const std::string name = data_file.filename().string();
+  return name.substr(0, name.size() - std::string(kDataSuffix).size());
 }
 
 }  // namespace
 
-std::vector<std::uint8_t> pixel_tracks_png(const Scenario& scenario, const TrialResult& trial) {
-  const plot::Marker measured[] = {plot::Marker::kSquare, plot::Marker::kCircle,
-                                   plot::Marker::kDiamond, plot::Marker::kTriangle};
-  const plot::Marker model[] = {plot::Marker::kPlus, plot::Marker::kCross, plot::Marker::kStar};
-  std::set<int> missing;
-  for (const TrialCamera& c : trial.cameras)
-    missing.insert(c.missing_steps.begin(), c.missing_steps.end());
-  std::vector<plot::Chart> charts(2);
-  for (int axis = 0; axis < 2; ++axis) {
-    plot::Chart& chart = charts[axis];
-    chart.title =
-        std::string(axis == 0 ? "X" : "Y") + " of the tool tag per camera: measured vs model (3)";
-    chart.x_label = "step";
-    chart.y_label = axis == 0 ? "Xc, Xm (px)" : "Yc, Ym (px)";
-    chart.x_range = std::pair<double, double>(-0.5, static_cast<double>(trial.steps.size()) - 0.5);
-    for (int s : missing) chart.shaded_x.emplace_back(s - 0.5, s + 0.5);
-    if (!missing.empty()) chart.shaded_label = "no vision data";
-    for (std::size_t c = 0; c < trial.cameras.size(); ++c) {
-      plot::Series meas, mod;
-      meas.label = trial.cameras[c].name + " measured";
-      mod.label = trial.cameras[c].name + " model";
-      meas.marker = measured[c % 4];
-      mod.marker = model[c % 3];
-      meas.filled = false;
-      meas.colour = mod.colour = plot::palette(static_cast<int>(c));
-      for (const TrialStep& step : trial.steps) {
-        const double x = step.step;
-        meas.x.push_back(x);
-        mod.x.push_back(x);
-        meas.y.push_back(coordinate(step.cameras[c].detected_px, axis));
-        mod.y.push_back(coordinate(step.cameras[c].model_px, axis));
-      }
-      chart.series.push_back(meas);
-      chart.series.push_back(mod);
-    }
-  }
-  return plot::render_grid_png(charts, 1, 1000, 420,
-                               scenario.name + ", trial " + std::to_string(trial.trial));
+const std::vector<std::string>& figure_names() {
+  static const std::vector<std::string> names{kTracksFigure, kRegionAFigure, kRegionBFigure,
+                                              kDatasetFigure};
+  return names;
 }
 
-std::vector<std::uint8_t> placement_bars_png(const std::string& title,
-                                             const std::vector<BarEntry>& entries) {
-  plot::BarChart chart;
-  chart.title = title;
-  chart.y_label = "placement error (9), mm";
-  chart.bar_names = {"simulated (mean +- std)", "paper"};
-  for (const BarEntry& e : entries) {
-    plot::BarGroup g;
-    g.label = e.label;
-    g.values = {e.mean, e.paper};
-    g.err_low = {e.std, kNaN};
-    g.err_high = {e.std, kNaN};
-    chart.groups.push_back(g);
+std::string figure_data_file(const std::string& figure) {
+  return figure + kDataSuffix;
+}
+
+const std::vector<std::string>& figure_formats() {
+  static const std::vector<std::string> formats{"png", "svg", "pdf"};
+  return formats;
+}
+
+std::vector<std::string> parse_figure_formats(const std::string& text) {
+  if (text == "none") return {};
+  std::set<std::string> asked;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(',', start), text.size());
+    const std::string format = text.substr(start, end - start);
+    const auto& known = figure_formats();
+    if (std::find(known.begin(), known.end(), format) == known.end()) {
+      throw UserError(
+          "--figures: expected png, svg and/or pdf, comma-separated (e.g. png,pdf), or "
+          "none; got '" +
+          text + "'");
+    }
+    asked.insert(format);
+    start = end + 1;
   }
-  return plot::render_bar_chart_png(chart, 1100, 600);
+  std::vector<std::string> formats;
+  for (const auto& f : figure_formats())
+    if (asked.count(f)) formats.push_back(f);
+  return formats;
+}
+
+void draw_figures(const std::vector<fs::path>& data_files, const std::vector<std::string>& formats,
+                  const fs::path& redraw_dir) {
+  // A figure beside new data is either drawn from it now or gone: never one of the data before.
+  for (const fs::path& data : data_files) {
+    for (const std::string& format : figure_formats()) {
+      std::error_code ec;
+      fs::remove(data.parent_path() / (figure_of(data) + "." + format), ec);
+    }
+  }
+  if (formats.empty() || data_files.empty()) return;
+  const auto start = std::chrono::steady_clock::now();
+  const FigureScriptsRun run = run_figure_scripts(data_files, formats);
+  if (run.status == FigureScriptsRun::Status::kBadData) {
+    throw std::runtime_error("the figure scripts refused figure data this program wrote in " +
+                             redraw_dir.string() + " (their message is above)");
+  }
+  if (run.status != FigureScriptsRun::Status::kDrawn) {
+    std::cerr << "sm7sim: figures skipped: " << why_not_drawn(run)
+              << ". To draw them from the data "
+              << "files written: " << remedy(run) << ", then sm7sim plot " << redraw_dir.string()
+              << "\n";
+    return;
+  }
+  // How long the figures took, where someone is watching (as the progress line: logs stay clean).
+  if (::isatty(STDERR_FILENO) == 1) {
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "figures: %zu drawn (%s) in %.1f s\n", data_files.size(),
+                 joined(formats, ",").c_str(), seconds);
+  }
+}
+
+int run_plot(const std::string& dir, const std::vector<std::string>& formats) {
+  const fs::path folder(dir);
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) {
+    throw UserError(dir +
+                    ": no such folder (expected a folder written by sm7sim run, paper or "
+                    "dataset)");
+  }
+  if (formats.empty())
+    throw UserError("plot: --figures none draws nothing; give png, svg and/or pdf");
+  std::vector<std::string> expected;
+  for (const auto& f : figure_names()) expected.push_back(figure_data_file(f));
+  std::vector<fs::path> data_files;
+  for (auto it = fs::recursive_directory_iterator(folder, ec);
+       !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (it->is_regular_file(ec) &&
+        std::find(expected.begin(), expected.end(), name) != expected.end())
+      data_files.push_back(it->path());
+  }
+  if (ec) throw UserError(dir + ": cannot be read (" + ec.message() + ")");
+  if (data_files.empty()) {
+    throw UserError(dir + ": holds no figure data (expected one of " + joined(expected) +
+                    ", in the folder or below it, as run, paper and dataset write them)");
+  }
+  std::sort(data_files.begin(), data_files.end());
+  const FigureScriptsRun run = run_figure_scripts(data_files, formats);
+  if (run.status == FigureScriptsRun::Status::kBadData)
+    throw UserError(dir +
+                    ": a figure data file is not as sm7sim writes it (the message above "
+                    "names it); nothing was drawn");
+  if (run.status != FigureScriptsRun::Status::kDrawn) {
+    // An environment problem, not bad input and not a bug: exit status 1 with what to do.
+    std::cerr << "sm7sim: figures not drawn: " << why_not_drawn(run) << ". " << remedy(run) << "\n";
+    return 1;
+  }
+  std::cout << data_files.size() << " figure" << (data_files.size() == 1 ? "" : "s") << " ("
+            << joined(formats, ",") << ") drawn in " << dir << "\n";
+  return 0;
 }
 
 }  // namespace sm7::app

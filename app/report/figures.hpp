@@ -1,25 +1,38 @@
 #pragma once
-// The paper's figures, redrawn from simulated results (PNG).
-#include <cstdint>
+// The figures of run, paper and dataset. Each figure's data is a CSV file beside it, written with
+// the results (figure_data.hpp; the dataset's in app/dataset/reports.cpp), and the figure is drawn
+// from that file by the matplotlib scripts of python/sm7_figures (figure_scripts.hpp): all of a
+// command's figures in one Python process, after its results are in place.
+#include <filesystem>
 #include <string>
 #include <vector>
 
-#include "app/rig/trial_result.hpp"
-#include "app/scenario/scenario.hpp"
-
 namespace sm7::app {
 
-// Figs 5-7: per camera, the measured pixel track of the tool tag beside the final model's (3)
-// pixels for the same F, X above Y, steps without vision data shaded.
-std::vector<std::uint8_t> pixel_tracks_png(const Scenario& scenario, const TrialResult& trial);
+// The figures by name: figure F's data is F_data.csv, its drawings F.png, F.svg, F.pdf.
+inline constexpr const char* kTracksFigure = "tracks";          // Figs 5-7, run (per condition)
+inline constexpr const char* kRegionAFigure = "fig8_region_A";  // Fig 8, paper
+inline constexpr const char* kRegionBFigure = "fig9_region_B";  // Fig 9, paper
+inline constexpr const char* kDatasetFigure = "summary";        // dataset, dataset-merge
+const std::vector<std::string>& figure_names();
+std::string figure_data_file(const std::string& figure);  // "tracks" -> "tracks_data.csv"
+const std::vector<std::string>& figure_formats();         // png, svg, pdf
 
-// Figs 8-9: placement error (9) per condition, simulated mean ± std beside the paper's value.
-struct BarEntry {
-  std::string label;
-  double mean = 0.0, std = 0.0;
-  double paper = 0.0;  // NaN: the paper gives no single value
-};
-std::vector<std::uint8_t> placement_bars_png(const std::string& title,
-                                             const std::vector<BarEntry>& entries);
+// The value of --figures: "png", "svg", "pdf" comma-separated (any order, repeats ignored) or
+// "none"; the formats in the order of figure_formats(), empty for none. UserError otherwise.
+inline constexpr const char* kDefaultFigures = "png";
+std::vector<std::string> parse_figure_formats(const std::string& text);
+
+// After a command wrote figure data (data_files, committed): removes the drawings beside each data
+// file, which would show the data before, and draws `formats` (empty: none). Without Python and
+// matplotlib the data stay and one note on stderr says how to get the figures (`apt-get install
+// python3-matplotlib`, then `sm7sim plot redraw_dir`); the command's result is unchanged.
+void draw_figures(const std::vector<std::filesystem::path>& data_files,
+                  const std::vector<std::string>& formats, const std::filesystem::path& redraw_dir);
+
+// `sm7sim plot DIR [--figures F]`: redraws the figure of every figure data file under DIR. UserError
+// (nothing written) for a missing folder, one without figure data, --figures none or a data file
+// the scripts refuse; exit status 1 (and what to install) without Python and matplotlib.
+int run_plot(const std::string& dir, const std::vector<std::string>& formats);
 
 }  // namespace sm7::app

@@ -6,6 +6,7 @@
 
 #include "app/infra/format.hpp"
 #include "app/infra/stats.hpp"
+#include "app/report/figure_data.hpp"
 #include "app/report/figures.hpp"
 #include "app/report/report.hpp"
 
@@ -23,7 +24,8 @@ PaperReport write_paper_outputs(StagedOutput& out, const Scenario& base,
          "placement_error_min_mm,placement_error_max_mm,placement_error_euclidean_mean_mm,fit_"
          "error_min_px,"
          "fit_error_max_px,paper_placement_error_mm,paper_fit_error_px\n";
-  std::vector<BarEntry> bars_a, bars_b;
+  std::vector<PlacementBars> bars_a, bars_b;
+  std::vector<std::string> figure_data;
   std::ostringstream table;
   table << "condition     placed | placement error (9), mm:  mean    std    min    max | paper     "
            "     "
@@ -34,7 +36,8 @@ PaperReport write_paper_outputs(StagedOutput& out, const Scenario& base,
     const std::vector<TrialResult> trials(
         results.begin() + static_cast<long>(c * trials_per_condition),
         results.begin() + static_cast<long>((c + 1) * trials_per_condition));
-    write_run_outputs(out, cond.name + "/", cond.scenario, trials);
+    for (std::string& f : write_run_outputs(out, cond.name + "/", cond.scenario, trials))
+      figure_data.push_back(std::move(f));
     const TrialsSummary s = summarize_trials(trials);
     const Stats& e = s.placement_rms_mm;
     const Stats& f = s.fit_rms_px;
@@ -68,22 +71,25 @@ PaperReport write_paper_outputs(StagedOutput& out, const Scenario& base,
                   fixed(value_or_nan(f, f.min)).c_str(), fixed(value_or_nan(f, f.max)).c_str(),
                   cond.paper_fit_text.c_str());
     table << line;
-    const BarEntry bar{cond.region == '-' ? "none" : std::to_string(cond.type),
-                       value_or_nan(e, e.mean), value_or_nan(e, e.std), cond.paper_placement_mm};
+    const PlacementBars bar{cond.name,
+                            cond.region == '-' ? "none" : std::to_string(cond.type),
+                            s.placed,
+                            value_or_nan(e, e.mean),
+                            value_or_nan(e, e.std),
+                            cond.paper_placement_mm,
+                            cond.paper_placement_low_mm,
+                            cond.paper_placement_high_mm};
     if (cond.region != 'B') bars_a.push_back(bar);
     if (cond.region != 'A') bars_b.push_back(bar);
   }
   out.write_text("summary.json", summary.dump(2) + "\n");
   out.write_text("summary.csv", csv.str());
-  out.write_bytes(
-      "fig8_region_A.png",
-      placement_bars_png("Region A (middle of the trajectory): placement error by obstacle type "
-                         "(paper: 0.504-0.577 mm over all types)",
-                         bars_a));
-  out.write_bytes(
-      "fig9_region_B.png",
-      placement_bars_png("Region B (near the target): placement error by obstacle type", bars_b));
-  return {table.str(), all_placed};
+  // Figs 8-9: region A's types beside no obstacle, region B's likewise.
+  out.write_text(figure_data_file(kRegionAFigure), placement_bars_csv(bars_a));
+  out.write_text(figure_data_file(kRegionBFigure), placement_bars_csv(bars_b));
+  figure_data.push_back(figure_data_file(kRegionAFigure));
+  figure_data.push_back(figure_data_file(kRegionBFigure));
+  return {table.str(), all_placed, figure_data};
 }
 
 }  // namespace sm7::app

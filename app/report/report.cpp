@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "app/report/figure_data.hpp"
 #include "app/report/figures.hpp"
 #include "app/scenario/joint_fields.hpp"
 #include "core/gray_image.hpp"
@@ -139,12 +140,15 @@ std::string steps_csv(const std::vector<TrialResult>& trials) {
   return csv.str();
 }
 
-void write_run_outputs(StagedOutput& out, const std::string& prefix, const Scenario& scenario,
-                       const std::vector<TrialResult>& trials) {
+std::vector<std::string> write_run_outputs(StagedOutput& out, const std::string& prefix,
+                                           const Scenario& scenario,
+                                           const std::vector<TrialResult>& trials) {
   out.write_text(prefix + "result.json", result_document(scenario, trials).dump(2) + "\n");
   out.write_text(prefix + "steps.csv", steps_csv(trials));
-  if (!trials.empty())
-    out.write_bytes(prefix + "tracks.png", pixel_tracks_png(scenario, trials.front()));
+  if (trials.empty()) return {};
+  const std::string tracks = prefix + figure_data_file(kTracksFigure);
+  out.write_text(tracks, tracks_data_csv(scenario.name, trials.front()));
+  return {tracks};
 }
 
 }  // namespace sm7::app

@@ -1,6 +1,6 @@
 #pragma once
-// What `run` writes, and `paper` for each condition: result.json, steps.csv and the pixel-track
-// figure, all from the typed trial results (docs/scenarios.md lists the fields).
+// What `run` writes, and `paper` for each condition: result.json, steps.csv and the data of the
+// pixel-track figure, all from the typed trial results (docs/scenarios.md lists the fields).
 #include <string>
 #include <vector>
 
@@ -29,9 +29,11 @@ Json result_document(const Scenario& scenario, const std::vector<TrialResult>& t
 // steps.csv: one row per trial, step and camera.
 std::string steps_csv(const std::vector<TrialResult>& trials);
 
-// Writes result.json, steps.csv and the pixel-track figure of the first trial (tracks.png) under
-// `prefix` in out ("" or "A_type_3/").
-void write_run_outputs(StagedOutput& out, const std::string& prefix, const Scenario& scenario,
-                       const std::vector<TrialResult>& trials);
+// Writes result.json, steps.csv and the data of the first trial's pixel-track figure
+// (tracks_data.csv) under `prefix` in out ("" or "A_type_3/"). Returns the names of the figure data
+// written (relative to out.dir()), to be drawn once the output is committed (figures.hpp).
+std::vector<std::string> write_run_outputs(StagedOutput& out, const std::string& prefix,
+                                           const Scenario& scenario,
+                                           const std::vector<TrialResult>& trials);
 
 }  // namespace sm7::app

@@ -20,8 +20,8 @@ std::vector<PaperCondition> paper_conditions(const Scenario& base) {
   none.paper_fit_text = "0.001-1.134";
   conditions.push_back(none);
   const int n = static_cast<int>(base.trajectory.size());
-  auto with_region = [&](char region, int type, double paper, const std::string& paper_text,
-                         const std::string& fit_text) {
+  auto with_region = [&](char region, int type, double paper, double paper_low, double paper_high,
+                         const std::string& paper_text, const std::string& fit_text) {
     PaperCondition c;
     c.name = std::string(1, region) + "_type_" + std::to_string(type);
     c.region = region;
@@ -35,15 +35,17 @@ std::vector<PaperCondition> paper_conditions(const Scenario& base) {
     rule.steps = region_steps(region, type, n);
     c.scenario.obstacles = {rule};
     c.paper_placement_mm = paper;
+    c.paper_placement_low_mm = paper_low;
+    c.paper_placement_high_mm = paper_high;
     c.paper_placement_text = paper_text;
     c.paper_fit_text = fit_text;
     conditions.push_back(c);
   };
   for (int type = 1; type <= 11; ++type)
-    with_region('A', type, kNaN, "0.504-0.577 (all types)", "0.003-0.797");
-  with_region('B', 1, 0.639, "0.639", "0.006-0.931 (all types)");
-  with_region('B', 2, 0.923, "0.923", "0.006-0.931 (all types)");
-  with_region('B', 3, 1.218, "1.218", "0.006-0.931 (all types)");
+    with_region('A', type, kNaN, 0.504, 0.577, "0.504-0.577 (all types)", "0.003-0.797");
+  with_region('B', 1, 0.639, kNaN, kNaN, "0.639", "0.006-0.931 (all types)");
+  with_region('B', 2, 0.923, kNaN, kNaN, "0.923", "0.006-0.931 (all types)");
+  with_region('B', 3, 1.218, kNaN, kNaN, "1.218", "0.006-0.931 (all types)");
   return conditions;
 }
 

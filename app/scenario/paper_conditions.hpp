@@ -1,5 +1,6 @@
 #pragma once
 // The paper's experimental conditions (its Table II and Figs 8-9) and reference values (docs/paper.md).
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,10 @@ struct PaperCondition {
   int type = 0;                     // steps hidden
   Scenario scenario;                // the base scenario with this condition's obstacle
   double paper_placement_mm = 0.0;  // NaN where the paper gives only a range
+  // The range the paper gives over several conditions (region A: over all its types); NaN where
+  // it gives a value of its own.
+  double paper_placement_low_mm = std::numeric_limits<double>::quiet_NaN();
+  double paper_placement_high_mm = std::numeric_limits<double>::quiet_NaN();
   std::string paper_placement_text;
   std::string paper_fit_text;  // the paper's fit error range (8), px
 };

@@ -1,0 +1,90 @@
+#include "app/report/figure_scripts.hpp"
+
+#include <cstdlib>
+#include <stdexcept>
+
+#include "app/infra/programs.hpp"
+
+namespace sm7::app {
+namespace fs = std::filesystem;
+namespace {
+
+// python/sm7_figures/__main__.py exits with these (and prints nothing for kExitNoMatplotlib when
+// asked to, so that sm7sim says it once).
+constexpr int kExitBadData = 2;
+constexpr int kExitNoMatplotlib = 3;
+
+std::string env_or_empty(const char* name) {
+  const char* value = std::getenv(name);
+  return value != nullptr ? value : "";
+}
+
+bool holds_scripts(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_regular_file(dir / "sm7_figures" / "__main__.py", ec);
+}
+
+// The scripts' folder, or empty; `tried` gets every folder looked in.
+fs::path scripts_dir(std::vector<std::string>& tried) {
+  std::vector<fs::path> candidates;
+  if (const std::string env = env_or_empty("SM7_PYTHON_DIR"); !env.empty()) {
+    candidates.push_back(env);  // an explicit choice is the only one
+  } else {
+    if (const fs::path self = executable_path(); !self.empty())
+      candidates.push_back(self.parent_path() / ".." / "share" / "sm7sim" / "python");
+    candidates.push_back(SM7_SOURCE_PYTHON_DIR);
+  }
+  for (const fs::path& dir : candidates) {
+    tried.push_back(dir.lexically_normal().string());
+    if (holds_scripts(dir)) return fs::absolute(dir).lexically_normal();
+  }
+  return {};
+}
+
+std::vector<std::string> interpreters() {
+  if (const std::string env = env_or_empty("SM7_PYTHON"); !env.empty()) return {env};
+  return {"/usr/bin/python3", "python3"};
+}
+
+}  // namespace
+
+FigureScriptsRun run_figure_scripts(const std::vector<fs::path>& data_files,
+                                    const std::vector<std::string>& formats) {
+  FigureScriptsRun run;
+  const fs::path scripts = scripts_dir(run.tried);
+  if (scripts.empty()) {
+    run.status = FigureScriptsRun::Status::kNoScripts;
+    return run;
+  }
+  run.tried.clear();
+  std::string format_list;
+  for (const std::string& f : formats) format_list += (format_list.empty() ? "" : ",") + f;
+  std::string pythonpath = scripts.string();
+  if (const std::string old = env_or_empty("PYTHONPATH"); !old.empty()) pythonpath += ":" + old;
+  // No __pycache__ written into the scripts' folder (a source tree, or a read-only installation);
+  // Agg, the non-interactive backend, whatever the user's matplotlibrc says.
+  const std::vector<std::pair<std::string, std::string>> env{
+      {"PYTHONPATH", pythonpath}, {"PYTHONDONTWRITEBYTECODE", "1"}, {"MPLBACKEND", "Agg"}};
+  for (const std::string& python : interpreters()) {
+    std::vector<std::string> argv{python,      "-m",        "sm7_figures",
+                                  "--formats", format_list, "--quiet-if-missing"};
+    for (const fs::path& f : data_files) argv.push_back(f.string());
+    run.tried.push_back(python);
+    const ProgramExit exit = run_program(argv, env);
+    if (!exit.started || exit.code == kExitNoMatplotlib) continue;  // try the next interpreter
+    if (exit.code == 0) {
+      run.status = FigureScriptsRun::Status::kDrawn;
+    } else if (exit.code == kExitBadData) {
+      run.status = FigureScriptsRun::Status::kBadData;
+    } else {
+      throw std::runtime_error("the figure scripts (" + (scripts / "sm7_figures").string() +
+                               ") failed under " + python + " with exit status " +
+                               std::to_string(exit.code) + "; their messages are above");
+    }
+    return run;
+  }
+  run.status = FigureScriptsRun::Status::kNoMatplotlib;
+  return run;
+}
+
+}  // namespace sm7::app
