@@ -6,7 +6,7 @@
 #   slow_test_*.cpp    label `slow`    long end-to-end runs
 # So adding a test is adding a file; nobody edits this list. support_*.cpp beside the tests are
 # compiled into each test of their folder; tests/support/ (running the real sm7sim, scratch
-# folders) into every test.
+# folders, reading CSV files) into every test.
 set(SM7_TEST_FOLDERS core vision controller sim app/infra app/scenario app/rig app/report app/dataset
                      app/cli bench integration)
 set(SM7_TEST_LIBS_core sm7_core)
@@ -22,7 +22,8 @@ set(SM7_TEST_LIBS_app/cli sm7_cli)
 set(SM7_TEST_LIBS_bench sm7_bench_suite)
 set(SM7_TEST_LIBS_integration sm7_rig)
 
-add_library(sm7_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/support_cli.cpp)
+add_library(sm7_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/support_cli.cpp
+                                     ${CMAKE_CURRENT_SOURCE_DIR}/support/support_csv.cpp)
 target_include_directories(sm7_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(sm7_test_support PUBLIC SM7_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    SM7_CLI="${PROJECT_BINARY_DIR}/sm7sim")

@@ -20,8 +20,12 @@ std::string read_text(const fs::path& path) {
 }
 
 CliResult run_cli(const std::string& args) {
+  return run_program(SM7_CLI, args);
+}
+
+CliResult run_program(const fs::path& program, const std::string& args) {
   const ScratchDir capture("cli");
-  const std::string command = std::string("'") + SM7_CLI + "' " + args + " >'" +
+  const std::string command = std::string("'") + program.string() + "' " + args + " >'" +
                               (capture / "out").string() + "' 2>'" + (capture / "err").string() +
                               "' </dev/null";
   const int status = std::system(command.c_str());
@@ -30,6 +34,23 @@ CliResult run_cli(const std::string& args) {
   r.out = read_text(capture / "out");
   r.err = read_text(capture / "err");
   return r;
+}
+
+ScopedEnv::ScopedEnv(std::string name, const char* value) : name_(std::move(name)) {
+  if (const char* old = std::getenv(name_.c_str())) had_ = true, old_ = old;
+  if (value != nullptr) {
+    ::setenv(name_.c_str(), value, 1);
+  } else {
+    ::unsetenv(name_.c_str());
+  }
+}
+
+ScopedEnv::~ScopedEnv() {
+  if (had_) {
+    ::setenv(name_.c_str(), old_.c_str(), 1);
+  } else {
+    ::unsetenv(name_.c_str());
+  }
 }
 
 ScratchDir::ScratchDir(const std::string& tag) {
@@ -50,6 +71,19 @@ fs::path ScratchDir::write(const std::string& name, const std::string& text) con
   fs::create_directories(p.parent_path());
   std::ofstream(p, std::ios::binary) << text;
   return p;
+}
+
+fs::path python_without_matplotlib(const ScratchDir& dir) {
+  const fs::path script =
+      dir.write("python-without-matplotlib", "#!/bin/sh\nexec /usr/bin/python3 -S \"$@\"\n");
+  fs::permissions(script, fs::perms::owner_all, fs::perm_options::add);
+  return script;
+}
+
+int count_of(const std::string& text, const std::string& part) {
+  int n = 0;
+  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
 }
 
 }  // namespace sm7::app::testing

@@ -17,6 +17,22 @@ inline const std::string kPaperScene =
 
 // Runs `sm7sim ARGS` (the build's binary) with a shell, capturing both streams.
 CliResult run_cli(const std::string& args);
+// The same for another copy of the program (or any program).
+CliResult run_program(const std::filesystem::path& program, const std::string& args);
+
+// Sets (or, with nullptr, removes) an environment variable for the programs a test runs, and puts
+// back what was there when it goes out of scope.
+class ScopedEnv {
+ public:
+  ScopedEnv(std::string name, const char* value);
+  ~ScopedEnv();
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  std::string name_, old_;
+  bool had_ = false;
+};
 
 // A fresh folder under the system's temp dir, removed with everything in it on destruction.
 class ScratchDir {
@@ -35,5 +51,12 @@ class ScratchDir {
 };
 
 std::string read_text(const std::filesystem::path& path);
+
+// A Python that cannot import matplotlib (a minimal machine's), for SM7_PYTHON: a script in `dir`
+// running Debian's python3 with -S, which leaves out its site-packages.
+std::filesystem::path python_without_matplotlib(const ScratchDir& dir);
+
+// How many times `text` holds `part`.
+int count_of(const std::string& text, const std::string& part);
 
 }  // namespace sm7::app::testing

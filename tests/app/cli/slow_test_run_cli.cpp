@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 
 TEST(RunCli, WritesResultsStepsAndFigure) {
   const ScratchDir dir("run");
-  const auto r = run_cli("run '" + kPaperScene + "' --trials 2 -o '" + (dir / "out").string() + "'");
+  const auto r =
+      run_cli("run '" + kPaperScene + "' --trials 2 -o '" + (dir / "out").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json result = nlohmann::json::parse(read_text(dir / "out/result.json"));
   ASSERT_EQ(result["trials"].size(), 2u);
@@ -55,6 +56,7 @@ TEST(RunCli, WritesResultsStepsAndFigure) {
   int rows = -1;
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, 2 * 21 * 3);
+  EXPECT_TRUE(fs::exists(dir / "out/tracks_data.csv"));
   EXPECT_TRUE(fs::exists(dir / "out/tracks.png"));
 }
 

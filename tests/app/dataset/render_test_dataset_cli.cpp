@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -21,11 +22,12 @@
 
 #include "app/dataset/files.hpp"
 #include "support_cli.hpp"
+#include "support_csv.hpp"
 
 namespace sm7::app {
 namespace {
 
-using namespace testing;  // run_cli, ScratchDir, read_text, kPaperScene
+using namespace testing;  // run_cli, ScratchDir, ScopedEnv, read_text, read_csv, kPaperScene
 namespace fs = std::filesystem;
 
 std::string small_spec(int seed = 5) {
@@ -90,7 +92,7 @@ fs::path DatasetCli::spec_;
 
 TEST_F(DatasetCli, WritesEveryFile) {
   for (const char* f : {"dataset.json", "annotations.json", "labels.csv", "summary.csv",
-                        "summary.json", "summary.png"}) {
+                        "summary.json", "summary_data.csv", "summary.png"}) {
     EXPECT_TRUE(fs::is_regular_file(full() / f)) << f;
   }
   for (int i = 0; i < 6; ++i) {
@@ -150,6 +152,49 @@ TEST_F(DatasetCli, CocoAndSummaryAgreeWithTheLabels) {
   const Json summary = Json::parse(read_text(full() / "summary.json"));
   EXPECT_EQ(summary.at("samples_with_tag_hidden").get<int>(), hidden_samples);
   EXPECT_GT(hidden_samples, 0) << "the spec asks for 60 % occluded samples";
+}
+
+// The summary figure's data against summary.json: one row per visible-fraction bin with the same
+// numbers, to the bit.
+TEST_F(DatasetCli, SummaryFigureDataHoldSummaryJsonsBins) {
+  using Json = nlohmann::json;
+  const Json summary = Json::parse(read_text(full() / "summary.json"));
+  const auto rows = read_csv(full() / "summary_data.csv");
+  const Json& bins = summary.at("by_visib_fract");
+  ASSERT_EQ(rows.size(), bins.size());
+  int images = 0;
+  for (std::size_t b = 0; b < rows.size(); ++b) {
+    EXPECT_EQ(rows[b].at("dataset"), "small");
+    for (const char* column :
+         {"visib_fract_lo", "visib_fract_hi", "images", "detected", "detection_rate",
+          "centre_error_mean_px", "centre_error_median_px", "centre_error_max_px"}) {
+      const Json& v = bins[b].at(column);
+      const double csv = csv_number(rows[b].at(column));
+      if (v.is_null()) {
+        EXPECT_TRUE(std::isnan(csv)) << b << " " << column;
+      } else {
+        EXPECT_EQ(csv, v.get<double>()) << b << " " << column;
+      }
+    }
+    images += bins[b].at("images").get<int>();
+  }
+  EXPECT_EQ(images, summary.at("images_with_tag").get<int>());
+}
+
+// A machine without matplotlib: the same dataset, exit status 0, one note on stderr, no figure.
+TEST_F(DatasetCli, WithoutMatplotlibTheSameFilesAndOneNote) {
+  const ScratchDir dir("dataset-no-mpl");
+  CliResult r;
+  {
+    const ScopedEnv env("SM7_PYTHON", python_without_matplotlib(dir).c_str());
+    r = run_cli("dataset " + q(spec_) + " -o " + q(dir / "out"));
+  }
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count_of(r.err, "figures skipped"), 1) << r.err;
+  EXPECT_NE(r.err.find("apt-get install python3-matplotlib"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out/summary.png"));
+  fs::copy_file(full() / "summary.png", dir / "out/summary.png");
+  expect_same_files(full(), dir / "out");
 }
 
 TEST_F(DatasetCli, ShardsMergeToTheUnshardedRun) {
