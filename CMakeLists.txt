@@ -54,7 +54,8 @@ set_target_properties(apriltag::apriltag PROPERTIES
 # Where the robot model lives; the binary can be pointed elsewhere with SM7_MODELS_DIR.
 set(SM7_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
 # Where the figure scripts live (python/sm7_figures); the binary looks beside itself first
-# (../share/sm7sim/python) and can be pointed elsewhere with SM7_PYTHON_DIR (app/report/figure_scripts.hpp).
+# (../share/sm7sim/python) and can be pointed elsewhere with SM7_PYTHON_DIR
+# (app/report/figure_scripts.hpp).
 set(SM7_PYTHON_DIR "${CMAKE_CURRENT_SOURCE_DIR}/python")
 
 # The folders are the architecture (docs/architecture.md): one library each, declared in the order

@@ -11,6 +11,7 @@ packages=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libapriltag-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
+  python3-matplotlib python3-numpy python3-pytest   # the figures (python/sm7_figures), their tests
 )
 missing=()
 for p in "${packages[@]}"; do
