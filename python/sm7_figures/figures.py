@@ -195,9 +195,11 @@ def summary(t):
     ax_r.set_ylim(-0.04, 1.06)
     ax_r.set_ylabel("detection rate")
 
+    errors = np.concatenate([t.numbers("centre_error_mean_px"), t.numbers("centre_error_median_px")])
     ax_e.plot(x, t.numbers("centre_error_mean_px"), "o-", color="C1", label="mean")
     ax_e.plot(x, t.numbers("centre_error_median_px"), "s--", color="C2", label="median")
-    ax_e.set_ylim(bottom=0.0)
+    finite = errors[np.isfinite(errors)]
+    ax_e.set_ylim(0.0, 1.15 * finite.max() if finite.size and finite.max() > 0 else 1.0)
     ax_e.set_ylabel("centre error (px)")
     ax_e.set_title("centre error of the detections against the ground truth", loc="left")
     ax_e.legend(loc="upper left")
