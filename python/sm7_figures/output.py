@@ -6,7 +6,7 @@ import os
 import matplotlib
 
 # Per format, the metadata that would differ between runs, removed. (SVG's element ids are hashes
-# salted with svg.hashsalt, set in draw(); PNG holds no date.)
+# salted with svg.hashsalt, set in save(); PNG holds no date.)
 _METADATA = {
     "png": {},
     "svg": {"Date": None},
