@@ -6,7 +6,8 @@
 #   lib/cmake/sm7sim/                       the CMake package: find_package(sm7sim CONFIG), sm7::<name>
 #   lib/pkgconfig/sm7sim.pc                 the same libraries for pkg-config
 #   lib/python3/dist-packages/sm7*.so       the Python module (python/)
-#   share/sm7sim/models, share/sm7sim/scenes the data the programs find beside themselves
+#   share/sm7sim/models, share/sm7sim/scenes, share/sm7sim/python (the figure scripts): the data
+#                                            the programs find beside themselves
 #                                           (core/data_dir.hpp)
 #   share/doc/sm7sim/                       README.md, LICENSE, NOTICE
 #
@@ -58,6 +59,9 @@ function(sm7_install_package)
 
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/models ${PROJECT_SOURCE_DIR}/scenes
           DESTINATION ${SM7_INSTALL_DATADIR})
+  # The figure scripts, found by the programs in python/ of the data folder.
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/sm7_figures DESTINATION ${SM7_INSTALL_DATADIR}/python
+          PATTERN "__pycache__" EXCLUDE)
   install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/LICENSE
                 ${PROJECT_SOURCE_DIR}/NOTICE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 endfunction()

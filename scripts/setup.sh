@@ -12,6 +12,7 @@ packages=(
   libapriltag-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
+  python3-matplotlib   # the figures (python/sm7_figures)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -5,6 +5,7 @@
 
 #include "app/cli/cli.hpp"
 #include "app/cli/cmd_run.hpp"
+#include "app/report/figures.hpp"
 #include "app/scenario/paper_conditions.hpp"
 #include "app/scenario/scenario.hpp"
 
@@ -12,7 +13,7 @@ namespace sm7::app {
 namespace {
 
 struct RunArgs {
-  std::string scenario, out_dir;
+  std::string scenario, out_dir, figures = kDefaultFigures;
   RunOptions options;
   std::string seed;  // as typed: parsed by parse_seed, the one range of every seed
 };
@@ -29,6 +30,7 @@ CLI::App* add_run_like(CLI::App& cli, const std::string& name, const std::string
       ->default_val(1)
       ->check(CLI::Range(1, 256));
   sub->add_option("--seed", a->seed, "Override the scenario's seed (a whole number in [0, 2^62])");
+  add_figures_option(sub, a->figures);
   sub->preparse_callback([a, default_trials](std::size_t) { a->options.trials = default_trials; });
   return sub;
 }
@@ -44,6 +46,7 @@ void add_run_commands(CLI::App& cli, Action& action) {
     const bool seed = run->count("--seed") > 0;
     action = [r, seed] {
       if (seed) r->options.seed = parse_seed("--seed", r->seed);
+      r->options.figure_formats = parse_figure_formats(r->figures);
       return run_run(r->scenario, r->out_dir, r->options);
     };
   });
@@ -59,6 +62,7 @@ void add_run_commands(CLI::App& cli, Action& action) {
     if (p->scenario.empty()) p->scenario = default_paper_scenario();
     action = [p, seed] {
       if (seed) p->options.seed = parse_seed("--seed", p->seed);
+      p->options.figure_formats = parse_figure_formats(p->figures);
       return run_paper(p->scenario, p->out_dir, p->options);
     };
   });

@@ -20,16 +20,16 @@ namespace fs = std::filesystem;
 TEST(OutputCommitCli, AFullDiskNamesTheUsersFileAndLeavesNoFolder) {
   const ScratchDir dir("commit-full");
   const fs::path out = dir / "out";
-  // Files limited to 16 KiB (tracks.png is larger): its write fails as on a full disk (EFBIG, with
-  // SIGXFSZ ignored so that the write returns the error).
-  const std::string command = "bash -c \"trap '' XFSZ; ulimit -f 16; '" SM7_CLI "' run '" +
+  // Files limited to 4 KiB (result.json and steps.csv are larger): the write fails as on a full
+  // disk (EFBIG, with SIGXFSZ ignored so that the write returns the error).
+  const std::string command = "bash -c \"trap '' XFSZ; ulimit -f 4; '" SM7_CLI "' run '" +
                               kPaperScene + "' --trials 1 -o '" + out.string() + "'\" >'" +
                               (dir / "log").string() + "' 2>&1";
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);
   const std::string log = read_text(dir / "log");
-  EXPECT_NE(log.find((out / "tracks.png").string() + ": cannot be written"), std::string::npos)
+  EXPECT_NE(log.find((out / "result.json").string() + ": cannot be written"), std::string::npos)
       << log;
   EXPECT_EQ(log.find(".sm7-staging"), std::string::npos) << "a staging name leaked: " << log;
   EXPECT_FALSE(fs::exists(out)) << "the run created the folder and wrote nothing into it";

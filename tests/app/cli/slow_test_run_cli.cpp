@@ -56,6 +56,7 @@ TEST(RunCli, WritesResultsStepsAndFigure) {
   int rows = -1;
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, 2 * 21 * 3);
+  EXPECT_TRUE(fs::exists(dir / "out/tracks_data.csv"));
   EXPECT_TRUE(fs::exists(dir / "out/tracks.png"));
 }
 
