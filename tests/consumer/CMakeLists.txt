@@ -1,7 +1,7 @@
 # A user's project built against the installed sm7sim, out of the source tree
 # (tests/package/run_package_test.cmake installs it into a scratch prefix and builds this with
 # CMAKE_PREFIX_PATH set to it): the CMake package and the pkg-config file, each used as documented
-# in README.md, "Install".
+# in docs/install.md.
 cmake_minimum_required(VERSION 3.25)
 project(sm7sim_consumer LANGUAGES CXX)
 
