@@ -158,7 +158,8 @@ std::vector<app::TrialResult> run_trials(const app::Scenario& scenario, int firs
 }
 
 app::Scenario with_seed(app::Scenario s, const std::optional<std::uint64_t>& seed) {
-  if (seed) s.seed = *seed;
+  // The one seed range of files and --seed (app/scenario/scenario.hpp).
+  if (seed) s.seed = app::parse_seed("seed", std::to_string(*seed));
   return s;
 }
 

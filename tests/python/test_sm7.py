@@ -254,3 +254,9 @@ def test_a_trial_from_python_is_the_clis(tmp_path):
     cli("run", PAPER, "--seed", 7, "-o", tmp_path / "seeded")
     seeded = json.loads((tmp_path / "seeded" / "result.json").read_text())
     assert sm7.run_trial(sm7.load_scenario(PAPER), trial=0, seed=7) == seeded["trials"][0]
+
+
+def test_a_seed_outside_the_one_range_is_refused(paper):
+    # [0, 2^62], as for a scenario's seed and --seed; the CLI's message.
+    with pytest.raises(ValueError, match=r"seed: expected a whole number in \[0, 4611686018427387904\]"):
+        sm7.run_trial(paper, seed=2**62 + 1)
