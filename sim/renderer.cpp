@@ -1,5 +1,7 @@
 #include "sim/renderer.hpp"
 
+#include "sim/units.hpp"
+
 #include <stdexcept>
 #include <string>
 
@@ -103,6 +105,29 @@ std::vector<int> Renderer::render_geom_ids(int camera) {
     }
   }
   return ids;
+}
+
+std::vector<double> Renderer::render_depth_mm(int camera) {
+  const int width = camera_width(world_, camera);
+  const int height = camera_height(world_, camera);
+  draw(camera, width, height, false);
+  std::vector<float> buffer(static_cast<std::size_t>(width) * height);
+  mjr_readPixels(nullptr, buffer.data(), mjrRect{0, 0, width, height}, &context_);
+  // MuJoCo 2.2.2 draws with OpenGL's standard perspective projection (no reversed Z) between the
+  // clipping planes znear and zfar, given as fractions of the model's extent (mjmodel.h), and
+  // mjr_readPixels returns the window depth d in [0, 1]. Inverting d = (1/n - 1/z) / (1/n - 1/f)
+  // gives the eye-space depth z = n f / (f - d (f - n)).
+  const mjModel* m = world_.model();
+  const double n = m->vis.map.znear * m->stat.extent, f = m->vis.map.zfar * m->stat.extent;
+  std::vector<double> depth(buffer.size(), 0.0);
+  for (int y = 0; y < height; ++y) {
+    const float* row = buffer.data() + static_cast<std::size_t>(height - 1 - y) * width;  // GL: bottom first
+    for (int x = 0; x < width; ++x) {
+      const double d = row[x];
+      if (d < 1.0) depth[static_cast<std::size_t>(y) * width + x] = m_to_mm(n * f / (f - d * (f - n)));
+    }
+  }
+  return depth;
 }
 
 }  // namespace sm7::sim

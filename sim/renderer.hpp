@@ -32,6 +32,11 @@ class Renderer {
   // Segmentation: per pixel the geom id drawn there (−1 for background), row 0 at the top.
   std::vector<int> render_geom_ids(int camera);
 
+  // Depth: per pixel the Z coordinate in the camera frame (OpenCV's, z forward) of the surface drawn
+  // there, in mm, from MuJoCo's depth buffer; 0 where nothing is drawn (the far plane). Row 0 at the
+  // top. Not the ray's length.
+  std::vector<double> render_depth_mm(int camera);
+
  private:
   void update_scene(int camera);
   void draw(int camera, int width, int height, bool offscreen);
