@@ -1,4 +1,5 @@
 # app/dataset/: labelled occlusion datasets: draws, one sample's render and labels, the folder on
-# disk, the dataset-level files (COCO, CSV, summaries) and the dataset commands.
+# disk, the dataset-level files (COCO, BOP, CSV, summaries) and the dataset commands.
 sm7_add_library(sm7_dataset FOLDER app/dataset
-                DEPENDS sm7_report sm7_rig sm7_scenario sm7_infra sm7_sim sm7_controller sm7_vision)
+                DEPENDS sm7_report sm7_rig sm7_scenario sm7_infra sm7_sim sm7_controller sm7_vision
+                LIBS opencv_imgproc)

@@ -5,6 +5,8 @@
 
 #include "app/dataset/draws.hpp"
 #include "app/dataset/labels.hpp"
+#include "app/dataset/masks.hpp"
+#include "app/dataset/tag_model.hpp"
 #include "app/infra/json_util.hpp"
 #include "app/infra/png.hpp"
 #include "app/report/ground_truth_json.hpp"
@@ -90,16 +92,23 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
   L["occluded_by_design"] =
       std::any_of(obstacles.begin(), obstacles.end(), [](const auto& o) { return o.occluder; });
   L["pixel_convention"] = kPixelConvention;
+  L["tag_model"] = tag_model_json(world, sim::kToolTagGeom);
   L["cameras"] = Json::array();
 
   for (int c = 0; c < world.camera_count(); ++c) {
     const sim::CameraGeometry& g = cams[c];
     GrayImage image = renderer.render(c);
     sensor.apply_in_place(image, image_noise_seed(spec, index, c));
-    const TagPixels pixels = count_tag_pixels(unoccluded[c], renderer.render_geom_ids(c), tag_geom,
-                                              g.width_px, obstacle_of_geom);
+    const std::vector<int> occluded = renderer.render_geom_ids(c);
+    const TagPixels pixels =
+        count_tag_pixels(unoccluded[c], occluded, tag_geom, g.width_px, obstacle_of_geom);
+    const TagMasks masks = tag_masks(unoccluded[c], occluded, renderer.render_depth_mm(c), tag_geom,
+                                     g.width_px, g.height_px);
     const std::string image_name = g.name + ".png";
     out.images.emplace_back(image_name, encode_png(image));
+    out.images.emplace_back(g.name + kDepthSuffix, encode_png(masks.depth));
+    out.images.emplace_back(g.name + kMaskSuffix, encode_png(masks.mask));
+    out.images.emplace_back(g.name + kMaskVisibSuffix, encode_png(masks.mask_visib));
 
     Json cam = camera_json(world, g, c, image_name);
     cam["P"] = point_json(world, g, c, tag.centre_mm, tag.body);
@@ -107,6 +116,7 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
     for (const auto& corner : tag.corners_mm)
       cam["tag_corners"].push_back(point_json(world, g, c, corner, tag.body));
     add_visibility_labels(cam, pixels, obstacles);
+    add_mask_labels(cam, g.name, masks);
     cam["detection"] =
         detection_label(vision::unique_detection(detector.detect(image), tool_tag_id), g, tag);
     L["cameras"].push_back(cam);
