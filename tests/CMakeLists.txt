@@ -99,3 +99,11 @@ set(SM7_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "The Python that runs tests/
 add_test(NAME python.figures
          COMMAND ${SM7_TEST_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/figures)
 set_tests_properties(python.figures PROPERTIES LABELS unit ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+
+# A dataset's BOP and COCO files read back as a user's tool reads them (tests/dataset_formats/,
+# pytest with Debian's interpreter, NumPy and PIL): made by the real sm7sim, so labelled render.
+add_test(NAME python.dataset_formats
+         COMMAND ${SM7_TEST_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/dataset_formats)
+set_tests_properties(python.dataset_formats PROPERTIES LABELS render
+  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;SM7_CLI=${PROJECT_BINARY_DIR}/sm7sim")

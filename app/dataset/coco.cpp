@@ -1,8 +1,5 @@
 #include "app/dataset/coco.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include "app/dataset/files.hpp"
 #include "app/infra/json_util.hpp"
 #include "core/gray_image.hpp"
@@ -26,17 +23,41 @@ void add_keypoint(const Json& point, Json& keypoints, int& labelled) {
   ++labelled;
 }
 
+// The project's pixel convention (pixel centres at integers) to COCO's pixel edges: + 0.5.
+Json coco_polygons(const Json& outline) {
+  Json polygons = Json::array();
+  for (const Json& polygon : outline) {
+    Json p = Json::array();
+    for (const Json& v : polygon) p.push_back(v.get<double>() + 0.5);
+    polygons.push_back(p);
+  }
+  return polygons;
+}
+
 }  // namespace
 
 Json coco_annotations(const std::vector<Json>& labels, const Json& dataset) {
+  Json sigmas = Json::array();
+  for (double s : kTagKeypointSigmas) sigmas.push_back(s);
   Json coco;
-  coco["info"] = {{"description", "sm7sim occlusion dataset " + dataset.value("name", "")},
-                  {"spec_identity", dataset.value("spec_identity", "")},
-                  {"pixel_convention", kPixelConvention}};
+  coco["info"] = {
+      {"description", "sm7sim occlusion dataset " + dataset.value("name", "")},
+      {"spec_identity", dataset.value("spec_identity", "")},
+      {"kpt_oks_sigmas", sigmas},
+      {"keypoint_convention",
+       "pixel indices: the centre of pixel (0, 0) is (0, 0) (" + std::string(kPixelConvention) +
+           ")"},
+      {"bbox_and_segmentation_convention",
+       "pixel edges: the image's top-left corner is (0, 0), pixel (i, j) spans [i, i + 1] x [j, "
+       "j + 1]"},
+      {"region",
+       "the tool tag's visible face (black square and white border): segmentation, area and "
+       "bbox; keypoints P and the black square's corners lie on it"}};
+  coco["licenses"] = Json::array();
   coco["images"] = Json::array();
   coco["annotations"] = Json::array();
   coco["categories"] = Json::array(
-      {{{"id", 1},
+      {{{"id", kTagCategoryId},
         {"name", "tag"},
         {"supercategory", "marker"},
         {"keypoints",
@@ -56,40 +77,30 @@ Json coco_annotations(const std::vector<Json>& labels, const Json& dataset) {
            {"height", cam.at("height_px")},
            {"sample", index},
            {"camera", cam.at("name")}});
-      if (cam.at("tag_pixels_unoccluded").get<long>() == 0) continue;  // the tag is not rendered
+      if (cam.at("tag_pixels_visible").get<long>() == 0) continue;  // nothing of the tag to see
       Json keypoints = Json::array();
       int labelled = 0;
       add_keypoint(cam.at("P"), keypoints, labelled);
       for (const Json& corner : cam.at("tag_corners")) add_keypoint(corner, keypoints, labelled);
-      // The amodal box: the projected corners, clipped to the image (pixel edges).
-      double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-      for (const Json& corner : cam.at("tag_corners")) {
-        if (corner.at("pixel_px").is_null()) continue;
-        x0 = std::min(x0, corner["pixel_px"][0].get<double>()),
-        x1 = std::max(x1, corner["pixel_px"][0].get<double>());
-        y0 = std::min(y0, corner["pixel_px"][1].get<double>()),
-        y1 = std::max(y1, corner["pixel_px"][1].get<double>());
-      }
-      const double w = cam.at("width_px").get<double>(), h = cam.at("height_px").get<double>();
-      x0 = std::clamp(x0, -0.5, w - 0.5), x1 = std::clamp(x1, -0.5, w - 0.5);
-      y0 = std::clamp(y0, -0.5, h - 0.5), y1 = std::clamp(y1, -0.5, h - 0.5);
+      const Json& e = cam.at("tag_extent_px").at("mask_visib");  // first and last pixel, inclusive
+      const int x0 = e[0], y0 = e[1], x1 = e[2], y1 = e[3];
       Json occluders = Json::array();
       for (const Json& o : cam.at("occluders")) occluders.push_back(o.at("name"));
-      coco["annotations"].push_back({{"id", id},
-                                     {"image_id", id},
-                                     {"category_id", 1},
-                                     {"tag_id", 0},
-                                     {"keypoints", keypoints},
-                                     {"num_keypoints", labelled},
-                                     {"bbox", {x0, y0, x1 - x0, y1 - y0}},
-                                     {"bbox_visib", cam.at("tag_bbox_visible_px")},
-                                     {"area", cam.at("tag_pixels_visible")},
-                                     {"iscrowd", 0},
-                                     {"visib_fract", cam.at("visib_fract")},
-                                     {"px_count_all", cam.at("tag_pixels_unoccluded")},
-                                     {"px_count_visib", cam.at("tag_pixels_visible")},
-                                     {"occluders", occluders},
-                                     {"detected", !cam.at("detection").is_null()}});
+      coco["annotations"].push_back(
+          {{"id", id},
+           {"image_id", id},
+           {"category_id", kTagCategoryId},
+           {"segmentation", coco_polygons(cam.at("tag_outline_visible_px"))},
+           {"area", cam.at("tag_pixels_visible")},
+           {"bbox", {x0, y0, x1 - x0 + 1, y1 - y0 + 1}},
+           {"iscrowd", 0},
+           {"keypoints", keypoints},
+           {"num_keypoints", labelled},
+           {"tag_id", 0},
+           {"visib_fract", cam.at("visib_fract")},
+           {"px_count_all", cam.at("tag_pixels_unoccluded")},
+           {"occluders", occluders},
+           {"detected", !cam.at("detection").is_null()}});
     }
   }
   return coco;

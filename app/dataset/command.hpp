@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/dataset/formats.hpp"
 #include "app/report/figures.hpp"
 
 namespace sm7::app {
@@ -17,6 +18,7 @@ struct DatasetOptions {
   bool force = false;
   std::vector<std::string> figure_formats{
       "png"};  // --figures (app/report/figures.hpp); empty: none
+  DatasetFormats formats;  // --format
 };
 
 // "K/N" with 0 <= K < N; UserError otherwise.

@@ -255,7 +255,7 @@ void prepare_dataset_dir(const fs::path& dir, const Json& dataset, bool force,
     }
     fs::remove_all(dir / kSamplesDir, ec);
     fs::remove(dir / kDatasetFile, ec);
-    for (const auto& f : report_files) fs::remove(dir / f, ec);
+    for (const auto& f : report_files) fs::remove_all(dir / f, ec);  // files and folders (bop/)
   }
   make_dirs(dir);
   write_bytes_atomically(dir / kDatasetFile, dataset.dump(2) + "\n");

@@ -6,8 +6,10 @@
 #include <limits>
 #include <sstream>
 
+#include "app/dataset/bop.hpp"
 #include "app/dataset/coco.hpp"
 #include "app/dataset/files.hpp"
+#include "app/dataset/visib_bins.hpp"
 #include "app/infra/format.hpp"
 #include "app/report/figures.hpp"
 
@@ -16,7 +18,6 @@ using Json = nlohmann::ordered_json;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr int kBins = 10;  // [0, 0.1), ..., [0.9, 1), and 1 exactly in its own bin
 
 std::string num(double v, int decimals = 6) {
   if (!std::isfinite(v)) return "";
@@ -26,16 +27,6 @@ std::string num(double v, int decimals = 6) {
 }
 std::string num(const Json& v, int decimals = 6) {
   return v.is_null() ? "" : num(v.get<double>(), decimals);
-}
-
-struct Bin {
-  double lo = 0, hi = 0;
-  int images = 0, detected = 0;
-  std::vector<double> errors;
-};
-
-int bin_of(double visib) {
-  return visib >= 1.0 ? kBins : std::clamp(static_cast<int>(visib * kBins), 0, kBins - 1);
 }
 
 std::string labels_csv(const std::vector<Json>& labels) {
@@ -95,30 +86,11 @@ std::string labels_csv(const std::vector<Json>& labels) {
   return s.str();
 }
 
-double mean(const std::vector<double>& v) {
-  if (v.empty()) return kNaN;
-  double sum = 0;
-  for (double x : v) sum += x;
-  return sum / static_cast<double>(v.size());
-}
-double median(std::vector<double> v) {
-  if (v.empty()) return kNaN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-double max_of(const std::vector<double>& v) {
-  return v.empty() ? kNaN : *std::max_element(v.begin(), v.end());
-}
-Json json_or_null(double v) {
-  return std::isfinite(v) ? Json(v) : Json(nullptr);
-}
-
 }  // namespace
 
 const std::vector<std::string>& dataset_report_files() {
   static const std::vector<std::string> files = [] {
-    std::vector<std::string> f{"annotations.json", "labels.csv", "summary.csv", "summary.json",
+    std::vector<std::string> f{kCocoFile, kBopDir, "labels.csv", "summary.csv", "summary.json",
                                figure_data_file(kDatasetFigure)};
     for (const std::string& format : figure_formats())
       f.push_back(std::string(kDatasetFigure) + "." + format);
@@ -128,16 +100,12 @@ const std::vector<std::string>& dataset_report_files() {
 }
 
 DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
-                                     const std::vector<Json>& labels, const Json& dataset) {
-  std::vector<Bin> bins;
-  for (int b = 0; b <= kBins; ++b) {
-    bins.emplace_back();
-    bins.back().lo = b / double(kBins);
-    bins.back().hi = b < kBins ? (b + 1) / double(kBins) : 1.0;
-  }
+                                     const std::vector<Json>& labels, const Json& dataset,
+                                     const DatasetFormats& formats) {
   DatasetSummary sum;
   sum.samples = static_cast<int>(labels.size());
   int designed = 0, partly = 0, fully = 0, detected = 0;
+  std::vector<ImageOutcome> outcomes;
   for (const Json& L : labels) {
     bool hidden = false;
     designed += L.at("occluded_by_design").get<bool>() ? 1 : 0;
@@ -149,55 +117,31 @@ DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
       hidden = hidden || v < 1.0;
       partly += v > 0.0 && v < 1.0 ? 1 : 0;
       fully += v == 0.0 ? 1 : 0;
-      Bin& bin = bins[bin_of(v)];
-      ++bin.images;
+      ImageOutcome o;
+      o.visib_fract = v;
       if (!cam.at("detection").is_null()) {
-        ++bin.detected, ++detected;
+        o.detected = true, ++detected;
         if (!cam["detection"]["centre_error_px"].is_null())
-          bin.errors.push_back(cam["detection"]["centre_error_px"].get<double>());
+          o.centre_error_px = cam["detection"]["centre_error_px"].get<double>();
       }
+      outcomes.push_back(o);
     }
     sum.occluded_samples += hidden ? 1 : 0;
   }
   sum.detection_rate = sum.images_with_tag ? double(detected) / sum.images_with_tag : 0.0;
-
-  std::ostringstream csv, table;
-  csv << "visib_fract_lo,visib_fract_hi,images,detected,detection_rate,centre_error_mean_px,centre_"
-         "error_median_px,"
-         "centre_error_max_px\n";
-  table << "  visib_fract   images  detected  rate    centre error mean / median / max (px)\n";
-  Json bins_json = Json::array();
+  const std::vector<VisibBin> bins = visib_bins(outcomes);
+  sum.table = visib_bins_table(bins, false);
   // The summary figure's data: one row per bin (a bar of images, a point of each curve).
   std::ostringstream figure;
   figure << "dataset,visib_fract_lo,visib_fract_hi,images,detected,detection_rate,"
             "centre_error_mean_px,centre_error_median_px,centre_error_max_px\n";
-  for (const Bin& b : bins) {
+  for (const VisibBin& b : bins) {
     const double r = b.images ? double(b.detected) / b.images : kNaN;
-    csv << num(b.lo, 1) << ',' << num(b.hi, 1) << ',' << b.images << ',' << b.detected << ','
-        << num(r) << ',' << num(mean(b.errors)) << ',' << num(median(b.errors)) << ','
-        << num(max_of(b.errors)) << '\n';
-    char line[200];
-    std::snprintf(line, sizeof(line), "  %-11s %6d %9d  %-6s  %s / %s / %s\n",
-                  b.lo == b.hi ? "1 (whole)  " : (num(b.lo, 1) + " - <" + num(b.hi, 1)).c_str(),
-                  b.images, b.detected, b.images ? num(r, 3).c_str() : "-",
-                  b.errors.empty() ? "-" : num(mean(b.errors), 3).c_str(),
-                  b.errors.empty() ? "-" : num(median(b.errors), 3).c_str(),
-                  b.errors.empty() ? "-" : num(max_of(b.errors), 3).c_str());
-    table << line;
-    bins_json.push_back({{"visib_fract_lo", b.lo},
-                         {"visib_fract_hi", b.hi},
-                         {"images", b.images},
-                         {"detected", b.detected},
-                         {"detection_rate", json_or_null(r)},
-                         {"centre_error_mean_px", json_or_null(mean(b.errors))},
-                         {"centre_error_median_px", json_or_null(median(b.errors))},
-                         {"centre_error_max_px", json_or_null(max_of(b.errors))}});
+    const std::vector<double>& e = b.centre_errors;
     figure << csv_field(dataset.value("name", "")) << ',' << exact(b.lo) << ',' << exact(b.hi)
-           << ',' << b.images << ',' << b.detected << ',' << exact(r) << ','
-           << exact(mean(b.errors)) << ',' << exact(median(b.errors)) << ','
-           << exact(max_of(b.errors)) << '\n';
+           << ',' << b.images << ',' << b.detected << ',' << exact(r) << ',' << exact(mean_of(e))
+           << ',' << exact(median_of(e)) << ',' << exact(max_of(e)) << '\n';
   }
-  sum.table = table.str();
 
   Json summary;
   summary["name"] = dataset.value("name", "");
@@ -212,11 +156,25 @@ DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
   summary["images_partly_hidden"] = partly;
   summary["images_fully_hidden"] = fully;
   summary["detection_rate"] = sum.detection_rate;
-  summary["by_visib_fract"] = bins_json;
+  summary["by_visib_fract"] = visib_bins_json(bins, false);
 
-  write_bytes_atomically(dir / "annotations.json", coco_annotations(labels, dataset).dump() + "\n");
-  write_bytes_atomically(dir / "labels.csv", labels_csv(labels));
-  write_bytes_atomically(dir / "summary.csv", csv.str());
+  std::error_code ec;
+  if (formats.coco) {
+    write_bytes_atomically(dir / kCocoFile, coco_annotations(labels, dataset).dump() + "\n");
+  } else {
+    std::filesystem::remove(dir / kCocoFile, ec);
+  }
+  if (formats.bop) {
+    write_bop(dir, labels);
+  } else {
+    std::filesystem::remove_all(dir / kBopDir, ec);
+  }
+  if (formats.native) {
+    write_bytes_atomically(dir / "labels.csv", labels_csv(labels));
+  } else {
+    std::filesystem::remove(dir / "labels.csv", ec);
+  }
+  write_bytes_atomically(dir / "summary.csv", visib_bins_csv(bins, false));
   write_bytes_atomically(dir / "summary.json", summary.dump(2) + "\n");
   write_bytes_atomically(dir / figure_data_file(kDatasetFigure), figure.str());
   return sum;

@@ -1,8 +1,9 @@
 #pragma once
 // The dataset-level files, made from every complete sample's labels (ascending index), so that they
 // depend only on the set of samples, not on the shard or the worker that made each:
-//   annotations.json  COCO keypoints (app/dataset/coco.hpp)
-//   labels.csv        one row per image
+//   annotations.json  COCO keypoints (app/dataset/coco.hpp), format coco
+//   bop/              the BOP scene-wise folder (app/dataset/bop.hpp), format bop
+//   labels.csv        one row per image, format native
 //   summary.csv       detection rate and centre error per visible-fraction bin
 //   summary.json      the same, plus the achieved share of occluded samples
 //   summary_data.csv  the summary figure's data: per bin images, detections, centre errors
@@ -13,9 +14,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/dataset/formats.hpp"
+
 namespace sm7::app {
 
 // The files above and the summary figure's drawings, by name (for --force, which removes them).
+// The files of a format not asked for are removed, so a folder holds only what its last run wrote.
 const std::vector<std::string>& dataset_report_files();
 
 struct DatasetSummary {
@@ -27,6 +31,7 @@ struct DatasetSummary {
 
 DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
                                      const std::vector<nlohmann::ordered_json>& labels,
-                                     const nlohmann::ordered_json& dataset);
+                                     const nlohmann::ordered_json& dataset,
+                                     const DatasetFormats& formats);
 
 }  // namespace sm7::app

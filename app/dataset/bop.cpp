@@ -1,0 +1,200 @@
+#include "app/dataset/bop.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+#include <Eigen/Core>
+
+#include "app/dataset/files.hpp"
+#include "app/infra/errors.hpp"
+#include "app/infra/staged_output.hpp"
+#include "sim/scene_builder.hpp"
+#include "sim/scene_spec.hpp"
+#include "sim/tag_texture.hpp"
+
+namespace sm7::app {
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+namespace {
+
+std::string id6(long id) {
+  char buf[16];
+  std::snprintf(buf, sizeof(buf), "%06ld", id);
+  return buf;
+}
+
+Eigen::Matrix3d matrix_of(const Json& rows) {
+  Eigen::Matrix3d M;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) M(r, c) = rows.at(r).at(c).get<double>();
+  return M;
+}
+Eigen::Vector3d vector_of(const Json& v) {
+  return {v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()};
+}
+Json row_major(const Eigen::Matrix3d& M) {
+  Json j = Json::array();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) j.push_back(M(r, c));
+  return j;
+}
+Json list3(const Eigen::Vector3d& v) {
+  return Json::array({v.x(), v.y(), v.z()});
+}
+
+// BOP toolkit's misc.calc_2d_bbox of a mask's pixels: [x_min, y_min, x_max - x_min, y_max - y_min].
+Json bop_box(const Json& extent, bool visible) {
+  if (!visible || extent.is_null()) return Json::array({-1, -1, -1, -1});
+  const int x0 = extent[0], y0 = extent[1], x1 = extent[2], y1 = extent[3];
+  return Json::array({x0, y0, x1 - x0, y1 - y0});
+}
+
+// The plate as a box of 24 vertices (4 per face, each face its own normal and texture
+// coordinates) and 12 triangles. The +z face carries the whole texture (u right, v up, as PLY's
+// texture_v counts from the image's bottom row); the other faces a texel of the white border.
+std::string plate_ply(const Eigen::Vector3d& size_mm, const std::string& texture_file) {
+  const Eigen::Vector3d h = size_mm / 2.0;
+  struct Face {
+    Eigen::Vector3d n, u, v;  // normal, and the face's in-plane axes (u x v = n)
+  };
+  const Face faces[6] = {{{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},
+                         {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},  {{-1, 0, 0}, {0, -1, 0}, {0, 0, 1}},
+                         {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}},  {{0, -1, 0}, {0, 0, -1}, {1, 0, 0}}};
+  const double corner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  const double border = 0.5 / sim::kTagCells;  // the centre of the bottom-left (white) cell
+  std::ostringstream s;
+  s << "ply\nformat ascii 1.0\ncomment TextureFile " << texture_file
+    << "\nelement vertex 24\nproperty float x\nproperty float y\nproperty float z\n"
+       "property float nx\nproperty float ny\nproperty float nz\nproperty float texture_u\n"
+       "property float texture_v\nelement face 12\nproperty list uchar int vertex_indices\n"
+       "end_header\n";
+  char line[256];
+  for (int f = 0; f < 6; ++f) {
+    for (const auto& c : corner) {
+      const Eigen::Vector3d p = (faces[f].n + c[0] * faces[f].u + c[1] * faces[f].v).cwiseProduct(h);
+      const double tu = f == 0 ? (c[0] + 1) / 2 : border, tv = f == 0 ? (c[1] + 1) / 2 : border;
+      std::snprintf(line, sizeof(line), "%.9g %.9g %.9g %g %g %g %.9g %.9g\n", p.x(), p.y(), p.z(),
+                    faces[f].n.x(), faces[f].n.y(), faces[f].n.z(), tu, tv);
+      s << line;
+    }
+  }
+  for (int f = 0; f < 6; ++f)
+    s << "3 " << 4 * f << ' ' << 4 * f + 1 << ' ' << 4 * f + 2 << "\n3 " << 4 * f << ' '
+      << 4 * f + 2 << ' ' << 4 * f + 3 << '\n';
+  return s.str();
+}
+
+std::string size_key(const Json& size) {
+  return size.dump();
+}
+
+}  // namespace
+
+std::string bop_image_folder(const std::string& png, const std::string& what) {
+  // PNG: 8-byte signature, then the IHDR chunk (length, "IHDR", width, height, bit depth, colour
+  // type at byte 25).
+  static const std::string kSignature("\x89PNG\r\n\x1a\n", 8);
+  if (png.size() > 25 && png.compare(0, 8, kSignature) == 0 && png.compare(12, 4, "IHDR") == 0) {
+    if (png[25] == 0) return "gray";
+    if (png[25] == 2) return "rgb";
+  }
+  throw UserError(what + ": expected a grey or RGB PNG image");
+}
+
+void write_bop(const fs::path& dir, const std::vector<Json>& labels) {
+  StagedOutput out(dir / kBopDir);
+  // Objects: one per distinct tag size, ids by ascending size.
+  std::map<std::vector<double>, std::string> sizes;  // size -> its JSON
+  for (const Json& L : labels) {
+    const Json& size = L.at("tag_model").at("size_mm");
+    sizes.emplace(size.get<std::vector<double>>(), size_key(size));
+  }
+  std::map<std::string, int> obj_of_size;
+  Json models_info = Json::object();
+  for (const auto& [size, key] : sizes) {
+    const int obj_id = static_cast<int>(obj_of_size.size()) + 1;
+    obj_of_size[key] = obj_id;
+    const Eigen::Vector3d s(size[0], size[1], size[2]);
+    const std::string stem = "obj_" + id6(obj_id);
+    // The largest distance between two vertices of a box: its space diagonal.
+    models_info[std::to_string(obj_id)] = {{"diameter", s.norm()},  {"min_x", -s.x() / 2},
+                                           {"min_y", -s.y() / 2},   {"min_z", -s.z() / 2},
+                                           {"size_x", s.x()},       {"size_y", s.y()},
+                                           {"size_z", s.z()}};
+    out.write_text("models/" + stem + ".ply", plate_ply(s, stem + ".png"));
+    out.write_bytes("models/" + stem + ".png",
+                    sim::tag36h11_png(sim::kToolTagId, sim::kTagPixelsPerCell));
+  }
+  out.write_text("models/models_info.json", models_info.dump(2) + "\n");
+
+  if (!labels.empty()) {
+    const Json& cam0 = labels.front().at("cameras").at(0);
+    const Json& K = cam0.at("K");
+    const Json camera = {{"cx", K[0][2]},
+                         {"cy", K[1][2]},
+                         {"depth_scale", cam0.at("depth_scale_mm")},
+                         {"fx", K[0][0]},
+                         {"fy", K[1][1]},
+                         {"height", cam0.at("height_px")},
+                         {"width", cam0.at("width_px")}};
+    out.write_text("camera.json", camera.dump(2) + "\n");
+  }
+
+  const std::size_t cameras = labels.empty() ? 0 : labels.front().at("cameras").size();
+  for (std::size_t c = 0; c < cameras; ++c) {
+    const std::string scene = std::string(kBopSplit) + "/" + id6(static_cast<long>(c)) + "/";
+    Json scene_camera = Json::object(), scene_gt = Json::object(), scene_gt_info = Json::object();
+    for (const Json& L : labels) {
+      const int index = L.at("index").get<int>();
+      const std::string im = std::to_string(index);
+      const Json& cam = L.at("cameras").at(c);
+      const Eigen::Matrix3d R_CW = matrix_of(cam.at("R_CW"));
+      const Eigen::Vector3d p_WC = vector_of(cam.at("position_mm"));
+      const Json& model = L.at("tag_model");
+      const Eigen::Matrix3d R_WM = matrix_of(model.at("R_WM"));
+      const Eigen::Vector3d p_WM = vector_of(model.at("position_mm"));
+      Json K = Json::array();
+      for (int r = 0; r < 3; ++r)
+        for (int k = 0; k < 3; ++k) K.push_back(cam.at("K")[r][k]);
+      scene_camera[im] = {{"cam_K", K},
+                          {"cam_R_w2c", row_major(R_CW)},
+                          {"cam_t_w2c", list3(-(R_CW * p_WC))},
+                          {"depth_scale", cam.at("depth_scale_mm")}};
+      scene_gt[im] = Json::array({{{"cam_R_m2c", row_major(R_CW * R_WM)},
+                                   {"cam_t_m2c", list3(R_CW * (p_WM - p_WC))},
+                                   {"obj_id", obj_of_size.at(size_key(model.at("size_mm")))}}});
+      const long all = cam.at("tag_pixels_unoccluded").get<long>();
+      const long visib = cam.at("tag_pixels_visible").get<long>();
+      const Json& extent = cam.at("tag_extent_px");
+      scene_gt_info[im] = Json::array(
+          {{{"bbox_obj", bop_box(extent.at("mask"), visib > 0)},
+            {"bbox_visib", bop_box(extent.at("mask_visib"), visib > 0)},
+            {"px_count_all", all},
+            {"px_count_valid", cam.at("tag_pixels_valid_depth")},
+            {"px_count_visib", visib},
+            {"visib_fract", all > 0 ? static_cast<double>(visib) / static_cast<double>(all) : 0.0}}});
+
+      const fs::path sample = dir / sample_dir_name(index);
+      const std::string image = read_bytes(sample / cam.at("image").get<std::string>());
+      const std::string folder =
+          bop_image_folder(image, (sample / cam.at("image").get<std::string>()).string());
+      const std::string name = id6(index) + ".png", mask_name = id6(index) + "_000000.png";
+      out.write_text(scene + folder + "/" + name, image);
+      out.write_text(scene + "depth/" + name,
+                     read_bytes(sample / cam.at("depth_image").get<std::string>()));
+      out.write_text(scene + "mask/" + mask_name,
+                     read_bytes(sample / cam.at("mask_image").get<std::string>()));
+      out.write_text(scene + "mask_visib/" + mask_name,
+                     read_bytes(sample / cam.at("mask_visib_image").get<std::string>()));
+    }
+    out.write_text(scene + "scene_camera.json", scene_camera.dump(2) + "\n");
+    out.write_text(scene + "scene_gt.json", scene_gt.dump(2) + "\n");
+    out.write_text(scene + "scene_gt_info.json", scene_gt_info.dump(2) + "\n");
+  }
+  out.commit();
+}
+
+}  // namespace sm7::app

@@ -1,0 +1,39 @@
+#pragma once
+// The dataset in BOP's scene-wise format (docs/bop_datasets_format.md of the BOP toolkit), written
+// under DIR/bop/ from every complete sample's labels and files (ascending index), so that it depends
+// only on the set of samples, not on the shard or the worker that made each:
+//
+//   bop/camera.json                 the intrinsics of the first sample's first camera, depth_scale
+//   bop/models/models_info.json     per object: diameter, min_x/y/z, size_x/y/z (mm)
+//   bop/models/obj_000001.ply       the tag plate (ASCII PLY, normals, texture_u/v), and its texture
+//   bop/train/<scene_id>/           one BOP scene per camera: scene_id = the camera's index
+//     scene_camera.json             per im_id (= the sample's index): cam_K, cam_R_w2c, cam_t_w2c, depth_scale
+//     scene_gt.json                 per im_id: [{obj_id, cam_R_m2c, cam_t_m2c}], the tag as object 1
+//     scene_gt_info.json            per im_id: [{bbox_obj, bbox_visib, px_count_all, px_count_valid,
+//                                   px_count_visib, visib_fract}]
+//     gray/ (or rgb/)  <im_id>.png  the image (the folder follows the PNG's channels)
+//     depth/<im_id>.png             16-bit depth, depth_scale mm per unit, 0 = no depth
+//     mask/ and mask_visib/ <im_id>_000000.png   the tag's full and visible masks
+//
+// Rotations are row-major lists of 9, translations in mm, the camera frame OpenCV's, pixels with
+// the centre of pixel (0, 0) at (0, 0) (as cam_K), boxes [x, y, w, h] as the BOP toolkit computes
+// them (x, y the first pixel's index, w = last - first; [-1, -1, -1, -1] when nothing is visible).
+// Tags of one size share one object; each distinct size is its own object (ids by ascending size).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace sm7::app {
+
+inline constexpr const char* kBopDir = "bop";
+inline constexpr const char* kBopSplit = "train";
+
+// "gray" for a one-channel PNG, "rgb" for a three-channel one; UserError naming `what` otherwise.
+std::string bop_image_folder(const std::string& png_bytes, const std::string& what);
+
+// Writes DIR/bop/ (through a staging folder: whole or not at all).
+void write_bop(const std::filesystem::path& dir, const std::vector<nlohmann::ordered_json>& labels);
+
+}  // namespace sm7::app
