@@ -5,16 +5,25 @@
 
 #include "app/cli/cli.hpp"
 #include "app/dataset/command.hpp"
+#include "app/dataset/evaluate.hpp"
+#include "app/dataset/formats.hpp"
 #include "app/report/figures.hpp"
 
 namespace sm7::app {
 namespace {
 
 struct DatasetArgs {
-  std::string spec, out_dir, shard, figures = kDefaultFigures;
+  std::string spec, out_dir, shard, figures = kDefaultFigures, formats = kDefaultDatasetFormats;
   DatasetOptions options;
   std::vector<std::string> inputs;
 };
+
+void add_format_option(CLI::App* command, std::string& formats) {
+  command->add_option("--format", formats,
+                      "Dataset files to write: a comma-separated list of native (labels.csv), bop "
+                      "(bop/) and coco (annotations.json); samples/ and the summary always")
+      ->default_val(kDefaultDatasetFormats);
+}
 
 }  // namespace
 
@@ -34,10 +43,12 @@ void add_dataset_commands(CLI::App& cli, Action& action) {
   ds->add_flag("--force", a->options.force,
                "Write into a folder that holds something else (its dataset files are replaced)");
   add_figures_option(ds, a->figures);
+  add_format_option(ds, a->formats);
   ds->callback([a, &action] {
     action = [a] {
       if (!a->shard.empty()) parse_shard(a->shard, a->options);
       a->options.figure_formats = parse_figure_formats(a->figures);
+      a->options.formats = parse_dataset_formats(a->formats);
       return run_dataset(a->spec, a->out_dir, a->options);
     };
   });
@@ -49,11 +60,27 @@ void add_dataset_commands(CLI::App& cli, Action& action) {
   merge->add_option("-o,--out", m->out_dir, "Output folder")->required();
   merge->add_flag("--force", m->options.force, "Write into a folder that holds something else");
   add_figures_option(merge, m->figures);
+  add_format_option(merge, m->formats);
   merge->callback([m, &action] {
     action = [m] {
       m->options.figure_formats = parse_figure_formats(m->figures);
+      m->options.formats = parse_dataset_formats(m->formats);
       return run_dataset_merge(m->inputs, m->out_dir, m->options);
     };
+  });
+
+  auto e = std::make_shared<EvalOptions>();
+  auto dir = std::make_shared<std::string>();
+  auto* eval = cli.add_subcommand(
+      "dataset-eval",
+      "Score detections against a dataset's labels: detection rate, centre and corner error by "
+      "visible fraction, COCO keypoint AP (docs/datasets.md)");
+  eval->add_option("dir", *dir, "Dataset folder")->required();
+  eval->add_option("--detections", e->detections,
+                   "COCO keypoint results JSON (default: run the built-in detector on the images)");
+  eval->add_option("-o,--out", e->out_dir, "Write evaluation.json and evaluation.csv here");
+  eval->callback([e, dir, &action] {
+    action = [e, dir] { return run_dataset_eval(*dir, *e); };
   });
 }
 

@@ -1,0 +1,21 @@
+#pragma once
+// `sm7sim dataset-eval DIR [--detections FILE] [-o OUT]`: a detector's output scored against the
+// dataset's labels. Detections are the built-in detector's (make_dataset_detector) run on the
+// dataset's images, or a user's file in COCO's keypoint results format (detections_file.hpp).
+// Scores: per visible-fraction bin (visib_bins.hpp) the images, detections, detection rate, the
+// centre's error and the worst corner's error (px, against the projected truth); and COCO's
+// keypoint AP / AR (keypoint_eval.hpp) with the sigmas of annotations.json (coco.hpp). With the
+// built-in detector the bins reproduce the dataset's summary.csv. Printed, and with -o written to
+// OUT/evaluation.json and OUT/evaluation.csv.
+#include <string>
+
+namespace sm7::app {
+
+struct EvalOptions {
+  std::string detections;  // empty: the built-in detector
+  std::string out_dir;     // empty: print only
+};
+
+int run_dataset_eval(const std::string& dir, const EvalOptions& options);
+
+}  // namespace sm7::app

@@ -1,0 +1,176 @@
+// `dataset-eval` end to end on a small dataset: with the built-in detector it reproduces the
+// dataset's summary.csv; the labels' own detections given as a COCO results file score the same;
+// the ground-truth keypoints as detections score AP 1; a bad --detections file is refused with exit
+// 2 naming the file and the key; an unknown --format is refused before anything is written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "support_cli.hpp"
+#include "support_csv.hpp"
+
+namespace sm7::app {
+namespace {
+
+using namespace testing;  // run_cli, ScratchDir, read_text
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+std::string q(const fs::path& p) {
+  std::string s(1, '\'');
+  s.append(p.string()).push_back('\'');
+  return s;
+}
+
+class DatasetEvalCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new ScratchDir("dataset-eval");
+    const fs::path spec = dir_->write(
+        "eval.yaml",
+        "name: eval\nseed: 3\nsamples: 5\nscene: " + std::string(SM7_SOURCE_DIR) +
+            "/scenes/paper/no_obstacle.yaml\n"
+            "poses: {mode: joint_limits, theta1_deg: [-20, 60], theta2_deg: [-120, 0], d3_mm: [0, "
+            "150]}\n"
+            "obstacles: {count: [0, 2], shapes: [box, sphere], size_mm: [40, 120], distance_mm: "
+            "[150, 500], occluded_share: 0.6}\n");
+    const auto r = run_cli("dataset " + q(spec) + " -o " + q(ds()) + " --figures none");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  static void TearDownTestSuite() { delete dir_; }
+  static fs::path ds() { return *dir_ / "ds"; }
+  static Json eval(const std::string& args, const fs::path& out) {
+    const auto r = run_cli("dataset-eval " + q(ds()) + " -o " + q(out) + " " + args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return Json::parse(read_text(out / "evaluation.json"));
+  }
+  // Every image's native detection (labels.json) as a COCO keypoint result.
+  static Json native_results() {
+    const Json coco = Json::parse(read_text(ds() / "annotations.json"));
+    Json results = Json::array();
+    for (const Json& im : coco.at("images")) {
+      const std::string file = im.at("file_name");
+      const Json labels =
+          Json::parse(read_text(ds() / fs::path(file).parent_path() / "labels.json"));
+      for (const Json& cam : labels.at("cameras")) {
+        if (cam.at("name") != im.at("camera") || cam.at("detection").is_null()) continue;
+        const Json& d = cam["detection"];
+        Json kp = {d["centre_px"][0], d["centre_px"][1], 2};
+        for (const Json& c : d["corners_px"]) kp.insert(kp.end(), {c[0], c[1], 2});
+        results.push_back({{"image_id", im["id"]},
+                           {"category_id", 1},
+                           {"keypoints", kp},
+                           {"score", d["decision_margin"]}});
+      }
+    }
+    return results;
+  }
+  static ScratchDir* dir_;
+};
+ScratchDir* DatasetEvalCli::dir_ = nullptr;
+
+// The evaluation's CSV without its three corner columns, line by line.
+std::string without_corner_columns(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    for (int k = 0; k < 3; ++k) line.erase(line.rfind(','));
+    out += line + "\n";
+  }
+  return out;
+}
+
+TEST_F(DatasetEvalCli, TheBuiltInDetectorReproducesTheSummary) {
+  const ScratchDir out("dataset-eval-builtin");
+  const Json doc = eval("", out / "e");
+  EXPECT_EQ(without_corner_columns(read_text(out / "e/evaluation.csv")),
+            read_text(ds() / "summary.csv"));
+  const Json summary = Json::parse(read_text(ds() / "summary.json"));
+  EXPECT_EQ(doc.at("detection_rate"), summary.at("detection_rate"));
+  EXPECT_EQ(doc.at("images_with_tag"), summary.at("images_with_tag"));
+  const double ap = doc.at("keypoints").at("AP").get<double>();
+  EXPECT_GT(ap, 0.0);
+  EXPECT_LE(ap, 1.0);
+  EXPECT_EQ(doc.at("kpt_oks_sigmas"),
+            Json::parse(read_text(ds() / "annotations.json")).at("info").at("kpt_oks_sigmas"));
+
+  // The same detections from a file: the same numbers.
+  const fs::path results = out.write("results.json", native_results().dump());
+  const Json from_file = eval("--detections " + q(results), out / "f");
+  EXPECT_EQ(read_text(out / "f/evaluation.csv"), read_text(out / "e/evaluation.csv"));
+  EXPECT_EQ(from_file.at("keypoints"), doc.at("keypoints"));
+}
+
+TEST_F(DatasetEvalCli, GroundTruthKeypointsAsDetectionsScoreOne) {
+  const ScratchDir out("dataset-eval-truth");
+  const Json coco = Json::parse(read_text(ds() / "annotations.json"));
+  Json results = Json::array();
+  for (const Json& a : coco.at("annotations"))
+    results.push_back({{"image_id", a["image_id"]},
+                       {"category_id", 1},
+                       {"keypoints", a["keypoints"]},
+                       {"score", 1.0}});
+  const Json doc = eval("--detections " + q(out.write("truth.json", results.dump())), out / "e");
+  EXPECT_EQ(doc.at("keypoints").at("AP").get<double>(), 1.0);
+  EXPECT_EQ(doc.at("keypoints").at("AR").get<double>(), 1.0);
+}
+
+TEST_F(DatasetEvalCli, ABadDetectionsFileIsRefusedNamingIt) {
+  const ScratchDir dir("dataset-eval-bad");
+  const std::string kp = "[1,2,2,3,4,2,5,6,2,7,8,2,9,10,2]";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"[{\"image_id\": 1, \"category_id\": 1, \"keypoints\": " + kp + ", \"score\": 1", "not valid JSON"},
+      {"{}", "expected a JSON array"},
+      {"[{\"image_id\": 1, \"category_id\": 1, \"keypoints\": " + kp + ", \"score\": 1, \"score\": 2}]",
+       "'score' given twice"},
+      {"[{\"image_id\": 1, \"category_id\": 1, \"keypoints\": [1, 2, 2], \"score\": 1}]",
+       "'keypoints': expected 15 numbers"},
+      {"[{\"image_id\": 999999, \"category_id\": 1, \"keypoints\": " + kp + ", \"score\": 1}]",
+       "'image_id'"},
+      {"[{\"image_id\": 1, \"category_id\": 2, \"keypoints\": " + kp + ", \"score\": 1}]",
+       "'category_id'"},
+      {"[{\"image_id\": 1, \"category_id\": 1, \"keypoints\": " + kp + ", \"score\": \"high\"}]",
+       "'score': expected a finite number"},
+      {"[{\"image_id\": 1, \"category_id\": 1, \"keypoints\": " + kp + "}]", "'score' is missing"},
+  };
+  int n = 0;
+  for (const auto& [text, message] : cases) {
+    const fs::path file = dir.write("bad" + std::to_string(n++) + ".json", text);
+    const auto r = run_cli("dataset-eval " + q(ds()) + " --detections " + q(file) + " -o " +
+                           q(dir / "out"));
+    EXPECT_EQ(r.exit_code, 2) << text;
+    EXPECT_NE(r.err.find(file.string()), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out")) << text;
+  }
+  const auto missing = run_cli("dataset-eval " + q(ds()) + " --detections " + q(dir / "none.json"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find((dir / "none.json").string()), std::string::npos) << missing.err;
+}
+
+TEST_F(DatasetEvalCli, AnUnknownFormatIsRefusedBeforeAnythingIsWritten) {
+  const ScratchDir dir("dataset-format");
+  const auto r = run_cli("dataset " + q(ds() / "../eval.yaml") + " -o " + q(dir / "out") +
+                         " --format native,pdf");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown format 'pdf'"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST_F(DatasetEvalCli, OnlyTheFormatsAskedForAreWritten) {
+  const ScratchDir dir("dataset-format-coco");
+  const auto r = run_cli("dataset-merge " + q(ds()) + " -o " + q(dir / "out") +
+                         " --figures none --format coco");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(dir / "out/annotations.json"));
+  EXPECT_EQ(read_text(dir / "out/annotations.json"), read_text(ds() / "annotations.json"));
+  EXPECT_FALSE(fs::exists(dir / "out/bop"));
+  EXPECT_FALSE(fs::exists(dir / "out/labels.csv"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "out/summary.csv"));
+}
+
+}  // namespace
+}  // namespace sm7::app
