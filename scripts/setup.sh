@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   python3-matplotlib   # the figures (python/sm7_figures)
+  python3-pil          # tests/dataset_formats reads the PNGs (matplotlib needs it too)
 )
 missing=()
 for p in "${packages[@]}"; do
