@@ -19,9 +19,10 @@ struct DatasetArgs {
 };
 
 void add_format_option(CLI::App* command, std::string& formats) {
-  command->add_option("--format", formats,
-                      "Dataset files to write: a comma-separated list of native (labels.csv), bop "
-                      "(bop/) and coco (annotations.json); samples/ and the summary always")
+  command
+      ->add_option("--format", formats,
+                   "Dataset files to write: a comma-separated list of native (labels.csv), bop "
+                   "(bop/) and coco (annotations.json); samples/ and the summary always")
       ->default_val(kDefaultDatasetFormats);
 }
 
@@ -79,9 +80,7 @@ void add_dataset_commands(CLI::App& cli, Action& action) {
   eval->add_option("--detections", e->detections,
                    "COCO keypoint results JSON (default: run the built-in detector on the images)");
   eval->add_option("-o,--out", e->out_dir, "Write evaluation.json and evaluation.csv here");
-  eval->callback([e, dir, &action] {
-    action = [e, dir] { return run_dataset_eval(*dir, *e); };
-  });
+  eval->callback([e, dir, &action] { action = [e, dir] { return run_dataset_eval(*dir, *e); }; });
 }
 
 }  // namespace sm7::app

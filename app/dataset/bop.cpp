@@ -60,9 +60,9 @@ std::string plate_ply(const Eigen::Vector3d& size_mm, const std::string& texture
   struct Face {
     Eigen::Vector3d n, u, v;  // normal, and the face's in-plane axes (u x v = n)
   };
-  const Face faces[6] = {{{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},
-                         {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},  {{-1, 0, 0}, {0, -1, 0}, {0, 0, 1}},
-                         {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}},  {{0, -1, 0}, {0, 0, -1}, {1, 0, 0}}};
+  const Face faces[6] = {{{0, 0, 1}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},
+                         {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{-1, 0, 0}, {0, -1, 0}, {0, 0, 1}},
+                         {{0, 1, 0}, {0, 0, 1}, {1, 0, 0}}, {{0, -1, 0}, {0, 0, -1}, {1, 0, 0}}};
   const double corner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
   const double border = 0.5 / sim::kTagCells;  // the centre of the bottom-left (white) cell
   std::ostringstream s;
@@ -74,7 +74,8 @@ std::string plate_ply(const Eigen::Vector3d& size_mm, const std::string& texture
   char line[256];
   for (int f = 0; f < 6; ++f) {
     for (const auto& c : corner) {
-      const Eigen::Vector3d p = (faces[f].n + c[0] * faces[f].u + c[1] * faces[f].v).cwiseProduct(h);
+      const Eigen::Vector3d p =
+          (faces[f].n + c[0] * faces[f].u + c[1] * faces[f].v).cwiseProduct(h);
       const double tu = f == 0 ? (c[0] + 1) / 2 : border, tv = f == 0 ? (c[1] + 1) / 2 : border;
       std::snprintf(line, sizeof(line), "%.9g %.9g %.9g %g %g %g %.9g %.9g\n", p.x(), p.y(), p.z(),
                     faces[f].n.x(), faces[f].n.y(), faces[f].n.z(), tu, tv);
@@ -120,10 +121,9 @@ void write_bop(const fs::path& dir, const std::vector<Json>& labels) {
     const Eigen::Vector3d s(size[0], size[1], size[2]);
     const std::string stem = "obj_" + id6(obj_id);
     // The largest distance between two vertices of a box: its space diagonal.
-    models_info[std::to_string(obj_id)] = {{"diameter", s.norm()},  {"min_x", -s.x() / 2},
-                                           {"min_y", -s.y() / 2},   {"min_z", -s.z() / 2},
-                                           {"size_x", s.x()},       {"size_y", s.y()},
-                                           {"size_z", s.z()}};
+    models_info[std::to_string(obj_id)] = {
+        {"diameter", s.norm()}, {"min_x", -s.x() / 2}, {"min_y", -s.y() / 2}, {"min_z", -s.z() / 2},
+        {"size_x", s.x()},      {"size_y", s.y()},     {"size_z", s.z()}};
     out.write_text("models/" + stem + ".ply", plate_ply(s, stem + ".png"));
     out.write_bytes("models/" + stem + ".png",
                     sim::tag36h11_png(sim::kToolTagId, sim::kTagPixelsPerCell));
@@ -169,13 +169,14 @@ void write_bop(const fs::path& dir, const std::vector<Json>& labels) {
       const long all = cam.at("tag_pixels_unoccluded").get<long>();
       const long visib = cam.at("tag_pixels_visible").get<long>();
       const Json& extent = cam.at("tag_extent_px");
-      scene_gt_info[im] = Json::array(
-          {{{"bbox_obj", bop_box(extent.at("mask"), visib > 0)},
-            {"bbox_visib", bop_box(extent.at("mask_visib"), visib > 0)},
-            {"px_count_all", all},
-            {"px_count_valid", cam.at("tag_pixels_valid_depth")},
-            {"px_count_visib", visib},
-            {"visib_fract", all > 0 ? static_cast<double>(visib) / static_cast<double>(all) : 0.0}}});
+      scene_gt_info[im] =
+          Json::array({{{"bbox_obj", bop_box(extent.at("mask"), visib > 0)},
+                        {"bbox_visib", bop_box(extent.at("mask_visib"), visib > 0)},
+                        {"px_count_all", all},
+                        {"px_count_valid", cam.at("tag_pixels_valid_depth")},
+                        {"px_count_visib", visib},
+                        {"visib_fract",
+                         all > 0 ? static_cast<double>(visib) / static_cast<double>(all) : 0.0}}});
 
       const fs::path sample = dir / sample_dir_name(index);
       const std::string image = read_bytes(sample / cam.at("image").get<std::string>());

@@ -44,9 +44,8 @@ Json coco_annotations(const std::vector<Json>& labels, const Json& dataset) {
       {"description", "sm7sim occlusion dataset " + dataset.value("name", "")},
       {"spec_identity", dataset.value("spec_identity", "")},
       {"kpt_oks_sigmas", sigmas},
-      {"keypoint_convention",
-       "pixel indices: the centre of pixel (0, 0) is (0, 0) (" + std::string(kPixelConvention) +
-           ")"},
+      {"keypoint_convention", "pixel indices: the centre of pixel (0, 0) is (0, 0) (" +
+                                  std::string(kPixelConvention) + ")"},
       {"bbox_and_segmentation_convention",
        "pixel edges: the image's top-left corner is (0, 0), pixel (i, j) spans [i, i + 1] x [j, "
        "j + 1]"},

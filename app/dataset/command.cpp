@@ -65,11 +65,10 @@ void print_summary(const DatasetSummary& s, const fs::path& dir, const Json& dat
             << " of " << s.samples << " ("
             << (s.samples ? 100.0 * s.occluded_samples / s.samples : 0.0) << " %, spec "
             << 100.0 * dataset.value("occluded_share", 0.0) << " %)\n"
-            << "files in " << dir.string() << ": "
-            << (options.formats.native ? "labels.csv, " : "")
+            << "files in " << dir.string() << ": " << (options.formats.native ? "labels.csv, " : "")
             << (options.formats.coco ? "annotations.json (COCO), " : "")
-            << (options.formats.bop ? "bop/ (BOP), " : "")
-            << "summary.csv, summary.json, " << figure_data_file(kDatasetFigure) << figures << "\n";
+            << (options.formats.bop ? "bop/ (BOP), " : "") << "summary.csv, summary.json, "
+            << figure_data_file(kDatasetFigure) << figures << "\n";
 }
 
 // Makes and writes the samples `pending` in `jobs` worker processes; on_done(index) as each is
@@ -153,7 +152,8 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   const std::vector<int> present = scan_samples(dir, false);
-  const DatasetSummary summary = write_dataset_reports(dir, all_labels(dir, present), dataset, options.formats);
+  const DatasetSummary summary =
+      write_dataset_reports(dir, all_labels(dir, present), dataset, options.formats);
   draw_summary_figure(dir, options);
   const int images = static_cast<int>(pending.size()) * cameras;
   std::cout << "dataset " << spec.name << ", shard " << options.shard << "/" << options.shard_count
@@ -204,7 +204,8 @@ int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& o
     if (!std::binary_search(already.begin(), already.end(), i)) copy_sample(from, out, i);
   }
   const std::vector<int> present = scan_samples(out, false);
-  const DatasetSummary summary = write_dataset_reports(out, all_labels(out, present), *dataset, options.formats);
+  const DatasetSummary summary =
+      write_dataset_reports(out, all_labels(out, present), *dataset, options.formats);
   draw_summary_figure(out, options);
   std::cout << "merged " << dirs.size() << " folders: " << present.size() << " samples in "
             << out.string() << "\n";

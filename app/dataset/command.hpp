@@ -17,7 +17,7 @@ struct DatasetOptions {
   int jobs = 1;
   bool force = false;
   std::vector<std::string> figure_formats{
-      "png"};  // --figures (app/report/figures.hpp); empty: none
+      "png"};              // --figures (app/report/figures.hpp); empty: none
   DatasetFormats formats;  // --format
 };
 

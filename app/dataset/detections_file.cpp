@@ -84,7 +84,8 @@ std::vector<KeypointDt> read_detections_file(const std::filesystem::path& path,
                       " numbers (x, y, v of each of the " +
                       std::to_string(kTagKeypointSigmas.size()) + " keypoints)");
     for (std::size_t i = 0; i < k.size(); ++i)
-      d.keypoints.push_back(finite_number(k[i], where + ": 'keypoints'[" + std::to_string(i) + "]"));
+      d.keypoints.push_back(
+          finite_number(k[i], where + ": 'keypoints'[" + std::to_string(i) + "]"));
     d.score = finite_number(r["score"], where + ": 'score'");
     if (r.contains("bbox")) {
       const Json& b = r["bbox"];
@@ -98,7 +99,8 @@ std::vector<KeypointDt> read_detections_file(const std::filesystem::path& path,
       d.bbox = box;
     }
     if (!dts.empty() && dts.front().bbox.has_value() != d.bbox.has_value())
-      throw UserError(where + ": 'bbox': given in some results and not in others (COCO's loadRes "
+      throw UserError(where +
+                      ": 'bbox': given in some results and not in others (COCO's loadRes "
                       "decides from the first result; give it in all or none)");
     dts.push_back(std::move(d));
   }

@@ -143,7 +143,8 @@ int run_dataset_eval(const std::string& dir_text, const EvalOptions& options) {
   const std::string source =
       options.detections.empty() ? "the built-in detector" : options.detections;
   Json keypoints = Json::object();
-  for (std::size_t i = 0; i < stats.stats.size(); ++i) keypoints[kKeypointStatNames[i]] = stats.stats[i];
+  for (std::size_t i = 0; i < stats.stats.size(); ++i)
+    keypoints[kKeypointStatNames[i]] = stats.stats[i];
   Json doc;
   doc["dataset"] = dataset.value("name", "");
   doc["spec_identity"] = dataset.value("spec_identity", "");

@@ -171,9 +171,18 @@ std::vector<int> scan_samples(const fs::path& dir, bool remove_invalid) {
 
 Json read_sample_labels(const fs::path& dir, int index) {
   std::ifstream in(dir / sample_dir_name(index) / kLabelsFile, std::ios::binary);
-  if (!in)
-    throw UserError((dir / sample_dir_name(index) / kLabelsFile).string() + ": cannot be read");
-  return Json::parse(in);
+  const std::string file = (dir / sample_dir_name(index) / kLabelsFile).string();
+  if (!in) throw UserError(file + ": cannot be read");
+  Json labels = Json::parse(in);
+  // Samples made before the masks, the depth and the tag's pose were labelled cannot give the BOP
+  // and COCO files; their spec identity is the same, so resuming would mix them with new ones.
+  if (!labels.contains("tag_model")) {
+    throw UserError(
+        file +
+        ": made by an earlier sm7sim, without the masks, depth and tag pose (no "
+        "'tag_model') that the BOP and COCO files need; make the dataset again (--force)");
+  }
+  return labels;
 }
 
 void copy_sample(const fs::path& from, const fs::path& to, int index) {

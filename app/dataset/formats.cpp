@@ -12,17 +12,20 @@ DatasetFormats parse_dataset_formats(const std::string& text) {
   std::string name;
   bool any = false;
   while (std::getline(s, name, ',')) {
-    bool* flag = name == "native" ? &f.native : name == "bop" ? &f.bop : name == "coco" ? &f.coco : nullptr;
+    bool* flag = name == "native" ? &f.native
+                 : name == "bop"  ? &f.bop
+                 : name == "coco" ? &f.coco
+                                  : nullptr;
     if (!flag) {
-      throw UserError("--format: unknown format '" + name + "' (expected a comma-separated list of " +
-                      kDefaultDatasetFormats + ")");
+      throw UserError("--format: unknown format '" + name +
+                      "' (expected a comma-separated list of " + kDefaultDatasetFormats + ")");
     }
     if (*flag) throw UserError("--format: '" + name + "' is given twice");
     *flag = true, any = true;
   }
   if (!any || (!text.empty() && text.back() == ','))
-    throw UserError("--format: expected a comma-separated list of " + std::string(kDefaultDatasetFormats) +
-                    ", got '" + text + "'");
+    throw UserError("--format: expected a comma-separated list of " +
+                    std::string(kDefaultDatasetFormats) + ", got '" + text + "'");
   return f;
 }
 

@@ -13,7 +13,9 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();  // numpy's np.s
 constexpr int kMaxDets = 20;
 constexpr int kThresholds = 10, kRecallPoints = 101;
 const std::array<std::array<double, 2>, 3> kAreaRanges{
-    {{0.0, 1e5 * 1e5}, {32.0 * 32.0, 96.0 * 96.0}, {96.0 * 96.0, 1e5 * 1e5}}};  // all, medium, large
+    {{0.0, 1e5 * 1e5},
+     {32.0 * 32.0, 96.0 * 96.0},
+     {96.0 * 96.0, 1e5 * 1e5}}};  // all, medium, large
 
 // np.linspace(.5, .95, 10) and np.linspace(0, 1, 101): start + i * step, the last one the stop.
 double oks_threshold(int t) {
@@ -43,7 +45,7 @@ std::vector<std::size_t> by_descending(const std::vector<double>& key) {
 }
 
 struct ImageEval {
-  std::vector<double> scores;                    // the image's dts, best first
+  std::vector<double> scores;                                   // the image's dts, best first
   std::vector<std::array<bool, kThresholds>> matched, ignored;  // per dt
   int gts_not_ignored = 0;
 };

@@ -24,8 +24,7 @@ std::optional<PixelBox> extent(const cv::Mat& mask) {
 }  // namespace
 
 TagMasks tag_masks(const std::vector<int>& unoccluded, const std::vector<int>& occluded,
-                   const std::vector<double>& depth_mm, int tag_geom, int width_px,
-                   int height_px) {
+                   const std::vector<double>& depth_mm, int tag_geom, int width_px, int height_px) {
   TagMasks t;
   t.mask = cv::Mat::zeros(height_px, width_px, CV_8U);
   t.mask_visib = cv::Mat::zeros(height_px, width_px, CV_8U);
@@ -34,7 +33,8 @@ TagMasks tag_masks(const std::vector<int>& unoccluded, const std::vector<int>& o
     for (int x = 0; x < width_px; ++x) {
       const std::size_t i = static_cast<std::size_t>(y) * width_px + x;
       const double units = std::round(depth_mm[i] / kDepthScaleMm);
-      if (units > 0 && units <= 65535) t.depth.at<std::uint16_t>(y, x) = static_cast<std::uint16_t>(units);
+      if (units > 0 && units <= 65535)
+        t.depth.at<std::uint16_t>(y, x) = static_cast<std::uint16_t>(units);
       if (unoccluded[i] != tag_geom) continue;
       t.mask.at<std::uint8_t>(y, x) = 255;
       if (occluded[i] == tag_geom) t.mask_visib.at<std::uint8_t>(y, x) = 255;

@@ -90,8 +90,8 @@ std::string labels_csv(const std::vector<Json>& labels) {
 
 const std::vector<std::string>& dataset_report_files() {
   static const std::vector<std::string> files = [] {
-    std::vector<std::string> f{kCocoFile, kBopDir, "labels.csv", "summary.csv", "summary.json",
-                               figure_data_file(kDatasetFigure)};
+    std::vector<std::string> f{kCocoFile,     kBopDir,        "labels.csv",
+                               "summary.csv", "summary.json", figure_data_file(kDatasetFigure)};
     for (const std::string& format : figure_formats())
       f.push_back(std::string(kDatasetFigure) + "." + format);
     return f;

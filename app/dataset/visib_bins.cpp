@@ -48,7 +48,8 @@ double max_of(const std::vector<double>& v) {
 }
 
 int visib_bin_of(double visib) {
-  return visib >= 1.0 ? kVisibBins : std::clamp(static_cast<int>(visib * kVisibBins), 0, kVisibBins - 1);
+  return visib >= 1.0 ? kVisibBins
+                      : std::clamp(static_cast<int>(visib * kVisibBins), 0, kVisibBins - 1);
 }
 
 std::vector<VisibBin> visib_bins(const std::vector<ImageOutcome>& images) {
@@ -74,7 +75,8 @@ std::string visib_bins_csv(const std::vector<VisibBin>& bins, bool with_corners)
   csv << "visib_fract_lo,visib_fract_hi,images,detected,detection_rate,centre_error_mean_px,centre_"
          "error_median_px,"
          "centre_error_max_px";
-  if (with_corners) csv << ",corner_error_max_mean_px,corner_error_max_median_px,corner_error_max_max_px";
+  if (with_corners)
+    csv << ",corner_error_max_mean_px,corner_error_max_median_px,corner_error_max_max_px";
   csv << '\n';
   for (const VisibBin& b : bins) {
     const std::vector<double>& e = b.centre_errors;

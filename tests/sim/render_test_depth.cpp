@@ -38,7 +38,9 @@ TEST_F(Depth, TagFacePixelsLieOnThePlaneOfTheTag) {
     double worst = 0.0;
     for (int y = 1; y + 1 < g.height_px; ++y) {
       for (int x = 1; x + 1 < g.width_px; ++x) {
-        const auto at = [&](int u, int v) { return ids[static_cast<std::size_t>(v) * g.width_px + u]; };
+        const auto at = [&](int u, int v) {
+          return ids[static_cast<std::size_t>(v) * g.width_px + u];
+        };
         // Inner face pixels only: the box's 3 mm sides can be drawn at the silhouette's edge.
         if (at(x, y) != tool_tag || at(x - 1, y) != tool_tag || at(x + 1, y) != tool_tag ||
             at(x, y - 1) != tool_tag || at(x, y + 1) != tool_tag)

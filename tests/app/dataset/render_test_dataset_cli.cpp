@@ -99,17 +99,17 @@ TEST_F(DatasetCli, WritesEveryFile) {
     const fs::path s = full() / "samples" / ("00000" + std::to_string(i));
     for (const char* f :
          {"cam_left.png", "cam_centre.png", "cam_right.png", "labels.json", "manifest.json",
-         "cam_left_depth.png", "cam_left_mask.png", "cam_left_mask_visib.png"}) {
+          "cam_left_depth.png", "cam_left_mask.png", "cam_left_mask_visib.png"}) {
       EXPECT_TRUE(fs::is_regular_file(s / f)) << s / f;
     }
   }
   // The BOP folder (read back field by field by tests/dataset_formats/).
-  for (const char* f : {"camera.json", "models/models_info.json", "models/obj_000001.ply",
-                        "models/obj_000001.png", "train/000002/scene_camera.json",
-                        "train/000002/scene_gt.json", "train/000002/scene_gt_info.json",
-                        "train/000002/gray/000005.png", "train/000002/depth/000005.png",
-                        "train/000002/mask/000005_000000.png",
-                        "train/000002/mask_visib/000005_000000.png"}) {
+  for (const char* f :
+       {"camera.json", "models/models_info.json", "models/obj_000001.ply", "models/obj_000001.png",
+        "train/000002/scene_camera.json", "train/000002/scene_gt.json",
+        "train/000002/scene_gt_info.json", "train/000002/gray/000005.png",
+        "train/000002/depth/000005.png", "train/000002/mask/000005_000000.png",
+        "train/000002/mask_visib/000005_000000.png"}) {
     EXPECT_TRUE(fs::is_regular_file(full() / "bop" / f)) << f;
   }
   // One labels.csv row per image, plus the header.
@@ -142,7 +142,8 @@ TEST_F(DatasetCli, CocoAndSummaryAgreeWithTheLabels) {
       EXPECT_EQ(image.at("file_name").get<std::string>(),
                 "samples/00000" + std::to_string(i) + "/" + cam.at("image").get<std::string>());
       hidden = hidden || cam.at("visib_fract").get<double>() < 1.0;
-      ASSERT_EQ(annotations.count(id), cam.at("tag_pixels_visible").get<long>() > 0 ? 1u : 0u) << id;
+      ASSERT_EQ(annotations.count(id), cam.at("tag_pixels_visible").get<long>() > 0 ? 1u : 0u)
+          << id;
       if (!annotations.count(id)) continue;
       const Json& a = annotations[id];
       EXPECT_EQ(a.at("visib_fract"), cam.at("visib_fract"));

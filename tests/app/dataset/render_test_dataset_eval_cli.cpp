@@ -122,9 +122,11 @@ TEST_F(DatasetEvalCli, ABadDetectionsFileIsRefusedNamingIt) {
   const ScratchDir dir("dataset-eval-bad");
   const std::string kp = "[1,2,2,3,4,2,5,6,2,7,8,2,9,10,2]";
   const std::vector<std::pair<std::string, std::string>> cases{
-      {"[{\"image_id\": 1, \"category_id\": 1, \"keypoints\": " + kp + ", \"score\": 1", "not valid JSON"},
+      {"[{\"image_id\": 1, \"category_id\": 1, \"keypoints\": " + kp + ", \"score\": 1",
+       "not valid JSON"},
       {"{}", "expected a JSON array"},
-      {"[{\"image_id\": 1, \"category_id\": 1, \"keypoints\": " + kp + ", \"score\": 1, \"score\": 2}]",
+      {"[{\"image_id\": 1, \"category_id\": 1, \"keypoints\": " + kp +
+           ", \"score\": 1, \"score\": 2}]",
        "'score' given twice"},
       {"[{\"image_id\": 1, \"category_id\": 1, \"keypoints\": [1, 2, 2], \"score\": 1}]",
        "'keypoints': expected 15 numbers"},
@@ -139,8 +141,8 @@ TEST_F(DatasetEvalCli, ABadDetectionsFileIsRefusedNamingIt) {
   int n = 0;
   for (const auto& [text, message] : cases) {
     const fs::path file = dir.write("bad" + std::to_string(n++) + ".json", text);
-    const auto r = run_cli("dataset-eval " + q(ds()) + " --detections " + q(file) + " -o " +
-                           q(dir / "out"));
+    const auto r =
+        run_cli("dataset-eval " + q(ds()) + " --detections " + q(file) + " -o " + q(dir / "out"));
     EXPECT_EQ(r.exit_code, 2) << text;
     EXPECT_NE(r.err.find(file.string()), std::string::npos) << r.err;
     EXPECT_NE(r.err.find(message), std::string::npos) << r.err;

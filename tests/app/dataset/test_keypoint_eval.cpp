@@ -60,11 +60,11 @@ TEST(KeypointEval, ApAndArByHandOverThresholdsAndRecallPoints) {
   // Thresholds .50-.80 (7): TP, TP, FP -> recall 1/3, 2/3, 2/3, precision 1, 1, 2/3: the recall
   // points 0 .. 0.66 (67 of 101) read precision 1, the rest 0. Thresholds .85-.95 (3): TP, FP, FP
   // -> recall 1/3 throughout: points 0 .. 0.33 (34) read 1.
-  EXPECT_NEAR(s.stats[0], (7 * 67 + 3 * 34) / 1010.0, 1e-12);  // AP
-  EXPECT_NEAR(s.stats[1], 67 / 101.0, 1e-12);                  // AP .50
-  EXPECT_NEAR(s.stats[2], 67 / 101.0, 1e-12);                  // AP .75
+  EXPECT_NEAR(s.stats[0], (7 * 67 + 3 * 34) / 1010.0, 1e-12);          // AP
+  EXPECT_NEAR(s.stats[1], 67 / 101.0, 1e-12);                          // AP .50
+  EXPECT_NEAR(s.stats[2], 67 / 101.0, 1e-12);                          // AP .75
   EXPECT_NEAR(s.stats[5], (7 * 2 / 3.0 + 3 * 1 / 3.0) / 10.0, 1e-12);  // AR
-  EXPECT_NEAR(s.stats[6], 2 / 3.0, 1e-12);                              // AR .50
+  EXPECT_NEAR(s.stats[6], 2 / 3.0, 1e-12);                             // AR .50
   // Area 100 is below the medium range (32^2 .. 96^2): no ground truth there, -1 as COCOeval.
   EXPECT_EQ(s.stats[3], -1.0);
   EXPECT_EQ(s.stats[4], -1.0);
