@@ -121,10 +121,12 @@ std::vector<double> Renderer::render_depth_mm(int camera) {
   const double n = m->vis.map.znear * m->stat.extent, f = m->vis.map.zfar * m->stat.extent;
   std::vector<double> depth(buffer.size(), 0.0);
   for (int y = 0; y < height; ++y) {
-    const float* row = buffer.data() + static_cast<std::size_t>(height - 1 - y) * width;  // GL: bottom first
+    const float* row =
+        buffer.data() + static_cast<std::size_t>(height - 1 - y) * width;  // GL: bottom first
     for (int x = 0; x < width; ++x) {
       const double d = row[x];
-      if (d < 1.0) depth[static_cast<std::size_t>(y) * width + x] = m_to_mm(n * f / (f - d * (f - n)));
+      if (d < 1.0)
+        depth[static_cast<std::size_t>(y) * width + x] = m_to_mm(n * f / (f - d * (f - n)));
     }
   }
   return depth;
