@@ -1,7 +1,7 @@
 """dataset-eval's keypoint AP / AR against an independent NumPy implementation of COCO's keypoint
 evaluation as pycocotools' cocoeval.py describes it (written here from that description: OKS per
 gt/dt pair, greedy matching per image and OKS threshold, ignored ground truth and out-of-range
-detections, precision at 101 recall points), on the session's dataset with the labels' own
+detections, precision at 101 recall points), on the tests' shared dataset with the labels' own
 detections perturbed and duplicated so that every rule is exercised."""
 
 import json
