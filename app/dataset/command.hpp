@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/dataset/formats.hpp"
 #include "app/report/figures.hpp"
 
 namespace sm7::app {
@@ -16,7 +17,8 @@ struct DatasetOptions {
   int jobs = 1;
   bool force = false;
   std::vector<std::string> figure_formats{
-      "png"};  // --figures (app/report/figures.hpp); empty: none
+      "png"};              // --figures (app/report/figures.hpp); empty: none
+  DatasetFormats formats;  // --format
 };
 
 // "K/N" with 0 <= K < N; UserError otherwise.
