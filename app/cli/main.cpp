@@ -6,10 +6,28 @@
 // names the file, the key and what was expected; nothing is written).
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "app/cli/cli.hpp"
 #include "app/infra/errors.hpp"
 #include "app/infra/version.hpp"
+
+namespace {
+
+// The first argument that is not an option, when it names none of cli's commands ("" otherwise).
+// The top level has only flags (--help, --version), so that argument is the command.
+std::string unknown_command(CLI::App& cli, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (!arg.empty() && arg[0] == '-') continue;
+    for (const CLI::App* sub : cli.get_subcommands([](CLI::App*) { return true; }))
+      if (sub->check_name(arg)) return "";
+    return arg;
+  }
+  return "";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace sm7::app;
@@ -24,6 +42,13 @@ int main(int argc, char** argv) {
   add_dataset_commands(cli, action);
   add_plot_commands(cli, action);
 
+  // CLI11 reports a word that names no command as "a subcommand is required": say what it is.
+  if (const std::string unknown = unknown_command(cli, argc, argv); !unknown.empty()) {
+    std::cerr << "sm7sim: unknown command '" << unknown << "'; the commands are:";
+    for (const CLI::App* sub : cli.get_subcommands([](CLI::App*) { return true; })) std::cerr << " " << sub->get_name();
+    std::cerr << " (sm7sim --help explains them)\n";
+    return 2;
+  }
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
