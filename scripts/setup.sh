@@ -10,7 +10,7 @@ packages=(
   libmujoco-dev libosmesa6-dev libeigen3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libapriltag-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev libssl-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   python3-matplotlib   # the figures (python/sm7_figures)
 )

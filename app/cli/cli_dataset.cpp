@@ -12,6 +12,7 @@ namespace {
 
 struct DatasetArgs {
   std::string spec, out_dir, shard, figures = kDefaultFigures;
+  int samples = 0;
   DatasetOptions options;
   std::vector<std::string> inputs;
 };
@@ -26,6 +27,9 @@ void add_dataset_commands(CLI::App& cli, Action& action) {
       "(docs/datasets.md); resumes an interrupted run");
   ds->add_option("spec", a->spec, "Dataset spec YAML file")->required();
   ds->add_option("-o,--out", a->out_dir, "Output folder")->required();
+  auto* samples = ds->add_option(
+      "--samples", a->samples,
+      "Make N samples instead of the spec's count (the same samples: a preview, or a dataset grown)");
   ds->add_option("--shard", a->shard,
                  "K/N: make shard K of N (the samples K, K+N, ...); merge with dataset-merge");
   ds->add_option("--jobs", a->options.jobs, "Worker processes on this machine")
@@ -34,9 +38,11 @@ void add_dataset_commands(CLI::App& cli, Action& action) {
   ds->add_flag("--force", a->options.force,
                "Write into a folder that holds something else (its dataset files are replaced)");
   add_figures_option(ds, a->figures);
-  ds->callback([a, &action] {
-    action = [a] {
+  ds->callback([a, samples, &action] {
+    const bool samples_given = samples->count() > 0;
+    action = [a, samples_given] {
       if (!a->shard.empty()) parse_shard(a->shard, a->options);
+      if (samples_given) parse_samples(a->samples, a->options);
       a->options.figure_formats = parse_figure_formats(a->figures);
       return run_dataset(a->spec, a->out_dir, a->options);
     };

@@ -12,7 +12,9 @@
 #include "app/dataset/files.hpp"
 #include "app/dataset/reports.hpp"
 #include "app/dataset/sample.hpp"
+#include "app/dataset/sha256.hpp"
 #include "app/infra/errors.hpp"
+#include "app/infra/json_util.hpp"
 #include "app/infra/process_pool.hpp"
 #include "app/infra/progress.hpp"
 #include "app/infra/staged_output.hpp"
@@ -31,11 +33,13 @@ Json dataset_json(const DatasetSpec& spec) {
   Json d;
   d["format"] = kFormat;
   d["name"] = spec.name;
-  d["spec_identity"] = dataset_spec_identity(spec);
+  // SHA-256 of what identifies the spec (its text without the count, and its files): growing
+  // `samples` keeps the identity, and so every sample already made.
+  d["spec_identity"] = sha256_hex(dataset_spec_identity_text(spec));
   d["spec_file"] =
       fs::path(spec.file).filename().string();  // not the path: shards may run from anywhere
   d["samples"] = spec.samples;
-  d["seed"] = spec.seed;
+  d["seed"] = seed_json(spec.seed);
   d["occluded_share"] = spec.occluded_share;
   d["cameras"] = Json::array();
   for (const auto& c : spec.scene.cameras) d["cameras"].push_back(c.name);
@@ -107,14 +111,49 @@ void parse_shard(const std::string& text, DatasetOptions& o) {
       text + "'");
 }
 
+void parse_samples(int samples, DatasetOptions& o) {
+  if (samples < 1 || samples > kMaxDatasetSamples)
+    throw UserError("--samples: expected a number of samples in [1, " +
+                    std::to_string(kMaxDatasetSamples) + "], got " + std::to_string(samples));
+  o.samples = samples;
+}
+
+namespace {
+
+// A folder of this spec that holds samples at or beyond its count is not shrunk: refused, before
+// anything is written, so that every folder holds exactly the samples 0 .. samples-1 of its spec.
+void refuse_shrinking(const fs::path& dir, const Json& dataset, bool force) {
+  std::error_code ec;
+  if (force || !fs::is_regular_file(dir / kDatasetFile, ec)) return;
+  Json old;
+  try {
+    old = read_dataset_file(dir);
+  } catch (const UserError&) {
+    return;  // not a dataset of this spec: prepare_dataset_dir says so
+  }
+  if (old.value("spec_identity", "") != dataset.at("spec_identity").get<std::string>()) return;
+  const std::vector<int> present = scan_samples(dir, false);
+  const int samples = dataset.at("samples").get<int>();
+  if (!present.empty() && present.back() >= samples) {
+    throw UserError(dir.string() + ": holds samples up to " + std::to_string(present.back()) +
+                    " of this spec, more than the " + std::to_string(samples) +
+                    " asked for; a dataset is grown, never shrunk: write a smaller one (or a "
+                    "--samples preview) to another -o folder, or pass --force to replace it");
+  }
+}
+
+}  // namespace
+
 int run_dataset(const std::string& spec_path, const std::string& out_dir,
                 const DatasetOptions& options) {
   check_output_dir(out_dir);
-  const DatasetSpec spec = load_dataset_spec(spec_path);
+  DatasetSpec spec = load_dataset_spec(spec_path);
+  if (options.samples > 0) spec.samples = options.samples;  // --samples: the same samples, fewer
   const Json dataset = dataset_json(spec);
   const fs::path dir(out_dir);
   std::error_code ec;
   const bool fresh = !fs::exists(dir, ec);
+  refuse_shrinking(dir, dataset, options.force);
   prepare_dataset_dir(dir, dataset, options.force, dataset_report_files());
 
   // Resume: keep the complete samples, make the rest of this shard.
@@ -154,8 +193,9 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir,
   const DatasetSummary summary = write_dataset_reports(dir, all_labels(dir, present), dataset);
   draw_summary_figure(dir, options);
   const int images = static_cast<int>(pending.size()) * cameras;
-  std::cout << "dataset " << spec.name << ", shard " << options.shard << "/" << options.shard_count
-            << ": " << pending.size() << " samples made, " << resumed << " already complete; "
+  std::cout << "dataset " << spec.name;
+  if (options.shard_count > 1) std::cout << ", shard " << options.shard << "/" << options.shard_count;
+  std::cout << ": " << pending.size() << " samples made, " << resumed << " already complete; "
             << present.size() << " of " << spec.samples << " samples in " << dir.string() << "\n";
   print_summary(summary, dir, dataset, options);
   char rate[160];
@@ -182,6 +222,10 @@ int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& o
                       here.value("spec_identity", "?") + " against " +
                       dataset->value("spec_identity", "?") + "); only shards of one spec merge");
     }
+    // Shards of one spec made with different counts hold the same samples: the merge is the
+    // largest count.
+    if (here.at("samples").get<int>() > dataset->at("samples").get<int>())
+      (*dataset)["samples"] = here.at("samples");
     for (int i : scan_samples(d, false)) source.emplace(i, d);
   }
   const int n = dataset->at("samples").get<int>();

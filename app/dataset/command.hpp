@@ -1,5 +1,5 @@
 #pragma once
-// `sm7sim dataset SPEC.yaml -o DIR [--shard K/N] [--jobs J] [--force] [--figures F]`: labelled
+// `sm7sim dataset SPEC.yaml -o DIR [--samples N] [--shard K/N] [--jobs J] [--force] [--figures F]`: labelled
 // images of the simulated cell with ground-truth visibility (spec schema and files:
 // docs/datasets.md). `sm7sim dataset-merge DIR1 DIR2 ... -o OUT`: shards into one dataset, the same
 // files as one unsharded run. Both draw the summary figure from its data once the files are written.
@@ -14,6 +14,7 @@ struct DatasetOptions {
   int shard = 0;        // K of --shard K/N: this run makes the indices K, K + N, K + 2N, ...
   int shard_count = 1;  // N
   int jobs = 1;
+  int samples = 0;  // --samples N: overrides the spec's count (0: the spec's)
   bool force = false;
   std::vector<std::string> figure_formats{
       "png"};  // --figures (app/report/figures.hpp); empty: none
@@ -21,6 +22,8 @@ struct DatasetOptions {
 
 // "K/N" with 0 <= K < N; UserError otherwise.
 void parse_shard(const std::string& text, DatasetOptions& options);
+// --samples N with N in [1, kMaxDatasetSamples]; UserError otherwise.
+void parse_samples(int samples, DatasetOptions& options);
 
 int run_dataset(const std::string& spec_path, const std::string& out_dir,
                 const DatasetOptions& options);

@@ -10,8 +10,8 @@
 #include <iterator>
 #include <system_error>
 
+#include "app/dataset/sha256.hpp"
 #include "app/infra/errors.hpp"
-#include "app/scenario/dataset_spec.hpp"
 
 namespace sm7::app {
 namespace fs = std::filesystem;
@@ -100,11 +100,15 @@ void write_sample(const fs::path& dir, int index, const std::vector<NamedFile>& 
   manifest["index"] = index;
   manifest["files"] = Json::array();
   try {
-    for (const auto& [name, bytes] : files) {
+    std::string sums;  // sha256sum's format: "<64 hex digits>  <name>"
+    const auto add = [&](const std::string& name, const std::string& bytes) {
       write_whole(tmp / name, bytes);
-      manifest["files"].push_back(
-          {{"name", name}, {"bytes", bytes.size()}, {"fnv1a64", fnv1a64_hex(bytes)}});
-    }
+      const std::string sha256 = sha256_hex(bytes);
+      manifest["files"].push_back({{"name", name}, {"bytes", bytes.size()}, {"sha256", sha256}});
+      return sha256;
+    };
+    for (const auto& [name, bytes] : files) sums += add(name, bytes) + "  " + name + "\n";
+    add(kSha256SumsFile, sums);
     write_whole(tmp / kManifestFile, manifest.dump(1) + "\n");  // last: the sample is complete
   } catch (const UserError& e) {
     std::error_code ec;
@@ -134,7 +138,7 @@ bool sample_complete(const fs::path& dir, int index) {
       if (!fs::is_regular_file(path, ec) ||
           fs::file_size(path, ec) != f.at("bytes").get<std::uint64_t>())
         return false;
-      if (fnv1a64_hex(read_bytes(path)) != f.at("fnv1a64").get<std::string>()) return false;
+      if (sha256_hex(read_bytes(path)) != f.at("sha256").get<std::string>()) return false;
       has_labels = has_labels || name == kLabelsFile;
     }
     return has_labels;

@@ -2,10 +2,12 @@
 // A dataset folder on disk, written so that nothing is lost and nothing is half-written:
 //
 //   DIR/dataset.json             the spec's identity (a folder is resumed only by the same spec)
-//   DIR/samples/NNNNNN/          one folder per sample: <camera>.png, labels.json, manifest.json
+//   DIR/samples/NNNNNN/          one folder per sample: <camera>.png, labels.json, SHA256SUMS,
+//                                manifest.json
 //
-// A sample is written into a hidden folder DIR/samples/.tmp-NNNNNN-PID, its manifest (every file's
-// size and FNV-1a hash) last, and the folder is renamed into place: a sample folder is complete iff
+// A sample is written into a hidden folder DIR/samples/.tmp-NNNNNN-PID: its files, SHA256SUMS (their
+// SHA-256 in sha256sum's format, so `sha256sum -c SHA256SUMS` in the folder verifies them), then its
+// manifest (every file's size and SHA-256, SHA256SUMS included) last, and the folder is renamed into place: a sample folder is complete iff
 // its manifest exists and every file matches it. Anything else (a leftover temporary folder, a
 // sample whose files disagree with its manifest) is removed and made again on resume.
 #include <cstdint>
@@ -22,6 +24,7 @@ inline constexpr const char* kDatasetFile = "dataset.json";
 inline constexpr const char* kSamplesDir = "samples";
 inline constexpr const char* kManifestFile = "manifest.json";
 inline constexpr const char* kLabelsFile = "labels.json";
+inline constexpr const char* kSha256SumsFile = "SHA256SUMS";
 
 using NamedFile = std::pair<std::string, std::string>;  // name, bytes
 

@@ -75,7 +75,7 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
   SampleFiles out;
   Json& L = out.labels;
   L["index"] = index;
-  L["seed"] = sample_seed;
+  L["seed"] = seed_json(sample_seed);
   L["pose_source"] = pose_source;
   L["commanded_joints"] = joints_json(command);
   L["joints"] = joints_json(encoders);

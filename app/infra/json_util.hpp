@@ -4,7 +4,9 @@
 #include <nlohmann/json.hpp>
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <optional>
+#include <string>
 
 namespace sm7::app {
 
@@ -24,5 +26,14 @@ template <typename V>
 Json optional_json(const std::optional<V>& v) {
   return v ? to_json_vec(*v) : Json(nullptr);
 }
+
+// A 64-bit seed as a JSON string of decimal digits: a JSON number above 2^53 loses digits in jq,
+// JavaScript and every reader that parses numbers as doubles. Every file the project writes holds
+// its seeds this way (docs/scenarios.md).
+Json seed_json(std::uint64_t seed);
+// A seed read back from one of the project's files: a string of decimal digits (what seed_json
+// writes) or, from files written before seeds were strings, a non-negative whole number. Throws
+// std::invalid_argument naming `what` otherwise.
+std::uint64_t seed_from_json(const Json& value, const std::string& what);
 
 }  // namespace sm7::app

@@ -16,7 +16,6 @@ namespace sm7::app {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr int kMaxSamples = 1000000;  // sample folders are named with six digits
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -184,8 +183,8 @@ DatasetSpec load_dataset_spec(const std::string& path) {
     s.seed = static_cast<std::uint64_t>(seed->integer_in(0, static_cast<long>(kMaxSeed)));
   const YamlValue samples = root.at("samples");
   const long sample_count = samples.integer();  // checked before it is narrowed to int
-  if (sample_count < 1 || sample_count > kMaxSamples) {
-    samples.fail("a number of samples in [1, " + std::to_string(kMaxSamples) +
+  if (sample_count < 1 || sample_count > kMaxDatasetSamples) {
+    samples.fail("a number of samples in [1, " + std::to_string(kMaxDatasetSamples) +
                  "] (zero samples make no dataset)");
   }
   s.samples = static_cast<int>(sample_count);
@@ -211,22 +210,22 @@ DatasetSpec load_dataset_spec(const std::string& path) {
   return s;
 }
 
-std::string fnv1a64_hex(const std::string& bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
+std::string dataset_spec_identity_text(const DatasetSpec& spec) {
+  // The spec as a YAML tree without `samples`, emitted again (so neither the count nor comments and
+  // layout count), then the files it refers to as they are.
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(spec.file);
+  } catch (const YAML::Exception& e) {
+    throw UserError(spec.file + ": cannot be read (" + e.what() + ")");
   }
-  char buf[17];
-  std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
-std::string dataset_spec_identity(const DatasetSpec& spec) {
-  std::string all = read_text(spec.file);
+  root.remove("samples");
+  YAML::Emitter emitted;
+  emitted << root;
+  std::string all = emitted.c_str();
   all += '\0' + read_text(spec.scene_file);
   for (const auto& f : spec.trajectory_files) all += '\0' + read_text(f);
-  return fnv1a64_hex(all);
+  return all;
 }
 
 }  // namespace sm7::app

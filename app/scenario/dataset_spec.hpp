@@ -17,6 +17,8 @@ struct Range {
   double lo = 0.0, hi = 0.0;
 };
 
+inline constexpr int kMaxDatasetSamples = 1000000;  // sample folders are named with six digits
+
 enum class PoseMode { kJointLimits, kTrajectory };
 
 struct DatasetSpec {
@@ -61,12 +63,11 @@ struct DatasetSpec {
 // alone) is a UserError naming the file, the key and what was expected.
 DatasetSpec load_dataset_spec(const std::string& path);
 
-// The identity of a spec: a hash of its own text and of every file it refers to (scene,
-// trajectories). A folder written from one spec is resumed only by the same identity.
-std::string dataset_spec_identity(const DatasetSpec& spec);
-
-// A 64-bit FNV-1a hash as 16 hex digits (file checksums in manifests; not cryptographic).
-std::string fnv1a64_hex(const std::string& bytes);
+// What identifies a spec: its YAML tree without `samples`, and the text of every file it refers to
+// (scene, trajectories). A sample depends on the spec and its index alone, never on the count, so
+// specs that differ only in `samples` make the same samples; the dataset hashes this text
+// (app/dataset) and resumes or grows a folder only under the same identity.
+std::string dataset_spec_identity_text(const DatasetSpec& spec);
 
 std::string shape_name(sim::ObstacleShape shape);
 

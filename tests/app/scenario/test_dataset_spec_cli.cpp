@@ -39,20 +39,26 @@ TEST(DatasetSpec, ExamplesLoad) {
     SCOPED_TRACE(e.path().string());
     const DatasetSpec spec = load_dataset_spec(e.path().string());
     EXPECT_GT(spec.samples, 0);
-    EXPECT_FALSE(dataset_spec_identity(spec).empty());
+    EXPECT_FALSE(dataset_spec_identity_text(spec).empty());
     ++n;
   }
   EXPECT_GE(n, 1);
 }
 
-TEST(DatasetSpec, IdentityFollowsTheText) {
+TEST(DatasetSpec, IdentityFollowsTheTextButNotTheCount) {
   const ScratchDir dir("spec-id");
   const auto a = load_dataset_spec(dir.write("a.yaml", valid_spec()).string());
   const auto b = load_dataset_spec(dir.write("b.yaml", valid_spec()).string());
   const auto c =
       load_dataset_spec(dir.write("c.yaml", replace(valid_spec(), "seed: 3", "seed: 4")).string());
-  EXPECT_EQ(dataset_spec_identity(a), dataset_spec_identity(b));
-  EXPECT_NE(dataset_spec_identity(a), dataset_spec_identity(c));
+  // More samples, and a comment: the same samples, so the same identity.
+  const auto more = load_dataset_spec(
+      dir.write("more.yaml", "# grown\n" + replace(valid_spec(), "samples: 4", "samples: 40"))
+          .string());
+  ASSERT_NE(a.samples, more.samples);
+  EXPECT_EQ(dataset_spec_identity_text(a), dataset_spec_identity_text(b));
+  EXPECT_NE(dataset_spec_identity_text(a), dataset_spec_identity_text(c));
+  EXPECT_EQ(dataset_spec_identity_text(a), dataset_spec_identity_text(more));
 }
 
 struct Case {
