@@ -16,14 +16,15 @@ PaperReport write_paper_outputs(StagedOutput& out, const Scenario& base,
                                 const std::vector<TrialResult>& results, int trials_per_condition) {
   Json summary;
   summary["scenario"] = base.file;
-  summary["seed"] = base.seed;
+  summary["seed"] = seed_json(base.seed);
   summary["trials_per_condition"] = trials_per_condition;
   summary["conditions"] = Json::array();
   std::ostringstream csv;
-  csv << "condition,region,type,trials_placed,placement_error_mean_mm,placement_error_std_mm,"
-         "placement_error_min_mm,placement_error_max_mm,placement_error_euclidean_mean_mm,fit_"
-         "error_min_px,"
-         "fit_error_max_px,paper_placement_error_mm,paper_fit_error_px\n";
+  // placement_error_rms_*: equation (9); placement_error_euclid_*: the Euclidean distance.
+  csv << "condition,region,type,trials_placed,placement_error_rms_mean_mm,"
+         "placement_error_rms_std_mm,placement_error_rms_min_mm,placement_error_rms_max_mm,"
+         "placement_error_euclid_mean_mm,fit_error_min_px,fit_error_max_px,"
+         "paper_placement_error_rms_mm,paper_fit_error_px\n";
   std::vector<PlacementBars> bars_a, bars_b;
   std::vector<std::string> figure_data;
   std::ostringstream table;
@@ -47,15 +48,15 @@ PaperReport write_paper_outputs(StagedOutput& out, const Scenario& base,
     row["region"] = std::string(1, cond.region);
     row["type"] = cond.type;
     row["summary"] = to_json(s);
-    row["paper_placement_error_mm"] =
+    row["paper_placement_error_rms_mm"] =
         std::isfinite(cond.paper_placement_mm) ? Json(cond.paper_placement_mm) : Json(nullptr);
-    row["paper_placement_error_text"] = cond.paper_placement_text;
+    row["paper_placement_error_rms_text"] = cond.paper_placement_text;
     row["paper_fit_error_px"] = cond.paper_fit_text;
     summary["conditions"].push_back(row);
     csv << cond.name << ',' << cond.region << ',' << cond.type << ',' << s.placed << ','
         << fixed(value_or_nan(e, e.mean), 6) << ',' << fixed(value_or_nan(e, e.std), 6) << ','
         << fixed(value_or_nan(e, e.min), 6) << ',' << fixed(value_or_nan(e, e.max), 6) << ','
-        << fixed(value_or_nan(s.placement_mm, s.placement_mm.mean), 6) << ','
+        << fixed(value_or_nan(s.placement_euclid_mm, s.placement_euclid_mm.mean), 6) << ','
         << fixed(value_or_nan(f, f.min), 6) << ',' << fixed(value_or_nan(f, f.max), 6) << ','
         << (std::isfinite(cond.paper_placement_mm) ? fixed(cond.paper_placement_mm) : "") << ",\""
         << cond.paper_fit_text << "\"\n";

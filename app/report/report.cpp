@@ -37,14 +37,14 @@ TrialsSummary summarize_trials(const std::vector<TrialResult>& trials) {
     if (t.placement) {
       ++s.placed;
       rms.push_back(t.placement->error_rms_mm);
-      euclid.push_back(t.placement->error_mm);
+      euclid.push_back(t.placement->error_euclid_mm);
     }
     for (const TrialCamera& c : t.cameras) {
       if (c.fit_rms_px) fit.push_back(*c.fit_rms_px);
     }
   }
   s.placement_rms_mm = stats_of(rms);
-  s.placement_mm = stats_of(euclid);
+  s.placement_euclid_mm = stats_of(euclid);
   s.fit_rms_px = stats_of(fit);
   return s;
 }
@@ -54,7 +54,7 @@ Json to_json(const TrialsSummary& s) {
   j["trials"] = s.trials;
   j["trials_placed"] = s.placed;
   j["placement_error_rms_mm"] = to_json(s.placement_rms_mm);
-  j["placement_error_mm"] = to_json(s.placement_mm);
+  j["placement_error_euclid_mm"] = to_json(s.placement_euclid_mm);
   j["fit_rms_px"] = to_json(s.fit_rms_px);
   return j;
 }
@@ -62,18 +62,18 @@ Json to_json(const TrialsSummary& s) {
 Json trial_json(const TrialResult& t) {
   Json j;
   j["trial"] = t.trial;
-  j["seed"] = t.seed;
+  j["seed"] = seed_json(t.seed);
   j["status"] = controller::to_string(t.status);
   j["message"] = t.message;
   j["target_mm"] = to_json_vec(t.target_mm);
   if (t.placement) {
     j["placement_error_rms_mm"] = t.placement->error_rms_mm;
-    j["placement_error_mm"] = t.placement->error_mm;
+    j["placement_error_euclid_mm"] = t.placement->error_euclid_mm;
     j["final_joints"] = joints_json(t.placement->final_joints);
     j["final_position_mm"] = to_json_vec(t.placement->final_position_mm);
     j["final_command"] = joints_json(t.placement->final_command);
   } else {
-    for (const char* k : {"placement_error_rms_mm", "placement_error_mm", "final_joints",
+    for (const char* k : {"placement_error_rms_mm", "placement_error_euclid_mm", "final_joints",
                           "final_position_mm", "final_command"}) {
       j[k] = nullptr;
     }
@@ -108,7 +108,7 @@ Json result_document(const Scenario& scenario, const std::vector<TrialResult>& t
   Json doc;
   doc["scenario"] = scenario.file;
   doc["name"] = scenario.name;
-  doc["seed"] = scenario.seed;
+  doc["seed"] = seed_json(scenario.seed);
   doc["steps"] = scenario.trajectory.size();
   doc["pixel_convention"] = kPixelConvention;
   doc["trials"] = Json::array();

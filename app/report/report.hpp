@@ -15,7 +15,7 @@ namespace sm7::app {
 // Over trials: placement errors (9) and Euclidean, fit errors (8), how many trials placed.
 struct TrialsSummary {
   int trials = 0, placed = 0;
-  Stats placement_rms_mm, placement_mm, fit_rms_px;
+  Stats placement_rms_mm, placement_euclid_mm, fit_rms_px;  // (9), Euclidean, (8)
 };
 TrialsSummary summarize_trials(const std::vector<TrialResult>& trials);
 Json to_json(const TrialsSummary& s);

@@ -49,7 +49,7 @@ struct TrialCamera {
 // Where the final move went, when the loop placed.
 struct Placement {
   double error_rms_mm = 0.0;                                    // (9)
-  double error_mm = 0.0;                                        // Euclidean
+  double error_euclid_mm = 0.0;                                 // Euclidean
   controller::JointSet final_joints;                            // encoders after the final move
   Eigen::Vector3d final_position_mm = Eigen::Vector3d::Zero();  // (1) of final_joints
   controller::JointSet final_command;

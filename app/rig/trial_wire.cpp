@@ -54,7 +54,7 @@ std::string to_wire(const TrialResult& r) {
   if (r.placement) {
     const Placement& p = *r.placement;
     w["placement"] = {{"error_rms_mm", p.error_rms_mm},
-                      {"error_mm", p.error_mm},
+                      {"error_euclid_mm", p.error_euclid_mm},
                       {"final_joints", joints(p.final_joints)},
                       {"final_position_mm", vec<3>(p.final_position_mm)},
                       {"final_command", joints(p.final_command)}};
@@ -107,7 +107,7 @@ TrialResult from_wire(const std::string& line) {
     if (w.contains("placement")) {
       const Wire& p = w["placement"];
       r.placement =
-          Placement{p.at("error_rms_mm").get<double>(), p.at("error_mm").get<double>(),
+          Placement{p.at("error_rms_mm").get<double>(), p.at("error_euclid_mm").get<double>(),
                     joints_from(p.at("final_joints")), vec_from<3>(p.at("final_position_mm")),
                     joints_from(p.at("final_command"))};
     }

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "app/infra/errors.hpp"
 #include "app/infra/format.hpp"
@@ -112,7 +114,16 @@ struct Gate {
 int compare(const Json& old_doc, const Json& new_doc, const std::string& baseline_path,
             Json& comparison) {
   for (const char* key : {"trials_per_condition", "seed", "scenario"}) {
-    if (old_doc["suite"][key] != new_doc["suite"][key]) {
+    // A seed is a string in every file, a number in baselines written before: compared as seeds.
+    const auto differ = [&](const Json& a, const Json& b) {
+      if (std::string(key) != "seed") return a != b;
+      try {
+        return app::seed_from_json(a, "suite.seed") != app::seed_from_json(b, "suite.seed");
+      } catch (const std::invalid_argument&) {
+        return true;
+      }
+    };
+    if (differ(old_doc["suite"][key], new_doc["suite"][key])) {
       throw UserError(baseline_path + ": the baseline's suite." + key + " is " +
                       old_doc["suite"][key].dump() + ", this run's " +
                       new_doc["suite"][key].dump() +

@@ -39,7 +39,7 @@ int run_bench(const BenchOptions& options) {
   doc["sm7sim"] = app::kVersion;
   Json s;
   s["scenario"] = "scenes/paper/no_obstacle.yaml";
-  s["seed"] = base.seed;
+  s["seed"] = app::seed_json(base.seed);
   s["trials_per_condition"] = options.trials;
   s["conditions"] = names;
   doc["suite"] = s;

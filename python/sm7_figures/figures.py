@@ -77,8 +77,8 @@ def tracks(t):
     return fig
 
 
-PLACEMENT_COLUMNS = ["condition", "obstacle_type", "bar", "trials_placed", "placement_error_mm",
-                     "placement_error_std_mm", "paper_range_low_mm", "paper_range_high_mm"]
+PLACEMENT_COLUMNS = ["condition", "obstacle_type", "bar", "trials_placed", "placement_error_rms_mm",
+                     "placement_error_rms_std_mm", "paper_range_low_mm", "paper_range_high_mm"]
 
 
 def _placement_bars(t, title):
@@ -88,8 +88,8 @@ def _placement_bars(t, title):
     bar = np.array(t.text("bar"))
     condition = np.array(t.text("condition"))
     kind = np.array(t.text("obstacle_type"))
-    value = t.numbers("placement_error_mm")
-    std = t.numbers("placement_error_std_mm")
+    value = t.numbers("placement_error_rms_mm")
+    std = t.numbers("placement_error_rms_std_mm")
     low, high = t.numbers("paper_range_low_mm"), t.numbers("paper_range_high_mm")
     placed = t.numbers("trials_placed")
     names = _unique(condition)

@@ -30,7 +30,7 @@ TEST(RunCli, WritesResultsStepsAndFigure) {
     const Eigen::Vector3d target_mm(t["target_mm"][0], t["target_mm"][1], t["target_mm"][2]);
     const Eigen::Vector3d e = final_mm - target_mm;
     EXPECT_NEAR(t["placement_error_rms_mm"].get<double>(), std::sqrt(e.squaredNorm() / 3.0), 1e-12);
-    EXPECT_NEAR(t["placement_error_mm"].get<double>(), e.norm(), 1e-12);
+    EXPECT_NEAR(t["placement_error_euclid_mm"].get<double>(), e.norm(), 1e-12);
     // The final position is equation (1) of the reported final joints.
     const auto& q = t["final_joints"];
     const controller::JointSet j{q["theta1_deg"].get<double>() * M_PI / 180,
@@ -39,7 +39,7 @@ TEST(RunCli, WritesResultsStepsAndFigure) {
     EXPECT_LE((controller::forward_kinematics(j) - final_mm).norm(), 1e-9);
     // A broken loop misses by centimetres; the camera-space method with perspective cameras places
     // P to about half a millimetre here, so 2 mm flags a regression without being tuned to a value.
-    EXPECT_LT(t["placement_error_mm"].get<double>(), 2.0);
+    EXPECT_LT(t["placement_error_euclid_mm"].get<double>(), 2.0);
     ASSERT_EQ(t["cameras"].size(), 3u);
     for (const auto& c : t["cameras"]) {
       EXPECT_EQ(c["C"].size(), 6u);

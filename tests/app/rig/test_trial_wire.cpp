@@ -70,7 +70,7 @@ TEST(TrialWire, RoundTripKeepsEveryBit) {
   EXPECT_EQ(back.target_mm, r.target_mm);
   ASSERT_TRUE(back.placement);
   expect_same_bits(back.placement->error_rms_mm, r.placement->error_rms_mm);
-  expect_same_bits(back.placement->error_mm, r.placement->error_mm);
+  expect_same_bits(back.placement->error_euclid_mm, r.placement->error_euclid_mm);
   EXPECT_EQ(back.placement->final_position_mm, r.placement->final_position_mm);
   expect_same_bits(back.placement->final_command.theta2_rad, -0.0);
   EXPECT_EQ(back.placement->final_joints.theta4_rad, M_PI);
