@@ -8,6 +8,7 @@
 #include "app/infra/png.hpp"
 #include "app/infra/staged_output.hpp"
 #include "app/report/ground_truth_json.hpp"
+#include "app/rig/scene_keyframes.hpp"
 #include "app/rig/sim_setup.hpp"
 #include "app/scenario/joint_fields.hpp"
 #include "app/scenario/scenario.hpp"
@@ -62,12 +63,17 @@ int run_render(const std::string& scenario_path, int step, const std::string& ou
 int run_export_scene(const std::string& scenario_path, const std::string& out_dir) {
   check_output_dir(out_dir);
   const Scenario scenario = load_scenario(scenario_path);
+  const SceneKeyframes keys = trajectory_keyframes(scenario);
   sim::World world(scene_spec_for(scenario));
+  sim::SceneFiles files = world.files();
+  add_keyframes(files, keys.xml);
   StagedOutput out(out_dir);
-  for (const auto& [name, bytes] : world.files()) out.write_bytes(name, bytes);
+  for (const auto& [name, bytes] : files) out.write_bytes(name, bytes);
   out.commit();
-  std::cout << "scene written to " << out_dir << "/scene.xml; view it with: mujoco-simulate "
-            << out_dir << "/scene.xml\n";
+  std::cout << "scene written to " << out_dir << "/scene.xml with a keyframe per trajectory step ("
+            << keys.P_mm.size() << ", step_00 ..."
+            << (keys.unsettled ? ", " + std::to_string(keys.unsettled) + " moves NOT settled" : "")
+            << "); view it with: mujoco-simulate " << out_dir << "/scene.xml\n";
   return 0;
 }
 

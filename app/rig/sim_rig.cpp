@@ -74,21 +74,26 @@ std::optional<vision::Roi> SimRig::predicted_roi(int camera) const {
                      static_cast<int>(std::floor(centre.y())) - half, 2 * half + 1, 2 * half + 1};
 }
 
-void SimRig::place_obstacles(int step, const Eigen::Vector3d& tag_mm) {
-  for (int r = 0; r < static_cast<int>(scenario_.obstacles.size()); ++r) {
-    const ObstacleRule& rule = scenario_.obstacles[r];
+void place_scenario_obstacles(sim::World& world, const Scenario& scenario, int step,
+                              const Eigen::Vector3d& tag_mm) {
+  for (int r = 0; r < static_cast<int>(scenario.obstacles.size()); ++r) {
+    const ObstacleRule& rule = scenario.obstacles[r];
     const bool active = std::binary_search(rule.steps.begin(), rule.steps.end(), step);
-    for (int c = 0; c < camera_count(); ++c) {
-      const std::string& name = scenario_.cameras[c].name;
+    for (int c = 0; c < world.camera_count(); ++c) {
+      const std::string& name = scenario.cameras[c].name;
       if (!rule.hides_from(name)) continue;
       const std::string body = obstacle_body_name(r, name);
       if (active) {
-        sim::place_across_line_of_sight(world_, body, c, tag_mm, kScreenDistanceMm);
+        sim::place_across_line_of_sight(world, body, c, tag_mm, kScreenDistanceMm);
       } else {
-        world_.park_mocap(body);
+        world.park_mocap(body);
       }
     }
   }
+}
+
+void SimRig::place_obstacles(int step, const Eigen::Vector3d& tag_mm) {
+  place_scenario_obstacles(world_, scenario_, step, tag_mm);
 }
 
 void SimRig::park_obstacles() {

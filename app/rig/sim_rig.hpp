@@ -32,6 +32,12 @@ inline constexpr double kScreenDistanceMm = 400.0;
 // last step's image motion. The paper's tag is ~45 px wide in its cameras.
 inline constexpr int kRoiHalfPx = 60;
 
+// Puts the scenario's obstacles where a run has them at `step` with the tool tag's centre at tag_mm:
+// each rule active at that step across the line of sight of every camera it hides the tag from,
+// kScreenDistanceMm in front of the tag; every other obstacle body parked.
+void place_scenario_obstacles(sim::World& world, const Scenario& scenario, int step,
+                              const Eigen::Vector3d& tag_mm);
+
 class SimArm : public controller::Robot {
  public:
   explicit SimArm(sim::SimRobot& robot) : robot_(robot) {}
