@@ -6,9 +6,14 @@
 namespace sm7::sim {
 namespace {
 
-// Luma with integer weights summing to 256 (so a grey pixel keeps its exact value).
-inline std::uint8_t grey(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
-  return static_cast<std::uint8_t>((77 * r + 150 * g + 29 * b) >> 8);
+std::uint8_t grey(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+  return luma(r, g, b);
+}
+
+bool has_skybox(const mjModel* m) {
+  for (int i = 0; i < m->ntex; ++i)
+    if (m->tex_type[i] == mjTEXTURE_SKYBOX) return true;
+  return false;
 }
 
 int camera_width(const World& w, int camera) {
@@ -34,7 +39,7 @@ Renderer::Renderer(const World& world) : world_(world), gl_(make_osmesa_context(
   // Software rendering: no shadows or reflections (the model also asks for no shadow map).
   scene_.flags[mjRND_SHADOW] = 0;
   scene_.flags[mjRND_REFLECTION] = 0;
-  scene_.flags[mjRND_SKYBOX] = 0;
+  scene_.flags[mjRND_SKYBOX] = has_skybox(world.model()) ? 1 : 0;  // a drawn background
   camera_.type = mjCAMERA_FIXED;
 }
 
@@ -84,14 +89,30 @@ sm7::GrayImage Renderer::render(int camera, RenderPath path) {
   return image;
 }
 
+RgbImage Renderer::render_rgb(int camera) {
+  RgbImage image;
+  image.width = camera_width(world_, camera);
+  image.height = camera_height(world_, camera);
+  image.rgb.resize(static_cast<std::size_t>(image.width) * image.height * 3);
+  draw(camera, image.width, image.height, false);
+  const std::uint8_t* rgba = gl_->rgba();
+  for (std::size_t i = 0, n = image.rgb.size() / 3; i < n; ++i, rgba += 4) {
+    for (int c = 0; c < 3; ++c) image.rgb[3 * i + c] = rgba[c];
+  }
+  return image;
+}
+
 std::vector<int> Renderer::render_geom_ids(int camera) {
   const int width = camera_width(world_, camera);
   const int height = camera_height(world_, camera);
+  const mjtByte skybox = scene_.flags[mjRND_SKYBOX];
   scene_.flags[mjRND_SEGMENT] = 1;
   scene_.flags[mjRND_IDCOLOR] = 1;
+  scene_.flags[mjRND_SKYBOX] = 0;  // the background is no geom: id -1
   draw(camera, width, height, false);
   scene_.flags[mjRND_SEGMENT] = 0;
   scene_.flags[mjRND_IDCOLOR] = 0;
+  scene_.flags[mjRND_SKYBOX] = skybox;
   // With mjRND_IDCOLOR each geom is drawn in the colour segid + 1 (r + 256 g + 65536 b); 0 is none.
   std::vector<int> ids(static_cast<std::size_t>(width) * height, -1);
   const std::uint8_t* rgba = gl_->rgba();

@@ -19,6 +19,18 @@ namespace sm7::sim {
 
 enum class RenderPath { kDirect, kMujocoOffscreen };
 
+// Luma with integer weights summing to 256 (so a grey pixel keeps its exact value): how the
+// monochrome sensor sees colour, and how a colour image is turned grey for the detector.
+inline std::uint8_t luma(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+  return static_cast<std::uint8_t>((77 * r + 150 * g + 29 * b) >> 8);
+}
+
+// An 8-bit RGB image, row-major, row 0 at the top (core/gray_image.hpp's convention).
+struct RgbImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;  // width * height * 3, R G B
+};
+
 class Renderer {
  public:
   explicit Renderer(const World& world);
@@ -28,6 +40,9 @@ class Renderer {
 
   // The world's current state (call World::forward() after moving things by hand) seen by camera.
   sm7::GrayImage render(int camera, RenderPath path = RenderPath::kDirect);
+
+  // The same scene in colour (the direct path), for colour datasets.
+  RgbImage render_rgb(int camera);
 
   // Segmentation: per pixel the geom id drawn there (−1 for background), row 0 at the top.
   std::vector<int> render_geom_ids(int camera);

@@ -98,6 +98,17 @@ std::string scene_xml(const SceneSpec& spec) {
     << "    <texture name=\"tag_target\" type=\"2d\" file=\"tag_target.png\"/>\n"
     << "    <material name=\"tag_target\" texture=\"tag_target\" specular=\"0\" shininess=\"0\""
        " reflectance=\"0\"/>\n";
+  // Domain randomization's textures (World puts the floor's on the floor geom).
+  if (!spec.appearance.floor_texture_png.empty()) {
+    x << "    <texture name=\"" << kFloorTexture << "\" type=\"2d\" file=\"" << kFloorTexture
+      << ".png\"/>\n    <material name=\"" << kFloorTexture << "\" texture=\"" << kFloorTexture
+      << "\" texrepeat=\"2 2\" texuniform=\"true\" specular=\"0\" shininess=\"0\""
+         " reflectance=\"0\"/>\n";
+  }
+  if (!spec.appearance.background_texture_png.empty()) {
+    x << "    <texture name=\"" << kBackgroundTexture << "\" type=\"skybox\" file=\""
+      << kBackgroundTexture << ".png\"/>\n";
+  }
   for (const auto& o : spec.obstacles) {
     x << "    <material name=\"" << o.name << "\" rgba=\"" << o.grey << ' ' << o.grey << ' '
       << o.grey << " 1\" specular=\"0\" shininess=\"0\" emission=\"" << (o.emissive ? 1 : 0)
@@ -149,6 +160,10 @@ SceneFiles build_scene_files(const SceneSpec& spec) {
   files["sm7.xml"] = read_file(resolve_models_dir(spec.models_dir) + "/sm7.xml");
   files["tag_tool.png"] = tag36h11_png(spec.tool_tag_id, kTagPixelsPerCell);
   files["tag_target.png"] = tag36h11_png(spec.target_tag_id, kTagPixelsPerCell);
+  if (!spec.appearance.floor_texture_png.empty())
+    files[std::string(kFloorTexture) + ".png"] = spec.appearance.floor_texture_png;
+  if (!spec.appearance.background_texture_png.empty())
+    files[std::string(kBackgroundTexture) + ".png"] = spec.appearance.background_texture_png;
   return files;
 }
 

@@ -24,6 +24,10 @@ inline constexpr double kTagBlackHalfMm = kTagFaceHalfMm * 8.0 / 10.0;
 // Where a parked (out of the way) mocap body sits: below the floor, where no camera sees it.
 inline constexpr double kParkedZMm = -5000.0;
 
+// The names (texture, material, file stem) of the domain randomization's textures.
+inline constexpr const char* kFloorTexture = "dr_floor";
+inline constexpr const char* kBackgroundTexture = "dr_background";
+
 SceneFiles build_scene_files(const SceneSpec& spec);
 
 }  // namespace sm7::sim

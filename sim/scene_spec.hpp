@@ -3,6 +3,8 @@
 // app/ fills it from a scenario file; sim/ validates nothing a user wrote (app/ did) but checks
 // its own invariants.
 #include <Eigen/Core>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,19 @@ inline constexpr long kMaxImagePixels = 4096L * 4096L;
 inline constexpr int kToolTagId = 0;
 inline constexpr int kTargetTagId = 1;
 
+// The scene's look, drawn per dataset sample (domain randomization). The defaults keep the model's
+// own look and write the same scene.xml as before these options existed.
+struct KeyLight {
+  Eigen::Vector3d direction{-0.6, 0.0, -0.8};  // where the light travels, world frame
+  double diffuse = 0.35;                       // grey level of its diffuse colour
+};
+struct Appearance {
+  std::vector<std::uint8_t> floor_texture_png;       // empty: the model's plain floor
+  std::vector<std::uint8_t> background_texture_png;  // empty: no skybox (a black background)
+  std::optional<KeyLight> key_light;                 // nullopt: models/sm7.xml's key light
+  double tag_scale = 1.0;  // the tool tag's side, times the model's (kTagFaceHalfMm)
+};
+
 struct SceneSpec {
   std::vector<CameraSpec> cameras;
   std::vector<ObstacleSpec> obstacles;
@@ -50,6 +65,7 @@ struct SceneSpec {
   // Lighting: scales the headlight's ambient and diffuse light (models/sm7.xml: 0.35 and 0.45); 1
   // keeps the model's own lighting and writes the same scene.xml as before the option existed.
   double headlight_scale = 1.0;
+  Appearance appearance;
   std::string models_dir;  // folder holding sm7.xml; empty: core/data_dir.hpp's models_dir()
 };
 

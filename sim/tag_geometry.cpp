@@ -13,7 +13,8 @@ TagPose tag_pose(const World& world, const std::string& geom_name) {
                              d->geom_xpos[3 * geom + 2]);
   Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_WG(d->geom_xmat + 9 * geom);
   const double half_thickness_m = m->geom_size[3 * geom + 2];
-  const double b = mm_to_m(kTagBlackHalfMm);
+  // The black square scales with the face (a dataset may draw the tag's size; sim/world.cpp).
+  const double b = mm_to_m(kTagBlackHalfMm) * (m->geom_size[3 * geom] / mm_to_m(kTagFaceHalfMm));
   TagPose tag;
   tag.body = m->geom_bodyid[geom];
   tag.normal = R_WG.col(2);

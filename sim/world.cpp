@@ -1,6 +1,7 @@
 #include "sim/world.hpp"
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
@@ -64,8 +65,40 @@ World::World(const SceneSpec& spec) : spec_(spec), files_(build_scene_files(spec
     throw std::runtime_error("cannot load the scene (models dir " +
                              resolve_models_dir(spec.models_dir) + "): " + error);
   }
+  apply_appearance();
   data_ = mj_makeData(model_);
   mj_forward(model_, data_);
+}
+
+// What MJCF cannot say from scene.xml about things models/sm7.xml defines: the floor's material,
+// the key light and the tool tag's size, set in the compiled model (only when the spec asks).
+void World::apply_appearance() {
+  const Appearance& a = spec_.appearance;
+  if (!a.floor_texture_png.empty()) {
+    const int floor = mj_name2id(model_, mjOBJ_GEOM, "floor");
+    const int material = mj_name2id(model_, mjOBJ_MATERIAL, kFloorTexture);
+    if (floor < 0 || material < 0) throw std::runtime_error("the scene has no floor to texture");
+    model_->geom_matid[floor] = material;
+    for (int i = 0; i < 4; ++i) model_->geom_rgba[4 * floor + i] = 1.0f;  // the texture's colours
+  }
+  if (a.key_light) {
+    const int light = mj_name2id(model_, mjOBJ_LIGHT, "key");
+    if (light < 0) throw std::runtime_error("the robot model has no light 'key'");
+    const Eigen::Vector3d dir = a.key_light->direction.normalized();
+    for (int i = 0; i < 3; ++i) {
+      model_->light_dir[3 * light + i] = dir[i];
+      model_->light_diffuse[3 * light + i] = static_cast<float>(a.key_light->diffuse);
+    }
+  }
+  if (a.tag_scale != 1.0) {
+    const int tag = mj_name2id(model_, mjOBJ_GEOM, "tool_tag");
+    if (tag < 0) throw std::runtime_error("the robot model has no geom 'tool_tag'");
+    model_->geom_size[3 * tag] *= a.tag_scale;      // the face's half-sides; the thickness stays
+    model_->geom_size[3 * tag + 1] *= a.tag_scale;
+    model_->geom_rbound[tag] = std::sqrt(model_->geom_size[3 * tag] * model_->geom_size[3 * tag] +
+                                         model_->geom_size[3 * tag + 1] * model_->geom_size[3 * tag + 1] +
+                                         model_->geom_size[3 * tag + 2] * model_->geom_size[3 * tag + 2]);
+  }
 }
 
 World::~World() {

@@ -48,6 +48,7 @@ class World {
 
  private:
   int mocap_index(const std::string& body) const;
+  void apply_appearance();
 
   SceneSpec spec_;
   SceneFiles files_;

@@ -23,7 +23,7 @@ constexpr int kPlacementTries = 200;
 // half-diagonal) or to a camera's centre (the near plane is 10 mm).
 constexpr double kTagClearanceMm = 5.0;
 constexpr double kCameraClearanceMm = 50.0;
-const double kTagHalfDiagonalMm = sim::kTagFaceHalfMm * std::sqrt(2.0);
+const double kTagHalfDiagonalMm = sim::kTagFaceHalfMm * std::sqrt(2.0);  // times the tag's scale
 
 double bounding_radius(const sim::ObstacleSpec& o) {
   const Eigen::Vector3d& h = o.half_size_mm;
@@ -161,7 +161,7 @@ vision::SensorModelParams draw_sensor(const DatasetSpec& spec, int index) {
 // A pose within the spec's ranges that puts the whole tag inside every camera's image (P at least
 // the tag's projected half-diagonal from the border), or a step of a scenario trajectory.
 controller::JointSet draw_pose(const DatasetSpec& spec, int index, const sim::World& world,
-                               Json& source) {
+                               double tag_scale, Json& source) {
   Draws d(spec, index, DrawStream::kPose);
   if (spec.pose_mode == PoseMode::kTrajectory) {
     const int s = d.integer(0, static_cast<int>(spec.trajectories.size()) - 1);
@@ -186,7 +186,7 @@ controller::JointSet draw_pose(const DatasetSpec& spec, int index, const sim::Wo
     for (const auto& g : cams) {
       const Eigen::Vector3d p_C = g.to_camera(p);
       const auto px = g.project(p);
-      const double margin = g.fy_px * kTagHalfDiagonalMm / std::max(p_C.z(), 1.0);
+      const double margin = g.fy_px * kTagHalfDiagonalMm * tag_scale / std::max(p_C.z(), 1.0);
       ok = ok && px && px->x() >= margin && px->y() >= margin &&
            px->x() <= g.width_px - 1 - margin && px->y() <= g.height_px - 1 - margin;
     }
@@ -206,8 +206,10 @@ controller::JointSet draw_pose(const DatasetSpec& spec, int index, const sim::Wo
 // clear of every camera's view of the tag.
 void place_obstacles(const DatasetSpec& spec, int index,
                      const std::vector<sim::CameraGeometry>& cams, const Eigen::Vector3d& tag_mm,
-                     std::vector<ObstacleDraw>& obstacles) {
+                     double tag_scale, std::vector<ObstacleDraw>& obstacles) {
   Draws d(spec, index, DrawStream::kPlacement);
+  const double tag_half_diagonal_mm = kTagHalfDiagonalMm * tag_scale;
+  const double tag_black_half_mm = sim::kTagBlackHalfMm * tag_scale;
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
     ObstacleDraw& o = obstacles[k];
     const double r_bound = bounding_radius(o.spec);
@@ -219,10 +221,10 @@ void place_obstacles(const DatasetSpec& spec, int index,
         const double D = to_cam.norm();
         const Eigen::Matrix3d F = frame_with_z(to_cam);  // z towards the camera
         const double u = d.in(spec.lateral_offset), phi = 2.0 * std::numbers::pi * d.uniform();
-        if (dist - r_bound < kTagHalfDiagonalMm + kTagClearanceMm ||
+        if (dist - r_bound < tag_half_diagonal_mm + kTagClearanceMm ||
             D - dist < r_bound + kCameraClearanceMm)
           continue;
-        const double touch = silhouette_half(o.spec) + sim::kTagBlackHalfMm * (D - dist) / D;
+        const double touch = silhouette_half(o.spec) + tag_black_half_mm * (D - dist) / D;
         o.p_W_mm = tag_mm + dist * F.col(2) +
                    u * touch * (std::cos(phi) * F.col(0) + std::sin(phi) * F.col(1));
         o.R_WB = F;
@@ -234,11 +236,11 @@ void place_obstacles(const DatasetSpec& spec, int index,
       } else {
         const Eigen::Vector3d p = tag_mm + dist * d.unit_vector();
         const double yaw = 2.0 * std::numbers::pi * d.uniform();
-        bool clear = (p - tag_mm).norm() - r_bound >= kTagHalfDiagonalMm + kTagClearanceMm;
+        bool clear = (p - tag_mm).norm() - r_bound >= tag_half_diagonal_mm + kTagClearanceMm;
         for (const auto& g : cams) {
           clear = clear && (p - g.p_WC_mm).norm() > r_bound + kCameraClearanceMm &&
                   distance_to_segment(p, tag_mm, g.p_WC_mm) >
-                      r_bound + kTagHalfDiagonalMm + kTagClearanceMm;
+                      r_bound + tag_half_diagonal_mm + kTagClearanceMm;
         }
         if (!clear) continue;
         o.p_W_mm = p;
@@ -264,6 +266,71 @@ void place_obstacles(const DatasetSpec& spec, int index,
 double draw_headlight_scale(const DatasetSpec& spec, int index) {
   Draws light(spec, index, DrawStream::kLighting);
   return light.in(spec.headlight_scale);
+}
+
+std::uint64_t image_noise_seed(const DatasetSpec& spec, int index, int camera, int channel) {
+  return derive_seed(spec.seed, {static_cast<std::uint64_t>(index),
+                                 static_cast<std::uint64_t>(DrawStream::kImageNoise),
+                                 static_cast<std::uint64_t>(camera),
+                                 static_cast<std::uint64_t>(channel)});
+}
+
+namespace {
+
+sim::TextureParams draw_texture(const DatasetSpec& spec, const std::vector<sim::TextureKind>& kinds,
+                                Draws& d) {
+  sim::TextureParams t;
+  t.kind = kinds[d.integer(0, static_cast<int>(kinds.size()) - 1)];
+  for (int c = 0; c < 3; ++c) t.colour_a[c] = d.uniform();
+  for (int c = 0; c < 3; ++c) t.colour_b[c] = d.uniform();
+  t.period_px = d.in(spec.appearance.texture_period_px);
+  t.angle_deg = 180.0 * d.uniform();
+  t.seed = static_cast<std::uint64_t>(d.uniform() * 0x1.0p53);
+  return t;
+}
+
+}  // namespace
+
+AppearanceDraw draw_appearance(const DatasetSpec& spec, int index) {
+  AppearanceDraw out;
+  const AppearanceSpec& a = spec.appearance;
+  if (!a.enabled) return out;
+  Draws d(spec, index, DrawStream::kAppearance);
+  // Always the same number of draws in the same order, whatever is asked for, so that a key added
+  // to `appearance` does not change what the others draw.
+  const sim::TextureParams floor =
+      draw_texture(spec, a.floor_textures.empty() ? std::vector{sim::TextureKind::kChecker}
+                                                  : a.floor_textures,
+                   d);
+  const sim::TextureParams background =
+      draw_texture(spec, a.background_textures.empty() ? std::vector{sim::TextureKind::kChecker}
+                                                       : a.background_textures,
+                   d);
+  const double side_mm = d.in(a.tag_side_mm);
+  const double azimuth = d.in(a.key_light_azimuth_deg), elevation = d.in(a.key_light_elevation_deg);
+  const double diffuse = d.in(a.key_light_diffuse);
+  if (!a.floor_textures.empty()) out.floor = floor;
+  if (!a.background_textures.empty()) out.background = background;
+  if (a.tag_size) out.tag_scale = side_mm / (2.0 * sim::kTagFaceHalfMm);
+  if (a.key_light) {
+    const double az = azimuth * kRadPerDeg, el = elevation * kRadPerDeg;
+    // The light comes from (azimuth, elevation) and travels the other way.
+    out.key_light = sim::KeyLight{
+        -Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)),
+        diffuse};
+    out.key_light_azimuth_deg = azimuth;
+    out.key_light_elevation_deg = elevation;
+  }
+  return out;
+}
+
+sim::Appearance scene_appearance(const AppearanceDraw& draw) {
+  sim::Appearance a;
+  if (draw.floor) a.floor_texture_png = sim::procedural_texture_png(*draw.floor);
+  if (draw.background) a.background_texture_png = sim::procedural_texture_png(*draw.background);
+  a.key_light = draw.key_light;
+  a.tag_scale = draw.tag_scale;
+  return a;
 }
 
 std::uint64_t image_noise_seed(const DatasetSpec& spec, int index, int camera) {

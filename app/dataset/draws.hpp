@@ -4,6 +4,7 @@
 // the robot pose. Each purpose draws from its own stream of derived seeds (DrawStream), so adding a
 // draw of one kind never shifts another, and nothing depends on the shard or the worker.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -13,6 +14,7 @@
 #include "controller/sm7_kinematics.hpp"
 #include "core/random.hpp"
 #include "sim/camera_geometry.hpp"
+#include "sim/procedural_texture.hpp"
 #include "sim/scene_spec.hpp"
 #include "sim/world.hpp"
 #include "vision/sensor_model.hpp"
@@ -28,7 +30,16 @@ enum class DrawStream : std::uint64_t {
   kObstacles,
   kPose,
   kPlacement,
-  kImageNoise
+  kImageNoise,
+  kAppearance  // last: a spec without `appearance` draws nothing from it
+};
+
+// The sample's look (the spec's `appearance`): what is drawn, for the scene and for the labels.
+struct AppearanceDraw {
+  std::optional<sim::TextureParams> floor, background;
+  std::optional<sim::KeyLight> key_light;
+  double key_light_azimuth_deg = 0, key_light_elevation_deg = 0;
+  double tag_scale = 1.0;  // the tool tag's side over the model's
 };
 
 struct ObstacleDraw {
@@ -47,18 +58,26 @@ std::vector<ObstacleDraw> draw_obstacles(const DatasetSpec& spec, int index, int
 std::vector<sim::CameraSpec> draw_cameras(const DatasetSpec& spec, int index);
 // The headlight's scale (sim::SceneSpec::headlight_scale).
 double draw_headlight_scale(const DatasetSpec& spec, int index);
+// The floor and background textures, the key light and the tag's size (defaults without
+// `appearance`).
+AppearanceDraw draw_appearance(const DatasetSpec& spec, int index);
+// The scene's appearance for a draw (the textures made as PNG files).
+sim::Appearance scene_appearance(const AppearanceDraw& draw);
 // The sensor's noise levels and blur.
 vision::SensorModelParams draw_sensor(const DatasetSpec& spec, int index);
 // A pose within the spec's ranges that puts the whole tag inside every camera's image, or a step of
 // one of the spec's trajectories; `source` says which ({"mode", ...}). UserError when no draw fits.
+// tag_scale: the tool tag's side over the model's (AppearanceDraw).
 controller::JointSet draw_pose(const DatasetSpec& spec, int index, const sim::World& world,
-                               Json& source);
+                               double tag_scale, Json& source);
 // Puts each obstacle where it goes for the tag at tag_mm: occluders across their camera's line of
 // sight, distractors clear of every camera's view of the tag. UserError when one cannot be placed.
 void place_obstacles(const DatasetSpec& spec, int index,
                      const std::vector<sim::CameraGeometry>& cams, const Eigen::Vector3d& tag_mm,
-                     std::vector<ObstacleDraw>& obstacles);
+                     double tag_scale, std::vector<ObstacleDraw>& obstacles);
 // The seed of the sensor noise of camera `camera`'s image of sample `index`.
 std::uint64_t image_noise_seed(const DatasetSpec& spec, int index, int camera);
+// The same for one channel of a colour image (each channel's noise its own).
+std::uint64_t image_noise_seed(const DatasetSpec& spec, int index, int camera, int channel);
 
 }  // namespace sm7::app

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "app/scenario/dataset_spec.hpp"
+#include "sim/scene_builder.hpp"
 
 namespace sm7::app {
 
@@ -59,6 +60,36 @@ Json detection_label(const std::optional<vision::Detection>& found, const sim::C
   det["centre_error_px"] = truth ? Json((found->centre - *truth).norm()) : Json(nullptr);
   det["corner_error_max_px"] = worst;
   return det;
+}
+
+namespace {
+
+Json texture_label(const std::optional<sim::TextureParams>& t) {
+  if (!t) return nullptr;
+  return {{"kind", sim::texture_kind_name(t->kind)},
+          {"colour_a_rgb", to_json_vec(t->colour_a)},
+          {"colour_b_rgb", to_json_vec(t->colour_b)},
+          {"period_px", t->period_px},
+          {"angle_deg", t->angle_deg},
+          {"seed", seed_json(t->seed)}};
+}
+
+}  // namespace
+
+Json appearance_labels(const AppearanceDraw& look, bool rgb) {
+  Json a;
+  a["floor_texture"] = texture_label(look.floor);
+  a["background_texture"] = texture_label(look.background);
+  a["key_light"] = look.key_light ? Json{{"azimuth_deg", look.key_light_azimuth_deg},
+                                         {"elevation_deg", look.key_light_elevation_deg},
+                                         {"direction", to_json_vec(look.key_light->direction)},
+                                         {"diffuse", look.key_light->diffuse}}
+                                  : Json(nullptr);
+  a["tag_side_mm"] = 2.0 * sim::kTagFaceHalfMm * look.tag_scale;
+  a["tag_black_side_mm"] = 2.0 * sim::kTagBlackHalfMm * look.tag_scale;
+  a["color"] = rgb ? "rgb" : "grey";
+  a["channels"] = rgb ? 3 : 1;
+  return a;
 }
 
 Json obstacle_labels(const std::vector<ObstacleDraw>& obstacles,

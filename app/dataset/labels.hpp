@@ -37,6 +37,9 @@ Json detection_label(const std::optional<vision::Detection>& found, const sim::C
                      const sim::TagPose& tag);
 
 // The obstacles as drawn and placed (name, shape, size, grey, role, camera, distance, offset, pose).
+// The sample's drawn look (labels.json's `appearance`): textures, key light, tag size, colour.
+Json appearance_labels(const AppearanceDraw& look, bool rgb);
+
 Json obstacle_labels(const std::vector<ObstacleDraw>& obstacles,
                      const std::vector<sim::CameraGeometry>& cams);
 

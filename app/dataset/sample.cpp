@@ -29,6 +29,40 @@ vision::TagDetector make_dataset_detector() {
   return vision::TagDetector(options);
 }
 
+namespace {
+
+struct RgbShot {
+  GrayImage grey;                 // what the detector sees: the luma of the noisy colour image
+  std::vector<std::uint8_t> png;  // the colour image, an RGB PNG
+};
+
+// A colour camera: the sensor model (read and shot noise, blur) applied to each channel on its own,
+// each with its own seed (three sensors behind a prism; no Bayer mosaic); the detector gets the
+// luma of the result, as a monochrome camera would see the same scene.
+RgbShot colour_exposure(const sim::RgbImage& rgb, const vision::SensorModel& sensor,
+                        const DatasetSpec& spec, int index, int camera) {
+  std::vector<GrayImage> channels(3, GrayImage(rgb.width, rgb.height));
+  for (std::size_t i = 0, n = channels[0].pixels.size(); i < n; ++i)
+    for (int ch = 0; ch < 3; ++ch) channels[ch].pixels[i] = rgb.rgb[3 * i + ch];
+  for (int ch = 0; ch < 3; ++ch)
+    sensor.apply_in_place(channels[ch], image_noise_seed(spec, index, camera, ch));
+  RgbShot shot;
+  shot.grey = GrayImage(rgb.width, rgb.height);
+  cv::Mat bgr(rgb.height, rgb.width, CV_8UC3);
+  for (int y = 0; y < rgb.height; ++y) {
+    for (int x = 0; x < rgb.width; ++x) {
+      const std::uint8_t r = channels[0].at(x, y), gr = channels[1].at(x, y),
+                         b = channels[2].at(x, y);
+      shot.grey.at(x, y) = sim::luma(r, gr, b);
+      bgr.at<cv::Vec3b>(y, x) = cv::Vec3b(b, gr, r);  // OpenCV's order
+    }
+  }
+  shot.png = encode_png(bgr);
+  return shot;
+}
+
+}  // namespace
+
 SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector& detector) {
   // Draws that shape the scene come first: the scene is built once per sample.
   sim::SceneSpec scene = scene_spec_for(spec.scene);
@@ -36,6 +70,8 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
   scene.target_marker = false;
   scene.cameras = draw_cameras(spec, index);
   scene.headlight_scale = draw_headlight_scale(spec, index);
+  const AppearanceDraw look = draw_appearance(spec, index);
+  scene.appearance = scene_appearance(look);
   const vision::SensorModelParams sensor_params = draw_sensor(spec, index);
   std::vector<ObstacleDraw> obstacles =
       draw_obstacles(spec, index, static_cast<int>(scene.cameras.size()));
@@ -44,7 +80,7 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
   sim::World world(scene);
   world.forward();
   Json pose_source;
-  const controller::JointSet command = draw_pose(spec, index, world, pose_source);
+  const controller::JointSet command = draw_pose(spec, index, world, look.tag_scale, pose_source);
 
   // The robot reaches the pose through physics, obstacles parked.
   sim::SimRobot robot(world);
@@ -62,7 +98,7 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
   std::vector<std::vector<int>> unoccluded;
   for (int c = 0; c < world.camera_count(); ++c) unoccluded.push_back(renderer.render_geom_ids(c));
 
-  place_obstacles(spec, index, cams, tag.centre_mm, obstacles);
+  place_obstacles(spec, index, cams, tag.centre_mm, look.tag_scale, obstacles);
   std::map<int, int> obstacle_of_geom;
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
     world.place_mocap(obstacles[k].spec.name, obstacles[k].p_W_mm, obstacles[k].R_WB);
@@ -86,6 +122,7 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
   L["sensor"] = {{"read_noise_dn", sensor_params.read_noise_sigma_dn},
                  {"shot_noise_gain_dn", sensor_params.shot_noise_gain_dn},
                  {"blur_sigma_px", sensor_params.defocus_blur_sigma_px}};
+  if (spec.appearance.enabled) L["appearance"] = appearance_labels(look, spec.appearance.rgb);
   L["obstacles"] = obstacle_labels(obstacles, cams);
   L["occluded_by_design"] =
       std::any_of(obstacles.begin(), obstacles.end(), [](const auto& o) { return o.occluder; });
@@ -94,12 +131,19 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
 
   for (int c = 0; c < world.camera_count(); ++c) {
     const sim::CameraGeometry& g = cams[c];
-    GrayImage image = renderer.render(c);
-    sensor.apply_in_place(image, image_noise_seed(spec, index, c));
+    GrayImage image;
+    const std::string image_name = g.name + ".png";
+    if (spec.appearance.rgb) {
+      const RgbShot shot = colour_exposure(renderer.render_rgb(c), sensor, spec, index, c);
+      image = shot.grey;
+      out.images.emplace_back(image_name, shot.png);
+    } else {
+      image = renderer.render(c);
+      sensor.apply_in_place(image, image_noise_seed(spec, index, c));
+      out.images.emplace_back(image_name, encode_png(image));
+    }
     const TagPixels pixels = count_tag_pixels(unoccluded[c], renderer.render_geom_ids(c), tag_geom,
                                               g.width_px, obstacle_of_geom);
-    const std::string image_name = g.name + ".png";
-    out.images.emplace_back(image_name, encode_png(image));
 
     Json cam = camera_json(world, g, c, image_name);
     cam["P"] = point_json(world, g, c, tag.centre_mm, tag.body);

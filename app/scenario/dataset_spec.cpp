@@ -1,5 +1,6 @@
 #include "app/scenario/dataset_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -107,6 +108,46 @@ void read_sensor(const YamlValue& v, DatasetSpec& s) {
   v.expect_no_other_keys();
 }
 
+std::vector<sim::TextureKind> read_textures(const YamlValue& v) {
+  const auto items = v.sequence();
+  if (items.empty()) v.fail("a list of at least one of checker, stripes, gradient, noise");
+  std::vector<sim::TextureKind> kinds;
+  for (const auto& item : items) {
+    sim::TextureKind kind;
+    if (!sim::parse_texture_kind(item.string(), kind)) item.fail("checker, stripes, gradient or noise");
+    if (std::find(kinds.begin(), kinds.end(), kind) != kinds.end()) item.fail("each texture once");
+    kinds.push_back(kind);
+  }
+  return kinds;
+}
+
+void read_appearance(const YamlValue& v, DatasetSpec& s) {
+  AppearanceSpec& a = s.appearance;
+  a.enabled = true;
+  if (const auto t = v.find("floor_textures")) a.floor_textures = read_textures(*t);
+  if (const auto t = v.find("background_textures")) a.background_textures = read_textures(*t);
+  read_range_key(v, "texture_period_px", a.texture_period_px, 2, sim::kTextureSidePx,
+                 "px (of the 256 px texture)");
+  if (const auto t = v.find("tag_side_mm")) {
+    a.tag_size = true;
+    a.tag_side_mm = read_range(*t, 30, 150, "mm (the tag face's side, white border included)");
+  }
+  if (const auto k = v.find("key_light")) {
+    a.key_light = true;
+    read_range_key(*k, "azimuth_deg", a.key_light_azimuth_deg, -180, 180, "degrees");
+    read_range_key(*k, "elevation_deg", a.key_light_elevation_deg, 5, 90,
+                   "degrees above the horizon");
+    read_range_key(*k, "diffuse", a.key_light_diffuse, 0, 1, "(the light's grey level)");
+    k->expect_no_other_keys();
+  }
+  if (const auto c = v.find("color")) {
+    const std::string color = c->string();
+    if (color != "grey" && color != "rgb") c->fail("grey or rgb");
+    a.rgb = color == "rgb";
+  }
+  v.expect_no_other_keys();
+}
+
 sim::ObstacleShape read_shape(const YamlValue& v) {
   const std::string name = v.string();
   if (name == "box") return sim::ObstacleShape::kBox;
@@ -146,7 +187,7 @@ void read_obstacles(const YamlValue& v, DatasetSpec& s) {
   // An obstacle in front of the tag must clear the tag plate: its bounding radius (half the space
   // diagonal of a box of the smallest size) plus the tag's half-diagonal must fit in the distance.
   const double min_radius = 0.5 * s.size_mm.lo;  // the smallest possible bounding radius (a sphere)
-  const double tag_half_diagonal = sim::kTagFaceHalfMm * std::sqrt(2.0);
+  const double tag_half_diagonal = sim::kTagFaceHalfMm * s.max_tag_scale() * std::sqrt(2.0);
   if (s.count_max > 0 && s.distance_mm.hi <= min_radius + tag_half_diagonal + 5.0) {
     std::ostringstream m;
     m << s.file
@@ -205,9 +246,14 @@ DatasetSpec load_dataset_spec(const std::string& path) {
   s.shot_noise_gain_dn = {base.shot_noise_gain_dn, base.shot_noise_gain_dn};
   s.blur_sigma_px = {base.defocus_blur_sigma_px, base.defocus_blur_sigma_px};
   if (const auto v = root.find("sensor")) read_sensor(*v, s);
+  if (const auto v = root.find("appearance")) read_appearance(*v, s);  // before: the tag's size
   if (const auto v = root.find("obstacles")) read_obstacles(*v, s);
   root.expect_no_other_keys();
   return s;
+}
+
+double DatasetSpec::max_tag_scale() const {
+  return appearance.tag_size ? appearance.tag_side_mm.hi / (2.0 * sim::kTagFaceHalfMm) : 1.0;
 }
 
 std::string dataset_spec_identity_text(const DatasetSpec& spec) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/scenario/scenario.hpp"
+#include "sim/procedural_texture.hpp"
 #include "sim/scene_spec.hpp"
 
 namespace sm7::app {
@@ -20,6 +21,21 @@ struct Range {
 inline constexpr int kMaxDatasetSamples = 1000000;  // sample folders are named with six digits
 
 enum class PoseMode { kJointLimits, kTrajectory };
+
+// Domain randomization for marker-detector datasets (the spec's `appearance` map). Without the map
+// nothing is drawn and the samples are those of a spec without it, byte for byte.
+struct AppearanceSpec {
+  bool enabled = false;                            // the spec has an `appearance` map
+  std::vector<sim::TextureKind> floor_textures;       // empty: the model's plain floor
+  std::vector<sim::TextureKind> background_textures;  // empty: the black background
+  Range texture_period_px{8, 64};
+  bool tag_size = false;    // draw the tool tag's side
+  Range tag_side_mm{75, 75};
+  bool key_light = false;   // draw the key light (models/sm7.xml's "key"; the headlight stays)
+  Range key_light_azimuth_deg{-180, 180}, key_light_elevation_deg{20, 80},
+      key_light_diffuse{0.1, 0.6};
+  bool rgb = false;         // `color: rgb`: colour images (3 channels), else 8-bit grey
+};
 
 struct DatasetSpec {
   std::string file;
@@ -57,6 +73,10 @@ struct DatasetSpec {
   Range grey{0.15, 0.6};
   double occluded_share =
       0.0;  // share of samples with an obstacle across some camera's line of sight
+
+  AppearanceSpec appearance;
+  // The largest tool tag a sample may draw, times the model's (1 without tag_side_mm).
+  double max_tag_scale() const;
 };
 
 // Loads and validates; any problem (including an impossible draw that can be seen from the spec
