@@ -62,7 +62,11 @@ TEST(ExportScene, AKeyframePerStepAsTheRunSeesIt) {
     mj_forward(m.get(), d.get());
     const Eigen::Vector3d P = mm(d->site_xpos + 3 * site);
     EXPECT_LT((P - controller::forward_kinematics(scenario.trajectory[k])).norm(), kToolTolMm);
-    const Eigen::Vector3d tag_mm = mm(d->geom_xpos + 3 * tag);
+    // The tag face's centre: the plate's centre moved out by its half-thickness along its normal
+    // (the geom's z axis), as sim/tag_geometry.cpp defines it.
+    const mjtNum* R = d->geom_xmat + 9 * tag;
+    const Eigen::Vector3d tag_mm =
+        mm(d->geom_xpos + 3 * tag) + 1000.0 * m->geom_size[3 * tag + 2] * Eigen::Vector3d(R[2], R[5], R[8]);
     for (int rule = 0; rule < static_cast<int>(scenario.obstacles.size()); ++rule) {
       const ObstacleRule& o = scenario.obstacles[rule];
       const bool active = std::binary_search(o.steps.begin(), o.steps.end(), k);
