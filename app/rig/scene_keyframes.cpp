@@ -13,7 +13,7 @@
 namespace sm7::app {
 namespace {
 
-// n numbers, space-separated, each the shortest text that reads back as the same double.
+// n numbers, space-separated, with 17 significant digits: each reads back as the same double.
 std::string numbers(const mjtNum* v, int n) {
   std::string s;
   char buf[32];
