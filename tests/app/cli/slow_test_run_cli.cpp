@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "controller/sm7_kinematics.hpp"
+#include "core/seeds.hpp"
 #include "support_cli.hpp"
 
 namespace sm7::app {
@@ -73,6 +74,14 @@ TEST(RunCli, JobsDoNotChangeTheResults) {
   // And the trials differ from each other: the seed reaches the sensor noise.
   const nlohmann::json r = nlohmann::json::parse(read_text(dir / "one/result.json"));
   EXPECT_NE(r["trials"][0]["placement_error_rms_mm"], r["trials"][1]["placement_error_rms_mm"]);
+  // Seeds are strings of decimal digits (64-bit: a JSON number would lose digits above 2^53): the
+  // scenario's, and each trial's derive_seed(scenario seed, {trial}).
+  ASSERT_TRUE(r["seed"].is_string()) << r["seed"];
+  const std::uint64_t seed = std::stoull(r["seed"].get<std::string>());
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    ASSERT_TRUE(r["trials"][k]["seed"].is_string());
+    EXPECT_EQ(r["trials"][k]["seed"].get<std::string>(), std::to_string(derive_seed(seed, {k})));
+  }
 }
 
 TEST(RunCli, SameSeedSameNumbersOtherSeedOtherNumbers) {
