@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/scenario/scenario.hpp"
+#include "sim/procedural_texture.hpp"
 #include "sim/scene_spec.hpp"
 
 namespace sm7::app {
@@ -17,7 +18,24 @@ struct Range {
   double lo = 0.0, hi = 0.0;
 };
 
+inline constexpr int kMaxDatasetSamples = 1000000;  // sample folders are named with six digits
+
 enum class PoseMode { kJointLimits, kTrajectory };
+
+// Domain randomization for marker-detector datasets (the spec's `appearance` map). Without the map
+// nothing is drawn and the samples are those of a spec without it, byte for byte.
+struct AppearanceSpec {
+  bool enabled = false;                            // the spec has an `appearance` map
+  std::vector<sim::TextureKind> floor_textures;       // empty: the model's plain floor
+  std::vector<sim::TextureKind> background_textures;  // empty: the black background
+  Range texture_period_px{8, 64};
+  bool tag_size = false;    // draw the tool tag's side
+  Range tag_side_mm{75, 75};
+  bool key_light = false;   // draw the key light (models/sm7.xml's "key"; the headlight stays)
+  Range key_light_azimuth_deg{-180, 180}, key_light_elevation_deg{20, 80},
+      key_light_diffuse{0.1, 0.6};
+  bool rgb = false;         // `color: rgb`: colour images (3 channels), else 8-bit grey
+};
 
 struct DatasetSpec {
   std::string file;
@@ -55,18 +73,21 @@ struct DatasetSpec {
   Range grey{0.15, 0.6};
   double occluded_share =
       0.0;  // share of samples with an obstacle across some camera's line of sight
+
+  AppearanceSpec appearance;
+  // The largest tool tag a sample may draw, times the model's (1 without tag_side_mm).
+  double max_tag_scale() const;
 };
 
 // Loads and validates; any problem (including an impossible draw that can be seen from the spec
 // alone) is a UserError naming the file, the key and what was expected.
 DatasetSpec load_dataset_spec(const std::string& path);
 
-// The identity of a spec: a hash of its own text and of every file it refers to (scene,
-// trajectories). A folder written from one spec is resumed only by the same identity.
-std::string dataset_spec_identity(const DatasetSpec& spec);
-
-// A 64-bit FNV-1a hash as 16 hex digits (file checksums in manifests; not cryptographic).
-std::string fnv1a64_hex(const std::string& bytes);
+// What identifies a spec: its YAML tree without `samples`, and the text of every file it refers to
+// (scene, trajectories). A sample depends on the spec and its index alone, never on the count, so
+// specs that differ only in `samples` make the same samples; the dataset hashes this text
+// (app/dataset) and resumes or grows a folder only under the same identity.
+std::string dataset_spec_identity_text(const DatasetSpec& spec);
 
 std::string shape_name(sim::ObstacleShape shape);
 

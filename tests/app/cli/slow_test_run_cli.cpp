@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "controller/sm7_kinematics.hpp"
+#include "core/seeds.hpp"
 #include "support_cli.hpp"
 
 namespace sm7::app {
@@ -30,7 +31,7 @@ TEST(RunCli, WritesResultsStepsAndFigure) {
     const Eigen::Vector3d target_mm(t["target_mm"][0], t["target_mm"][1], t["target_mm"][2]);
     const Eigen::Vector3d e = final_mm - target_mm;
     EXPECT_NEAR(t["placement_error_rms_mm"].get<double>(), std::sqrt(e.squaredNorm() / 3.0), 1e-12);
-    EXPECT_NEAR(t["placement_error_mm"].get<double>(), e.norm(), 1e-12);
+    EXPECT_NEAR(t["placement_error_euclid_mm"].get<double>(), e.norm(), 1e-12);
     // The final position is equation (1) of the reported final joints.
     const auto& q = t["final_joints"];
     const controller::JointSet j{q["theta1_deg"].get<double>() * M_PI / 180,
@@ -39,7 +40,7 @@ TEST(RunCli, WritesResultsStepsAndFigure) {
     EXPECT_LE((controller::forward_kinematics(j) - final_mm).norm(), 1e-9);
     // A broken loop misses by centimetres; the camera-space method with perspective cameras places
     // P to about half a millimetre here, so 2 mm flags a regression without being tuned to a value.
-    EXPECT_LT(t["placement_error_mm"].get<double>(), 2.0);
+    EXPECT_LT(t["placement_error_euclid_mm"].get<double>(), 2.0);
     ASSERT_EQ(t["cameras"].size(), 3u);
     for (const auto& c : t["cameras"]) {
       EXPECT_EQ(c["C"].size(), 6u);
@@ -73,6 +74,14 @@ TEST(RunCli, JobsDoNotChangeTheResults) {
   // And the trials differ from each other: the seed reaches the sensor noise.
   const nlohmann::json r = nlohmann::json::parse(read_text(dir / "one/result.json"));
   EXPECT_NE(r["trials"][0]["placement_error_rms_mm"], r["trials"][1]["placement_error_rms_mm"]);
+  // Seeds are strings of decimal digits (64-bit: a JSON number would lose digits above 2^53): the
+  // scenario's, and each trial's derive_seed(scenario seed, {trial}).
+  ASSERT_TRUE(r["seed"].is_string()) << r["seed"];
+  const std::uint64_t seed = std::stoull(r["seed"].get<std::string>());
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    ASSERT_TRUE(r["trials"][k]["seed"].is_string());
+    EXPECT_EQ(r["trials"][k]["seed"].get<std::string>(), std::to_string(derive_seed(seed, {k})));
+  }
 }
 
 TEST(RunCli, SameSeedSameNumbersOtherSeedOtherNumbers) {

@@ -39,20 +39,26 @@ TEST(DatasetSpec, ExamplesLoad) {
     SCOPED_TRACE(e.path().string());
     const DatasetSpec spec = load_dataset_spec(e.path().string());
     EXPECT_GT(spec.samples, 0);
-    EXPECT_FALSE(dataset_spec_identity(spec).empty());
+    EXPECT_FALSE(dataset_spec_identity_text(spec).empty());
     ++n;
   }
   EXPECT_GE(n, 1);
 }
 
-TEST(DatasetSpec, IdentityFollowsTheText) {
+TEST(DatasetSpec, IdentityFollowsTheTextButNotTheCount) {
   const ScratchDir dir("spec-id");
   const auto a = load_dataset_spec(dir.write("a.yaml", valid_spec()).string());
   const auto b = load_dataset_spec(dir.write("b.yaml", valid_spec()).string());
   const auto c =
       load_dataset_spec(dir.write("c.yaml", replace(valid_spec(), "seed: 3", "seed: 4")).string());
-  EXPECT_EQ(dataset_spec_identity(a), dataset_spec_identity(b));
-  EXPECT_NE(dataset_spec_identity(a), dataset_spec_identity(c));
+  // More samples, and a comment: the same samples, so the same identity.
+  const auto more = load_dataset_spec(
+      dir.write("more.yaml", "# grown\n" + replace(valid_spec(), "samples: 4", "samples: 40"))
+          .string());
+  ASSERT_NE(a.samples, more.samples);
+  EXPECT_EQ(dataset_spec_identity_text(a), dataset_spec_identity_text(b));
+  EXPECT_NE(dataset_spec_identity_text(a), dataset_spec_identity_text(c));
+  EXPECT_EQ(dataset_spec_identity_text(a), dataset_spec_identity_text(more));
 }
 
 struct Case {
@@ -110,6 +116,24 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"share out of range",
              replace(valid_spec(), "occluded_share: 0.5", "occluded_share: 1.5"),
              "obstacles.occluded_share: expected a number in [0, 1]"},
+        Case{"unknown appearance key", valid_spec() + "appearance: {floor_texture: [noise]}\n",
+             "appearance.floor_texture: expected one of the known keys"},
+        Case{"unknown texture", valid_spec() + "appearance: {floor_textures: [marble]}\n",
+             "appearance.floor_textures[0]: expected checker, stripes, gradient or noise"},
+        Case{"texture twice",
+             valid_spec() + "appearance: {background_textures: [noise, noise]}\n",
+             "appearance.background_textures[1]: expected each texture once"},
+        Case{"no textures", valid_spec() + "appearance: {floor_textures: []}\n",
+             "appearance.floor_textures: expected a list of at least one"},
+        Case{"tag side out of range", valid_spec() + "appearance: {tag_side_mm: [20, 90]}\n",
+             "appearance.tag_side_mm[0]: expected a number in [30, 150]"},
+        Case{"key light below the horizon",
+             valid_spec() + "appearance: {key_light: {elevation_deg: [-10, 40]}}\n",
+             "appearance.key_light.elevation_deg[0]: expected a number in [5, 90]"},
+        Case{"unknown key light key", valid_spec() + "appearance: {key_light: {colour: 1}}\n",
+             "appearance.key_light.colour: expected one of the known keys"},
+        Case{"unknown color", valid_spec() + "appearance: {color: blue}\n",
+             "appearance.color: expected grey or rgb"},
         Case{"no pose sees the tag",
              replace(valid_spec(), "theta1_deg: [-20, 60], theta2_deg: [-120, 0]",
                      "theta1_deg: [100, 110], theta2_deg: [0, 5]"),
