@@ -8,7 +8,6 @@
 #include <set>
 
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "app/dataset/coco.hpp"
 #include "app/dataset/detections_file.hpp"
@@ -19,6 +18,7 @@
 #include "app/infra/errors.hpp"
 #include "app/infra/staged_output.hpp"
 #include "core/gray_image.hpp"
+#include "sim/renderer.hpp"
 #include "sim/scene_spec.hpp"
 
 namespace sm7::app {
@@ -33,10 +33,16 @@ GrayImage read_gray(const fs::path& path) {
   cv::Mat m = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
   if (m.empty() || m.depth() != CV_8U || (m.channels() != 1 && m.channels() != 3))
     throw UserError(path.string() + ": expected an 8-bit grey or RGB PNG image");
-  if (m.channels() == 3) cv::cvtColor(m, m, cv::COLOR_BGR2GRAY);
   GrayImage g(m.cols, m.rows);
   for (int y = 0; y < m.rows; ++y)
-    for (int x = 0; x < m.cols; ++x) g.at(x, y) = m.at<std::uint8_t>(y, x);
+    for (int x = 0; x < m.cols; ++x) {
+      if (m.channels() == 1) {
+        g.at(x, y) = m.at<std::uint8_t>(y, x);
+      } else {  // the grey the samples' detector saw: sim::luma, not OpenCV's own weights
+        const cv::Vec3b& bgr = m.at<cv::Vec3b>(y, x);
+        g.at(x, y) = sim::luma(bgr[2], bgr[1], bgr[0]);
+      }
+    }
   return g;
 }
 

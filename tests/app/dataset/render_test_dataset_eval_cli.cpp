@@ -174,5 +174,26 @@ TEST_F(DatasetEvalCli, OnlyTheFormatsAskedForAreWritten) {
   EXPECT_TRUE(fs::is_regular_file(dir / "out/summary.csv"));
 }
 
+// On colour images dataset-eval must see the grey the samples' detector saw (sim::luma), so the
+// built-in detector reproduces the summary of an RGB dataset too, and its BOP images are rgb/.
+TEST(DatasetEvalRgb, TheBuiltInDetectorReproducesTheSummaryOfAColourDataset) {
+  const ScratchDir dir("dataset-eval-rgb");
+  const fs::path spec = dir.write(
+      "rgb.yaml", "name: rgb\nseed: 11\nsamples: 3\nscene: " + std::string(SM7_SOURCE_DIR) +
+                      "/scenes/paper/no_obstacle.yaml\n"
+                      "poses: {mode: joint_limits, theta1_deg: [-20, 60], theta2_deg: [-120, 0], "
+                      "d3_mm: [0, 150]}\n"
+                      "appearance: {color: rgb, key_light: {azimuth_deg: [-90, 90], elevation_deg: "
+                      "[25, 75], diffuse: [0.1, 0.6]}}\n");
+  const auto made = run_cli("dataset " + q(spec) + " -o " + q(dir / "ds") + " --figures none");
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const auto r = run_cli("dataset-eval " + q(dir / "ds") + " -o " + q(dir / "e"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(without_corner_columns(read_text(dir / "e/evaluation.csv")),
+            read_text(dir / "ds/summary.csv"));
+  EXPECT_TRUE(fs::is_directory(dir / "ds/bop/train/000000/rgb"));
+  EXPECT_FALSE(fs::exists(dir / "ds/bop/train/000000/gray"));
+}
+
 }  // namespace
 }  // namespace sm7::app

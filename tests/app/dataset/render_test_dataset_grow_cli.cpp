@@ -104,7 +104,9 @@ TEST_F(DatasetUse, GrowingKeepsEverySampleAndGivesTheFreshRunsFiles) {
     EXPECT_TRUE(after.at(name) == bytes) << name << " changed when the dataset grew";
     ++kept;
   }
-  EXPECT_EQ(kept, 4 * 6);  // three images, labels, SHA256SUMS and the manifest per sample
+  // Per sample: per camera its image, depth, mask and visible mask (3 × 4), labels, SHA256SUMS and the
+  // manifest.
+  EXPECT_EQ(kept, 4 * 15);
   // ...and the grown folder is, file for file, a fresh run of six (reports included).
   const auto fresh_files = files_of(fresh());
   EXPECT_EQ(after.size(), fresh_files.size());
@@ -134,7 +136,7 @@ TEST_F(DatasetUse, SamplesOptionPreviewsTheSameSamples) {
   for (int i = 0; i < 2; ++i) {
     const auto preview = files_of(dir / "preview" / sample_dir_name(i));
     EXPECT_TRUE(preview == files_of(fresh() / sample_dir_name(i))) << i;
-    EXPECT_EQ(preview.size(), 6u);
+    EXPECT_EQ(preview.size(), 15u);
   }
   EXPECT_FALSE(fs::exists(dir / "preview" / sample_dir_name(2)));
   for (const char* bad : {"0", "-3", "1000001", "x"}) {
@@ -154,11 +156,11 @@ TEST_F(DatasetUse, Sha256sumVerifiesEverySample) {
     const fs::path sample = fresh() / sample_dir_name(i);
     const auto [status, out] = shell("cd " + q(sample) + " && sha256sum -c --strict SHA256SUMS", dir);
     EXPECT_EQ(status, 0) << out;
-    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 4) << out;  // three images and labels
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 13) << out;  // 3 cameras × 4 images, labels
     EXPECT_NE(out.find("labels.json: OK"), std::string::npos) << out;
     // The manifest's digest of each file is sha256sum's.
     const Json manifest = Json::parse(read_text(sample / kManifestFile));
-    ASSERT_EQ(manifest.at("files").size(), 5u);
+    ASSERT_EQ(manifest.at("files").size(), 14u);  // and SHA256SUMS
     for (const Json& f : manifest.at("files")) {
       const std::string name = f.at("name").get<std::string>();
       const auto [st, digest] = shell("sha256sum " + q(sample / name), dir);
