@@ -24,4 +24,8 @@ void add_plot_commands(CLI::App& cli, Action& action);  // plot (cli_plot.cpp)
 // it with nothing written.
 CLI::Option* add_figures_option(CLI::App* command, std::string& text);
 
+// --force of the commands that replace their output folder as a whole (run, paper, render,
+// export-scene, bench; main.cpp): take a folder that is not this command's own output.
+CLI::Option* add_force_option(CLI::App* command, bool& force);
+
 }  // namespace sm7::app

@@ -18,6 +18,7 @@ void add_bench_commands(CLI::App& cli, Action& action) {
   bench->add_option("-o,--out", o->out_dir, "Output folder (bench.json)")->required();
   bench->add_option("--baseline", o->baseline,
                     "Baseline to compare with (e.g. bench/baseline.json)");
+  add_force_option(bench, o->force);
   bench->add_flag("--update-baseline", o->update_baseline,
                   "Write this run as the baseline instead of comparing");
   bench

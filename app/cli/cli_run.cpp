@@ -31,6 +31,7 @@ CLI::App* add_run_like(CLI::App& cli, const std::string& name, const std::string
       ->check(CLI::Range(1, 256));
   sub->add_option("--seed", a->seed, "Override the scenario's seed (a whole number in [0, 2^62])");
   add_figures_option(sub, a->figures);
+  add_force_option(sub, a->options.force);
   sub->preparse_callback([a, default_trials](std::size_t) { a->options.trials = default_trials; });
   return sub;
 }

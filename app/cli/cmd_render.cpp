@@ -19,8 +19,9 @@
 #include "sim/world.hpp"
 
 namespace sm7::app {
-int run_render(const std::string& scenario_path, int step, const std::string& out_dir) {
-  check_output_dir(out_dir);
+int run_render(const std::string& scenario_path, int step, const std::string& out_dir,
+               bool force) {
+  claim_output_dir(out_dir, "render", force);
   const Scenario scenario = load_scenario(scenario_path);
   const int n = static_cast<int>(scenario.trajectory.size());
   if (step < 0 || step >= n) {
@@ -34,7 +35,7 @@ int run_render(const std::string& scenario_path, int step, const std::string& ou
   sim::Renderer renderer(world);
   const controller::JointSet encoders = from_sim(move.encoders);
 
-  StagedOutput out(out_dir);
+  StagedOutput out(out_dir, "render");
   Json frame;
   frame["scenario"] = scenario_path;
   frame["step"] = step;
@@ -59,11 +60,11 @@ int run_render(const std::string& scenario_path, int step, const std::string& ou
   return move.settled ? 0 : 1;
 }
 
-int run_export_scene(const std::string& scenario_path, const std::string& out_dir) {
-  check_output_dir(out_dir);
+int run_export_scene(const std::string& scenario_path, const std::string& out_dir, bool force) {
+  claim_output_dir(out_dir, "export-scene", force);
   const Scenario scenario = load_scenario(scenario_path);
   sim::World world(scene_spec_for(scenario));
-  StagedOutput out(out_dir);
+  StagedOutput out(out_dir, "export-scene");
   for (const auto& [name, bytes] : world.files()) out.write_bytes(name, bytes);
   out.commit();
   std::cout << "scene written to " << out_dir << "/scene.xml; view it with: mujoco-simulate "

@@ -6,10 +6,12 @@
 
 namespace sm7::app {
 
-int run_render(const std::string& scenario_path, int step, const std::string& out_dir);
+// force: replace a folder that is not render's output (app/infra/staged_output.hpp).
+int run_render(const std::string& scenario_path, int step, const std::string& out_dir,
+               bool force);
 
 // `sm7sim export-scene SCENARIO -o DIR`: the complete MJCF scene (scene.xml, sm7.xml and the tag
 // textures) for viewing in mujoco-simulate.
-int run_export_scene(const std::string& scenario_path, const std::string& out_dir);
+int run_export_scene(const std::string& scenario_path, const std::string& out_dir, bool force);
 
 }  // namespace sm7::app

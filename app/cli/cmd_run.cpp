@@ -39,7 +39,7 @@ std::vector<std::filesystem::path> in_folder(const std::string& dir,
 
 int run_run(const std::string& scenario_path, const std::string& out_dir,
             const RunOptions& options) {
-  check_output_dir(out_dir);
+  claim_output_dir(out_dir, "run", options.force);
   Scenario scenario = load_scenario(scenario_path);
   if (options.seed) scenario.seed = *options.seed;
   const auto start = std::chrono::steady_clock::now();
@@ -49,7 +49,7 @@ int run_run(const std::string& scenario_path, const std::string& out_dir,
         progress.update(done, "trial " + std::to_string(t.trial));
       });
   progress.finish();
-  StagedOutput out(out_dir);
+  StagedOutput out(out_dir, "run");
   const std::vector<std::string> figure_data = write_run_outputs(out, "", scenario, trials);
   out.commit();
   draw_figures(in_folder(out_dir, figure_data), options.figure_formats, out_dir);
@@ -69,7 +69,7 @@ int run_run(const std::string& scenario_path, const std::string& out_dir,
 
 int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
               const RunOptions& options) {
-  check_output_dir(out_dir);
+  claim_output_dir(out_dir, "paper", options.force);
   Scenario base = load_scenario(base_scenario_path);
   if (options.seed) base.seed = *options.seed;
   const std::vector<PaperCondition> conditions = paper_conditions(base);
@@ -88,7 +88,7 @@ int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  StagedOutput out(out_dir);
+  StagedOutput out(out_dir, "paper");
   const PaperReport report = write_paper_outputs(out, base, conditions, results, options.trials);
   out.commit();
   draw_figures(in_folder(out_dir, report.figure_data), options.figure_formats, out_dir);

@@ -25,6 +25,7 @@ struct RunOptions {
   int jobs = 1;
   std::optional<std::uint64_t> seed;                         // overrides the scenario's
   std::vector<std::string> figure_formats{kDefaultFigures};  // --figures; empty: none
+  bool force = false;  // --force: replace a folder that is not this command's output
 };
 
 int run_run(const std::string& scenario_path, const std::string& out_dir,

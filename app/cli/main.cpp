@@ -11,6 +11,14 @@
 #include "app/infra/errors.hpp"
 #include "app/infra/version.hpp"
 
+namespace sm7::app {
+CLI::Option* add_force_option(CLI::App* command, bool& force) {
+  return command->add_flag("--force", force,
+                           "Replace the -o folder as a whole even if it is not this command's "
+                           "output (everything in it is removed)");
+}
+}  // namespace sm7::app
+
 int main(int argc, char** argv) {
   using namespace sm7::app;
   CLI::App cli{"sm7sim: the SM7 vision-control testbed (camera-space manipulation, simulated)"};

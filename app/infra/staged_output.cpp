@@ -1,12 +1,16 @@
 #include "app/infra/staged_output.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
+#include <stdio.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <system_error>
 
 #include "app/infra/errors.hpp"
@@ -16,7 +20,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kStagingPrefix = ".sm7-staging-";
+constexpr const char* kStagingTag = ".sm7-staging-";  // .NAME.sm7-staging-PID beside NAME
+constexpr const char* kOldTag = ".sm7-old-";          // .NAME.sm7-old-PID beside NAME
+
+void at(CommitPoint point) {
+  if (commit_test_hooks().at) commit_test_hooks().at(point);
+}
 
 // Writes data to path; a failure is reported under `shown`, the name the user knows.
 void write_whole(const fs::path& path, const char* data, std::size_t size, const fs::path& shown) {
@@ -26,23 +35,90 @@ void write_whole(const fs::path& path, const char* data, std::size_t size, const
   if (!out) throw UserError(shown.string() + ": cannot be written (disk full or no permission?)");
 }
 
-// Staging folders of processes that no longer run (killed before they could clean up).
-void remove_stale_staging(const fs::path& dir) {
+// The folder a command replaces: absolute, symlinks resolved, no trailing separator.
+fs::path resolved(const fs::path& dir) {
   std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind(kStagingPrefix, 0) != 0) continue;
-    const std::string pid_text = name.substr(std::strlen(kStagingPrefix));
-    if (pid_text.empty() || pid_text.size() > 9 ||
-        pid_text.find_first_not_of("0123456789") != std::string::npos)
-      continue;
-    const long pid = std::stol(pid_text);
-    if (pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
-      fs::remove_all(entry.path(), ec);
+  fs::path p = fs::weakly_canonical(fs::absolute(dir, ec), ec).lexically_normal();
+  if (p.filename().empty() && p != p.root_path()) p = p.parent_path();
+  return p;
+}
+
+// ".NAME" + tag: the prefix of what a commit into target puts beside it.
+std::string prefix_beside(const fs::path& target, const char* tag) {
+  std::string prefix(1, '.');
+  prefix.append(target.filename().string()).append(tag);
+  return prefix;
+}
+
+fs::path beside(const fs::path& target, const char* tag, long pid) {
+  return target.parent_path() / prefix_beside(target, tag).append(std::to_string(pid));
+}
+
+// The PID of a name `prefix` + digits, if it is one and that process no longer runs.
+std::optional<long> dead_pid(const std::string& name, const std::string& prefix) {
+  if (name.rfind(prefix, 0) != 0) return std::nullopt;
+  const std::string digits = name.substr(prefix.size());
+  if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos)
+    return std::nullopt;
+  const long pid = std::stol(digits);
+  if (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)
+    return std::nullopt;
+  return pid;
+}
+
+// What a killed process left of a commit into target: its old folder moved aside comes back if
+// target is missing (the kill fell between the two renames) and goes otherwise; its staging
+// folders go (inside target too, where earlier versions staged).
+void recover(const fs::path& target) {
+  std::error_code ec;
+  const std::string old_prefix = prefix_beside(target, kOldTag);
+  const std::string staging_prefix = prefix_beside(target, kStagingTag);
+  std::vector<fs::path> old, staging;
+  for (const auto& entry : fs::directory_iterator(target.parent_path(), ec)) {
+    const std::string entry_name = entry.path().filename().string();
+    if (dead_pid(entry_name, old_prefix)) old.push_back(entry.path());
+    if (dead_pid(entry_name, staging_prefix)) staging.push_back(entry.path());
+  }
+  for (const fs::path& o : old) {
+    if (!fs::exists(fs::symlink_status(target, ec))) {
+      fs::rename(o, target, ec);
+    } else {
+      fs::remove_all(o, ec);
+    }
+  }
+  for (const fs::path& s : staging) fs::remove_all(s, ec);
+  if (fs::is_directory(target, ec)) {
+    for (const auto& entry : fs::directory_iterator(target, ec)) {
+      if (dead_pid(entry.path().filename().string(), ".sm7-staging-"))
+        fs::remove_all(entry.path(), ec);
+    }
   }
 }
 
+// The command named by dir's marker, if it has a readable one.
+std::optional<std::string> marker_command(const fs::path& dir) {
+  std::ifstream in(dir / kOutputMarker);
+  if (!in) return std::nullopt;
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("command") || !j["command"].is_string())
+    return std::nullopt;
+  return j["command"].get<std::string>();
+}
+
+// The nearest part of `path` that exists.
+fs::path nearest_existing(fs::path path) {
+  std::error_code ec;
+  while (!fs::exists(fs::symlink_status(path, ec)) && path != path.parent_path())
+    path = path.parent_path();
+  return path;
+}
+
 }  // namespace
+
+CommitTestHooks& commit_test_hooks() {
+  static CommitTestHooks hooks;
+  return hooks;
+}
 
 void check_output_dir(const fs::path& dir) {
   std::error_code ec;
@@ -59,9 +135,7 @@ void check_output_dir(const fs::path& dir) {
                     " itself (name a folder inside it)");
   }
   // The path itself, or the nearest part of it that exists.
-  fs::path existing = absolute;
-  while (!fs::exists(fs::symlink_status(existing, ec)) && existing != existing.parent_path())
-    existing = existing.parent_path();
+  const fs::path existing = nearest_existing(absolute);
   const fs::file_status st = fs::status(existing, ec);
   if (ec) throw UserError(dir.string() + ": -o: cannot be used (" + ec.message() + ")");
   if (!fs::is_directory(st)) {
@@ -75,32 +149,52 @@ void check_output_dir(const fs::path& dir) {
   }
 }
 
-StagedOutput::StagedOutput(const fs::path& dir) : dir_(dir) {
+void claim_output_dir(const fs::path& dir, const std::string& command, bool force) {
+  check_output_dir(dir);
+  const fs::path target = resolved(dir);
   std::error_code ec;
-  created_ = !fs::exists(dir_, ec);
-  fs::create_directories(dir_, ec);
-  if (ec || !fs::is_directory(dir_)) {
+  if (fs::is_directory(target.parent_path(), ec)) recover(target);
+  if (fs::is_directory(target, ec) && !fs::is_empty(target, ec)) {
+    const std::optional<std::string> owner = marker_command(target);
+    if (owner != command && !force) {
+      throw UserError(dir.string() + ": -o: the folder holds " +
+                      (owner ? "the output of sm7sim " + *owner
+                             : "files sm7sim " + command + " did not write") +
+                      "; choose another -o folder, or pass --force to replace it as a whole "
+                      "(everything in it is removed)");
+    }
+  }
+  // The folder is replaced inside its parent.
+  const fs::path parent = nearest_existing(target.parent_path());
+  if (::access(parent.c_str(), W_OK | X_OK) != 0) {
+    throw UserError(dir.string() + ": -o: " + parent.string() +
+                    " cannot be written (no permission), and the output folder is replaced in it");
+  }
+}
+
+StagedOutput::StagedOutput(const fs::path& dir, std::string command)
+    : dir_(dir), target_(resolved(dir)), command_(std::move(command)) {
+  std::error_code ec;
+  fs::create_directories(target_.parent_path(), ec);
+  if (ec || !fs::is_directory(target_.parent_path())) {
     throw UserError(dir_.string() + ": cannot create the output folder (" + ec.message() + ")");
   }
-  remove_stale_staging(dir_);
-  staging_ = dir_ / (kStagingPrefix + std::to_string(::getpid()));
+  recover(target_);
+  staging_ = beside(target_, kStagingTag, ::getpid());
   fs::remove_all(staging_, ec);
-  fs::create_directories(staging_, ec);
+  fs::create_directory(staging_, ec);
   if (ec) throw UserError(dir_.string() + ": cannot be written (" + ec.message() + ")");
 }
 
 StagedOutput::~StagedOutput() {
   std::error_code ec;
-  fs::remove_all(staging_, ec);
-  // A folder this output created and never filled (a failed write, a full disk) goes too.
-  if (!committed_ && created_ && fs::is_empty(dir_, ec)) fs::remove(dir_, ec);
+  fs::remove_all(staging_, ec);  // the new output if not committed, the old one if it was
 }
 
 fs::path StagedOutput::stage(const std::string& name) {
   const fs::path path = staging_ / name;
   std::error_code ec;
   fs::create_directories(path.parent_path(), ec);
-  names_.push_back(name);
   return path;
 }
 
@@ -113,14 +207,51 @@ void StagedOutput::write_bytes(const std::string& name, const std::vector<std::u
 }
 
 void StagedOutput::commit() {
-  for (const auto& name : names_) {
-    const fs::path target = dir_ / name;
-    std::error_code ec;
-    fs::create_directories(target.parent_path(), ec);
-    fs::rename(staging_ / name, target, ec);
-    if (ec) throw UserError(target.string() + ": cannot be written (" + ec.message() + ")");
+  nlohmann::ordered_json marker;
+  marker["written_by"] = "sm7sim";
+  marker["command"] = command_;
+  write_text(kOutputMarker, marker.dump(2) + "\n");
+  at(CommitPoint::kStaged);
+  const auto fail = [&](const std::string& why) {
+    throw UserError(dir_.string() + ": cannot be replaced by the new output (" + why + ")");
+  };
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(target_, ec))) {
+    fs::rename(staging_, target_, ec);
+    if (ec) fail(ec.message());
+    return;
   }
-  committed_ = true;
+  // The new folder in place in one step; the staging name then holds the old one.
+  fs::path old = staging_;
+  bool exchanged = false;
+  if (!commit_test_hooks().no_exchange) {
+    if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, target_.c_str(), RENAME_EXCHANGE) == 0) {
+      exchanged = true;
+    } else if (errno != EINVAL && errno != ENOSYS && errno != EOPNOTSUPP) {
+      fail(std::strerror(errno));
+    }
+  }
+  if (!exchanged) {  // two renames; recover() puts the old folder back after a kill between them
+    old = beside(target_, kOldTag, ::getpid());
+    fs::remove_all(old, ec);
+    fs::rename(target_, old, ec);
+    if (ec) fail(ec.message());
+    at(CommitPoint::kOldMovedAside);
+    fs::rename(staging_, target_, ec);
+    if (ec) {
+      std::error_code back;
+      fs::rename(old, target_, back);
+      fail(ec.message());
+    }
+  }
+  at(CommitPoint::kSwapped);
+  // The old output, one entry first so that a test can stop between.
+  fs::directory_iterator entries(old, ec);
+  if (!ec && entries != fs::directory_iterator()) {
+    fs::remove_all(entries->path(), ec);
+    at(CommitPoint::kOldHalfRemoved);
+  }
+  fs::remove_all(old, ec);
 }
 
 void write_file_atomically(const fs::path& path, const std::string& text) {

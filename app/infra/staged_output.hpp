@@ -1,9 +1,22 @@
 #pragma once
-// Output files are written whole or not at all: each file is written into a hidden staging folder
-// inside the output folder and renamed into place by commit(). A run that fails before commit()
-// leaves nothing behind (the destructor removes the staging folder) and never touches existing files;
-// a staging folder left by a killed process (its PID no longer runs) is removed by the next run.
-// Messages name the file the user asked for, never the staging copy.
+// A command's output folder is its own and is committed as a whole. Every file is written into a
+// hidden staging folder beside the output folder (.NAME.sm7-staging-PID in its parent) together with
+// the marker kOutputMarker naming the command; commit() then replaces the output folder by the
+// staging folder in one step (renameat2 RENAME_EXCHANGE, then the old contents are removed). At any
+// point a kill may strike, the output folder holds either the previous output or the new one
+// entirely, never a mix. Where the file system cannot exchange, the old folder is first renamed to
+// .NAME.sm7-old-PID; a command finding the output folder missing and such a folder of a process
+// that no longer runs renames it back. Staging and old folders of dead processes are removed by the
+// next command writing that folder. A run that fails before commit() leaves nothing behind and
+// never touches the previous output. Messages name the file the user asked for, never the staging
+// copy.
+//
+// The one rule of output folders (docs/scenarios.md): a command may always write into its own
+// earlier output folder (recognised by the marker); it refuses a folder holding another command's
+// output or files it did not write unless --force (then the folder is replaced as a whole); it
+// refuses `/` and the home folder itself even with --force. `dataset` and `dataset-merge` keep the
+// same rule with dataset.json as their marker (app/dataset/files.hpp); `plot` only adds figures to
+// a folder holding figure data.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -11,9 +24,15 @@
 
 namespace sm7::app {
 
+// The file marking a folder as the output of one sm7sim command: {"written_by": "sm7sim",
+// "command": NAME}.
+inline constexpr const char* kOutputMarker = ".sm7-output.json";
+
 class StagedOutput {
  public:
-  explicit StagedOutput(const std::filesystem::path& dir);  // creates dir (and parents) if missing
+  // dir: the output folder (its parents are created if missing); command: the command writing it,
+  // recorded in the marker.
+  StagedOutput(const std::filesystem::path& dir, std::string command);
   ~StagedOutput();
   StagedOutput(const StagedOutput&) = delete;
   StagedOutput& operator=(const StagedOutput&) = delete;
@@ -23,15 +42,14 @@ class StagedOutput {
   std::filesystem::path stage(const std::string& name);
   void write_text(const std::string& name, const std::string& text);
   void write_bytes(const std::string& name, const std::vector<std::uint8_t>& bytes);
-  // Renames every staged file into dir (replacing files of the same name) and removes the staging.
+  // Writes the marker and replaces the output folder by the staged one as a whole.
   void commit();
 
  private:
-  std::filesystem::path dir_;
+  std::filesystem::path dir_;     // as the user named it (messages)
+  std::filesystem::path target_;  // the folder replaced (absolute, symlinks resolved)
   std::filesystem::path staging_;
-  std::vector<std::string> names_;
-  bool committed_ = false;
-  bool created_ = false;  // dir did not exist before
+  std::string command_;
 };
 
 // Refuses, before any work, an output folder that can never be written: `/` or the home folder
@@ -39,7 +57,27 @@ class StagedOutput {
 // may not write. UserError naming the option's value and why.
 void check_output_dir(const std::filesystem::path& dir);
 
+// The rule above, before any work, for a command committing its folder with StagedOutput:
+// check_output_dir, then finishes or undoes a commit a killed process left half done, then refuses
+// a folder that is not empty and not marked as `command`'s own unless `force`, and a folder whose
+// parent cannot be written (the folder is replaced in its parent).
+void claim_output_dir(const std::filesystem::path& dir, const std::string& command, bool force);
+
 // Writes one file atomically: a temporary file beside it, then rename.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
+
+// For tests only: the points of StagedOutput::commit() at which a test may stop the process
+// (e.g. _exit in a forked child) to check that a kill there leaves the previous or the new output.
+enum class CommitPoint {
+  kStaged,          // every file and the marker are in the staging folder, nothing renamed
+  kOldMovedAside,   // two-rename commit only: the old folder renamed aside, the new not yet in place
+  kSwapped,         // the new folder in place, the old one not yet removed
+  kOldHalfRemoved,  // part of the old folder removed
+};
+struct CommitTestHooks {
+  void (*at)(CommitPoint) = nullptr;  // called at each point, when set
+  bool no_exchange = false;           // behave as on a file system without RENAME_EXCHANGE
+};
+CommitTestHooks& commit_test_hooks();
 
 }  // namespace sm7::app

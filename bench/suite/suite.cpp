@@ -16,7 +16,7 @@
 
 namespace sm7::bench {
 int run_bench(const BenchOptions& options) {
-  app::check_output_dir(options.out_dir);
+  app::claim_output_dir(options.out_dir, "bench", options.force);
   std::vector<std::string> names = options.conditions.empty() ? bench_suite() : options.conditions;
   const std::vector<std::string> suite = bench_suite();
   for (const auto& n : names) {
@@ -97,7 +97,7 @@ int run_bench(const BenchOptions& options) {
     doc["comparison"] = comparison;
   }
 
-  app::StagedOutput out(options.out_dir);
+  app::StagedOutput out(options.out_dir, "bench");
   out.write_text("bench.json", doc.dump(2) + "\n");
   out.commit();
   if (options.update_baseline) {

@@ -17,6 +17,7 @@ struct BenchOptions {
   std::string out_dir;
   std::string baseline;  // empty: no comparison
   bool update_baseline = false;
+  bool force = false;  // replace a folder that is not bench's output
   int trials = 3;                       // per condition; part of the suite (a baseline must match)
   std::vector<std::string> conditions;  // a subset of the suite's conditions; empty = all
 };

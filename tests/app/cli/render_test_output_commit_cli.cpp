@@ -1,6 +1,6 @@
 // How run and render commit their output: a write that fails (a full disk) names the file the user
-// asked for, never a staging copy, and leaves no folder the run created; a staging folder left by
-// a killed run is removed by the next run into the same folder.
+// asked for, never a staging copy, and leaves no folder the run created; what a killed commit left
+// (staging folders, an old output moved aside) is removed by the next command into the folder.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "support_cli.hpp"
 
@@ -35,19 +36,23 @@ TEST(OutputCommitCli, AFullDiskNamesTheUsersFileAndLeavesNoFolder) {
   EXPECT_FALSE(fs::exists(out)) << "the run created the folder and wrote nothing into it";
 }
 
-TEST(OutputCommitCli, AStagingFolderOfADeadProcessIsRemoved) {
+TEST(OutputCommitCli, WhatAKilledCommitLeftIsRemovedByTheNextCommand) {
   const ScratchDir dir("commit-stale");
   const fs::path out = dir / "out";
-  // PIDs above the kernel's limit (pid_max is at most 2^22) belong to no process.
-  const fs::path stale = out / ".sm7-staging-9999999";
-  fs::create_directories(stale);
-  dir.write("out/.sm7-staging-9999999/frame.json", "left by a killed run");
-  dir.write("out/mine.txt", "the user's own file");
+  ASSERT_EQ(run_cli("render '" + kPaperScene + "' --step 1 -o '" + out.string() + "'").exit_code, 0);
+  // PIDs above the kernel's limit (pid_max is at most 2^22) belong to no process: a staging
+  // folder beside the output, an old output moved aside, and a staging folder inside the output
+  // (where earlier versions staged).
+  dir.write(".out.sm7-staging-9999999/frame.json", "left by a killed render");
+  dir.write(".out.sm7-old-9999998/frame.json", "the output before a killed commit");
+  dir.write("out/.sm7-staging-9999997/frame.json", "left by an earlier version");
   const auto r = run_cli("render '" + kPaperScene + "' --step 2 -o '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_FALSE(fs::exists(stale));
-  EXPECT_TRUE(fs::is_regular_file(out / "frame.json"));
-  EXPECT_EQ(read_text(out / "mine.txt"), "the user's own file");
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir.path())) names.push_back(e.path().filename());
+  EXPECT_EQ(names, std::vector<std::string>{"out"});
+  EXPECT_FALSE(fs::exists(out / ".sm7-staging-9999997"));
+  EXPECT_NE(read_text(out / "frame.json").find("\"step\": 2"), std::string::npos);
 }
 
 }  // namespace

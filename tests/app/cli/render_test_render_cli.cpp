@@ -84,10 +84,15 @@ TEST(RenderCli, WritesOneGreyImagePerCameraAndGroundTruth) {
                                      static_cast<int>(std::lround(px(0, 0) - 2.0))),
               200);
   }
-  // Nothing else is left in the folder (no staging leftovers).
+  // Nothing else is left in the folder or beside it (no staging leftovers): three images,
+  // frame.json and the marker of render's output.
   int files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir / "out")) ++files;
-  EXPECT_EQ(files, 4);
+  EXPECT_EQ(files, 5);
+  EXPECT_TRUE(fs::is_regular_file(dir / "out/.sm7-output.json"));
+  int beside = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++beside;
+  EXPECT_EQ(beside, 1);
 }
 
 TEST(RenderCli, ExportedSceneLoadsInMujocoWithoutWarnings) {

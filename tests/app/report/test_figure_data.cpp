@@ -67,7 +67,7 @@ TEST(FigureData, TracksHoldTheFirstTrialsPixelsAsStepsCsvDoes) {
   Scenario scenario = load_scenario(kPaperScene);
   scenario.name = "a name, with \"quotes\"";  // the CSV quotes it
   const std::vector<TrialResult> trials{synthetic_trial(0, 5, 0.25), synthetic_trial(1, 5, 0.5)};
-  StagedOutput out(dir.path());
+  StagedOutput out(dir.path(), "run");
   const std::vector<std::string> figure_data = write_run_outputs(out, "", scenario, trials);
   out.commit();
   ASSERT_EQ(figure_data, std::vector<std::string>{"tracks_data.csv"});
@@ -126,7 +126,7 @@ TEST(FigureData, Figs8And9HoldSummaryJsonsMeanAndStdAndThePapersValues) {
     for (int t = 0; t < kTrials; ++t)
       results.push_back(synthetic_trial(t, 3, static_cast<double>(c) / 3.0 + t / 17.0));
   results[4].placement.reset();  // one trial of A_type_1 did not place
-  StagedOutput out(dir.path());
+  StagedOutput out(dir.path(), "run");
   const PaperReport report = write_paper_outputs(out, base, conditions, results, kTrials);
   out.commit();
   EXPECT_EQ(report.figure_data.size(), conditions.size() + 2);
