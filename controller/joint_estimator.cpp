@@ -25,6 +25,10 @@ const char* to_string(JointEstimateStatus s) {
       return "unreachable";
     case JointEstimateStatus::kDiverged:
       return "diverged";
+    case JointEstimateStatus::kStalled:
+      return "stalled";
+    case JointEstimateStatus::kResidualAboveBound:
+      return "residual_above_bound";
   }
   return "unknown";
 }
@@ -136,9 +140,36 @@ JointEstimate estimate_joints(const std::vector<std::optional<vision::CameraPara
   };
   auto fk = [&](const Vec3& xv) { return forward_kinematics(to_joints(xv, theta4), geometry); };
 
+  // Whether a limit holds variable i at x: it sits on a bound and −∇J ∝ BᵀWR (g) points out.
+  auto held = [&](const Vec3& xv, const Vec3& g, int i) {
+    const double tol = 1e-9 * (1.0 + std::abs(hi(i)) + std::abs(lo(i)));
+    return (xv(i) >= hi(i) - tol && g(i) > 0.0) || (xv(i) <= lo(i) + tol && g(i) < 0.0);
+  };
+  // At a stop with no descent: the decrease (7) still predicts on the free variables, gᵀN⁻¹g over
+  // them, as an rms over the cameras' weights, px. Small at a minimiser (also one on a bound).
+  double weight_sum = 0.0;
+  for (const Term& t : terms) weight_sum += t.weight;
+  auto predicted_rms_px = [&](const Vec3& xv, const Eigen::VectorXd& Rv) {
+    const Eigen::MatrixXd B = jacobian(xv);
+    const Vec3 g = B.transpose() * W.asDiagonal() * Rv;
+    const Eigen::Matrix3d N = B.transpose() * W.asDiagonal() * B;
+    std::vector<int> free;
+    for (int i = 0; i < 3; ++i)
+      if (!held(xv, g, i)) free.push_back(i);
+    if (free.empty()) return 0.0;
+    Eigen::MatrixXd Nf(free.size(), free.size());
+    Eigen::VectorXd gf(free.size());
+    for (size_t a = 0; a < free.size(); ++a) {
+      gf(a) = g(free[a]);
+      for (size_t b = 0; b < free.size(); ++b) Nf(a, b) = N(free[a], free[b]);
+    }
+    const double decrease = gf.dot(Nf.ldlt().solve(gf));
+    return std::sqrt(std::max(0.0, decrease) / weight_sum);
+  };
+
   Eigen::VectorXd R = residual(terms, fk(x));
   double cost = weighted_cost(terms, R);
-  bool settled = false, singular = false;
+  bool settled = false, singular = false, stalled = false;
   int it = 0;
   for (; it < options.max_iterations; ++it) {
     if (!std::isfinite(cost)) break;
@@ -168,7 +199,7 @@ JointEstimate estimate_joints(const std::vector<std::optional<vision::CameraPara
         break;
       }
     }
-    if (!accepted) {  // no descent left along (7): the iterate is a minimiser to rounding
+    if (!accepted) {  // no descent left along (7): a minimiser to rounding, or a stall
       settled = true;
       break;
     }
@@ -182,6 +213,9 @@ JointEstimate estimate_joints(const std::vector<std::optional<vision::CameraPara
       break;
     }
   }
+  // Either stopping rule at a point the free variables could still leave downhill is a stall (a
+  // step projected into the limits can stop short of the bounded minimiser).
+  if (settled && std::isfinite(cost)) stalled = !(predicted_rms_px(x, R) <= options.stall_tolerance_px);
   out.iterations = it;
   out.joints = to_joints(x, theta4);
   if (!std::isfinite(cost) || !x.allFinite()) {
@@ -205,13 +239,13 @@ JointEstimate estimate_joints(const std::vector<std::optional<vision::CameraPara
     // −∇J ∝ BᵀWR points out of the box there (the minimiser lies outside).
     const Vec3 g = jacobian(x).transpose() * W.asDiagonal() * R;
     bool active = false;
-    for (int i = 0; i < 3; ++i) {
-      const double tol = 1e-9 * (1.0 + std::abs(hi(i)) + std::abs(lo(i)));
-      active |= (x(i) >= hi(i) - tol && g(i) > 0.0) || (x(i) <= lo(i) + tol && g(i) < 0.0);
-    }
-    out.status = active ? JointEstimateStatus::kOutsideLimits : JointEstimateStatus::kUnreachable;
+    for (int i = 0; i < 3; ++i) active |= held(x, g, i);
+    out.status = active                           ? JointEstimateStatus::kOutsideLimits
+                 : worst > kUnreachableResidualPx ? JointEstimateStatus::kUnreachable
+                 : stalled                        ? JointEstimateStatus::kStalled
+                                                  : JointEstimateStatus::kResidualAboveBound;
   } else if (settled) {
-    out.status = JointEstimateStatus::kConverged;
+    out.status = stalled ? JointEstimateStatus::kStalled : JointEstimateStatus::kConverged;
   } else if (singular) {
     out.status = JointEstimateStatus::kSingularJacobian;
   } else {

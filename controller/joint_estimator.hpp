@@ -15,27 +15,47 @@
 
 namespace sm7::controller {
 
+// A residual above this, px, with no joint limit active means no pose of the arm fits the pixels:
+// ~25 mm at ~0.8 px/mm, a target well out of reach; a model error stays below it.
+inline constexpr double kUnreachableResidualPx = 20.0;
+// The default bound on the residual a solution may leave, px: ~6 mm at ~0.8 px/mm, several times
+// what the paper's conditions leave (under 0.5 px rms over the cameras in every condition of
+// `sm7sim paper`, region B type 3 included) and far below kUnreachableResidualPx.
+inline constexpr double kDefaultMaxResidualPx = 5.0;
+
 enum class JointEstimateStatus {
-  kConverged,         // stopping rule met, residual within max_residual_px, inside the limits
+  kConverged,         // stopping rule met (or no descent left at a vanishing projected gradient),
+                      // residual within max_residual_px, inside the limits
   kTooFewCameras,     // fewer than 2 cameras with both a model and a target observation
   kNonFiniteInput,    // NaN/inf in a model, a target pixel, a weight or the initial guess
   kSingularJacobian,  // BᵀWB singular (e.g. the arm straight, θ2 = 0, at the initial guess)
   kMaxIterations,     // iteration cap hit, residual small but the step had not settled
   kOutsideLimits,     // the minimiser lies outside the joint limits (residual large at a bound)
-  kUnreachable,       // residual large with no limit active: no pose of the arm fits the pixels
+  kUnreachable,       // residual above kUnreachableResidualPx with no limit active: no pose of the
+                      // arm fits the pixels
   kDiverged,          // the residual became non-finite
+  kStalled,           // the iteration stopped (no descent along (7), or no step left) where the
+                      // projected gradient is not small (stall_tolerance_px): not a minimiser
+  kResidualAboveBound,  // a minimiser, but a camera's residual exceeds max_residual_px (and is below
+                        // kUnreachableResidualPx, with no limit active): the models and the target
+                        // pixels disagree by more than the scenario accepts
 };
 const char* to_string(JointEstimateStatus s);
 
 struct JointEstimatorOptions {
   int max_iterations = 100;
   double step_tolerance = 1e-10;  // stop when |Δθ| <= step_tolerance * (1 + |θ|) (rad and mm mixed)
-  // Largest accepted per-camera residual at the solution, px; above it the pixels are inconsistent
-  // with any in-limit pose under these models. Exact cameras leave ~1e-9 px; the orthographic model
-  // of a perspective camera 2.0–2.5 m away (f = 1800 px) leaves ~0.4 px when the last samples reach
-  // the target and ~12 px when they stop 36 mm short (tests/controller). 20 px is ~25 mm at
-  // ~0.8 px/mm: a target well out of reach exceeds it, a model error does not.
-  double max_residual_px = 20.0;
+  // Largest accepted per-camera residual at the solution, px (a scenario's
+  // controller.max_residual_px); above it kOutsideLimits, kUnreachable or kResidualAboveBound.
+  // Exact cameras leave ~1e-9 px; the orthographic model of a perspective camera 2.0–2.5 m away
+  // (f = 1800 px) leaves ~0.4 px when the last samples reach the target and ~12 px when they stop
+  // 36 mm short (tests/controller). The default, kDefaultMaxResidualPx, is explained there.
+  double max_residual_px = kDefaultMaxResidualPx;
+  // A stop (no descent left along (7), or a vanishing step) counts as converged only while the
+  // decrease the Gauss-Newton step still predicts on the variables no limit holds, √(gᵀN⁻¹g / Σw)
+  // with g = BᵀWR and N = BᵀWB over those variables, is below this (px). At a minimiser rounding
+  // and the step rule leave ~1e-8 px or less; above it the iterate is not a minimiser (kStalled).
+  double stall_tolerance_px = 1e-6;
   std::vector<double> camera_weights;  // diagonal of W per camera; empty = identity (the paper)
 };
 

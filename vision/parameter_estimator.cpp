@@ -9,10 +9,14 @@
 //      out-of-plane column free up to a sign (the planar two-fold ambiguity), so both signs are
 //      tried;
 //   3. runs Gauss-Newton (5) from each start and keeps the converged run of lowest cost (4).
-// Coplanar F's (3 samples always are) thus still get a start that fits their plane exactly.
+// Coplanar F's (3 samples always are) thus still get a start that fits their plane exactly; but
+// both signs fit them equally well (the mirror solutions), and the fit then says kAmbiguous.
+// The weights are scaled to a mean of 1 first: the same least-squares problem gives the same C
+// whatever the scale of W (bit for bit when the scale is a power of two).
 #include "vision/parameter_estimator.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <Eigen/SVD>
 #include <cmath>
 #include <limits>
@@ -223,6 +227,10 @@ const char* to_string(FitStatus s) {
       return "non_finite_input";
     case FitStatus::kDiverged:
       return "diverged";
+    case FitStatus::kIllConditioned:
+      return "ill_conditioned";
+    case FitStatus::kAmbiguous:
+      return "ambiguous";
   }
   return "unknown";
 }
@@ -251,6 +259,15 @@ FitResult fit_camera(std::span<const Sample> samples, const FitOptions& options)
     result.status = FitStatus::kTooFewSamples;
     return result;
   }
+  // W scaled to a mean weight of 1 (see the top of the file).
+  double weight_sum = 0.0;
+  for (const Sample& s : used) weight_sum += s.weight;
+  const double mean_weight = weight_sum / static_cast<double>(used.size());
+  if (!(mean_weight > 0.0) || !std::isfinite(mean_weight)) {
+    result.status = FitStatus::kNonFiniteInput;
+    return result;
+  }
+  for (Sample& s : used) s.weight /= mean_weight;
 
   const Geometry g = geometry(used);
   const double tol = options.degenerate_tolerance;
@@ -262,11 +279,13 @@ FitResult fit_camera(std::span<const Sample> samples, const FitOptions& options)
 
   // the converged run of lowest cost; failing that, the capped run of lowest cost, else a failure.
   std::optional<Run> best;
+  std::vector<Run> converged;
   auto rank = [](const Run& r) {
     return r.status == FitStatus::kConverged ? 0 : r.status == FitStatus::kMaxIterations ? 1 : 2;
   };
   for (const CameraParams& start : start_values(used, g, tol)) {
     const Run run = gauss_newton(start, used, options);
+    if (run.status == FitStatus::kConverged) converged.push_back(run);
     if (!best || rank(run) < rank(*best) || (rank(run) == rank(*best) && run.J < best->J)) {
       best = run;
     }
@@ -290,8 +309,24 @@ FitResult fit_camera(std::span<const Sample> samples, const FitOptions& options)
     return result;
   }
   result.C = C;
-  result.normal_inverse = *N_inv;
-  result.rms_px = fit_rms_px(C, used);  // (8)
+  result.normal_inverse = *N_inv / mean_weight;  // for W as given
+  result.rms_px = fit_rms_px(C, used);           // (8)
+  if (best->status != FitStatus::kConverged) return result;
+
+  // What the data can tell (FitOptions): σ², the covariance of C1..C4, the mirror solution.
+  const int dof = 2 * static_cast<int>(used.size()) - 6;
+  const double sigma2 = std::max(dof > 0 ? best->J / dof : 0.0,
+                                 options.noise_floor_px * options.noise_floor_px);
+  result.noise_px = std::sqrt(sigma2);
+  const double C14 = C.head<4>().norm();
+  result.relative_std = std::sqrt(sigma2 * N_inv->topLeftCorner<4, 4>().trace()) / C14;
+  for (const Run& other : converged) {
+    const bool elsewhere = (normalise_sign(other.C) - C).norm() >
+                           options.ambiguity_distance * (1.0 + C.norm());
+    if (elsewhere && other.J - best->J < sigma2) result.status = FitStatus::kAmbiguous;
+  }
+  if (result.status == FitStatus::kConverged && !(result.relative_std <= options.max_relative_std))
+    result.status = FitStatus::kIllConditioned;
   return result;
 }
 

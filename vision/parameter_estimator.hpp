@@ -22,6 +22,11 @@ struct Sample {
 // Six unknowns, two equations per sample: (5) needs at least this many samples of positive weight.
 inline constexpr int kMinFitSamples = 3;
 
+// The tag detector's measured centre noise on the paper's images, σ per axis in px (also the
+// default of a scenario's target.projection_noise_px, docs/scenarios.md): the least pixel noise a
+// fit assumes.
+inline constexpr double kDetectorCentreNoisePx = 0.035;
+
 enum class FitStatus {
   kConverged,          // stopping rule met; C is valid
   kMaxIterations,      // iteration cap hit before the stopping rule; C is the last iterate (finite)
@@ -31,6 +36,9 @@ enum class FitStatus {
   kNonFiniteInput,  // a NaN/inf in F, pixel or weight, or a negative weight
   kDiverged,        // the cost or the parameters became non-finite, or no step along the
                     // Gauss-Newton direction lowers the cost although (5) predicts it should
+  kIllConditioned,  // converged, but the data cannot determine C against the noise (see below)
+  kAmbiguous,       // converged, but a different C (the mirror solution of near-planar samples)
+                    // fits the data as well to within the noise
 };
 const char* to_string(FitStatus s);
 
@@ -45,6 +53,21 @@ struct FitOptions {
   // AᵀWA counts as singular when, scaled to a unit diagonal, its smallest eigenvalue is below this
   // times its largest (a parameter 10⁶ times worse determined than the best one, after units).
   double singular_rcond = 1e-12;
+  // What the fit can know. At the solution the covariance of C is σ² (AᵀWA)⁻¹ (W scaled to a mean
+  // weight of 1, so that W's scale changes nothing), σ² per axis the larger of the residual's
+  // estimate J / (2n − 6) and noise_floor_px² (a noise-free or exactly fitting set still has the
+  // detector's noise).
+  //  - kIllConditioned when the standard deviation of C1..C4, √(trace of their covariance), exceeds
+  //    max_relative_std |C1..C4|. C1..C4 carry the camera's scale and rotation: a 10 % error there
+  //    moves a point 170 mm (a trajectory's length) from the samples' centre by ~12 px at the paper's
+  //    0.7 px/mm, some 15 mm, an order above the placement error (9) the method reaches; the paper
+  //    scene's fits are uncertain by ~0.1 % (tests/integration/test_fit_default_cameras.cpp).
+  //  - kAmbiguous when another start converges to a C farther than ambiguity_distance (1 + |C|)
+  //    from the best whose cost (4) exceeds the best's by less than σ² (one unit of χ²: the data
+  //    favour neither); planar samples have such a mirror solution (the top of the .cpp).
+  double noise_floor_px = kDetectorCentreNoisePx;
+  double max_relative_std = 0.1;
+  double ambiguity_distance = 1e-6;
 };
 
 struct FitResult {
@@ -53,8 +76,12 @@ struct FitResult {
   double rms_px = 0.0;                    // equation (8) over the samples used
   int iterations = 0;
   int samples_used = 0;
-  // (AᵀWA)⁻¹ at the solution; times σ² it is the covariance of C for pixel noise σ.
+  // (AᵀWA)⁻¹ at the solution (W as given); times σ² it is the covariance of C for pixel noise σ.
   Eigen::Matrix<double, 6, 6> normal_inverse = Eigen::Matrix<double, 6, 6>::Zero();
+  // Set for kConverged, kIllConditioned and kAmbiguous: σ per axis as FitOptions assumes it, px,
+  // and the standard deviation of C1..C4 over |C1..C4|.
+  double noise_px = 0.0;
+  double relative_std = 0.0;
   bool ok() const { return status == FitStatus::kConverged; }
   bool converged() const { return status == FitStatus::kConverged; }
 };

@@ -26,7 +26,9 @@ TrialResult run_trial(Cell& cell, int trial, StageTimes* times) {
   SimRig rig(cell.world(), cell.renderer(), s, seed);
   arm.set_stage_times(times);
   rig.set_stage_times(times);
-  controller::VisionControlLoop loop(arm, rig);
+  controller::LoopOptions options;
+  options.estimator.max_residual_px = s.max_residual_px;
+  controller::VisionControlLoop loop(arm, rig, options);
   const controller::LoopResult r = [&] {
     const ScopedTimer timer(field(times, &StageTimes::loop_s));
     return loop.run(s.trajectory);

@@ -280,6 +280,11 @@ Scenario load_scenario(const std::string& path) {
     }
   }
   if (const auto sensor = root.find("sensor")) s.sensor = read_sensor(*sensor);
+  if (const auto ctrl = root.find("controller")) {
+    if (const auto bound = ctrl->find("max_residual_px"))
+      s.max_residual_px = bound->number_in(0.0, controller::kUnreachableResidualPx, true, false, "px");
+    ctrl->expect_no_other_keys();
+  }
   root.expect_no_other_keys();
   return s;
 }

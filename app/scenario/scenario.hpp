@@ -8,8 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "controller/joint_estimator.hpp"
 #include "controller/sm7_kinematics.hpp"
 #include "sim/scene_spec.hpp"
+#include "vision/parameter_estimator.hpp"
 #include "vision/sensor_model.hpp"
 
 namespace sm7::app {
@@ -39,10 +41,12 @@ struct Scenario {
   std::vector<sim::CameraSpec> cameras;
   Eigen::Vector3d target_mm = Eigen::Vector3d::Zero();
   TargetPixels target_pixels = TargetPixels::kObserved;
-  double target_projection_noise_px = 0.035;     // σ per axis for TargetPixels::kProjection
+  double target_projection_noise_px = vision::kDetectorCentreNoisePx;  // σ per axis, kProjection
   std::vector<controller::JointSet> trajectory;  // validated: every step inside the joint limits
   std::vector<ObstacleRule> obstacles;
   vision::SensorModelParams sensor;  // applied to every rendered image
+  // controller.max_residual_px: the residual (6)-(7) may leave per camera (JointEstimatorOptions).
+  double max_residual_px = controller::kDefaultMaxResidualPx;
 };
 
 // Seeds: every seed a user gives (a scenario's or a spec's `seed`, `--seed`) lies in [0, kMaxSeed].

@@ -2,7 +2,9 @@
 // its statuses.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 
 #include "controller/joint_estimator.hpp"
 #include "support_synthetic_rig.hpp"
@@ -145,11 +147,80 @@ TEST(JointEstimator, MismatchedSizesThrow) {
   EXPECT_THROW(estimate_joints(models, px, kTargetJoints), std::invalid_argument);
 }
 
+// Camera 0's target pixel 30 px off (the models and the target disagree): the minimiser leaves a
+// residual of several px, above the default bound (5 px) and below kUnreachableResidualPx: its own
+// status, residual_above_bound, not converged. A bound set above it accepts the same solution.
+TEST(JointEstimator, AResidualAboveTheBoundIsItsOwnStatus) {
+  const auto models = exact_models();
+  auto px = pixels_of(models, kTargetMm);
+  (*px[0])(0) += 30.0;
+  const JointEstimate e = estimate_joints(models, px, perturbed(kTargetJoints));
+  EXPECT_EQ(e.status, JointEstimateStatus::kResidualAboveBound) << to_string(e.status);
+  EXPECT_FALSE(e.ok());
+  double worst = 0.0;
+  for (size_t q = 0; q < models.size(); ++q) {
+    // the residual as reported, recomputed from the joints returned
+    const double r = (orthographic_project(*models[q], forward_kinematics(e.joints)) - *px[q]).norm();
+    EXPECT_NEAR(*e.residual_px[q], r, 1e-9);
+    worst = std::max(worst, r);
+  }
+  EXPECT_GT(worst, kDefaultMaxResidualPx);
+  EXPECT_LT(worst, kUnreachableResidualPx);
+
+  JointEstimatorOptions loose;
+  loose.max_residual_px = worst + 1.0;
+  const JointEstimate accepted = estimate_joints(models, px, perturbed(kTargetJoints), loose);
+  EXPECT_EQ(accepted.status, JointEstimateStatus::kConverged) << to_string(accepted.status);
+  EXPECT_EQ(accepted.joints.theta1_rad, e.joints.theta1_rad);
+  EXPECT_EQ(accepted.joints.d3_mm, e.joints.d3_mm);
+}
+
+// Cost (6) at joints q.
+double cost_at(const std::vector<std::optional<vision::CameraParams>>& models,
+               const std::vector<Observation>& px, const JointSet& q) {
+  double J = 0.0;
+  for (size_t c = 0; c < models.size(); ++c)
+    J += (orthographic_project(*models[c], forward_kinematics(q)) - *px[c]).squaredNorm();
+  return J;
+}
+
+// A target a few mm below the stroke (d3 would be 203 mm): d3 rests on its bound, and the step
+// (7), solved for all three variables and then projected, moves θ1, θ2 to compensate a d3 motion
+// that cannot happen, so the iteration stops where θ1, θ2 could still go downhill. That stop is a
+// stall, not a convergence; checked independently by lowering the cost (6) along θ1, θ2 with d3
+// held, by central differences.
+TEST(JointEstimator, AStopShortOfTheBoundedMinimiserIsAStall) {
+  const auto models = exact_models();
+  const Eigen::Vector3d low(kTargetMm.x(), kTargetMm.y(), 273.35 - 203.0);
+  const auto px = pixels_of(models, low);
+  const JointEstimate e = estimate_joints(models, px, kTargetJoints);
+  ASSERT_EQ(e.joints.d3_mm, sm7_joint_limits().d3_max_mm);
+  // gradient descent on θ1, θ2 alone (d3 at its bound), from the joints returned
+  JointSet q = e.joints;
+  const double J0 = cost_at(models, px, q);
+  for (int it = 0; it < 2000; ++it) {
+    const double h = 1e-7;
+    JointSet a = q, b = q, c = q, d = q;
+    a.theta1_rad += h, b.theta1_rad -= h, c.theta2_rad += h, d.theta2_rad -= h;
+    const double g1 = (cost_at(models, px, a) - cost_at(models, px, b)) / (2 * h);
+    const double g2 = (cost_at(models, px, c) - cost_at(models, px, d)) / (2 * h);
+    q.theta1_rad -= 1e-8 * g1;
+    q.theta2_rad -= 1e-8 * g2;
+  }
+  const double J1 = cost_at(models, px, q);
+  std::cout << "stop at cost " << J0 << " px^2; with d3 held, theta1/theta2 reach " << J1 << "\n";
+  ASSERT_LT(J1, 0.9 * J0) << "the stop is not short of the bounded minimiser";
+  EXPECT_EQ(e.status, JointEstimateStatus::kStalled) << to_string(e.status);
+  EXPECT_FALSE(e.ok());
+}
+
 TEST(JointEstimator, StatusNames) {
   EXPECT_STREQ(to_string(JointEstimateStatus::kConverged), "converged");
   EXPECT_STREQ(to_string(JointEstimateStatus::kUnreachable), "unreachable");
   EXPECT_STREQ(to_string(JointEstimateStatus::kOutsideLimits), "outside_limits");
   EXPECT_STREQ(to_string(JointEstimateStatus::kTooFewCameras), "too_few_cameras");
+  EXPECT_STREQ(to_string(JointEstimateStatus::kStalled), "stalled");
+  EXPECT_STREQ(to_string(JointEstimateStatus::kResidualAboveBound), "residual_above_bound");
 }
 
 }  // namespace

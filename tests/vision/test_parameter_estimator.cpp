@@ -94,19 +94,29 @@ TEST(ParameterEstimator, NoisyFitIsNoWorseThanTheTruth) {
     }
     const std::vector<Sample> samples = observe(C, F, &rng, 0.5);
     const FitResult r = fit_camera(samples);
-    ASSERT_EQ(r.status, FitStatus::kConverged) << "trial " << trial;
+    // 3-D clouds are converged; planar ones ambiguous (the mirror fits as well); 1 mm thin ones
+    // either, as the noise allows telling the mirror apart. All return the minimum they found.
+    if (trial % 3 == 0) {
+      ASSERT_EQ(r.status, FitStatus::kConverged) << "trial " << trial;
+    } else if (trial % 3 == 2) {
+      ASSERT_EQ(r.status, FitStatus::kAmbiguous) << "trial " << trial;
+    } else {
+      ASSERT_TRUE(r.status == FitStatus::kConverged || r.status == FitStatus::kAmbiguous)
+          << "trial " << trial << ": " << to_string(r.status);
+    }
     // (8) of the fit against (8) of the truth; 1e-12 relative for rounding.
     EXPECT_LE(r.rms_px, fit_rms_px(C, samples) * (1.0 + 1e-12)) << "trial " << trial;
   }
 }
 
 TEST(ParameterEstimator, ThreeSamplesAreFittedExactly) {
-  // 6 equations, 6 unknowns, necessarily coplanar: the plane-based start handles it.
+  // 6 equations, 6 unknowns, necessarily coplanar: the plane-based start handles it, and the
+  // mirror solution fits them as exactly, which the status says.
   std::mt19937_64 rng(102);
   for (int trial = 0; trial < 20; ++trial) {
     const CameraParams C = random_camera(rng);
     const FitResult r = fit_camera(observe(C, random_cloud(rng, 3)));
-    ASSERT_EQ(r.status, FitStatus::kConverged) << "trial " << trial;
+    ASSERT_EQ(r.status, FitStatus::kAmbiguous) << "trial " << trial;
     EXPECT_LE(r.rms_px, 1e-8);  // an exact solution exists; rounding of ~500 px values
   }
 }
@@ -120,7 +130,7 @@ TEST(ParameterEstimator, CoplanarSamplesAreFittedExactly) {
     std::vector<Eigen::Vector3d> F = random_cloud(rng, 15);
     for (Eigen::Vector3d& f : F) f.z() = 180.0;
     const FitResult r = fit_camera(observe(C, F));
-    ASSERT_EQ(r.status, FitStatus::kConverged) << "trial " << trial;
+    ASSERT_EQ(r.status, FitStatus::kAmbiguous) << "trial " << trial;
     EXPECT_LE(r.rms_px, 1e-8);
     const Eigen::Vector3d elsewhere_in_plane(300.0, -250.0, 180.0);
     // rounding of ~500 px values, amplified by the fit's conditioning (~100).
@@ -186,7 +196,9 @@ TEST(ParameterEstimator, ZeroWeightOutlierChangesNothing) {
   EXPECT_EQ(ignored.rms_px, clean.rms_px);  // (8) over the samples used only
   samples[5].weight = 1.0;
   const FitResult counted = fit_camera(samples);
-  ASSERT_TRUE(counted.ok());
+  // an 100 px outlier among 0.5 px noise: σ from the residual may make C uncertain enough to be
+  // ill-conditioned; either way a C was fitted.
+  ASSERT_TRUE(counted.ok() || counted.status == FitStatus::kIllConditioned) << to_string(counted.status);
   EXPECT_GT((counted.C - clean.C).norm(), 1e-3);  // the weight is what made the difference
 }
 
@@ -223,6 +235,112 @@ TEST(ParameterEstimator, ScalingAllWeightsScalesTheNormalInverse) {
   EXPECT_LE((ten.C - unit.C).norm(), 1e-9 * unit.C.norm());
   EXPECT_LE((10.0 * ten.normal_inverse - unit.normal_inverse).norm(),
             1e-9 * unit.normal_inverse.norm());
+}
+
+// Planar samples: C and its mirror (the out-of-plane column of the model matrix flipped) project
+// every point of the plane alike; the fit says kAmbiguous, with or without noise, instead of
+// returning one of them as converged. Off the plane the two differ, which is what it cannot know.
+TEST(ParameterEstimator, PlanarSamplesAreAmbiguous) {
+  std::mt19937_64 rng(120);
+  for (int trial = 0; trial < 20; ++trial) {
+    const CameraParams C = random_camera(rng);
+    std::vector<Eigen::Vector3d> F = random_cloud(rng, 21);
+    for (Eigen::Vector3d& f : F) f.z() = 150.0;
+    for (const double sigma : {0.0, 0.1}) {
+      const FitResult r = fit_camera(observe(C, F, &rng, sigma));
+      EXPECT_EQ(r.status, FitStatus::kAmbiguous) << "trial " << trial << " sigma " << sigma;
+      EXPECT_FALSE(r.ok());
+    }
+  }
+}
+
+// The same samples 50 mm thick (F's spanning 3-D): the data tell C from its mirror, converged.
+TEST(ParameterEstimator, ThickSamplesAreNotAmbiguous) {
+  std::mt19937_64 rng(121);
+  for (int trial = 0; trial < 20; ++trial) {
+    const CameraParams C = random_camera(rng);
+    std::vector<Eigen::Vector3d> F = random_cloud(rng, 21);
+    for (Eigen::Vector3d& f : F) f.z() = 150.0 + (f.z() - 200.0) / 6.0;  // ±25 mm
+    const FitResult r = fit_camera(observe(C, F, &rng, 0.1));
+    ASSERT_EQ(r.status, FitStatus::kConverged) << "trial " << trial;
+    EXPECT_LE((r.C - C).norm(), 0.05 * C.norm()) << "trial " << trial;
+  }
+}
+
+// Scaling every weight by k is the same least-squares problem: the same status and C. The weights
+// are scaled to a mean of 1 first, so for k = 0.5 and 2 (exact in binary) C is the same bit for bit;
+// for k = 3 it agrees to rounding (1e-12 relative, far below any fit's uncertainty).
+TEST(ParameterEstimator, TheScaleOfTheWeightsChangesNothing) {
+  std::mt19937_64 rng(122);
+  std::uniform_real_distribution<double> weight(0.2, 3.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    const CameraParams C = random_camera(rng);
+    std::vector<Eigen::Vector3d> F = random_cloud(rng, 15);
+    if (trial % 2) {
+      for (Eigen::Vector3d& f : F) f.z() = 180.0;  // planar: the two mirror solutions
+    }
+    std::vector<Sample> samples = observe(C, F, &rng, 0.3);
+    for (Sample& s : samples) s.weight = weight(rng);
+    const FitResult base = fit_camera(samples);
+    for (const double k : {0.5, 2.0, 3.0}) {
+      std::vector<Sample> scaled = samples;
+      for (Sample& s : scaled) s.weight *= k;
+      const FitResult r = fit_camera(scaled);
+      EXPECT_EQ(r.status, base.status) << "trial " << trial << " k " << k;
+      EXPECT_EQ(base.status, trial % 2 ? FitStatus::kAmbiguous : FitStatus::kConverged);
+      if (k != 3.0) {
+        EXPECT_EQ(r.C, base.C) << "trial " << trial << " k " << k;
+        EXPECT_EQ(k * r.normal_inverse, base.normal_inverse);
+      } else if (base.ok()) {
+        // rounding, through the stopping rule's 1e-12 relative step: 1e-9 is a wide margin.
+        EXPECT_LE((r.C - base.C).norm(), 1e-9 * base.C.norm()) << "trial " << trial;
+      }  // an ambiguous fit's C is either mirror solution: nothing to compare
+    }
+  }
+}
+
+// 21 samples 0.01 mm off a 170 mm line with 0.1 px noise: the F's span a plane only by the
+// offsets, so the direction across the line is lost in the noise. Not converged: kIllConditioned,
+// and the C it would have returned is indeed far from the truth (independently: |C - C_true|).
+TEST(ParameterEstimator, NearDegenerateGeometryIsIllConditioned) {
+  std::mt19937_64 rng(123);
+  std::normal_distribution<double> offset(0.0, 0.01);
+  for (int trial = 0; trial < 20; ++trial) {
+    const CameraParams C = random_camera(rng);
+    const Eigen::Vector3d start(400.0, -100.0, 120.0);
+    const Eigen::Vector3d along = Eigen::Vector3d(0.6, 0.7, 0.39).normalized();
+    std::vector<Eigen::Vector3d> F;
+    for (int i = 0; i < 21; ++i) {
+      F.push_back(start + along * (170.0 * i / 20.0) +
+                  Eigen::Vector3d(offset(rng), offset(rng), offset(rng)));
+    }
+    const FitResult r = fit_camera(observe(C, F, &rng, 0.1));
+    ASSERT_EQ(r.status, FitStatus::kIllConditioned) << "trial " << trial;
+    EXPECT_FALSE(r.ok());
+    EXPECT_GT(r.relative_std, 0.1);
+    // the estimate of the noise from the residual: 0.1 px (the fit follows the noise a little).
+    EXPECT_NEAR(r.noise_px, 0.1, 0.04) << "trial " << trial;
+  }
+}
+
+// The same noise on a well-spread cloud: converged, the noise estimated from the residual, and the
+// covariance's relative spread of C1..C4 small and matching the spread of repeated fits.
+TEST(ParameterEstimator, WellSpreadSamplesKnowTheirUncertainty) {
+  std::mt19937_64 rng(124);
+  const CameraParams C = random_camera(rng);
+  const std::vector<Eigen::Vector3d> F = random_cloud(rng, 21);
+  double sum_sq = 0.0, predicted = 0.0;
+  const int repeats = 400;
+  for (int k = 0; k < repeats; ++k) {
+    const FitResult r = fit_camera(observe(C, F, &rng, 0.1));
+    ASSERT_EQ(r.status, FitStatus::kConverged);
+    sum_sq += (r.C.head<4>() - C.head<4>()).squaredNorm();
+    predicted += r.relative_std / repeats;
+  }
+  const double observed = std::sqrt(sum_sq / repeats) / C.head<4>().norm();
+  EXPECT_LT(predicted, 1e-2);
+  // 400 repeats estimate a spread to ~4 %; σ from each fit's residual adds a little: 20 %.
+  EXPECT_NEAR(predicted, observed, 0.2 * observed);
 }
 
 TEST(ParameterEstimator, TooFewSamples) {
@@ -324,6 +442,8 @@ TEST(ParameterEstimator, StatusNames) {
   EXPECT_STREQ(to_string(FitStatus::kSingularNormalMatrix), "singular_normal_matrix");
   EXPECT_STREQ(to_string(FitStatus::kNonFiniteInput), "non_finite_input");
   EXPECT_STREQ(to_string(FitStatus::kDiverged), "diverged");
+  EXPECT_STREQ(to_string(FitStatus::kIllConditioned), "ill_conditioned");
+  EXPECT_STREQ(to_string(FitStatus::kAmbiguous), "ambiguous");
 }
 
 TEST(ParameterEstimator, FitRmsIsEquationEight) {

@@ -176,7 +176,17 @@ INSTANTIATE_TEST_SUITE_P(
              replace(kValid, "resolution_px: [640, 480]", "resolution_px: [8192, 8192]"),
              "cameras[0].resolution_px", "at most 16777216 pixels"},
         Case{"seed above 2^62", replace(kValid, "seed: 3", "seed: 4611686018427387905"), "seed",
-             "[0, 4611686018427387904]"}),
+             "[0, 4611686018427387904]"},
+        Case{"residual bound of zero", kValid + std::string("controller:\n  max_residual_px: 0\n"),
+             "controller.max_residual_px", "a number in (0, 20] px"},
+        Case{"residual bound past unreachable",
+             kValid + std::string("controller:\n  max_residual_px: 25\n"),
+             "controller.max_residual_px", "a number in (0, 20] px"},
+        Case{"residual bound twice",
+             kValid + std::string("controller:\n  max_residual_px: 3\n  max_residual_px: 4\n"),
+             "controller.max_residual_px", "each key once"},
+        Case{"unknown controller key", kValid + std::string("controller:\n  max_residual: 3\n"),
+             "controller.max_residual", "one of the known keys"}),
     [](const ::testing::TestParamInfo<Case>& param) {
       std::string name = param.param.what;
       for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
