@@ -36,6 +36,10 @@ TEST(FitDefaultCameras, ConvergesOnThePapersTrajectoryAndMatchesTheCli) {
     std::cout << g.name << ": fit rms (8) on exact perspective projections " << fit.rms_px
               << " px in " << fit.iterations << " iterations\n";
     EXPECT_LT(fit.rms_px, 2.0);
+    // What the fit knows (vision/parameter_estimator.hpp): C1..C4 uncertain by far less than the
+    // 10 % that would make it ill-conditioned.
+    std::cout << g.name << ": relative standard deviation of C1..C4 " << fit.relative_std << "\n";
+    EXPECT_LT(fit.relative_std, 0.01);
 
     // The same samples through the CLI, written with round-trip precision.
     const std::string csv = ::testing::TempDir() + "fit_" + g.name + ".csv";
