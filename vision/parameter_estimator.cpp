@@ -323,7 +323,8 @@ FitResult fit_camera(std::span<const Sample> samples, const FitOptions& options)
   for (const Run& other : converged) {
     const bool elsewhere = (normalise_sign(other.C) - C).norm() >
                            options.ambiguity_distance * (1.0 + C.norm());
-    if (elsewhere && other.J - best->J < sigma2) result.status = FitStatus::kAmbiguous;
+    if (elsewhere && other.J - best->J < options.ambiguity_chi2 * sigma2)
+      result.status = FitStatus::kAmbiguous;
   }
   if (result.status == FitStatus::kConverged && !(result.relative_std <= options.max_relative_std))
     result.status = FitStatus::kIllConditioned;

@@ -63,11 +63,15 @@ struct FitOptions {
   //    0.7 px/mm, some 15 mm, an order above the placement error (9) the method reaches; the paper
   //    scene's fits are uncertain by ~0.1 % (tests/integration/test_fit_default_cameras.cpp).
   //  - kAmbiguous when another start converges to a C farther than ambiguity_distance (1 + |C|)
-  //    from the best whose cost (4) exceeds the best's by less than σ² (one unit of χ²: the data
-  //    favour neither); planar samples have such a mirror solution (the top of the .cpp).
+  //    from the best whose cost (4) exceeds the best's by less than ambiguity_chi2 σ²: the two fit
+  //    the data equally well, to rounding (a cost of n samples is exact to ~1e-15 n σ²). Planar
+  //    samples have such a mirror solution (the top of the .cpp), 3 samples always. Samples off
+  //    the plane, even by little, make the mirror cost more, and the data decide (not the scale
+  //    of W); how firmly is for σ²(AᵀWA)⁻¹ to say, as above.
   double noise_floor_px = kDetectorCentreNoisePx;
   double max_relative_std = 0.1;
   double ambiguity_distance = 1e-6;
+  double ambiguity_chi2 = 1e-6;
 };
 
 struct FitResult {

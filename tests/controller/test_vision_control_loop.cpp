@@ -68,15 +68,17 @@ TEST(VisionControlLoop, ExactOrthographicCamerasPlaceOnTheTarget) {
     EXPECT_TRUE(c.missing_steps.empty());
     EXPECT_LT(c.fit.rms_px, 1e-6);
   }
-  // Steps 0, 1: fewer than 3 samples, no model, no estimate. From step 2 on (3 samples, not
-  // collinear) every camera has a model and the target estimate exists; 3 samples fit exactly but
-  // need not determine C (6 equations, a two-fold ambiguity), from 4 non-coplanar samples on the
-  // exact model is recovered and the estimate is the target.
+  // Steps 0, 1: fewer than 3 samples, no model, no estimate. Step 2: 3 samples fit exactly but
+  // do not determine C (6 equations, the two-fold mirror ambiguity): every fit says ambiguous, no
+  // model, no estimate. From 4 non-coplanar samples on the exact model is recovered and the
+  // estimate is the target.
   EXPECT_FALSE(r.steps[0].target_estimate.has_value());
   EXPECT_FALSE(r.steps[1].target_estimate.has_value());
-  for (size_t i = 2; i < r.steps.size(); ++i) {
+  EXPECT_FALSE(r.steps[2].target_estimate.has_value());
+  for (const CameraStep& c : r.steps[2].cameras)
+    EXPECT_EQ(c.fit_status, vision::FitStatus::kAmbiguous);
+  for (size_t i = 3; i < r.steps.size(); ++i) {
     ASSERT_TRUE(r.steps[i].target_estimate.has_value()) << "step " << i;
-    if (i < 3) continue;
     EXPECT_TRUE(r.steps[i].target_estimate->ok()) << "step " << i;
     ASSERT_TRUE(r.steps[i].target_estimate_mm.has_value());
     EXPECT_LT((*r.steps[i].target_estimate_mm - kTargetMm).norm(), 1e-6) << "step " << i;
@@ -109,12 +111,25 @@ TEST(VisionControlLoop, PerspectiveCamerasConverge) {
 }
 
 TEST(VisionControlLoop, PerspectivePlacementErrorGrowsWithTheApproachDistance) {
-  // Where the trajectory stops before the target: 0, 3.5, 7.1 and 35.4 mm.
+  // Where the trajectory stops before the target: 0, 3.5, 7.1 and 35.4 mm. The last leaves a
+  // residual (~12 px) above the default bound (kDefaultMaxResidualPx): refused by default, so the
+  // sweep accepts residuals up to kUnreachableResidualPx to see the error grow.
+  {
+    testing::SyntheticRobot robot;
+    testing::SyntheticRig rig(robot, testing::default_pinhole_cameras());
+    VisionControlLoop loop(robot, rig);
+    const LoopResult r = loop.run(paper_trajectory(kTargetMm + kApproachOffsetMm));
+    EXPECT_EQ(r.status, LoopStatus::kEstimatorFailed);
+    ASSERT_TRUE(r.final_estimate.has_value());
+    EXPECT_EQ(r.final_estimate->status, JointEstimateStatus::kResidualAboveBound);
+  }
+  LoopOptions loose;
+  loose.estimator.max_residual_px = kUnreachableResidualPx;
   double previous = 0.0;
   for (double k : {0.0, 0.1, 0.2, 1.0}) {
     testing::SyntheticRobot robot;
     testing::SyntheticRig rig(robot, testing::default_pinhole_cameras());
-    VisionControlLoop loop(robot, rig);
+    VisionControlLoop loop(robot, rig, loose);
     const LoopResult r = loop.run(paper_trajectory(kTargetMm + k * kApproachOffsetMm));
     ASSERT_EQ(r.status, LoopStatus::kPlaced) << r.message;
     const double e9 = placement_error_rms_mm(*r.final_mm, kTargetMm);

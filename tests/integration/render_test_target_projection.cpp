@@ -11,7 +11,6 @@ namespace {
 
 TEST(TargetPixels, ObservedAndProjectedAgreeWithGroundTruth) {
   Scenario s = load_scenario(std::string(SM7_SOURCE_DIR) + "/scenes/paper/no_obstacle.yaml");
-  s.trajectory.resize(6);  // a short run is enough for the target's pixels; keep the test quick
   for (const TargetPixels mode : {TargetPixels::kObserved, TargetPixels::kProjection}) {
     SCOPED_TRACE(mode == TargetPixels::kObserved ? "observed" : "projection");
     s.target_pixels = mode;
