@@ -86,6 +86,7 @@ void add_dataset_commands(CLI::App& cli, Action& action) {
   eval->add_option("--detections", e->detections,
                    "COCO keypoint results JSON (default: run the built-in detector on the images)");
   eval->add_option("-o,--out", e->out_dir, "Write evaluation.json and evaluation.csv here");
+  add_force_option(eval, e->force);
   eval->callback([e, dir, &action] { action = [e, dir] { return run_dataset_eval(*dir, *e); }; });
 }
 

@@ -29,6 +29,14 @@ std::string unknown_command(CLI::App& cli, int argc, char** argv) {
 
 }  // namespace
 
+namespace sm7::app {
+CLI::Option* add_force_option(CLI::App* command, bool& force) {
+  return command->add_flag("--force", force,
+                           "Replace the -o folder as a whole even if it is not this command's "
+                           "output (everything in it is removed)");
+}
+}  // namespace sm7::app
+
 int main(int argc, char** argv) {
   using namespace sm7::app;
   CLI::App cli{"sm7sim: the SM7 vision-control testbed (camera-space manipulation, simulated)"};

@@ -106,7 +106,9 @@ std::string bop_image_folder(const std::string& png, const std::string& what) {
 }
 
 void write_bop(const fs::path& dir, const std::vector<Json>& labels) {
-  StagedOutput out(dir / kBopDir);
+  // The folder is the dataset's, whether `dataset` or `dataset-merge` writes it: one marker for both, so
+  // a merged folder stays byte-identical to an unsharded run.
+  StagedOutput out(dir / kBopDir, "dataset");
   // Objects: one per distinct tag size, ids by ascending size.
   std::map<std::vector<double>, std::string> sizes;  // size -> its JSON
   for (const Json& L : labels) {

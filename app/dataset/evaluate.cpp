@@ -27,6 +27,8 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
+constexpr const char* kEvalCommand = "dataset-eval";
+
 GrayImage read_gray(const fs::path& path) {
   const std::string bytes = read_bytes(path);
   const std::vector<std::uint8_t> buf(bytes.begin(), bytes.end());
@@ -97,7 +99,7 @@ double distance(const KeypointDt& d, int k, const Json& pixel) {
 
 int run_dataset_eval(const std::string& dir_text, const EvalOptions& options) {
   const fs::path dir(dir_text);
-  if (!options.out_dir.empty()) check_output_dir(options.out_dir);
+  if (!options.out_dir.empty()) claim_output_dir(options.out_dir, kEvalCommand, options.force);
   const Json dataset = read_dataset_file(dir);
   std::vector<Json> labels;
   for (int i : scan_samples(dir, false)) labels.push_back(read_sample_labels(dir, i));
@@ -171,7 +173,7 @@ int run_dataset_eval(const std::string& dir_text, const EvalOptions& options) {
   std::printf("\n");
   std::fflush(stdout);
   if (!options.out_dir.empty()) {
-    StagedOutput out(options.out_dir);
+    StagedOutput out(options.out_dir, kEvalCommand);
     out.write_text("evaluation.json", doc.dump(2) + "\n");
     out.write_text("evaluation.csv", visib_bins_csv(bins, true));
     out.commit();

@@ -14,6 +14,7 @@ namespace sm7::app {
 struct EvalOptions {
   std::string detections;  // empty: the built-in detector
   std::string out_dir;     // empty: print only
+  bool force = false;      // replace an -o folder that is not dataset-eval's own
 };
 
 int run_dataset_eval(const std::string& dir, const EvalOptions& options);
