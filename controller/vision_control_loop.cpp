@@ -1,8 +1,11 @@
 #include "controller/vision_control_loop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+
+#include "controller/orthographic_method.hpp"
 
 namespace sm7::controller {
 
@@ -41,18 +44,27 @@ bool finite(const JointSet& q) {
          std::isfinite(q.theta4_rad);
 }
 
-// The valid models (converged fits) and how many of them have a target observation.
-std::vector<std::optional<vision::CameraParams>> valid_models(
-    const std::vector<CameraResult>& cameras, const std::vector<Observation>& target_px,
-    int& usable) {
-  std::vector<std::optional<vision::CameraParams>> models(cameras.size());
-  usable = 0;
-  for (size_t q = 0; q < cameras.size(); ++q) {
-    if (!cameras[q].valid()) continue;
-    models[q] = cameras[q].fit.C;
-    if (target_px[q]) ++usable;
+EstimationContext context_of(const LoopOptions& o) {
+  return {o.geometry, o.limits, o.fit, o.estimator, std::max(2, o.min_cameras)};  // (6), (7): two
+}
+
+// Copies a method's estimate into the step's record and the cameras' final fits.
+void record(const MethodEstimate& e, StepRecord& rec, std::vector<CameraResult>& cameras,
+            const SM7Geometry& geometry) {
+  for (size_t q = 0; q < cameras.size() && q < e.fits.size(); ++q) {
+    cameras[q].fit = e.fits[q];
+    if (q >= rec.cameras.size()) continue;
+    CameraStep& cs = rec.cameras[q];
+    cs.fit_status = e.fits[q].status;
+    if (e.fits[q].ok()) {
+      cs.C = e.fits[q].C;
+      cs.fit_rms_px = e.fits[q].rms_px;
+    }
   }
-  return models;
+  rec.target_estimate = e.target;
+  if (e.target && e.target->ok()) {
+    rec.target_estimate_mm = forward_kinematics(e.target->joints, geometry);
+  }
 }
 
 }  // namespace
@@ -66,13 +78,18 @@ LoopResult VisionControlLoop::run(const std::vector<JointSet>& trajectory) {
 
 LoopResult VisionControlLoop::run(const std::vector<JointSet>& trajectory,
                                   const std::vector<Observation>& target_px) {
+  return finish(observe(trajectory, target_px));
+}
+
+TrajectoryObservations VisionControlLoop::observe(const std::vector<JointSet>& trajectory,
+                                                  const std::vector<Observation>& target_px) {
   const int n_cams = rig_.camera_count();
   if (static_cast<int>(target_px.size()) != n_cams) {
     throw std::invalid_argument("VisionControlLoop::run: " + std::to_string(target_px.size()) +
                                 " target observations for " + std::to_string(n_cams) + " cameras");
   }
-  const int min_cameras = std::max(2, options_.min_cameras);  // (6), (7) need two cameras
-  LoopResult result;
+  TrajectoryObservations observed;
+  LoopResult& result = observed.result;
   result.cameras.resize(static_cast<size_t>(n_cams));
   for (int q = 0; q < n_cams; ++q) {
     CameraResult& cam = result.cameras[static_cast<size_t>(q)];
@@ -81,25 +98,23 @@ LoopResult VisionControlLoop::run(const std::vector<JointSet>& trajectory,
     const Observation& t = target_px[static_cast<size_t>(q)];
     if (t && t->allFinite()) cam.target_px = t;
   }
-  std::vector<Observation> target(static_cast<size_t>(n_cams));
-  for (int q = 0; q < n_cams; ++q) target[static_cast<size_t>(q)] = result.cameras[q].target_px;
-
+  observed.stopped = true;
   // Nothing moves unless every step is finite and inside the limits.
   if (trajectory.empty()) {
     result.status = LoopStatus::kEmptyTrajectory;
     result.message = "the trajectory has no steps";
-    return result;
+    return observed;
   }
   for (size_t i = 0; i < trajectory.size(); ++i) {
     if (!finite(trajectory[i]) || !options_.limits.contains(trajectory[i])) {
       result.status = LoopStatus::kTrajectoryOutsideLimits;
       result.message = "trajectory step " + std::to_string(i) +
                        " is not finite or outside the joint limits; nothing was commanded";
-      return result;
+      return observed;
     }
   }
 
-  std::vector<std::vector<vision::Sample>> samples(static_cast<size_t>(n_cams));
+  observed.samples.resize(static_cast<size_t>(n_cams));
   for (size_t i = 0; i < trajectory.size(); ++i) {
     StepRecord rec;
     rec.step = static_cast<int>(i);
@@ -109,7 +124,7 @@ LoopResult VisionControlLoop::run(const std::vector<JointSet>& trajectory,
       result.steps.push_back(rec);
       result.status = LoopStatus::kNonFiniteEncoders;
       result.message = "the encoders read NaN/inf at step " + std::to_string(i);
-      return result;
+      return observed;
     }
     rec.F_mm = forward_kinematics(rec.encoders, options_.geometry);  // (1)
     const std::vector<Observation> obs = rig_.observe_tool(rec.step);
@@ -123,48 +138,100 @@ LoopResult VisionControlLoop::run(const std::vector<JointSet>& trajectory,
       CameraResult& cam = result.cameras[q];
       if (obs[q] && obs[q]->allFinite()) {
         cs.pixel = obs[q];
-        samples[q].push_back({rec.F_mm, *obs[q], 1.0});
+        observed.samples[q].push_back({rec.step, false, rec.F_mm, *obs[q]});
       } else {
         cam.missing_steps.push_back(rec.step);
       }
-      cam.samples_used = static_cast<int>(samples[q].size());
+      cam.samples_used = static_cast<int>(observed.samples[q].size());
       cs.samples = cam.samples_used;
-      // (4), (5): re-fit from all samples so far; the fit's status says whether they suffice.
-      if (samples[q].size() >= 3) cam.fit = vision::fit_camera(samples[q], options_.fit);
-      cs.fit_status = cam.fit.status;
-      if (cam.fit.ok()) {
-        cs.C = cam.fit.C;
-        cs.fit_rms_px = cam.fit.rms_px;
-      }
-    }
-    // (6), (7): the target estimate with the models so far, from the current pose, θ4 commanded.
-    int usable = 0;
-    const auto models = valid_models(result.cameras, target, usable);
-    if (usable >= min_cameras) {
-      JointSet initial = rec.encoders;
-      initial.theta4_rad = rec.commanded.theta4_rad;
-      rec.target_estimate = estimate_joints(models, target, initial, options_.estimator,
-                                            options_.geometry, options_.limits);
-      if (rec.target_estimate->ok()) {
-        rec.target_estimate_mm = forward_kinematics(rec.target_estimate->joints, options_.geometry);
-      }
     }
     result.steps.push_back(std::move(rec));
   }
+  observed.stopped = false;
+  return observed;
+}
 
-  // The final estimate is the last step's (same models, same initial guess).
+LoopResult VisionControlLoop::finish(const TrajectoryObservations& observed) {
+  LoopResult result = observed.result;
+  const EstimationContext context = context_of(options_);
+  OrthographicMethod paper({}, {});
+  EstimationMethod& method = options_.method ? *options_.method : paper;
+  const size_t n_cams = result.cameras.size();
+  std::vector<Observation> target(n_cams);
+  for (size_t q = 0; q < n_cams; ++q) target[q] = result.cameras[q].target_px;
+
+  // (4)-(7) after every step: the samples so far, from the step's pose with θ4 commanded.
+  std::vector<std::vector<MethodSample>> samples(n_cams);
+  std::vector<size_t> taken(n_cams, 0);
+  for (StepRecord& rec : result.steps) {
+    if (rec.cameras.empty()) break;  // the step whose encoders were not finite
+    for (size_t q = 0; q < n_cams && !observed.samples.empty(); ++q) {
+      const auto& all = observed.samples[q];
+      while (taken[q] < all.size() && all[taken[q]].step <= rec.step) {
+        samples[q].push_back(all[taken[q]++]);
+      }
+    }
+    JointSet initial = rec.encoders;
+    initial.theta4_rad = rec.commanded.theta4_rad;
+    record(method.estimate({samples, target, initial}, context), rec, result.cameras,
+           options_.geometry);
+  }
+  if (observed.stopped) return result;
+
+  const int n_steps = static_cast<int>(result.steps.size());
   const StepRecord& last = result.steps.back();
-  if (!last.target_estimate) {
+  std::optional<JointEstimate> estimate = last.target_estimate;
+  // The method's refinement looks: each a move through the robot and a look by every camera.
+  MethodEstimate latest;
+  latest.target = estimate;
+  for (size_t q = 0; q < n_cams; ++q) latest.fits.push_back(result.cameras[q].fit);
+  JointSet last_command = last.commanded;
+  for (int round = 0;; ++round) {
+    const std::optional<JointSet> look = method.refinement_move(latest, last_command, round, context);
+    if (!look) break;
+    StepRecord rec;
+    rec.step = (method.calibration_looks() ? kCalibrationLookStep : n_steps) + round;
+    rec.commanded = *look;
+    rec.encoders = robot_.move_to(rec.commanded);
+    last_command = rec.commanded;
+    if (!finite(rec.encoders)) {
+      result.refinements.push_back(rec);
+      result.status = LoopStatus::kNonFiniteEncoders;
+      result.message = "the encoders read NaN/inf at refinement look " + std::to_string(round);
+      return result;
+    }
+    rec.F_mm = forward_kinematics(rec.encoders, options_.geometry);  // (1)
+    const std::vector<Observation> obs = rig_.observe_tool(rec.step);
+    if (obs.size() != n_cams) {
+      throw std::runtime_error("CameraRig::observe_tool returned " + std::to_string(obs.size()) +
+                               " observations for " + std::to_string(n_cams) + " cameras");
+    }
+    rec.cameras.resize(n_cams);
+    for (size_t q = 0; q < n_cams; ++q) {
+      rec.cameras[q].pixel = obs[q] && obs[q]->allFinite() ? obs[q] : std::nullopt;
+      if (rec.cameras[q].pixel) samples[q].push_back({rec.step, true, rec.F_mm, *obs[q]});
+      rec.cameras[q].samples = static_cast<int>(samples[q].size());
+    }
+    JointSet initial = rec.encoders;
+    initial.theta4_rad = rec.commanded.theta4_rad;
+    latest = method.estimate({samples, target, initial}, context);
+    record(latest, rec, result.cameras, options_.geometry);
+    estimate = latest.target;
+    result.refinements.push_back(std::move(rec));
+  }
+
+  // The final estimate is the method's last (after the trajectory: the last step's).
+  if (!estimate) {
     int usable = 0;
-    valid_models(result.cameras, target, usable);
+    for (size_t q = 0; q < n_cams; ++q) usable += result.cameras[q].valid() && target[q] ? 1 : 0;
     std::ostringstream m;
-    m << usable << " camera(s) with a valid model and a target observation, " << min_cameras
-      << " needed; no final command sent";
+    m << usable << " camera(s) with a valid model and a target observation, "
+      << context.min_cameras << " needed; no final command sent";
     result.status = LoopStatus::kTooFewCameras;
     result.message = m.str();
     return result;
   }
-  result.final_estimate = last.target_estimate;
+  result.final_estimate = estimate;
   if (!result.final_estimate->ok()) {
     result.status = LoopStatus::kEstimatorFailed;
     result.message = std::string("joint estimator: ") + to_string(result.final_estimate->status) +

@@ -3,12 +3,15 @@
 // read the encoders, compute F by equation (1), let every camera look at the tool marker, and
 // re-fit each camera's six parameters C from its samples (4), (5); record the current estimate of
 // the target joints (6), (7). After the last step, command the robot to the estimated target joints
-// and read where it went.
+// and read where it went. How samples are weighted, cameras fitted and the target estimated, and
+// whether refinement looks come before the final command, is the estimation method's
+// (controller/estimation_method.hpp); without one it is the paper's.
 #include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "controller/estimation_method.hpp"
 #include "controller/interfaces.hpp"
 #include "controller/joint_estimator.hpp"
 #include "controller/sm7_kinematics.hpp"
@@ -22,6 +25,8 @@ struct LoopOptions {
   vision::FitOptions fit;
   JointEstimatorOptions estimator;
   int min_cameras = 2;  // cameras with a valid model (and a target observation) needed for (6), (7)
+  // The estimation method (not owned); null: the paper's (W = I, no refinement looks).
+  EstimationMethod* method = nullptr;
 };
 
 enum class LoopStatus {
@@ -67,6 +72,9 @@ struct LoopResult {
   LoopStatus status = LoopStatus::kEmptyTrajectory;
   std::string message;
   std::vector<StepRecord> steps;
+  // The method's refinement looks after the trajectory, in order (step = trajectory size + round):
+  // each one extra move and one frame per camera.
+  std::vector<StepRecord> refinements;
   std::vector<CameraResult> cameras;
   std::optional<JointEstimate> final_estimate;  // the estimate the final command came from
   std::optional<JointSet> final_command;        // θ4 = the last commanded θ4
@@ -75,9 +83,23 @@ struct LoopResult {
   bool ok() const { return status == LoopStatus::kPlaced; }
 };
 
+// The trajectory's moves and looks, before any estimate: what every method starts from.
+struct TrajectoryObservations {
+  LoopResult result;  // steps (moves, encoders, F, pixels) and cameras (names, target, missing)
+  bool stopped = false;  // result.status says why (nothing to estimate from beyond result.steps)
+  std::vector<std::vector<MethodSample>> samples;  // per camera
+};
+
 class VisionControlLoop {
  public:
   VisionControlLoop(Robot& robot, CameraRig& rig, LoopOptions options = {});
+
+  // The two halves of run(): the trajectory's moves and looks, and then the method's estimates
+  // after each step, its refinement looks (through the robot and rig) and the final command. The
+  // robot must still be where observe() left it when finish() starts.
+  TrajectoryObservations observe(const std::vector<JointSet>& trajectory,
+                                 const std::vector<Observation>& target_px);
+  LoopResult finish(const TrajectoryObservations& observed);
 
   // Observes the target first through rig.observe_target(), then runs.
   LoopResult run(const std::vector<JointSet>& trajectory);

@@ -123,6 +123,17 @@ void World::reset() {
   mj_forward(model_, data_);
 }
 
+World::State World::save_state() const {
+  mjData* copy = mj_makeData(model_);
+  if (!copy) throw std::runtime_error("MuJoCo could not allocate a copy of the world's data");
+  mj_copyData(copy, model_, data_);
+  return State(copy, [](const mjData* d) { mj_deleteData(const_cast<mjData*>(d)); });
+}
+
+void World::restore_state(const State& state) {
+  mj_copyData(data_, model_, state.get());
+}
+
 Eigen::Vector3d World::tool_point_mm() const {
   const int site = mj_name2id(model_, mjOBJ_SITE, "P");
   if (site < 0) throw std::runtime_error("the robot model has no site 'P'");

@@ -43,6 +43,11 @@ class World {
   // Back to the state just after loading: robot at qpos0, at rest, every mocap body parked.
   void reset();
 
+  // The whole working data now (mj_copyData), and back to it exactly: the same physics after.
+  using State = std::shared_ptr<const mjData>;
+  State save_state() const;
+  void restore_state(const State& state);
+
   // The tool point P (the model's site "P") in world coordinates, mm.
   Eigen::Vector3d tool_point_mm() const;
 

@@ -27,6 +27,9 @@ void add_bench_commands(CLI::App& cli, Action& action) {
       ->check(CLI::Range(1, 1000));
   bench->add_option("--conditions", o->conditions, "Only these conditions of the suite")
       ->delimiter(',');
+  bench->add_option("--method", o->method,
+                    "Estimation method NAME[:key=value,...] (default paper; its baseline is "
+                    "bench/baseline.json, another method's bench/baseline_NAME.json)");
   bench->callback([o, bench, &action] {
     if (o->update_baseline && o->baseline.empty()) {
       throw CLI::ValidationError("--update-baseline", "needs --baseline FILE to write");

@@ -4,10 +4,12 @@
 #include <string>
 
 #include "app/cli/cli.hpp"
+#include "app/cli/cmd_compare.hpp"
 #include "app/cli/cmd_run.hpp"
 #include "app/report/figures.hpp"
 #include "app/scenario/paper_conditions.hpp"
 #include "app/scenario/scenario.hpp"
+#include "controller/method_registry.hpp"
 
 namespace sm7::app {
 namespace {
@@ -31,6 +33,10 @@ CLI::App* add_run_like(CLI::App& cli, const std::string& name, const std::string
       ->check(CLI::Range(1, 256));
   sub->add_option("--seed", a->seed, "Override the scenario's seed (a whole number in [0, 2^62])");
   add_figures_option(sub, a->figures);
+  sub->add_option("--method", a->options.method,
+                  "Estimation method NAME[:key=value,...] instead of the scenario's (default "
+                  "paper); known: " +
+                      controller::known_methods() + " (docs/methods.md)");
   sub->preparse_callback([a, default_trials](std::size_t) { a->options.trials = default_trials; });
   return sub;
 }
@@ -64,6 +70,42 @@ void add_run_commands(CLI::App& cli, Action& action) {
       if (seed) p->options.seed = parse_seed("--seed", p->seed);
       p->options.figure_formats = parse_figure_formats(p->figures);
       return run_paper(p->scenario, p->out_dir, p->options);
+    };
+  });
+
+  auto c = std::make_shared<CompareOptions>();
+  auto out_dir = std::make_shared<std::string>();
+  auto seed = std::make_shared<std::string>();
+  auto figures = std::make_shared<std::string>(kDefaultFigures);
+  auto* compare = cli.add_subcommand(
+      "compare", "Every method on the same observations of each trial (docs/methods.md)");
+  compare->add_option("scenario", c->scenario, "Scenario YAML file (or --paper)");
+  compare->add_flag("--paper", c->paper,
+                    "The paper's 15 conditions on the default scene, and region B with the "
+                    "refinement looks hidden");
+  compare->add_option("-o,--out", *out_dir, "Output folder")->required();
+  compare
+      ->add_option("--methods", c->methods,
+                   "Methods NAME[:key=value,...], comma-separated; known: " +
+                       controller::known_methods())
+      ->required();
+  compare->add_option("--trials", c->trials, "Noise trials per condition")
+      ->default_val(1)
+      ->check(CLI::Range(1, 100000));
+  compare->add_option("--jobs", c->jobs, "Worker processes on this machine")
+      ->default_val(1)
+      ->check(CLI::Range(1, 256));
+  compare->add_option("--seed", *seed, "Override the scenario's seed (a whole number in [0, 2^62])");
+  add_figures_option(compare, *figures);
+  compare->callback([c, out_dir, seed, figures, compare, &action] {
+    if (c->paper == !c->scenario.empty()) {
+      throw CLI::ValidationError("compare", "give either a SCENARIO or --paper");
+    }
+    const bool has_seed = compare->count("--seed") > 0;
+    action = [c, out_dir, seed, figures, has_seed] {
+      if (has_seed) c->seed = parse_seed("--seed", *seed);
+      c->figure_formats = parse_figure_formats(*figures);
+      return run_compare(*out_dir, *c);
     };
   });
 }

@@ -42,6 +42,9 @@ int run_run(const std::string& scenario_path, const std::string& out_dir,
   check_output_dir(out_dir);
   Scenario scenario = load_scenario(scenario_path);
   if (options.seed) scenario.seed = *options.seed;
+  if (!options.method.empty()) {
+    scenario.method = parse_method_option("--method", options.method, scenario);
+  }
   const auto start = std::chrono::steady_clock::now();
   Progress progress("run " + scenario.name, options.trials);
   const std::vector<TrialResult> trials = run_trial_tasks(
@@ -72,6 +75,7 @@ int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
   check_output_dir(out_dir);
   Scenario base = load_scenario(base_scenario_path);
   if (options.seed) base.seed = *options.seed;
+  if (!options.method.empty()) base.method = parse_method_option("--method", options.method, base);
   const std::vector<PaperCondition> conditions = paper_conditions(base);
   std::vector<Scenario> scenarios;
   for (const auto& c : conditions) scenarios.push_back(c.scenario);

@@ -24,6 +24,7 @@ struct RunOptions {
   int trials = 1;
   int jobs = 1;
   std::optional<std::uint64_t> seed;                         // overrides the scenario's
+  std::string method;  // --method NAME[:key=value,...]; empty: the scenario's
   std::vector<std::string> figure_formats{kDefaultFigures};  // --figures; empty: none
 };
 

@@ -44,8 +44,8 @@ std::string figure_of(const fs::path& data_file) {
 }  // namespace
 
 const std::vector<std::string>& figure_names() {
-  static const std::vector<std::string> names{kTracksFigure, kRegionAFigure, kRegionBFigure,
-                                              kDatasetFigure};
+  static const std::vector<std::string> names{kTracksFigure,   kRegionAFigure,  kRegionBFigure,
+                                              kDatasetFigure,  kCompareAFigure, kCompareBFigure};
   return names;
 }
 

@@ -14,6 +14,8 @@ inline constexpr const char* kTracksFigure = "tracks";          // Figs 5-7, run
 inline constexpr const char* kRegionAFigure = "fig8_region_A";  // Fig 8, paper
 inline constexpr const char* kRegionBFigure = "fig9_region_B";  // Fig 9, paper
 inline constexpr const char* kDatasetFigure = "summary";        // dataset, dataset-merge
+inline constexpr const char* kCompareAFigure = "compare_region_A";  // compare, region A
+inline constexpr const char* kCompareBFigure = "compare_region_B";  // compare, region B
 const std::vector<std::string>& figure_names();
 std::string figure_data_file(const std::string& figure);  // "tracks" -> "tracks_data.csv"
 const std::vector<std::string>& figure_formats();         // png, svg, pdf

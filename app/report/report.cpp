@@ -84,6 +84,11 @@ Json trial_json(const TrialResult& t) {
   }
   j["unsettled_moves"] = t.unsettled_moves;
   j["simulated_time_s"] = t.simulated_time_s;
+  if (t.method != "paper") {  // the paper's method writes what it always wrote
+    j["method"] = t.method;
+    j["extra_moves"] = t.extra_moves;
+    j["extra_frames"] = t.extra_frames;
+  }
   j["cameras"] = Json::array();
   for (const TrialCamera& c : t.cameras) {
     Json jc;
@@ -111,6 +116,9 @@ Json result_document(const Scenario& scenario, const std::vector<TrialResult>& t
   doc["seed"] = scenario.seed;
   doc["steps"] = scenario.trajectory.size();
   doc["pixel_convention"] = kPixelConvention;
+  if (scenario.method.name != "paper" || !scenario.method.parameters.empty()) {
+    doc["method"] = scenario.method.text();
+  }
   doc["trials"] = Json::array();
   for (const TrialResult& t : trials) doc["trials"].push_back(trial_json(t));
   doc["summary"] = to_json(summarize_trials(trials));

@@ -77,7 +77,13 @@ std::optional<vision::Roi> SimRig::predicted_roi(int camera) const {
 void SimRig::place_obstacles(int step, const Eigen::Vector3d& tag_mm) {
   for (int r = 0; r < static_cast<int>(scenario_.obstacles.size()); ++r) {
     const ObstacleRule& rule = scenario_.obstacles[r];
-    const bool active = std::binary_search(rule.steps.begin(), rule.steps.end(), step);
+    // Steps past the trajectory are refinement looks: hidden only by a rule that says so;
+    // calibration looks (before the task) by none.
+    const bool refinement = step >= static_cast<int>(scenario_.trajectory.size());
+    const bool active =
+        step >= controller::kCalibrationLookStep ? false
+        : refinement ? rule.hides_refinement
+                     : std::binary_search(rule.steps.begin(), rule.steps.end(), step);
     for (int c = 0; c < camera_count(); ++c) {
       const std::string& name = scenario_.cameras[c].name;
       if (!rule.hides_from(name)) continue;
@@ -113,19 +119,26 @@ std::vector<controller::Observation> SimRig::observe_tool(int step) {
   world_.forward();
   std::vector<controller::Observation> observations;
   std::vector<Exposure> record;
+  // A method's extra look (a refinement or calibration move) past the trajectory's steps.
+  const bool extra_look = step >= static_cast<int>(scenario_.trajectory.size());
   for (int c = 0; c < camera_count(); ++c) {
     Exposure e = ground_truth(c, tag);
     // The tag where the track predicts it, else anywhere in the image: a prediction only saves time.
+    // An extra look searches the whole image and leaves the track alone, so what it sees does not
+    // depend on the looks before it.
     const sm7::GrayImage image = expose(c, SeedStream::kToolImage, step);
-    const std::optional<vision::Roi> roi = predicted_roi(c);
+    const std::optional<vision::Roi> roi = extra_look ? std::nullopt : predicted_roi(c);
     e.detected_px = roi ? detect(image, world_.spec().tool_tag_id, roi) : std::nullopt;
     if (!e.detected_px) e.detected_px = detect(image, world_.spec().tool_tag_id);
-    if (e.detected_px) track_.resize(camera_count()), track_[c].push_back(*e.detected_px);
+    if (e.detected_px && !extra_look) {
+      track_.resize(camera_count()), track_[c].push_back(*e.detected_px);
+    }
     observations.push_back(e.detected_px);
     record.push_back(e);
   }
   park_obstacles();
   world_.forward();
+  if (extra_look) return observations;  // the ground truth is recorded for trajectory steps only
   if (static_cast<int>(exposures_.size()) <= step) exposures_.resize(step + 1);
   exposures_[step] = std::move(record);
   return observations;

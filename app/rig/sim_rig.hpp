@@ -64,7 +64,7 @@ class SimRig : public controller::CameraRig {
   std::vector<controller::Observation> observe_tool(int step) override;
   std::vector<controller::Observation> observe_target() override;
 
-  // exposures()[step][camera], for every step observed so far.
+  // exposures()[step][camera], for every trajectory step observed so far.
   const std::vector<std::vector<Exposure>>& exposures() const { return exposures_; }
   const std::vector<Exposure>& target_exposure() const { return target_; }
   void set_stage_times(StageTimes* times) { times_ = times; }  // null: no timing

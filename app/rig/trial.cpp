@@ -1,7 +1,10 @@
 #include "app/rig/trial.hpp"
 
+#include <chrono>
+
 #include "app/rig/sim_rig.hpp"
 #include "app/rig/sim_setup.hpp"
+#include "controller/method_registry.hpp"
 #include "controller/vision_control_loop.hpp"
 #include "core/seeds.hpp"
 #include "vision/camera_model.hpp"
@@ -16,22 +19,12 @@ std::uint64_t trial_seed(const Scenario& scenario, int trial) {
   return derive_seed(scenario.seed, {static_cast<std::uint64_t>(trial)});
 }
 
-TrialResult run_trial(Cell& cell, int trial, StageTimes* times) {
-  const ScopedTimer trial_timer(field(times, &StageTimes::trial_s));
-  const Scenario& s = cell.scenario();
-  const std::uint64_t seed = trial_seed(s, trial);
-  cell.world().reset();
-  sim::SimRobot robot(cell.world());
-  SimArm arm(robot);
-  SimRig rig(cell.world(), cell.renderer(), s, seed);
-  arm.set_stage_times(times);
-  rig.set_stage_times(times);
-  controller::VisionControlLoop loop(arm, rig);
-  const controller::LoopResult r = [&] {
-    const ScopedTimer timer(field(times, &StageTimes::loop_s));
-    return loop.run(s.trajectory);
-  }();
+namespace {
 
+// Everything measured of one method's run: the loop's result, the rig's ground truth, the arm's
+// counts (trajectory and method together).
+TrialResult measured(const controller::LoopResult& r, const SimRig& rig, const Scenario& s,
+                     int trial, std::uint64_t seed, int unsettled_moves, double sim_time_s) {
   TrialResult t;
   t.trial = trial;
   t.seed = seed;
@@ -46,8 +39,12 @@ TrialResult run_trial(Cell& cell, int trial, StageTimes* times) {
   if (r.final_estimate) {
     t.final_estimate = TargetEstimate{r.final_estimate->status, r.final_estimate->residual_rms_px};
   }
-  t.unsettled_moves = arm.unsettled_moves();
-  t.simulated_time_s = arm.sim_time_s();
+  t.unsettled_moves = unsettled_moves;
+  t.simulated_time_s = sim_time_s;
+  t.extra_moves = static_cast<int>(r.refinements.size());
+  for (const controller::StepRecord& look : r.refinements) {
+    t.extra_frames += static_cast<int>(look.cameras.size());
+  }
 
   for (int c = 0; c < static_cast<int>(r.cameras.size()); ++c) {
     const controller::CameraResult& cam = r.cameras[c];
@@ -83,6 +80,63 @@ TrialResult run_trial(Cell& cell, int trial, StageTimes* times) {
     t.steps.push_back(std::move(ts));
   }
   return t;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+TrialResult run_trial(Cell& cell, int trial, StageTimes* times) {
+  return run_trial_methods(cell, trial, {cell.scenario().method}, times).at(0);
+}
+
+std::vector<TrialResult> run_trial_methods(Cell& cell, int trial,
+                                           const std::vector<controller::MethodChoice>& methods,
+                                           StageTimes* times) {
+  const ScopedTimer trial_timer(field(times, &StageTimes::trial_s));
+  const Scenario& s = cell.scenario();
+  const std::uint64_t seed = trial_seed(s, trial);
+  const std::vector<controller::CameraKnowledge> cameras = camera_knowledge(s);
+  cell.world().reset();
+  sim::SimRobot robot(cell.world());
+  SimArm arm(robot);
+  SimRig rig(cell.world(), cell.renderer(), s, seed);
+  arm.set_stage_times(times);
+  rig.set_stage_times(times);
+  // The trajectory's moves and looks once; then each method from the state they left.
+  const controller::TrajectoryObservations observed = [&] {
+    const ScopedTimer timer(field(times, &StageTimes::loop_s));
+    controller::VisionControlLoop loop(arm, rig);
+    return loop.observe(s.trajectory, rig.observe_target());
+  }();
+  const sim::World::State after_trajectory = cell.world().save_state();
+
+  std::vector<TrialResult> results;
+  for (const controller::MethodChoice& choice : methods) {
+    const auto start = std::chrono::steady_clock::now();
+    cell.world().restore_state(after_trajectory);
+    sim::SimRobot method_robot = robot;  // the servo's state after the trajectory
+    SimArm method_arm(method_robot);
+    method_arm.set_stage_times(times);
+    const std::unique_ptr<controller::EstimationMethod> method =
+        controller::make_method(choice, cameras);
+    controller::LoopOptions options;
+    options.method = method.get();
+    controller::VisionControlLoop loop(method_arm, rig, options);
+    const controller::LoopResult r = [&] {
+      const ScopedTimer timer(field(times, &StageTimes::loop_s));
+      return loop.finish(observed);
+    }();
+    TrialResult t = measured(r, rig, s, trial, seed,
+                             arm.unsettled_moves() + method_arm.unsettled_moves(),
+                             arm.sim_time_s() + method_arm.sim_time_s());
+    t.method = choice.text();
+    t.method_wall_s = seconds_since(start);
+    results.push_back(std::move(t));
+  }
+  return results;
 }
 
 }  // namespace sm7::app

@@ -3,10 +3,12 @@
 // and everything measured (app/rig/trial_result.hpp).
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "app/infra/stage_times.hpp"
 #include "app/rig/trial_result.hpp"
 #include "app/scenario/scenario.hpp"
+#include "controller/method_registry.hpp"
 #include "sim/renderer.hpp"
 #include "sim/world.hpp"
 
@@ -29,8 +31,16 @@ class Cell {
 // The seed of trial k of a scenario.
 std::uint64_t trial_seed(const Scenario& scenario, int trial);
 
-// Runs trial `trial` (0-based) in `cell`. With `times`, adds where the trial's wall time went
-// (nothing of it enters the result, which stays deterministic).
+// Runs trial `trial` (0-based) in `cell` with the scenario's method. With `times`, adds where the
+// trial's wall time went (nothing of it enters the result, which stays deterministic).
 TrialResult run_trial(Cell& cell, int trial, StageTimes* times = nullptr);
+
+// Trial `trial` for every method on the same observations: the trajectory's moves, renders and
+// detections are made once; each method then starts from the state they left (the MuJoCo data and
+// the servo restored), so its refinement moves and looks, and its result, do not depend on the
+// other methods. One result per method, in order.
+std::vector<TrialResult> run_trial_methods(Cell& cell, int trial,
+                                           const std::vector<controller::MethodChoice>& methods,
+                                           StageTimes* times = nullptr);
 
 }  // namespace sm7::app

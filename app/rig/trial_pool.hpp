@@ -25,4 +25,10 @@ std::vector<TrialResult> run_trial_tasks(const std::vector<Scenario>& scenarios,
                                          const std::vector<TrialTask>& tasks, int jobs,
                                          const TrialDone& on_done = {});
 
+// Every method on the same observations of each task's trial (run_trial_methods):
+// results[task][method], the same for every `jobs`.
+std::vector<std::vector<TrialResult>> run_method_tasks(
+    const std::vector<Scenario>& scenarios, const std::vector<TrialTask>& tasks,
+    const std::vector<controller::MethodChoice>& methods, int jobs, const TrialDone& on_done = {});
+
 }  // namespace sm7::app

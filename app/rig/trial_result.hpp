@@ -61,6 +61,7 @@ struct TargetEstimate {
 };
 
 struct TrialResult {
+  std::string method = "paper";  // the estimation method, NAME[:key=value,...]
   int trial = 0;
   std::uint64_t seed = 0;
   controller::LoopStatus status = controller::LoopStatus::kEmptyTrajectory;
@@ -70,6 +71,11 @@ struct TrialResult {
   std::optional<TargetEstimate> final_estimate;  // the estimate the final command came from
   int unsettled_moves = 0;
   double simulated_time_s = 0.0;
+  int extra_moves = 0;   // the method's refinement moves (physics)
+  int extra_frames = 0;  // its refinement frames (renders and detections), every camera
+  // Wall time of the method's own work (its estimates, refinement moves and looks, the final
+  // move), s. A timing: never in a result file other than timing.json.
+  double method_wall_s = 0.0;
   std::vector<TrialCamera> cameras;
   std::vector<TrialStep> steps;
 };

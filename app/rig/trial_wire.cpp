@@ -65,6 +65,10 @@ std::string to_wire(const TrialResult& r) {
   }
   w["unsettled_moves"] = r.unsettled_moves;
   w["simulated_time_s"] = r.simulated_time_s;
+  w["method"] = r.method;
+  w["extra_moves"] = r.extra_moves;
+  w["extra_frames"] = r.extra_frames;
+  w["method_wall_s"] = r.method_wall_s;
   w["cameras"] = Wire::array();
   for (const TrialCamera& c : r.cameras) {
     w["cameras"].push_back({{"name", c.name},
@@ -118,6 +122,10 @@ TrialResult from_wire(const std::string& line) {
     }
     r.unsettled_moves = w.at("unsettled_moves").get<int>();
     r.simulated_time_s = w.at("simulated_time_s").get<double>();
+    r.method = w.at("method").get<std::string>();
+    r.extra_moves = w.at("extra_moves").get<int>();
+    r.extra_frames = w.at("extra_frames").get<int>();
+    r.method_wall_s = w.at("method_wall_s").get<double>();
     for (const Wire& c : w.at("cameras")) {
       TrialCamera cam;
       cam.name = c.at("name").get<std::string>();

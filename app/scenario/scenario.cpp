@@ -160,6 +160,7 @@ ObstacleRule read_obstacle(const YamlValue& v, int n_steps,
     o.size_mm = s->vector3();
     if ((o.size_mm.array() <= 0.0).any()) s->fail("three positive lengths [x, y, z] in mm");
   }
+  if (const auto h = v.find("hides_refinement")) o.hides_refinement = h->boolean();
   v.expect_no_other_keys();
   return o;
 }
@@ -176,7 +177,73 @@ vision::SensorModelParams read_sensor(const YamlValue& v) {
   return s;
 }
 
+// `method: NAME` or `method: {name: NAME, key: value, ...}`, checked against the registry.
+controller::MethodChoice read_method(const YamlValue& v,
+                                     const std::vector<controller::CameraKnowledge>& cameras) {
+  controller::MethodChoice m;
+  const YamlValue name = v.is_map() ? v.at("name") : v;
+  m.name = name.string();
+  const controller::MethodSpec* spec = controller::find_method(m.name);
+  if (!spec) name.fail("one of the known methods (" + controller::known_methods() + ")");
+  if (v.is_map()) {
+    for (const auto& p : spec->parameters) {
+      if (const auto x = v.find(p.key)) m.parameters[p.key] = x->number();
+    }
+  }
+  if (const auto problem = controller::check_method(m, cameras)) {
+    if (problem->parameter.empty()) name.fail("a method it can run: " + problem->message);
+    v.at(problem->parameter).fail(problem->message);
+  }
+  if (v.is_map()) v.expect_no_other_keys();
+  return m;
+}
+
 }  // namespace
+
+std::vector<controller::CameraKnowledge> camera_knowledge(const Scenario& s) {
+  std::vector<controller::CameraKnowledge> k;
+  for (const auto& c : s.cameras) {
+    controller::CameraKnowledge ck;
+    // The pixel convention (core/gray_image.hpp): the image centre is ((w - 1) / 2, (h - 1) / 2).
+    ck.image_centre_px = {0.5 * (c.width_px - 1), 0.5 * (c.height_px - 1)};
+    ck.nominal_focal_px = 0.5 * c.height_px / std::tan(0.5 * c.fovy_deg / kDegPerRad);
+    k.push_back(ck);
+  }
+  return k;
+}
+
+controller::MethodChoice parse_method_option(const std::string& option, const std::string& text,
+                                             const Scenario& s) {
+  controller::MethodChoice m;
+  const size_t colon = text.find(':');
+  m.name = text.substr(0, colon);
+  auto fail = [&](const std::string& what) -> void {
+    throw UserError(option + " '" + text + "': " + what);
+  };
+  if (colon != std::string::npos) {
+    std::stringstream items(text.substr(colon + 1));
+    std::string item;
+    while (std::getline(items, item, ',')) {
+      const size_t eq = item.find('=');
+      if (eq == std::string::npos || eq == 0) fail("expected key=value, got '" + item + "'");
+      const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+      if (m.parameters.count(key)) fail("parameter '" + key + "' given twice");
+      size_t used = 0;
+      double x = 0.0;
+      try {
+        x = std::stod(value, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != value.size() || !std::isfinite(x)) {
+        fail("parameter '" + key + "': expected a finite number, got '" + value + "'");
+      }
+      m.parameters[key] = x;
+    }
+  }
+  if (const auto problem = controller::check_method(m, camera_knowledge(s))) fail(problem->message);
+  return m;
+}
 
 std::vector<int> region_steps(char region, int type, int n) {
   if (type < 1 || type > n) return {};
@@ -280,6 +347,7 @@ Scenario load_scenario(const std::string& path) {
     }
   }
   if (const auto sensor = root.find("sensor")) s.sensor = read_sensor(*sensor);
+  if (const auto method = root.find("method")) s.method = read_method(*method, camera_knowledge(s));
   root.expect_no_other_keys();
   return s;
 }

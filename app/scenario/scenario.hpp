@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/method_registry.hpp"
 #include "controller/sm7_kinematics.hpp"
 #include "sim/scene_spec.hpp"
 #include "vision/sensor_model.hpp"
@@ -26,6 +27,7 @@ struct ObstacleRule {
   std::vector<int> steps;            // resolved steps (also for regions), ascending
   std::vector<std::string> cameras;  // the cameras it hides the tag from; empty = every camera
   Eigen::Vector3d size_mm{0, 0, 0};  // 0 = the default screen size
+  bool hides_refinement = false;     // also hides the method's refinement looks (past the trajectory)
 
   // The rule: the obstacle hides the tag from `camera` (at its steps) when it names no cameras or
   // names this one.
@@ -43,7 +45,17 @@ struct Scenario {
   std::vector<controller::JointSet> trajectory;  // validated: every step inside the joint limits
   std::vector<ObstacleRule> obstacles;
   vision::SensorModelParams sensor;  // applied to every rendered image
+  controller::MethodChoice method;   // the estimation method (default: paper)
 };
+
+// What a user knows of the scenario's cameras without calibrating them: the image centre and the
+// lens's nominal focal length (from fovy_deg and the image height).
+std::vector<controller::CameraKnowledge> camera_knowledge(const Scenario& s);
+
+// `--method NAME[:key=value,...]`: the choice, checked against the registry and the scenario's
+// cameras, else UserError naming the option, the method or the parameter and what is known.
+controller::MethodChoice parse_method_option(const std::string& option, const std::string& text,
+                                             const Scenario& s);
 
 // Seeds: every seed a user gives (a scenario's or a spec's `seed`, `--seed`) lies in [0, kMaxSeed].
 inline constexpr std::uint64_t kMaxSeed = std::uint64_t{1} << 62;

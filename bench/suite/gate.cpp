@@ -111,7 +111,7 @@ struct Gate {
 
 int compare(const Json& old_doc, const Json& new_doc, const std::string& baseline_path,
             Json& comparison) {
-  for (const char* key : {"trials_per_condition", "seed", "scenario"}) {
+  for (const char* key : {"trials_per_condition", "seed", "scenario", "method"}) {
     if (old_doc["suite"][key] != new_doc["suite"][key]) {
       throw UserError(baseline_path + ": the baseline's suite." + key + " is " +
                       old_doc["suite"][key].dump() + ", this run's " +

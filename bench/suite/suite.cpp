@@ -29,7 +29,10 @@ int run_bench(const BenchOptions& options) {
   if (!options.baseline.empty() && !options.update_baseline)
     old_doc = load_baseline(options.baseline);
 
-  const app::Scenario base = app::load_scenario(app::default_paper_scenario());
+  app::Scenario base = app::load_scenario(app::default_paper_scenario());
+  if (!options.method.empty()) {
+    base.method = app::parse_method_option("--method", options.method, base);
+  }
   const std::vector<app::PaperCondition> all = app::paper_conditions(base);
 
   const auto start = std::chrono::steady_clock::now();
@@ -42,6 +45,7 @@ int run_bench(const BenchOptions& options) {
   s["seed"] = base.seed;
   s["trials_per_condition"] = options.trials;
   s["conditions"] = names;
+  if (base.method.text() != "paper") s["method"] = base.method.text();  // paper: as it always was
   doc["suite"] = s;
   doc["conditions"] = Json::array();
   for (const auto& n : names) {

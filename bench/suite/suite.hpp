@@ -19,6 +19,7 @@ struct BenchOptions {
   bool update_baseline = false;
   int trials = 3;                       // per condition; part of the suite (a baseline must match)
   std::vector<std::string> conditions;  // a subset of the suite's conditions; empty = all
+  std::string method;  // --method NAME[:key=value,...]; empty: paper (the suite of the baseline)
 };
 
 int run_bench(const BenchOptions& options);

@@ -210,7 +210,60 @@ def summary(t):
     return fig
 
 
+COMPARE_COLUMNS = ["condition", "method", "trials", "trials_placed", "placement_error_mm",
+                   "placement_error_std_mm"]
+
+
+def _compare_bars(t, title):
+    """compare: per condition one bar per method, the placement error (9) mean ± std over the
+    trials placed; a method that placed no trial of a condition has no bar there, and says so."""
+    condition = np.array(t.text("condition"))
+    method = np.array(t.text("method"))
+    value = t.numbers("placement_error_mm")
+    std = t.numbers("placement_error_std_mm")
+    placed = t.integers("trials_placed")
+    trials = t.integers("trials")
+    names, methods = _unique(condition), _unique(method)
+    x = np.arange(len(names))
+    width = 0.8 / len(methods)
+    fig = Figure(figsize=(max(8, 1.1 * len(names) * max(1, len(methods) / 3)), 5.8))
+    ax = fig.add_subplot()
+    for k, m in enumerate(methods):
+        rows = [np.flatnonzero((condition == n) & (method == m)) for n in names]
+        if any(len(r) != 1 for r in rows):
+            raise DataError(f"{t.path}: expected one row per condition and method ({m})")
+        rows = np.array([r[0] for r in rows])
+        xs = x - 0.4 + width * (k + 0.5)
+        ax.bar(xs, value[rows], width, yerr=np.nan_to_num(std[rows]), color=f"C{k % 10}",
+               error_kw={"elinewidth": 0.8, "ecolor": "0.15"}, label=m)
+        for xi, r in zip(xs, rows):
+            if placed[r] < trials[r]:
+                ax.annotate(f"{placed[r]}/{trials[r]}", (xi, 0), xytext=(0, 2),
+                            textcoords="offset points", ha="center", va="bottom", fontsize=7,
+                            rotation=90)
+    ax.set_xticks(x, names, rotation=30, ha="right")
+    ax.set_ylabel("placement error (9), mm: mean ± std")
+    ax.set_title(title, loc="left")
+    ax.legend(loc="upper left")
+    fig.tight_layout()
+    return fig
+
+
+def compare_region_A(t):
+    """compare: the methods beside each other with the obstacle in region A (and no obstacle)."""
+    return _compare_bars(t, "Methods compared: obstacle in region A")
+
+
+def compare_region_B(t):
+    """compare: the methods with the obstacle in region B, the refinement looks visible and
+    hidden by it."""
+    return _compare_bars(t, "Methods compared: obstacle in region B (refinement looks visible / "
+                            "hidden)")
+
+
 FIGURES = {
+    "compare_region_A": (compare_region_A, COMPARE_COLUMNS),
+    "compare_region_B": (compare_region_B, COMPARE_COLUMNS),
     "tracks": (tracks, TRACKS_COLUMNS),
     "fig8_region_A": (fig8_region_A, PLACEMENT_COLUMNS),
     "fig9_region_B": (fig9_region_B, PLACEMENT_COLUMNS),

@@ -26,6 +26,10 @@ TrialResult awkward_result() {
   r.final_estimate = TargetEstimate{controller::JointEstimateStatus::kMaxIterations, 0.123456789};
   r.unsettled_moves = 2;
   r.simulated_time_s = 12.345678901234567;
+  r.method = "refine:rounds=2,weight=0.10000000000000001";
+  r.extra_moves = 2;
+  r.extra_frames = 5;
+  r.method_wall_s = 0.1 + 0.2;
   TrialCamera a;
   a.name = "cam_left";
   a.fit_status = vision::FitStatus::kConverged;
@@ -78,6 +82,10 @@ TEST(TrialWire, RoundTripKeepsEveryBit) {
   EXPECT_EQ(back.final_estimate->status, r.final_estimate->status);
   EXPECT_EQ(back.final_estimate->residual_rms_px, r.final_estimate->residual_rms_px);
   EXPECT_EQ(back.simulated_time_s, r.simulated_time_s);
+  EXPECT_EQ(back.method, r.method);
+  EXPECT_EQ(back.extra_moves, r.extra_moves);
+  EXPECT_EQ(back.extra_frames, r.extra_frames);
+  EXPECT_EQ(back.method_wall_s, r.method_wall_s);
   ASSERT_EQ(back.cameras.size(), 2u);
   EXPECT_EQ(*back.cameras[0].C, *r.cameras[0].C);
   EXPECT_EQ(back.cameras[0].fit_rms_px, r.cameras[0].fit_rms_px);

@@ -1,0 +1,160 @@
+#include "app/report/compare_report.hpp"
+
+#include <map>
+#include <sstream>
+
+#include "app/infra/format.hpp"
+#include "app/infra/json_util.hpp"
+#include "app/infra/stats.hpp"
+#include "app/report/figures.hpp"
+
+namespace sm7::app {
+namespace {
+
+struct MethodSummary {
+  int trials = 0, placed = 0;
+  Stats e9, euclid, fit, extra_moves, extra_frames, wall_s;
+  std::map<std::string, int> statuses;  // loop status (and the estimator's) -> trials
+};
+
+MethodSummary summarize(const std::vector<std::vector<TrialResult>>& trials, size_t method) {
+  MethodSummary s;
+  std::vector<double> e9, euclid, fit, moves, frames, wall;
+  for (const auto& per_method : trials) {
+    const TrialResult& t = per_method.at(method);
+    ++s.trials;
+    std::string status = controller::to_string(t.status);
+    if (t.final_estimate && t.status != controller::LoopStatus::kPlaced) {
+      status += std::string(": ") + controller::to_string(t.final_estimate->status);
+    }
+    ++s.statuses[status];
+    if (t.placement) {
+      ++s.placed;
+      e9.push_back(t.placement->error_rms_mm);
+      euclid.push_back(t.placement->error_mm);
+    }
+    for (const TrialCamera& c : t.cameras)
+      if (c.fit_rms_px) fit.push_back(*c.fit_rms_px);
+    moves.push_back(t.extra_moves);
+    frames.push_back(t.extra_frames);
+    wall.push_back(t.method_wall_s);
+  }
+  s.e9 = stats_of(e9);
+  s.euclid = stats_of(euclid);
+  s.fit = stats_of(fit);
+  s.extra_moves = stats_of(moves);
+  s.extra_frames = stats_of(frames);
+  s.wall_s = stats_of(wall);
+  return s;
+}
+
+std::string csv_stats(const Stats& s) {
+  auto f = [&](double v) { return s.n ? exact(v) : std::string(); };
+  return f(s.mean) + "," + f(s.std) + "," + f(s.min) + "," + f(s.max);
+}
+
+std::string region_text(const CompareCondition& c) {
+  return c.region == '-' ? std::string("none") : std::string(1, c.region);
+}
+
+}  // namespace
+
+CompareReport write_compare_outputs(StagedOutput& out, const CompareInput& in) {
+  CompareReport report;
+  Json doc;
+  doc["scenario"] = in.scenario;
+  doc["seed"] = in.seed;
+  doc["trials"] = in.trials;
+  doc["methods"] = in.methods;
+  doc["conditions"] = Json::array();
+  Json timing;
+  timing["what"] =
+      "wall time of each method's own work per trial (its estimates, refinement moves and looks, "
+      "the final move), s; it depends on the machine and its load";
+  timing["conditions"] = Json::array();
+  std::ostringstream csv, table, fig_a, fig_b;
+  csv << "condition,region,type,hides_refinement,method,trials,trials_placed,"
+         "placement_error_rms_mean_mm,placement_error_rms_std_mm,placement_error_rms_min_mm,"
+         "placement_error_rms_max_mm,placement_error_mean_mm,placement_error_std_mm,"
+         "placement_error_min_mm,placement_error_max_mm,fit_rms_mean_px,fit_rms_std_px,"
+         "fit_rms_min_px,fit_rms_max_px,extra_moves_mean,extra_frames_mean\n";
+  const std::string fig_header =
+      "condition,method,trials,trials_placed,placement_error_mm,placement_error_std_mm\n";
+  fig_a << fig_header;
+  fig_b << fig_header;
+  table << "condition                       method                   placed   (9) mean ± std, mm"
+           "   extra moves/frames\n";
+  for (size_t c = 0; c < in.conditions.size(); ++c) {
+    const CompareCondition& cond = in.conditions[c];
+    Json jc;
+    jc["condition"] = cond.name;
+    jc["region"] = region_text(cond);
+    jc["type"] = cond.type;
+    jc["hides_refinement"] = cond.hides_refinement;
+    jc["methods"] = Json::array();
+    Json tc;
+    tc["condition"] = cond.name;
+    tc["methods"] = Json::array();
+    for (size_t m = 0; m < in.methods.size(); ++m) {
+      const MethodSummary s = summarize(in.results.at(c), m);
+      report.all_placed = report.all_placed && s.placed == s.trials;
+      Json jm;
+      jm["method"] = in.methods[m];
+      jm["trials"] = s.trials;
+      jm["trials_placed"] = s.placed;
+      jm["placement_error_rms_mm"] = to_json(s.e9);
+      jm["placement_error_mm"] = to_json(s.euclid);
+      jm["fit_rms_px"] = to_json(s.fit);
+      jm["extra_moves_per_trial"] = s.extra_moves.mean;
+      jm["extra_frames_per_trial"] = s.extra_frames.mean;
+      Json statuses;
+      for (const auto& [k, n] : s.statuses) statuses[k] = n;
+      jm["statuses"] = statuses;
+      jc["methods"].push_back(jm);
+      tc["methods"].push_back({{"method", in.methods[m]},
+                               {"wall_s_mean", s.wall_s.mean},
+                               {"wall_s_max", s.wall_s.max},
+                               {"wall_s_total", s.wall_s.mean * s.wall_s.n}});
+      csv << csv_field(cond.name) << ',' << region_text(cond) << ',' << cond.type << ','
+          << (cond.hides_refinement ? 1 : 0) << ',' << csv_field(in.methods[m]) << ',' << s.trials
+          << ',' << s.placed << ',' << csv_stats(s.e9) << ',' << csv_stats(s.euclid) << ','
+          << csv_stats(s.fit) << ',' << exact(s.extra_moves.mean) << ','
+          << exact(s.extra_frames.mean) << '\n';
+      const std::string fig_row = csv_field(cond.name) + ',' + csv_field(in.methods[m]) + ',' +
+                                  std::to_string(s.trials) + ',' + std::to_string(s.placed) +
+                                  ',' + (s.e9.n ? exact(s.e9.mean) : "") + ',' +
+                                  (s.e9.n ? exact(s.e9.std) : "") + '\n';
+      if (cond.region == 'B') {
+        fig_b << fig_row;
+      } else {
+        fig_a << fig_row;
+      }
+      char line[256];
+      std::snprintf(line, sizeof(line), "%-31s %-24s %3d/%-3d  %s ± %s   %.1f/%.1f\n",
+                    cond.name.c_str(), in.methods[m].c_str(), s.placed, s.trials,
+                    fixed(value_or_nan(s.e9, s.e9.mean), 3).c_str(),
+                    fixed(value_or_nan(s.e9, s.e9.std), 3).c_str(), s.extra_moves.mean,
+                    s.extra_frames.mean);
+      table << line;
+    }
+    doc["conditions"].push_back(jc);
+    timing["conditions"].push_back(tc);
+  }
+  out.write_text("compare.json", doc.dump(2) + "\n");
+  out.write_text("compare.csv", csv.str());
+  out.write_text("timing.json", timing.dump(2) + "\n");
+  const bool any_a = fig_a.str().size() > fig_header.size();
+  const bool any_b = fig_b.str().size() > fig_header.size();
+  if (any_a) {
+    out.write_text(figure_data_file(kCompareAFigure), fig_a.str());
+    report.figure_data.push_back(figure_data_file(kCompareAFigure));
+  }
+  if (any_b) {
+    out.write_text(figure_data_file(kCompareBFigure), fig_b.str());
+    report.figure_data.push_back(figure_data_file(kCompareBFigure));
+  }
+  report.table = table.str();
+  return report;
+}
+
+}  // namespace sm7::app

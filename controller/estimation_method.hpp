@@ -1,0 +1,76 @@
+#pragma once
+// The estimation method the vision control loop drives (docs/methods.md): given every sample so far
+// (per camera: F, pixel, step) and the target's pixels, a method decides the samples' weights (the
+// diagonal of W in (4)-(5)), fits the cameras, estimates the target joints (6)-(7), and says whether
+// it wants another look (a refinement move) before the final placement. The loop
+// (controller/vision_control_loop.hpp) drives every method the same way; methods are chosen by name
+// through controller/method_registry.hpp. No MuJoCo, no OpenGL.
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "controller/interfaces.hpp"
+#include "controller/joint_estimator.hpp"
+#include "controller/sm7_kinematics.hpp"
+#include "vision/parameter_estimator.hpp"
+
+namespace sm7::controller {
+
+// One observation of the tool marker by one camera, as the loop collected it.
+struct MethodSample {
+  int step = 0;             // trajectory step; trajectory size + round for a refinement look
+  bool refinement = false;  // taken at an extra look (a refinement or calibration move)
+  Eigen::Vector3d F_mm = Eigen::Vector3d::Zero();  // (1) of the encoders
+  Eigen::Vector2d pixel_px = Eigen::Vector2d::Zero();
+};
+
+// What a user knows of a camera without calibrating it: where the image centre is (the principal
+// point taken there) and, when the lens is known, its nominal focal length.
+struct CameraKnowledge {
+  Eigen::Vector2d image_centre_px = Eigen::Vector2d::Zero();
+  std::optional<double> nominal_focal_px;
+};
+
+// The loop's fixed settings a method works with.
+struct EstimationContext {
+  SM7Geometry geometry;
+  JointLimits limits = sm7_joint_limits();
+  vision::FitOptions fit;
+  JointEstimatorOptions estimator;
+  int min_cameras = 2;  // cameras with a valid model and a target observation needed for (6), (7)
+};
+
+struct MethodInput {
+  const std::vector<std::vector<MethodSample>>& samples;  // per camera, in the order taken
+  const std::vector<Observation>& target_px;              // per camera; nullopt: not seen
+  JointSet initial;  // where (6)-(7) start: the last encoders with the commanded θ4
+};
+
+struct MethodEstimate {
+  // Per camera: its fitted model (3) and (8); status kTooFewSamples until it has 3 samples.
+  std::vector<vision::FitResult> fits;
+  int usable_cameras = 0;  // cameras with a converged model and a target observation
+  // (6)-(7); nullopt when usable_cameras < min_cameras.
+  std::optional<JointEstimate> target;
+};
+
+class EstimationMethod {
+ public:
+  virtual ~EstimationMethod() = default;
+  // The estimate from the samples so far; called after every trajectory step and every look.
+  virtual MethodEstimate estimate(const MethodInput& input, const EstimationContext& context) = 0;
+  // After the trajectory (round 0, 1, ...): the joint set of another look, or nullopt to place.
+  // `estimate` is the latest; `last_command` the last commanded joint set (its θ4 is held).
+  virtual std::optional<JointSet> refinement_move(const MethodEstimate& estimate,
+                                                  const JointSet& last_command, int round,
+                                                  const EstimationContext& context) {
+    (void)estimate, (void)last_command, (void)round, (void)context;
+    return std::nullopt;
+  }
+  // True when the extra looks calibrate the cameras before the task (the calibrated baseline): no
+  // obstacle of the task hides them. False: refinement looks at the target, which an obstacle
+  // with hides_refinement hides.
+  virtual bool calibration_looks() const { return false; }
+};
+
+}  // namespace sm7::controller

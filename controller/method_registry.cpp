@@ -1,0 +1,204 @@
+#include "controller/method_registry.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "controller/orthographic_method.hpp"
+#include "controller/pinhole_method.hpp"
+
+namespace sm7::controller {
+namespace {
+
+// Parameter defaults, chosen on the synthetic tests (tests/controller/test_methods.cpp) and the
+// reasons in docs/methods.md; never on the default paper scene.
+std::vector<MethodParameter> refinement_parameters() {
+  return {
+      {"rounds", 1, 10, true, 3, "refinement looks at most"},
+      {"weight", 0.001, 1000, false, 10, "weight of a refinement sample in W (trajectory: 1)"},
+      {"standoff_mm", 0, 50, false, 0, "each look this much higher than the estimate (d3 less)"},
+      {"tolerance_mm", 0, 10, false, 0.001,
+       "stop when the commanded point moves less than this between looks"},
+  };
+}
+
+RefinementRule refinement_rule(const MethodValues& v) {
+  RefinementRule r;
+  r.rounds = static_cast<int>(v.at("rounds"));
+  r.weight = v.at("weight");
+  r.standoff_mm = v.at("standoff_mm");
+  r.tolerance_mm = v.at("tolerance_mm");
+  return r;
+}
+
+std::unique_ptr<EstimationMethod> orthographic(OrthographicMethodOptions o,
+                                               const std::vector<CameraKnowledge>& cameras) {
+  return std::make_unique<OrthographicMethod>(std::move(o), cameras);
+}
+
+std::vector<MethodSpec> build_registry() {
+  auto nothing_missing = [](const MethodValues&, const std::vector<CameraKnowledge>&) {
+    return std::optional<std::string>();
+  };
+  std::vector<MethodSpec> r;
+  r.push_back({"paper",
+               "the paper's method: W = I in (4)-(5), the estimate (6)-(7) after the trajectory",
+               {},
+               nothing_missing,
+               [](const MethodValues&, const std::vector<CameraKnowledge>& c) {
+                 return orthographic({}, c);
+               }});
+  r.push_back({"weighted",
+               "skewing: a sample d px from the target's pixel weighs 1 + (peak - 1) exp(-d / "
+               "length_px) in W",
+               {{"peak", 1, 1000, false, 10, "weight of a sample on the target's pixel"},
+                {"length_px", 1, 10000, false, 30, "distance over which the extra weight decays"}},
+               nothing_missing,
+               [](const MethodValues& v, const std::vector<CameraKnowledge>& c) {
+                 OrthographicMethodOptions o;
+                 o.skewing = {v.at("peak"), v.at("length_px")};
+                 return orthographic(o, c);
+               }});
+  r.push_back({"refine",
+               "refinement looks: move to the estimate, every camera looks, the samples join the "
+               "fit with a weight, refit, re-estimate",
+               refinement_parameters(), nothing_missing,
+               [](const MethodValues& v, const std::vector<CameraKnowledge>& c) {
+                 OrthographicMethodOptions o;
+                 o.refinement = refinement_rule(v);
+                 return orthographic(o, c);
+               }});
+  std::vector<MethodParameter> flat = refinement_parameters();
+  flat.insert(flat.begin(),
+              {"distance_mm", 100, 100000, false, std::nullopt,
+               "camera to target, every camera, good to +-20 % (default: the nominal focal length "
+               "over the fitted scale)"});
+  flat[1].min = 0;  // rounds: 0 is flattening alone
+  r.push_back({"flattened",
+               "flattening: pixels rescaled about the image centre by depth, so the orthographic "
+               "model fits a perspective camera; with refinement looks",
+               flat,
+               [](const MethodValues& v, const std::vector<CameraKnowledge>& cameras)
+                   -> std::optional<std::string> {
+                 if (v.count("distance_mm")) return std::nullopt;
+                 for (const auto& c : cameras) {
+                   if (!c.nominal_focal_px) {
+                     return "distance_mm: needed (a camera's focal length is not known)";
+                   }
+                 }
+                 return std::nullopt;
+               },
+               [](const MethodValues& v, const std::vector<CameraKnowledge>& c) {
+                 OrthographicMethodOptions o;
+                 o.refinement = refinement_rule(v);
+                 o.flattening.enabled = true;
+                 if (v.count("distance_mm")) o.flattening.distance_mm = v.at("distance_mm");
+                 return orthographic(o, c);
+               }});
+  r.push_back({"pinhole",
+               "the calibrated baseline: each camera's pinhole fitted to a 3-D grid of calibration "
+               "poses (DLT and Gauss-Newton), the target triangulated and reached by inverse "
+               "kinematics",
+               {{"grid", 2, 5, true, 3, "calibration poses per axis (grid^3 poses)"},
+                {"margin_mm", 0, 200, false, 20,
+                 "the calibration box beyond the trajectory's tool points, each side"}},
+               nothing_missing,
+               [](const MethodValues& v, const std::vector<CameraKnowledge>&) {
+                 return std::unique_ptr<EstimationMethod>(std::make_unique<PinholeMethod>(
+                     PinholeOptions{static_cast<int>(v.at("grid")), v.at("margin_mm")}));
+               }});
+  return r;
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+const std::vector<MethodSpec>& method_registry() {
+  static const std::vector<MethodSpec> registry = build_registry();
+  return registry;
+}
+
+const MethodSpec* find_method(const std::string& name) {
+  for (const auto& m : method_registry())
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+std::string known_methods() {
+  std::string s;
+  for (const auto& m : method_registry()) s += (s.empty() ? "" : ", ") + m.name;
+  return s;
+}
+
+std::string known_parameters(const MethodSpec& spec) {
+  std::string s;
+  for (const auto& p : spec.parameters) {
+    s += (s.empty() ? "" : ", ") + p.key + " (" + (p.whole ? "whole number" : "number") + " in [" +
+         number(p.min) + ", " + number(p.max) + "]" +
+         (p.default_value ? ", default " + number(*p.default_value) : ", optional") + ")";
+  }
+  return s.empty() ? "none" : s;
+}
+
+std::string MethodChoice::text() const {
+  std::string s = name;
+  char sep = ':';
+  for (const auto& [k, v] : parameters) {
+    s += sep + k + "=" + number(v);
+    sep = ',';
+  }
+  return s;
+}
+
+std::optional<MethodProblem> check_method(const MethodChoice& choice,
+                                          const std::vector<CameraKnowledge>& cameras) {
+  const MethodSpec* spec = find_method(choice.name);
+  if (!spec) {
+    return MethodProblem{"", "unknown method '" + choice.name + "'; known: " + known_methods()};
+  }
+  for (const auto& [key, value] : choice.parameters) {
+    const MethodParameter* p = nullptr;
+    for (const auto& q : spec->parameters)
+      if (q.key == key) p = &q;
+    if (!p) {
+      return MethodProblem{key, "method '" + spec->name + "' has no parameter '" + key +
+                                    "'; its parameters: " + known_parameters(*spec)};
+    }
+    if (!std::isfinite(value) || value < p->min || value > p->max ||
+        (p->whole && value != std::floor(value))) {
+      return MethodProblem{key, "method '" + spec->name + "': " + key + " = " + number(value) +
+                                    " is not a " + (p->whole ? "whole number" : "number") +
+                                    " in [" + number(p->min) + ", " + number(p->max) + "]"};
+    }
+  }
+  if (auto m = spec->missing(method_values(choice), cameras)) {
+    return MethodProblem{"", "method '" + spec->name + "': " + *m};
+  }
+  return std::nullopt;
+}
+
+MethodValues method_values(const MethodChoice& choice) {
+  MethodValues v;
+  if (const MethodSpec* spec = find_method(choice.name)) {
+    for (const auto& p : spec->parameters)
+      if (p.default_value) v[p.key] = *p.default_value;
+  }
+  for (const auto& [k, x] : choice.parameters) v[k] = x;
+  return v;
+}
+
+std::unique_ptr<EstimationMethod> make_method(const MethodChoice& choice,
+                                              const std::vector<CameraKnowledge>& cameras) {
+  if (const auto problem = check_method(choice, cameras)) {
+    throw std::invalid_argument(problem->message);
+  }
+  return find_method(choice.name)->make(method_values(choice), cameras);
+}
+
+}  // namespace sm7::controller

@@ -1,0 +1,310 @@
+// The estimation methods (controller/orthographic_method.hpp) and their registry
+// (controller/method_registry.hpp) on synthetic cameras with known answers: exact orthographic and
+// pinhole perspective cameras, optional seeded pixel noise, no rendering.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "controller/method_registry.hpp"
+#include "controller/orthographic_method.hpp"
+#include "controller/pinhole_method.hpp"
+#include "controller/trajectory.hpp"
+#include "controller/vision_control_loop.hpp"
+#include "support_synthetic_rig.hpp"
+
+namespace sm7::controller {
+namespace {
+
+using testing::kTargetMm;
+
+const Eigen::Vector3d kStartMm(350.0, 100.0, 250.0);
+// The last step stops 3.5 mm before the target, as in test_vision_control_loop.cpp.
+const Eigen::Vector3d kApproachMm = kTargetMm + 0.1 * Eigen::Vector3d(-15.0, 20.0, 25.0);
+
+std::vector<JointSet> trajectory() {
+  const Trajectory t = make_trajectory(testing::ik_or_die(kStartMm, 0.4), kApproachMm);
+  EXPECT_TRUE(t.ok()) << t.message;
+  return t.steps;
+}
+
+// What a user of the synthetic pinhole cameras knows: image centre and nominal focal length.
+std::vector<CameraKnowledge> knowledge(const std::vector<testing::PinholeCamera>& cams) {
+  std::vector<CameraKnowledge> k;
+  for (const auto& c : cams) k.push_back({{c.cx_px, c.cy_px}, c.f_px});
+  return k;
+}
+
+struct Outcome {
+  LoopResult loop;
+  double error_mm = NAN;  // (9)
+  int moves = 0;
+};
+
+// One run of the loop with the chosen method on the default pinhole cameras.
+Outcome run(const MethodChoice& choice, double noise_px = 0.0, unsigned seed = 1,
+            const std::vector<int>& hidden_steps = {}, const std::vector<int>& hidden_from = {0, 1, 2}) {
+  const auto cams = testing::default_pinhole_cameras();
+  testing::SyntheticRobot robot;
+  testing::SyntheticRig rig(robot, cams);
+  if (noise_px > 0.0) rig.set_noise(noise_px, seed);
+  for (int s : hidden_steps)
+    for (int q : hidden_from) rig.occlude(q, s);
+  const auto method = make_method(choice, knowledge(cams));
+  LoopOptions options;
+  options.method = method.get();
+  VisionControlLoop loop(robot, rig, options);
+  Outcome o;
+  o.loop = loop.run(trajectory());
+  o.moves = robot.moves();
+  if (o.loop.final_mm) o.error_mm = placement_error_rms_mm(*o.loop.final_mm, kTargetMm);
+  std::printf("[%s] noise %.2f px: %s, placement error (9) %.4f mm, %zu refinement looks\n",
+              choice.text().c_str(), noise_px, to_string(o.loop.status), o.error_mm,
+              o.loop.refinements.size());
+  return o;
+}
+
+TEST(MethodRegistry, NamesEveryMethodOnceWithItsSchema) {
+  EXPECT_EQ(known_methods(), "paper, weighted, refine, flattened, pinhole");
+  for (const MethodSpec& m : method_registry()) {
+    EXPECT_EQ(find_method(m.name), &m);
+    for (const MethodParameter& p : m.parameters) {
+      EXPECT_LE(p.min, p.max) << m.name << "." << p.key;
+      if (p.default_value) {
+        EXPECT_GE(*p.default_value, p.min) << m.name << "." << p.key;
+        EXPECT_LE(*p.default_value, p.max) << m.name << "." << p.key;
+      }
+    }
+  }
+  EXPECT_EQ(find_method("pinhole-ish"), nullptr);
+  EXPECT_EQ(known_parameters(*find_method("paper")), "none");
+}
+
+TEST(MethodRegistry, RefusesUnknownNamesParametersAndValuesNamingThem) {
+  const std::vector<CameraKnowledge> cams(3, CameraKnowledge{{319.5, 239.5}, 1800.0});
+  auto problem = check_method({"nope", {}}, cams);
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->parameter, "");
+  EXPECT_NE(problem->message.find("unknown method 'nope'; known: paper, weighted"),
+            std::string::npos)
+      << problem->message;
+  problem = check_method({"refine", {{"round", 2}}}, cams);
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->parameter, "round");
+  EXPECT_NE(problem->message.find("rounds (whole number in [1, 10], default 3)"),
+            std::string::npos)
+      << problem->message;
+  for (double bad : {0.0, 11.0, 2.5, NAN}) {
+    problem = check_method({"refine", {{"rounds", bad}}}, cams);
+    ASSERT_TRUE(problem) << bad;
+    EXPECT_EQ(problem->parameter, "rounds");
+  }
+  EXPECT_FALSE(check_method({"refine", {{"rounds", 10}, {"weight", 0.5}}}, cams));
+  // flattened needs a distance when a camera's focal length is unknown.
+  std::vector<CameraKnowledge> unknown_lens = cams;
+  unknown_lens[1].nominal_focal_px.reset();
+  problem = check_method({"flattened", {}}, unknown_lens);
+  ASSERT_TRUE(problem);
+  EXPECT_NE(problem->message.find("distance_mm: needed"), std::string::npos) << problem->message;
+  EXPECT_FALSE(check_method({"flattened", {{"distance_mm", 2200}}}, unknown_lens));
+  EXPECT_THROW(make_method({"flattened", {}}, unknown_lens), std::invalid_argument);
+  EXPECT_EQ((MethodChoice{"refine", {{"weight", 0.5}, {"rounds", 2}}}).text(),
+            "refine:rounds=2,weight=0.5");
+}
+
+TEST(Weights, SkewingRuleAndRefinementWeight) {
+  std::vector<MethodSample> s(4);
+  s[0].pixel_px = {100, 100};  // on the target's pixel
+  s[1].pixel_px = {130, 100};  // 30 px away
+  s[2].pixel_px = {400, 100};  // 300 px away
+  s[3].pixel_px = {100, 100};
+  s[3].refinement = true;
+  const Eigen::Vector2d target(100, 100);
+  const auto w = sample_weights(s, target, {10.0, 30.0}, {3, 7.0, 0.0, 0.0});
+  EXPECT_DOUBLE_EQ(w[0], 10.0);
+  EXPECT_DOUBLE_EQ(w[1], 1.0 + 9.0 / std::exp(1.0));
+  EXPECT_NEAR(w[2], 1.0, 1e-3);  // 1 + 9 e^-10
+  EXPECT_DOUBLE_EQ(w[3], 7.0);
+  // peak 1 is W = I exactly; without a target pixel every trajectory sample weighs 1.
+  for (double x : sample_weights(s, target, {1.0, 30.0}, {})) EXPECT_EQ(x, 1.0);
+  for (double x : sample_weights(s, std::nullopt, {10.0, 30.0}, {})) EXPECT_EQ(x, 1.0);
+}
+
+TEST(Flattening, PixelOfAPinholeBecomesTheOrthographicPixelAtTheTargetsDepth) {
+  // An exact model of the camera's rotation and of its scale f / Z_t at the target: the flattened
+  // pixel of any point is c + f (x_C, y_C) / Z_t, the orthographic image at the target's depth.
+  for (const auto& cam : testing::default_pinhole_cameras()) {
+    const vision::CameraParams C = testing::orthographic_from_pinhole(cam, kTargetMm);
+    const double Z_t = (cam.R_CW * (kTargetMm - cam.p_WC_mm)).z();
+    const Eigen::Vector2d c(cam.cx_px, cam.cy_px);
+    for (const Eigen::Vector3d d : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(80, -40, 60),
+                                    Eigen::Vector3d(-150, 120, -90)}) {
+      const Eigen::Vector3d F = kTargetMm + d;
+      const Eigen::Vector3d p_C = cam.R_CW * (F - cam.p_WC_mm);
+      const Eigen::Vector2d expected = c + cam.f_px / Z_t * p_C.head<2>();
+      const Eigen::Vector2d got = flatten_pixel(C, cam.project(F), F, kTargetMm, Z_t, c);
+      EXPECT_LT((got - expected).norm(), 1e-9) << d.transpose();
+    }
+  }
+}
+
+TEST(Methods, PaperByNameIsTheLoopsDefaultToTheBit) {
+  const auto cams = testing::default_pinhole_cameras();
+  testing::SyntheticRobot r1, r2;
+  testing::SyntheticRig g1(r1, cams), g2(r2, cams);
+  g1.set_noise(0.1, 7);
+  g2.set_noise(0.1, 7);
+  const LoopResult a = VisionControlLoop(r1, g1).run(trajectory());
+  const auto paper = make_method({"paper", {}}, knowledge(cams));
+  LoopOptions o;
+  o.method = paper.get();
+  const LoopResult b = VisionControlLoop(r2, g2, o).run(trajectory());
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(*a.final_mm, *b.final_mm);
+  EXPECT_TRUE(b.refinements.empty());
+  for (size_t i = 0; i < a.steps.size(); ++i) {
+    EXPECT_EQ(a.steps[i].target_estimate_mm.has_value(), b.steps[i].target_estimate_mm.has_value());
+    if (a.steps[i].target_estimate_mm) {
+      EXPECT_EQ(*a.steps[i].target_estimate_mm, *b.steps[i].target_estimate_mm);
+    }
+  }
+}
+
+TEST(Methods, RefinementLooksAreMovesAndLooksThatCutThePerspectiveError) {
+  const Outcome paper = run({"paper", {}});
+  const Outcome refine = run({"refine", {{"rounds", 3}}});
+  ASSERT_TRUE(paper.loop.ok() && refine.loop.ok());
+  // Each look is one move; the robot moved along the trajectory, for each look and to place.
+  const int looks = static_cast<int>(refine.loop.refinements.size());
+  EXPECT_GE(looks, 1);
+  EXPECT_LE(looks, 3);
+  EXPECT_EQ(refine.moves, 21 + looks + 1);
+  for (const StepRecord& look : refine.loop.refinements) {
+    EXPECT_GE(look.step, 21);
+    for (const CameraStep& c : look.cameras) EXPECT_TRUE(c.pixel.has_value());
+  }
+  // Noise-free perspective cameras: the paper's model error at the target (measured ~1.3 mm)
+  // shrinks by more than 10x once samples at the estimate join the fit with weight 10.
+  EXPECT_GT(paper.error_mm, 0.3);
+  EXPECT_LT(refine.error_mm, paper.error_mm / 10.0);
+}
+
+TEST(Methods, RefinementStopsWhenTheCommandSettles) {
+  // With a tolerance of 10 mm the second look's command is within it of the first: one look.
+  const Outcome o = run({"refine", {{"rounds", 5}, {"tolerance_mm", 10.0}}});
+  ASSERT_TRUE(o.loop.ok());
+  EXPECT_EQ(o.loop.refinements.size(), 1u);
+}
+
+TEST(Methods, StandoffLooksFromAbove) {
+  const Outcome o = run({"refine", {{"rounds", 1}, {"standoff_mm", 20.0}}});
+  ASSERT_TRUE(o.loop.ok());
+  ASSERT_EQ(o.loop.refinements.size(), 1u);
+  const StepRecord& look = o.loop.refinements[0];
+  // 20 mm higher than the estimate the look was commanded from (the last trajectory step's).
+  const Eigen::Vector3d estimate = *o.loop.steps.back().target_estimate_mm;
+  EXPECT_NEAR(look.F_mm.z() - estimate.z(), 20.0, 1e-9);
+  EXPECT_NEAR((look.F_mm - estimate).head<2>().norm(), 0.0, 1e-9);
+}
+
+TEST(Methods, FlatteningMakesThePerspectiveCamerasExact) {
+  const Outcome paper = run({"paper", {}});
+  // Flattening alone, the distance from the nominal focal length: noise-free pinholes are
+  // flattened exactly at the fixed point, so only rounding is left.
+  const Outcome flat = run({"flattened", {{"rounds", 0}}});
+  ASSERT_TRUE(flat.loop.ok()) << flat.loop.message;
+  EXPECT_TRUE(flat.loop.refinements.empty());
+  EXPECT_LT(flat.error_mm, 1e-6);
+  EXPECT_GT(paper.error_mm, 0.3);
+}
+
+TEST(Methods, FlatteningCostsLittleWithADistanceTwentyPercentOff) {
+  // The cameras stand 2.0-2.5 m from the workspace centre; one distance for all, 20 % short and
+  // 20 % long of 2.25 m (so up to 30 % off for a single camera), costs a small fraction of the
+  // paper's model error. Measured: see the printed lines.
+  const Outcome paper = run({"paper", {}});
+  for (double d : {0.8 * 2250.0, 1.2 * 2250.0}) {
+    const Outcome flat = run({"flattened", {{"rounds", 0}, {"distance_mm", d}}});
+    ASSERT_TRUE(flat.loop.ok()) << flat.loop.message;
+    EXPECT_LT(flat.error_mm, paper.error_mm / 5.0) << d;
+  }
+}
+
+TEST(Methods, WithNoiseFlatteningAndRefinementBeatThePaper) {
+  // 0.1 px noise, five seeds: the mean placement error of each method.
+  double paper = 0, refine = 0, flattened = 0, weighted = 0;
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    paper += run({"paper", {}}, 0.1, seed).error_mm / 5;
+    weighted += run({"weighted", {}}, 0.1, seed).error_mm / 5;
+    refine += run({"refine", {}}, 0.1, seed).error_mm / 5;
+    flattened += run({"flattened", {}}, 0.1, seed).error_mm / 5;
+  }
+  std::printf("mean (9), mm: paper %.4f weighted %.4f refine %.4f flattened %.4f\n", paper,
+              weighted, refine, flattened);
+  EXPECT_LT(weighted, paper);
+  EXPECT_LT(refine, paper / 3.0);
+  EXPECT_LT(flattened, 0.2);
+}
+
+TEST(Methods, HiddenLastStepsAreWhatRefinementRecovers) {
+  // Region B type 3 on synthetic cameras: the last three steps hidden from every camera.
+  const Outcome paper = run({"paper", {}}, 0.1, 3, {18, 19, 20});
+  const Outcome flat = run({"flattened", {}}, 0.1, 3, {18, 19, 20});
+  ASSERT_TRUE(paper.loop.ok() && flat.loop.ok());
+  EXPECT_LT(flat.error_mm, paper.error_mm / 3.0);
+}
+
+TEST(Methods, AnEstimateThatFailsIsReportedAndNotPlaced) {
+  // A target no pose reaches (110 mm beyond the arm's 650 mm reach): every method reports the
+  // estimator's status and sends no final command.
+  const auto cams = testing::default_pinhole_cameras();
+  for (const char* name : {"paper", "weighted", "refine", "flattened", "pinhole"}) {
+    testing::SyntheticRobot robot;
+    testing::SyntheticRig rig(robot, cams, Eigen::Vector3d(720.0, -243.7, 132.3));
+    const auto method = make_method({name, {}}, knowledge(cams));
+    LoopOptions o;
+    o.method = method.get();
+    const LoopResult r = VisionControlLoop(robot, rig, o).run(trajectory());
+    EXPECT_EQ(r.status, LoopStatus::kEstimatorFailed) << name;
+    ASSERT_TRUE(r.final_estimate) << name;
+    EXPECT_FALSE(r.final_estimate->ok()) << name;
+    EXPECT_FALSE(r.final_command) << name;
+    // No refinement look at an estimate that failed (the calibration looks come regardless).
+    if (std::string(name) != "pinhole") EXPECT_TRUE(r.refinements.empty()) << name;
+  }
+}
+
+TEST(Methods, PinholeCalibratesOnAGridAndTriangulates) {
+  // Noise-free pinholes: the DLT recovers each camera exactly from the 27 grid poses, the target
+  // is triangulated and reached by inverse kinematics, to rounding.
+  const Outcome exact = run({"pinhole", {}});
+  ASSERT_TRUE(exact.loop.ok()) << exact.loop.message;
+  EXPECT_EQ(exact.loop.refinements.size(), 27u);
+  EXPECT_EQ(exact.moves, 21 + 27 + 1);
+  for (const StepRecord& look : exact.loop.refinements) EXPECT_GE(look.step, kCalibrationLookStep);
+  EXPECT_LT(exact.error_mm, 1e-6);
+  // 0.1 px noise: the grid averages it; measured a few hundredths to tenths of a mm.
+  double mean = 0.0;
+  for (unsigned seed = 1; seed <= 5; ++seed) mean += run({"pinhole", {}}, 0.1, seed).error_mm / 5;
+  EXPECT_LT(mean, 0.5);
+}
+
+TEST(Methods, PinholeIgnoresTheTrajectorysObstacles) {
+  // Calibration looks are before the task: hiding the last steps from two cameras changes nothing
+  // of the placement (the third still sees them, so the workspace box is the same).
+  const Outcome free = run({"pinhole", {}}, 0.1, 2);
+  const Outcome hidden = run({"pinhole", {}}, 0.1, 2, {18, 19, 20}, {0, 1});
+  ASSERT_TRUE(free.loop.ok() && hidden.loop.ok());
+  EXPECT_EQ(*free.loop.final_mm, *hidden.loop.final_mm);
+}
+
+TEST(CalibrationGrid, SpansTheBoxWithItsMargin) {
+  const auto g = calibration_grid({0, 0, 0}, {100, 200, 40}, 3, 10);
+  ASSERT_EQ(g.size(), 27u);
+  EXPECT_EQ(g.front(), Eigen::Vector3d(-10, -10, -10));
+  EXPECT_EQ(g.back(), Eigen::Vector3d(110, 210, 50));
+  EXPECT_EQ(g[1], Eigen::Vector3d(50, -10, -10));  // x fastest
+}
+
+}  // namespace
+}  // namespace sm7::controller
