@@ -176,7 +176,29 @@ INSTANTIATE_TEST_SUITE_P(
              replace(kValid, "resolution_px: [640, 480]", "resolution_px: [8192, 8192]"),
              "cameras[0].resolution_px", "at most 16777216 pixels"},
         Case{"seed above 2^62", replace(kValid, "seed: 3", "seed: 4611686018427387905"), "seed",
-             "[0, 4611686018427387904]"}),
+             "[0, 4611686018427387904]"},
+        Case{"unknown method", replace(kValid, "seed: 3", "seed: 3\nmethod: magic"), "method",
+             "known methods (paper, weighted, refine, flattened, pinhole)"},
+        Case{"unknown method in a map",
+             replace(kValid, "seed: 3", "seed: 3\nmethod: {name: magic, rounds: 2}"),
+             "method.name", "known methods (paper, weighted"},
+        Case{"unknown method parameter",
+             replace(kValid, "seed: 3", "seed: 3\nmethod: {name: refine, round: 2}"),
+             "method.round", "known keys (name, rounds, weight, standoff_mm, tolerance_mm)"},
+        Case{"method parameter out of range",
+             replace(kValid, "seed: 3", "seed: 3\nmethod: {name: refine, rounds: 11}"),
+             "method.rounds", "rounds = 11 is not a whole number in [1, 10]"},
+        Case{"method parameter not whole",
+             replace(kValid, "seed: 3", "seed: 3\nmethod: {name: pinhole, grid: 2.5}"),
+             "method.grid", "not a whole number in [2, 5]"},
+        Case{"method parameter not a number",
+             replace(kValid, "seed: 3", "seed: 3\nmethod: {name: weighted, peak: high}"),
+             "method.peak", "a number"},
+        Case{"hides_refinement not a boolean",
+             replace(kValid, "  approach_mm: [510, -240, 135]\n",
+                     "  approach_mm: [510, -240, 135]\nobstacles:\n  - {region: B, type: 2, "
+                     "hides_refinement: maybe}\n"),
+             "obstacles[0].hides_refinement", "true or false"}),
     [](const ::testing::TestParamInfo<Case>& param) {
       std::string name = param.param.what;
       for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
@@ -198,6 +220,36 @@ TEST(ScenarioErrorsCli, UnreadablePathsExitTwo) {
     EXPECT_NE(r.err.find("expected a YAML file"), std::string::npos) << r.err;
     EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir / "out"));
+  }
+}
+
+// --method (run, paper, bench) and --methods (compare): an unknown method, parameter or value is
+// exit 2 naming it and what is known, with nothing written.
+TEST(ScenarioErrorsCli, BadMethodOnTheCommandLine) {
+  const ScratchDir dir("scenario-method");
+  const fs::path file = dir.write("ok.yaml", kValid);
+  const std::string out = " -o '" + (dir / "out").string() + "'";
+  struct Bad {
+    const char* text;
+    const char* expected;
+  };
+  for (const Bad& b : {Bad{"magic", "unknown method 'magic'; known: paper, weighted, refine"},
+                       Bad{"refine:round=2", "has no parameter 'round'; its parameters: rounds"},
+                       Bad{"refine:rounds=0", "rounds = 0 is not a whole number in [1, 10]"},
+                       Bad{"refine:rounds", "expected key=value"},
+                       Bad{"refine:rounds=two", "expected a finite number, got 'two'"},
+                       Bad{"refine:rounds=2,rounds=3", "'rounds' given twice"},
+                       Bad{"weighted:peak=nan", "expected a finite number"}}) {
+    for (const std::string& command :
+         {"run '" + file.string() + "' --method '" + b.text + "'",
+          "paper --scenario '" + file.string() + "' --method '" + b.text + "'",
+          "bench --method '" + std::string(b.text) + "'",
+          "compare '" + file.string() + "' --methods 'paper," + b.text + "'"}) {
+      const auto r = run_cli(command + out);
+      EXPECT_EQ(r.exit_code, 2) << command << ": " << r.err;
+      EXPECT_NE(r.err.find(b.expected), std::string::npos) << command << ": " << r.err;
+      EXPECT_FALSE(fs::exists(dir / "out")) << command;
+    }
   }
 }
 
