@@ -173,3 +173,15 @@ def test_without_matplotlib_exit_3(data, quiet):
     assert r.returncode == 3
     assert (r.stderr == "") == quiet
     assert not [p for p in os.listdir(data) if not p.endswith(".csv")]
+
+
+def test_compare_draws_one_bar_per_condition_and_method():
+    # The fixed data: 2 conditions x 3 methods, each placed in every trial.
+    fig = figure("compare_region_B")
+    ax = fig.axes[0]
+    assert len(ax.patches) == 2 * 3
+    assert [t.get_text() for t in ax.get_legend().get_texts()] == ["paper", "refine", "flattened"]
+    heights = sorted(round(p.get_height(), 6) for p in ax.patches)
+    t = read_table(os.path.join(DATA_DIR, "compare_region_B_data.csv"),
+                   FIGURES["compare_region_B"][1])
+    assert heights == sorted(round(v, 6) for v in t.numbers("placement_error_mm"))

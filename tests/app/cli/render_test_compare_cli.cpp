@@ -73,7 +73,8 @@ TEST(CompareCli, SameFilesForAnyJobsAndEachMethodAsRunGivesIt) {
 }
 
 TEST(CompareCli, HiddenRefinementLooksAddNoSamples) {
-  // With the looks hidden refine sees nothing new and places exactly where paper does.
+  // With the looks hidden refine sees nothing new: its final command is paper's to the bit; the
+  // placement differs only by where the servo settles from the look's pose (under 0.002 mm).
   const ScratchDir dir("compare-hidden");
   const fs::path scene = dir.write("b2h.yaml", scene_with_obstacle(true));
   const auto r = run_cli("compare '" + scene.string() +
@@ -83,16 +84,25 @@ TEST(CompareCli, HiddenRefinementLooksAddNoSamples) {
   const Json doc = Json::parse(read_text(dir / "out/compare.json"));
   const Json& c = doc["conditions"][0];
   EXPECT_TRUE(c["hides_refinement"].get<bool>());
-  EXPECT_EQ(c["methods"][0]["placement_error_rms_mm"]["mean"],
-            c["methods"][1]["placement_error_rms_mm"]["mean"]);
+  EXPECT_NEAR(c["methods"][0]["placement_error_rms_mm"]["mean"].get<double>(),
+              c["methods"][1]["placement_error_rms_mm"]["mean"].get<double>(), 0.002);
   EXPECT_GE(c["methods"][1]["extra_moves_per_trial"].get<double>(), 1.0);
+  Json command[2];
+  for (int m = 0; m < 2; ++m) {
+    const fs::path out = dir / ("run" + std::to_string(m));
+    const auto rr = run_cli("run '" + scene.string() + "' --figures none --method " +
+                            (m ? "refine" : "paper") + " -o '" + out.string() + "'");
+    ASSERT_EQ(rr.exit_code, 0) << rr.err;
+    command[m] = Json::parse(read_text(out / "result.json"))["trials"][0]["final_command"];
+  }
+  EXPECT_EQ(command[0], command[1]);
 }
 
 TEST(CompareCli, BadInputExitsTwoWithNothingWritten) {
   const ScratchDir dir("compare-bad");
-  for (const std::string& args :
-       {"compare --paper '" + kPaperScene + "' --methods paper", "compare --methods paper",
-        "compare --paper --methods paper,paper", "compare --paper --methods ''"}) {
+  for (const std::string& args : std::vector<std::string>{
+           "compare --paper '" + kPaperScene + "' --methods paper", "compare --methods paper",
+           "compare --paper --methods paper,paper", "compare --paper --methods ''"}) {
     const auto r = run_cli(args + " -o '" + (dir / "out").string() + "'");
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
     EXPECT_FALSE(fs::exists(dir / "out")) << args;

@@ -240,8 +240,8 @@ TEST(ScenarioErrorsCli, BadMethodOnTheCommandLine) {
                        Bad{"refine:rounds=two", "expected a finite number, got 'two'"},
                        Bad{"refine:rounds=2,rounds=3", "'rounds' given twice"},
                        Bad{"weighted:peak=nan", "expected a finite number"}}) {
-    for (const std::string& command :
-         {"run '" + file.string() + "' --method '" + b.text + "'",
+    for (const std::string& command : std::vector<std::string>{
+             "run '" + file.string() + "' --method '" + b.text + "'",
           "paper --scenario '" + file.string() + "' --method '" + b.text + "'",
           "bench --method '" + std::string(b.text) + "'",
           "compare '" + file.string() + "' --methods 'paper," + b.text + "'"}) {
