@@ -67,8 +67,8 @@ class EstimationMethod {
     (void)estimate, (void)last_command, (void)round, (void)context;
     return std::nullopt;
   }
-  // True when the extra looks calibrate the cameras before the task (the calibrated baseline): no
-  // obstacle of the task hides them. False: refinement looks at the target, which an obstacle
+  // True when the extra looks calibrate the cameras before the placement (the calibrated baseline): no
+  // obstacle of the placement hides them. False: refinement looks at the target, which an obstacle
   // with hides_refinement hides.
   virtual bool calibration_looks() const { return false; }
 };

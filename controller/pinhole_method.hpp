@@ -1,6 +1,6 @@
 #pragma once
 // The calibrated baseline `pinhole` (docs/methods.md#pinhole), done as a calibrated cell does it:
-// each camera is calibrated once from a 3-D grid of tool poses spanning the task's workspace (the
+// each camera is calibrated once from a 3-D grid of tool poses spanning the placement's workspace (the
 // box of the trajectory's tool points, widened by margin_mm), each pose a real move and a real look
 // by every camera; each camera's full pinhole projection is fitted to them (normalised DLT and
 // Gauss-Newton, vision/pinhole_calibration.hpp); the target is triangulated from its pixels in

@@ -78,7 +78,7 @@ void SimRig::place_obstacles(int step, const Eigen::Vector3d& tag_mm) {
   for (int r = 0; r < static_cast<int>(scenario_.obstacles.size()); ++r) {
     const ObstacleRule& rule = scenario_.obstacles[r];
     // Steps past the trajectory are refinement looks: hidden only by a rule that says so;
-    // calibration looks (before the task) by none.
+    // calibration looks (before the placement) by none.
     const bool refinement = step >= static_cast<int>(scenario_.trajectory.size());
     const bool active =
         step >= controller::kCalibrationLookStep ? false
