@@ -111,11 +111,15 @@ struct Gate {
 
 int compare(const Json& old_doc, const Json& new_doc, const std::string& baseline_path,
             Json& comparison) {
+  // A key a document lacks (a paper suite has no "method") reads as null.
+  auto suite = [](const Json& doc, const char* key) {
+    return doc.contains("suite") && doc.at("suite").contains(key) ? doc.at("suite").at(key)
+                                                                   : Json(nullptr);
+  };
   for (const char* key : {"trials_per_condition", "seed", "scenario", "method"}) {
-    if (old_doc["suite"][key] != new_doc["suite"][key]) {
+    if (suite(old_doc, key) != suite(new_doc, key)) {
       throw UserError(baseline_path + ": the baseline's suite." + key + " is " +
-                      old_doc["suite"][key].dump() + ", this run's " +
-                      new_doc["suite"][key].dump() +
+                      suite(old_doc, key).dump() + ", this run's " + suite(new_doc, key).dump() +
                       ": compare like with like, or write a new baseline with --update-baseline");
     }
   }

@@ -73,8 +73,9 @@ TEST(CompareCli, SameFilesForAnyJobsAndEachMethodAsRunGivesIt) {
 }
 
 TEST(CompareCli, HiddenRefinementLooksAddNoSamples) {
-  // With the looks hidden refine sees nothing new: its final command is paper's to the bit; the
-  // placement differs only by where the servo settles from the look's pose (under 0.002 mm).
+  // With the looks hidden refine sees nothing new: its final command is paper's to the joint
+  // estimator's stopping rule (it restarts from the look's pose: measured 1e-9 deg), and the
+  // placement differs only by where the servo settles from there (under 0.002 mm).
   const ScratchDir dir("compare-hidden");
   const fs::path scene = dir.write("b2h.yaml", scene_with_obstacle(true));
   const auto r = run_cli("compare '" + scene.string() +
@@ -95,7 +96,9 @@ TEST(CompareCli, HiddenRefinementLooksAddNoSamples) {
     ASSERT_EQ(rr.exit_code, 0) << rr.err;
     command[m] = Json::parse(read_text(out / "result.json"))["trials"][0]["final_command"];
   }
-  EXPECT_EQ(command[0], command[1]);
+  for (const char* k : {"theta1_deg", "theta2_deg", "d3_mm", "theta4_deg"}) {
+    EXPECT_NEAR(command[0][k].get<double>(), command[1][k].get<double>(), 1e-7) << k;
+  }
 }
 
 TEST(CompareCli, BadInputExitsTwoWithNothingWritten) {

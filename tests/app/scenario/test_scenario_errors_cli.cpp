@@ -184,7 +184,7 @@ INSTANTIATE_TEST_SUITE_P(
              "method.name", "known methods (paper, weighted"},
         Case{"unknown method parameter",
              replace(kValid, "seed: 3", "seed: 3\nmethod: {name: refine, round: 2}"),
-             "method.round", "known keys (name, rounds, weight, standoff_mm, tolerance_mm)"},
+             "method.round", "known keys (name, rounds, standoff_mm, tolerance_mm, weight)"},
         Case{"method parameter out of range",
              replace(kValid, "seed: 3", "seed: 3\nmethod: {name: refine, rounds: 11}"),
              "method.rounds", "rounds = 11 is not a whole number in [1, 10]"},
