@@ -34,7 +34,9 @@ inline constexpr int kRoiHalfPx = 60;
 
 // Puts the scenario's obstacles where a run has them at `step` with the tool tag's centre at tag_mm:
 // each rule active at that step across the line of sight of every camera it hides the tag from,
-// kScreenDistanceMm in front of the tag; every other obstacle body parked.
+// kScreenDistanceMm in front of the tag; every other obstacle body parked. A step past the
+// trajectory is a refinement look, hidden only by a rule with hides_refinement; a calibration look
+// (step >= controller::kCalibrationLookStep) by none.
 void place_scenario_obstacles(sim::World& world, const Scenario& scenario, int step,
                               const Eigen::Vector3d& tag_mm);
 
@@ -70,7 +72,7 @@ class SimRig : public controller::CameraRig {
   std::vector<controller::Observation> observe_tool(int step) override;
   std::vector<controller::Observation> observe_target() override;
 
-  // exposures()[step][camera], for every step observed so far.
+  // exposures()[step][camera], for every trajectory step observed so far.
   const std::vector<std::vector<Exposure>>& exposures() const { return exposures_; }
   const std::vector<Exposure>& target_exposure() const { return target_; }
   void set_stage_times(StageTimes* times) { times_ = times; }  // null: no timing
