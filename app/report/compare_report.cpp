@@ -31,7 +31,7 @@ MethodSummary summarize(const std::vector<std::vector<TrialResult>>& trials, siz
     if (t.placement) {
       ++s.placed;
       e9.push_back(t.placement->error_rms_mm);
-      euclid.push_back(t.placement->error_mm);
+      euclid.push_back(t.placement->error_euclid_mm);
     }
     for (const TrialCamera& c : t.cameras)
       if (c.fit_rms_px) fit.push_back(*c.fit_rms_px);
@@ -75,11 +75,11 @@ CompareReport write_compare_outputs(StagedOutput& out, const CompareInput& in) {
   std::ostringstream csv, table, fig_a, fig_b;
   csv << "condition,region,type,hides_refinement,method,trials,trials_placed,"
          "placement_error_rms_mean_mm,placement_error_rms_std_mm,placement_error_rms_min_mm,"
-         "placement_error_rms_max_mm,placement_error_mean_mm,placement_error_std_mm,"
-         "placement_error_min_mm,placement_error_max_mm,fit_rms_mean_px,fit_rms_std_px,"
+         "placement_error_rms_max_mm,placement_error_euclid_mean_mm,placement_error_euclid_std_mm,"
+         "placement_error_euclid_min_mm,placement_error_euclid_max_mm,fit_rms_mean_px,fit_rms_std_px,"
          "fit_rms_min_px,fit_rms_max_px,extra_moves_mean,extra_frames_mean\n";
   const std::string fig_header =
-      "condition,method,trials,trials_placed,placement_error_mm,placement_error_std_mm\n";
+      "condition,method,trials,trials_placed,placement_error_rms_mm,placement_error_rms_std_mm\n";
   fig_a << fig_header;
   fig_b << fig_header;
   table << "condition                       method                   placed   (9) mean ± std, mm"
@@ -103,7 +103,7 @@ CompareReport write_compare_outputs(StagedOutput& out, const CompareInput& in) {
       jm["trials"] = s.trials;
       jm["trials_placed"] = s.placed;
       jm["placement_error_rms_mm"] = to_json(s.e9);
-      jm["placement_error_mm"] = to_json(s.euclid);
+      jm["placement_error_euclid_mm"] = to_json(s.euclid);
       jm["fit_rms_px"] = to_json(s.fit);
       jm["extra_moves_per_trial"] = s.extra_moves.mean;
       jm["extra_frames_per_trial"] = s.extra_frames.mean;

@@ -210,8 +210,8 @@ def summary(t):
     return fig
 
 
-COMPARE_COLUMNS = ["condition", "method", "trials", "trials_placed", "placement_error_mm",
-                   "placement_error_std_mm"]
+COMPARE_COLUMNS = ["condition", "method", "trials", "trials_placed", "placement_error_rms_mm",
+                   "placement_error_rms_std_mm"]
 
 
 def _compare_bars(t, title):
@@ -219,8 +219,8 @@ def _compare_bars(t, title):
     trials placed; a method that placed no trial of a condition has no bar there, and says so."""
     condition = np.array(t.text("condition"))
     method = np.array(t.text("method"))
-    value = t.numbers("placement_error_mm")
-    std = t.numbers("placement_error_std_mm")
+    value = t.numbers("placement_error_rms_mm")
+    std = t.numbers("placement_error_rms_std_mm")
     placed = t.integers("trials_placed")
     trials = t.integers("trials")
     names, methods = _unique(condition), _unique(method)

@@ -184,4 +184,4 @@ def test_compare_draws_one_bar_per_condition_and_method():
     heights = sorted(round(p.get_height(), 6) for p in ax.patches)
     t = read_table(os.path.join(DATA_DIR, "compare_region_B_data.csv"),
                    FIGURES["compare_region_B"][1])
-    assert heights == sorted(round(v, 6) for v in t.numbers("placement_error_mm"))
+    assert heights == sorted(round(v, 6) for v in t.numbers("placement_error_rms_mm"))
