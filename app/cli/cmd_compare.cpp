@@ -45,6 +45,22 @@ std::vector<controller::MethodChoice> parse_methods(const std::string& text, con
   return methods;
 }
 
+// A scenario's region: the one its obstacle rules all name ('A' or 'B'), else '-' (no obstacle, rules
+// by explicit steps, or both regions), which is charted with region A as Fig. 8 shows the
+// unobstructed case beside it.
+char scenario_region(const Scenario& s) {
+  if (s.obstacles.empty() || !s.obstacles.front().region) return '-';
+  const char region = *s.obstacles.front().region;
+  for (const ObstacleRule& o : s.obstacles)
+    if (o.region != region) return '-';
+  return region;
+}
+
+// Its type: the steps hidden by its one region rule; 0 otherwise.
+int scenario_type(const Scenario& s) {
+  return scenario_region(s) != '-' && s.obstacles.size() == 1 ? s.obstacles.front().type : 0;
+}
+
 }  // namespace
 
 int run_compare(const std::string& out_dir, const CompareOptions& options) {
@@ -76,7 +92,7 @@ int run_compare(const std::string& out_dir, const CompareOptions& options) {
   } else {
     const bool hides = std::any_of(base.obstacles.begin(), base.obstacles.end(),
                                    [](const ObstacleRule& o) { return o.hides_refinement; });
-    in.conditions.push_back({base.name, '-', 0, hides});
+    in.conditions.push_back({base.name, scenario_region(base), scenario_type(base), hides});
     scenarios.push_back(base);
   }
 

@@ -85,6 +85,11 @@ TEST(CompareCli, HiddenRefinementLooksAddNoSamples) {
   const Json doc = Json::parse(read_text(dir / "out/compare.json"));
   const Json& c = doc["conditions"][0];
   EXPECT_TRUE(c["hides_refinement"].get<bool>());
+  // A scenario's condition takes its obstacle's region and type, and is charted with region B.
+  EXPECT_EQ(c["region"], "B");
+  EXPECT_EQ(c["type"], 2);
+  EXPECT_TRUE(fs::is_regular_file(dir / "out/compare_region_B_data.csv"));
+  EXPECT_FALSE(fs::exists(dir / "out/compare_region_A_data.csv"));
   EXPECT_NEAR(c["methods"][0]["placement_error_rms_mm"]["mean"].get<double>(),
               c["methods"][1]["placement_error_rms_mm"]["mean"].get<double>(), 0.002);
   EXPECT_GE(c["methods"][1]["extra_moves_per_trial"].get<double>(), 1.0);
