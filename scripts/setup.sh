@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   python3-matplotlib   # the figures (python/sm7_figures)
+  clang libclang-rt-14-dev   # the `fuzz` preset (scripts/fuzz.sh): clang++ -fsanitize=fuzzer's runtime
 )
 missing=()
 for p in "${packages[@]}"; do
