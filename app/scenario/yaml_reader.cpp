@@ -6,6 +6,8 @@
 #include <map>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
+
 #include "app/infra/errors.hpp"
 #include "app/infra/files.hpp"
 
@@ -14,6 +16,46 @@ namespace {
 
 std::string join_key(const std::string& parent, const std::string& child) {
   return parent.empty() ? child : parent + "." + child;
+}
+
+// Remembers where each document starts; reads nothing else.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// yaml-cpp 0.7's LoadAll never returns on a ',' outside any [list] or {map} (a file that starts with
+// one, say): the parser reads an empty document there without moving on, and LoadAll collects such
+// documents until memory runs out. So the documents are walked first, without building them, and a
+// document that starts where the one before it did is refused as invalid YAML at that place.
+void refuse_stuck_parse(const std::string& path, const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts documents;
+  while (parser.HandleNextDocument(documents)) {
+    const auto n = documents.starts.size();
+    if (n >= 2 && documents.starts[n - 1].pos == documents.starts[n - 2].pos) {
+      const YAML::Mark& at = documents.starts.back();
+      const std::string what =
+          at.pos >= 0 && static_cast<std::size_t>(at.pos) < text.size()
+              ? "'" + text.substr(static_cast<std::size_t>(at.pos), 1) + "'"
+              : "the end of the file";
+      throw UserError(path + ":" + std::to_string(at.line + 1) + ": not valid YAML: unexpected " +
+                      what + " (a ',' belongs inside [ ] or { })");
+    }
+  }
 }
 
 }  // namespace
@@ -27,9 +69,13 @@ YamlValue YamlValue::load_file(const std::string& path) {
   }
   std::ifstream in(path);
   if (!in) throw UserError(path + ": cannot be read (expected a YAML file)");
+  std::ostringstream text;
+  text << in.rdbuf();
   std::vector<YAML::Node> documents;
   try {
-    documents = YAML::LoadAll(in);
+    refuse_stuck_parse(path, text.str());
+    std::istringstream documents_in(text.str());
+    documents = YAML::LoadAll(documents_in);
   } catch (const YAML::ParserException& e) {
     throw UserError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }

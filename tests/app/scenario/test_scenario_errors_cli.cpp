@@ -193,6 +193,32 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
+// A ',' outside any [list] or {map} is invalid YAML, refused at its line. yaml-cpp's own LoadAll never
+// returns on it (it collects empty documents until memory runs out), so the program runs under
+// timeout(1): a run that does not end in 60 s fails the test instead of hanging it.
+TEST(ScenarioErrorsCli, StrayCommaIsInvalidYamlNotAHang) {
+  const ScratchDir dir("scenario-comma");
+  const struct {
+    const char* what;
+    std::string yaml;
+    const char* line;
+  } cases[] = {{"before the scenario", std::string(",\n") + kValid, "bad.yaml:1:"},
+               {"after a flow list", std::string("[a],\n"), "bad.yaml:1:"},
+               {"in a second document", kValid + std::string("---\n,\n"), "bad.yaml:21:"}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.what);
+    const fs::path file = dir.write("bad.yaml", c.yaml);
+    const fs::path out = dir / "out";
+    const auto r = testing::run_program(
+        "timeout", "60 '" SM7_CLI "' run '" + file.string() + "' -o '" + out.string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(c.line), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("not valid YAML: unexpected ','"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
 // A path the filesystem itself cannot resolve is bad input too, named as the user gave it.
 TEST(ScenarioErrorsCli, UnreadablePathsExitTwo) {
   const ScratchDir dir("scenario-paths");
