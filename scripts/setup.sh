@@ -14,6 +14,7 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   python3-matplotlib   # the figures (python/sm7_figures)
   python3-pil          # tests/dataset_formats reads the PNGs (matplotlib needs it too)
+  clang libclang-rt-14-dev   # the `fuzz` preset (scripts/fuzz.sh): clang++ -fsanitize=fuzzer's runtime
 )
 missing=()
 for p in "${packages[@]}"; do
