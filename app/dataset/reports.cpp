@@ -17,16 +17,8 @@ namespace sm7::app {
 using Json = nlohmann::ordered_json;
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string num(double v, int decimals = 6) {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
-  return buf;
-}
 std::string num(const Json& v, int decimals = 6) {
-  return v.is_null() ? "" : num(v.get<double>(), decimals);
+  return v.is_null() ? "" : fixed_or_empty(v.get<double>(), decimals);
 }
 
 std::string labels_csv(const std::vector<Json>& labels) {
@@ -136,7 +128,7 @@ DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
   figure << "dataset,visib_fract_lo,visib_fract_hi,images,detected,detection_rate,"
             "centre_error_mean_px,centre_error_median_px,centre_error_max_px\n";
   for (const VisibBin& b : bins) {
-    const double r = b.images ? double(b.detected) / b.images : kNaN;
+    const double r = b.detection_rate();
     const std::vector<double>& e = b.centre_errors;
     figure << csv_field(dataset.value("name", "")) << ',' << exact(b.lo) << ',' << exact(b.hi)
            << ',' << b.images << ',' << b.detected << ',' << exact(r) << ',' << exact(mean_of(e))

@@ -6,23 +6,17 @@
 #include <limits>
 #include <sstream>
 
+#include "app/infra/format.hpp"
+
 namespace sm7::app {
 using Json = nlohmann::ordered_json;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string num(double v, int decimals = 6) {
-  if (!std::isfinite(v)) return "";
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
-  return buf;
-}
+std::string num(double v, int decimals = 6) { return fixed_or_empty(v, decimals); }
 Json json_or_null(double v) {
   return std::isfinite(v) ? Json(v) : Json(nullptr);
-}
-double rate(const VisibBin& b) {
-  return b.images ? double(b.detected) / b.images : kNaN;
 }
 std::string three(const std::vector<double>& e) {
   return e.empty() ? "- / - / -"
@@ -45,6 +39,10 @@ double median_of(std::vector<double> v) {
 }
 double max_of(const std::vector<double>& v) {
   return v.empty() ? kNaN : *std::max_element(v.begin(), v.end());
+}
+
+double VisibBin::detection_rate() const {
+  return images ? double(detected) / images : kNaN;
 }
 
 int visib_bin_of(double visib) {
@@ -81,7 +79,7 @@ std::string visib_bins_csv(const std::vector<VisibBin>& bins, bool with_corners)
   for (const VisibBin& b : bins) {
     const std::vector<double>& e = b.centre_errors;
     csv << num(b.lo, 1) << ',' << num(b.hi, 1) << ',' << b.images << ',' << b.detected << ','
-        << num(rate(b)) << ',' << num(mean_of(e)) << ',' << num(median_of(e)) << ','
+        << num(b.detection_rate()) << ',' << num(mean_of(e)) << ',' << num(median_of(e)) << ','
         << num(max_of(e));
     if (with_corners) {
       const std::vector<double>& c = b.corner_errors;
@@ -101,7 +99,7 @@ std::string visib_bins_table(const std::vector<VisibBin>& bins, bool with_corner
     char line[200];
     std::snprintf(line, sizeof(line), "  %-11s %6d %9d  %-6s  %s",
                   b.lo == b.hi ? "1 (whole)  " : (num(b.lo, 1) + " - <" + num(b.hi, 1)).c_str(),
-                  b.images, b.detected, b.images ? num(rate(b), 3).c_str() : "-",
+                  b.images, b.detected, b.images ? num(b.detection_rate(), 3).c_str() : "-",
                   three(b.centre_errors).c_str());
     table << line;
     if (with_corners) table << "  " << three(b.corner_errors);
@@ -118,7 +116,7 @@ Json visib_bins_json(const std::vector<VisibBin>& bins, bool with_corners) {
               {"visib_fract_hi", b.hi},
               {"images", b.images},
               {"detected", b.detected},
-              {"detection_rate", json_or_null(rate(b))},
+              {"detection_rate", json_or_null(b.detection_rate())},
               {"centre_error_mean_px", json_or_null(mean_of(e))},
               {"centre_error_median_px", json_or_null(median_of(e))},
               {"centre_error_max_px", json_or_null(max_of(e))}};

@@ -23,6 +23,7 @@ struct VisibBin {
   double lo = 0, hi = 0;
   int images = 0, detected = 0;
   std::vector<double> centre_errors, corner_errors;  // px, of the detected images
+  double detection_rate() const;                      // detected / images; NaN without images
 };
 
 // The bin of a visible fraction: floor(10 v) below 1, bin 10 for exactly 1.

@@ -17,6 +17,10 @@ inline std::string fixed(double v, int decimals = 3) {
   std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, v);
   return buffer;
 }
+// v with `decimals` decimals, or "" when it is not finite (a CSV file's missing value).
+inline std::string fixed_or_empty(double v, int decimals) {
+  return std::isfinite(v) ? fixed(v, decimals) : std::string();
+}
 // The same for a JSON value: "-" unless it is a number.
 inline std::string fixed(const Json& v, int decimals) {
   return fixed(v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN(),

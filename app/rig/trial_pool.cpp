@@ -7,27 +7,42 @@
 #include "app/rig/trial_wire.hpp"
 
 namespace sm7::app {
+namespace {
+
+// A worker's simulated cell: one at a time, rebuilt when its tasks move on to the next scenario
+// (tasks come grouped by scenario). Each worker process (a fork) has its own copy.
+class CellCache {
+ public:
+  explicit CellCache(const std::vector<Scenario>& scenarios) : scenarios_(scenarios) {}
+  Cell& of(int scenario) {
+    if (scenario != scenario_) {
+      cell_.reset();
+      cell_ = std::make_unique<Cell>(scenarios_.at(scenario));
+      scenario_ = scenario;
+    }
+    return *cell_;
+  }
+
+ private:
+  const std::vector<Scenario>& scenarios_;
+  std::unique_ptr<Cell> cell_;
+  int scenario_ = -1;
+};
+
+}  // namespace
 
 std::vector<TrialResult> run_trial_tasks(const std::vector<Scenario>& scenarios,
                                          const std::vector<TrialTask>& tasks, int jobs,
                                          const TrialDone& on_done) {
   std::vector<TrialResult> results(tasks.size());
   int done = 0;
-  // Each worker process (a fork) has its own copy of these: one simulated cell at a time, rebuilt
-  // when its tasks move on to the next scenario (tasks come grouped by scenario).
-  std::unique_ptr<Cell> cell;
-  int cell_scenario = -1;
+  CellCache cells(scenarios);
   run_process_pool(
       static_cast<int>(tasks.size()), jobs,
       [&](int i) {
         const TrialTask& t = tasks[i];
-        if (t.scenario != cell_scenario) {
-          cell.reset();
-          cell = std::make_unique<Cell>(scenarios.at(t.scenario));
-          cell_scenario = t.scenario;
-        }
         // One line of text, exact: the same path for every `jobs`, so the numbers cannot differ.
-        return to_wire(run_trial(*cell, t.trial));
+        return to_wire(run_trial(cells.of(t.scenario), t.trial));
       },
       [&](int i, const std::string& line) {
         results.at(i) = from_wire(line);
@@ -41,20 +56,14 @@ std::vector<std::vector<TrialResult>> run_method_tasks(
     const std::vector<controller::MethodChoice>& methods, int jobs, const TrialDone& on_done) {
   std::vector<std::vector<TrialResult>> results(tasks.size());
   int done = 0;
-  std::unique_ptr<Cell> cell;
-  int cell_scenario = -1;
+  CellCache cells(scenarios);
   run_process_pool(
       static_cast<int>(tasks.size()), jobs,
       [&](int i) {
         const TrialTask& t = tasks[i];
-        if (t.scenario != cell_scenario) {
-          cell.reset();
-          cell = std::make_unique<Cell>(scenarios.at(t.scenario));
-          cell_scenario = t.scenario;
-        }
         // One line: a JSON array of the methods' wire lines, each exact.
         nlohmann::json lines = nlohmann::json::array();
-        for (const TrialResult& r : run_trial_methods(*cell, t.trial, methods)) {
+        for (const TrialResult& r : run_trial_methods(cells.of(t.scenario), t.trial, methods)) {
           lines.push_back(to_wire(r));
         }
         return lines.dump();
