@@ -1,6 +1,7 @@
 #include "sim/world.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -66,6 +67,8 @@ World::World(const SceneSpec& spec) : spec_(spec), files_(build_scene_files(spec
                              resolve_models_dir(spec.models_dir) + "): " + error);
   }
   apply_appearance();
+  nominal_cam_pos_.assign(model_->cam_pos, model_->cam_pos + 3 * model_->ncam);
+  nominal_cam_quat_.assign(model_->cam_quat, model_->cam_quat + 4 * model_->ncam);
   data_ = mj_makeData(model_);
   mj_forward(model_, data_);
 }
@@ -152,19 +155,74 @@ void World::forward() {
 }
 
 void World::reset() {
+  std::copy(nominal_cam_pos_.begin(), nominal_cam_pos_.end(), model_->cam_pos);
+  std::copy(nominal_cam_quat_.begin(), nominal_cam_quat_.end(), model_->cam_quat);
   mj_resetData(model_, data_);
   mj_forward(model_, data_);
+}
+
+int World::world_camera(int camera) const {
+  if (camera < 0 || camera >= model_->ncam) {
+    throw std::out_of_range("the scene has no camera " + std::to_string(camera));
+  }
+  if (model_->cam_bodyid[camera] != 0 || model_->cam_mode[camera] != mjCAMLIGHT_FIXED) {
+    throw std::logic_error("camera " + std::to_string(camera) + " is not fixed in the world");
+  }
+  return camera;
+}
+
+// MuJoCo's camera axes in world are C's (x, -y, -z) (sim/camera_geometry.hpp); a camera on the
+// world body has its model pose in world coordinates.
+void World::set_camera_pose(int camera, const CameraPose& pose) {
+  const int c = world_camera(camera);
+  Eigen::Matrix3d R_W_mj = pose.R_CW.transpose();
+  R_W_mj.col(1) *= -1.0;
+  R_W_mj.col(2) *= -1.0;
+  const Eigen::Quaterniond q(R_W_mj);
+  const Eigen::Vector3d p_m = mm_to_m(pose.p_WC_mm);
+  for (int k = 0; k < 3; ++k) model_->cam_pos[3 * c + k] = p_m[k];
+  model_->cam_quat[4 * c + 0] = q.w();
+  model_->cam_quat[4 * c + 1] = q.x();
+  model_->cam_quat[4 * c + 2] = q.y();
+  model_->cam_quat[4 * c + 3] = q.z();
+}
+
+void World::restore_camera_pose(int camera) {
+  const int c = world_camera(camera);
+  std::copy_n(nominal_cam_pos_.begin() + 3 * c, 3, model_->cam_pos + 3 * c);
+  std::copy_n(nominal_cam_quat_.begin() + 4 * c, 4, model_->cam_quat + 4 * c);
+}
+
+CameraPose World::nominal_camera_pose(int camera) const {
+  const int c = world_camera(camera);
+  const Eigen::Quaterniond q(nominal_cam_quat_[4 * c], nominal_cam_quat_[4 * c + 1],
+                             nominal_cam_quat_[4 * c + 2], nominal_cam_quat_[4 * c + 3]);
+  Eigen::Matrix3d R_WC = q.normalized().toRotationMatrix();
+  R_WC.col(1) *= -1.0;
+  R_WC.col(2) *= -1.0;
+  CameraPose pose;
+  pose.R_CW = R_WC.transpose();
+  pose.p_WC_mm = m_to_mm(Eigen::Vector3d(nominal_cam_pos_[3 * c], nominal_cam_pos_[3 * c + 1],
+                                         nominal_cam_pos_[3 * c + 2]));
+  return pose;
 }
 
 World::State World::save_state() const {
   mjData* copy = mj_makeData(model_);
   if (!copy) throw std::runtime_error("MuJoCo could not allocate a copy of the world's data");
   mj_copyData(copy, model_, data_);
-  return State(copy, [](const mjData* d) { mj_deleteData(const_cast<mjData*>(d)); });
+  State state;
+  state.data = std::shared_ptr<const mjData>(
+      copy, [](const mjData* d) { mj_deleteData(const_cast<mjData*>(d)); });
+  state.cam_pos.assign(model_->cam_pos, model_->cam_pos + 3 * model_->ncam);
+  state.cam_quat.assign(model_->cam_quat, model_->cam_quat + 4 * model_->ncam);
+  return state;
 }
 
 void World::restore_state(const State& state) {
-  mj_copyData(data_, model_, state.get());
+  std::copy(state.cam_pos.begin(), state.cam_pos.end(), model_->cam_pos);
+  std::copy(state.cam_quat.begin(), state.cam_quat.end(), model_->cam_quat);
+  mj_copyData(data_, model_, state.data.get());
 }
 
 Eigen::Vector3d World::tool_point_mm() const {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/camera_motion.hpp"
 #include "sim/scene_builder.hpp"
 #include "sim/scene_spec.hpp"
 
@@ -40,11 +41,24 @@ class World {
   // Recompute positions (mj_forward) after anything was moved by hand.
   void forward();
 
-  // Back to the state just after loading: robot at qpos0, at rest, every mocap body parked.
+  // Back to the state just after loading: robot at qpos0, at rest, every mocap body parked, every
+  // camera where the scene put it.
   void reset();
 
-  // The whole working data now (mj_copyData), and back to it exactly: the same physics after.
-  using State = std::shared_ptr<const mjData>;
+  // A camera's pose (OpenCV frame C, sim/camera_motion.hpp) set in the model between frames (a
+  // camera that moves); forward() makes it current. The pose is model data, not mjData, so the
+  // World keeps the scene's own poses to restore: restore_camera_pose(camera) puts one back
+  // exactly, reset() all of them, restore_state() those of the saved state.
+  void set_camera_pose(int camera, const CameraPose& pose);
+  void restore_camera_pose(int camera);
+  CameraPose nominal_camera_pose(int camera) const;  // the scene's own pose
+
+  // The whole working data now (mj_copyData) with the cameras' poses, and back to them exactly: the
+  // same physics and the same images after.
+  struct State {
+    std::shared_ptr<const mjData> data;
+    std::vector<mjtNum> cam_pos, cam_quat;
+  };
   State save_state() const;
   void restore_state(const State& state);
 
@@ -54,11 +68,13 @@ class World {
  private:
   int mocap_index(const std::string& body) const;
   void apply_appearance();
+  int world_camera(int camera) const;  // camera, checked to be a camera fixed in the world
 
   SceneSpec spec_;
   SceneFiles files_;
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
+  std::vector<mjtNum> nominal_cam_pos_, nominal_cam_quat_;  // the scene's camera poses
 };
 
 // MuJoCo warnings and errors raised since the last call (MuJoCo reports them through global hooks,

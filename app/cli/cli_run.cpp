@@ -49,6 +49,9 @@ void add_run_commands(CLI::App& cli, Action& action) {
   auto* run =
       add_run_like(cli, "run", "Run the vision control loop on a scenario (N noise trials)", 1, r);
   run->add_option("scenario", r->scenario, "Scenario YAML file")->required();
+  run->add_flag("--frames", r->options.frames,
+                "Also write trial 0's images with the detection, the model's pixel (3), the target "
+                "and the hidden steps drawn, and one video per camera, to DIR/frames/");
   run->callback([r, run, &action] {
     const bool seed = run->count("--seed") > 0;
     action = [r, seed] {

@@ -8,8 +8,10 @@
 #include "app/infra/png.hpp"
 #include "app/infra/staged_output.hpp"
 #include "app/report/ground_truth_json.hpp"
+#include "app/rig/camera_poses.hpp"
 #include "app/rig/scene_keyframes.hpp"
 #include "app/rig/sim_setup.hpp"
+#include "app/rig/trial.hpp"
 #include "app/scenario/joint_fields.hpp"
 #include "app/scenario/scenario.hpp"
 #include "controller/sm7_kinematics.hpp"
@@ -32,6 +34,8 @@ int run_render(const std::string& scenario_path, int step, const std::string& ou
   sim::World world(scene_spec_for(scenario));
   sim::SimRobot robot(world);
   const sim::MoveResult move = robot.move_to(to_sim(scenario.trajectory[step]));
+  // Moving cameras stand where trial 0 has them at this step (app/rig/camera_poses.hpp).
+  apply_camera_poses(world, scenario, trial_seed(scenario, 0), Look::kTool, step);
   world.forward();
   sim::Renderer renderer(world);
   const controller::JointSet encoders = from_sim(move.encoders);

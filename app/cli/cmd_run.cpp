@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 #include "app/infra/format.hpp"
 #include "app/infra/progress.hpp"
@@ -14,6 +15,8 @@
 #include "app/report/figures.hpp"
 #include "app/report/paper_report.hpp"
 #include "app/report/report.hpp"
+#include "app/report/run_frames.hpp"
+#include "app/rig/trial.hpp"
 #include "app/rig/trial_pool.hpp"
 #include "app/scenario/paper_conditions.hpp"
 #include "app/scenario/scenario.hpp"
@@ -35,6 +38,23 @@ std::vector<std::filesystem::path> in_folder(const std::string& dir,
   return paths;
 }
 
+// Trial 0 once more in this process, keeping its images (the pool's workers do not send images
+// back): a trial depends only on its seed, so these are the images trial 0 was computed from, which
+// the two results' detections confirm.
+void write_trial0_frames(StagedOutput& out, const Scenario& scenario, const TrialResult& trial0) {
+  FrameRecorder recorder(static_cast<int>(scenario.trajectory.size()));
+  Cell cell(scenario);
+  const TrialResult again = run_trial(cell, 0, nullptr, &recorder);
+  for (std::size_t k = 0; k < trial0.steps.size(); ++k) {
+    for (std::size_t c = 0; c < trial0.steps[k].cameras.size(); ++c) {
+      if (again.steps.at(k).cameras.at(c).detected_px != trial0.steps[k].cameras[c].detected_px) {
+        throw std::logic_error("trial 0 run again for --frames did not see what it saw");
+      }
+    }
+  }
+  write_run_frames(out, scenario, trial0, recorder);
+}
+
 }  // namespace
 
 int run_run(const std::string& scenario_path, const std::string& out_dir,
@@ -54,6 +74,7 @@ int run_run(const std::string& scenario_path, const std::string& out_dir,
   progress.finish();
   StagedOutput out(out_dir, "run");
   const std::vector<std::string> figure_data = write_run_outputs(out, "", scenario, trials);
+  if (options.frames) write_trial0_frames(out, scenario, trials.at(0));
   out.commit();
   draw_figures(in_folder(out_dir, figure_data), options.figure_formats, out_dir);
 

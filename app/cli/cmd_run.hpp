@@ -1,7 +1,8 @@
 #pragma once
 // `sm7sim run SCENARIO -o DIR [--trials N] [--seed S] [--jobs J] [--figures F]`: the vision control
 // loop closed on the simulated robot, N noise trials; DIR/result.json, DIR/steps.csv,
-// DIR/tracks_data.csv and its figure DIR/tracks.png.
+// DIR/tracks_data.csv and its figure DIR/tracks.png; with --frames also DIR/frames/ (trial 0's
+// images drawn with what the method saw, one video per camera: app/report/run_frames.hpp).
 //
 // `sm7sim paper -o DIR [--trials N] [--jobs J] [--figures F]`: the paper's experiments (no obstacle,
 // region A types 1-11, region B types 1-3) with N trials each; a table beside the paper's values on
@@ -27,6 +28,7 @@ struct RunOptions {
   std::string method;  // --method NAME[:key=value,...]; empty: the scenario's
   std::vector<std::string> figure_formats{kDefaultFigures};  // --figures; empty: none
   bool force = false;  // --force: replace a folder that is not this command's output
+  bool frames = false;  // run --frames: trial 0's images with overlays and videos (run_frames.hpp)
 };
 
 int run_run(const std::string& scenario_path, const std::string& out_dir,

@@ -7,6 +7,13 @@
 
 namespace sm7::app {
 
-enum class SeedStream : std::uint64_t { kToolImage = 1, kTargetImage = 2, kTargetProjection = 3 };
+// kCameraJitter: a moving camera's pose error per frame, derive_seed(trial seed, {kCameraJitter,
+// look, step, camera}) with look 0 for the tool's looks, 1 for the target's (app/rig/camera_poses).
+enum class SeedStream : std::uint64_t {
+  kToolImage = 1,
+  kTargetImage = 2,
+  kTargetProjection = 3,
+  kCameraJitter = 4
+};
 
 }  // namespace sm7::app

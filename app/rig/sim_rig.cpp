@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "app/rig/camera_poses.hpp"
 #include "app/rig/seed_streams.hpp"
 #include "app/rig/sim_setup.hpp"
 #include "core/random.hpp"
@@ -50,17 +51,15 @@ sm7::GrayImage SimRig::expose(int camera, SeedStream stream, int step) {
   return image;
 }
 
-// The centre of the one detection of tag `id` (vision::unique_detection).
-std::optional<Eigen::Vector2d> SimRig::detect(const sm7::GrayImage& image, int id,
-                                              const std::optional<vision::Roi>& roi) {
+// The one detection of tag `id` (vision::unique_detection).
+std::optional<vision::Detection> SimRig::detect(const sm7::GrayImage& image, int id,
+                                                const std::optional<vision::Roi>& roi) {
   if (times_) ++times_->detections, times_->full_frame_detections += roi ? 0 : 1;
   const std::vector<vision::Detection> detections = [&] {
     const ScopedTimer timer(field(times_, &StageTimes::detect_s));
     return detector_.detect(image, roi);
   }();
-  const std::optional<vision::Detection> found = vision::unique_detection(detections, id);
-  if (!found) return std::nullopt;
-  return found->centre;
+  return vision::unique_detection(detections, id);
 }
 
 std::optional<vision::Roi> SimRig::predicted_roi(int camera) const {
@@ -118,6 +117,7 @@ Exposure SimRig::ground_truth(int camera, const sim::TagPose& tag) const {
 
 std::vector<controller::Observation> SimRig::observe_tool(int step) {
   const ScopedTimer timer(field(times_, &StageTimes::observe_s));
+  apply_camera_poses(world_, scenario_, trial_seed_, Look::kTool, step);
   world_.forward();
   const sim::TagPose tag = sim::tag_pose(world_, sim::kToolTagGeom);
   place_obstacles(step, tag.centre_mm);
@@ -133,8 +133,11 @@ std::vector<controller::Observation> SimRig::observe_tool(int step) {
     // depend on the looks before it.
     const sm7::GrayImage image = expose(c, SeedStream::kToolImage, step);
     const std::optional<vision::Roi> roi = extra_look ? std::nullopt : predicted_roi(c);
-    e.detected_px = roi ? detect(image, world_.spec().tool_tag_id, roi) : std::nullopt;
-    if (!e.detected_px) e.detected_px = detect(image, world_.spec().tool_tag_id);
+    std::optional<vision::Detection> found =
+        roi ? detect(image, world_.spec().tool_tag_id, roi) : std::nullopt;
+    if (!found) found = detect(image, world_.spec().tool_tag_id);
+    if (found) e.detected_px = found->centre;
+    if (frames_) frames_->frame(Look::kTool, step, c, image, found);
     if (e.detected_px && !extra_look) {
       track_.resize(camera_count()), track_[c].push_back(*e.detected_px);
     }
@@ -151,6 +154,7 @@ std::vector<controller::Observation> SimRig::observe_tool(int step) {
 
 std::vector<controller::Observation> SimRig::observe_target() {
   const ScopedTimer timer(field(times_, &StageTimes::observe_s));
+  apply_camera_poses(world_, scenario_, trial_seed_, Look::kTarget, 0);
   world_.place_mocap("target_marker", scenario_.target_mm);
   world_.forward();
   std::vector<controller::Observation> observations;
@@ -163,7 +167,10 @@ std::vector<controller::Observation> SimRig::observe_target() {
   for (int c = 0; c < camera_count(); ++c) {
     Exposure e = ground_truth(c, marker);
     if (scenario_.target_pixels == TargetPixels::kObserved) {
-      e.detected_px = detect(expose(c, SeedStream::kTargetImage, 0), world_.spec().target_tag_id);
+      const sm7::GrayImage image = expose(c, SeedStream::kTargetImage, 0);
+      const std::optional<vision::Detection> found = detect(image, world_.spec().target_tag_id);
+      if (found) e.detected_px = found->centre;
+      if (frames_) frames_->frame(Look::kTarget, 0, c, image, found);
     } else if (e.truth_px) {
       const double dx = sigma_px * rng.normal();
       const double dy = sigma_px * rng.normal();

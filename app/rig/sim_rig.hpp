@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/infra/stage_times.hpp"
+#include "app/rig/frame_sink.hpp"
 #include "app/rig/seed_streams.hpp"
 #include "app/scenario/scenario.hpp"
 #include "controller/interfaces.hpp"
@@ -76,12 +77,13 @@ class SimRig : public controller::CameraRig {
   const std::vector<std::vector<Exposure>>& exposures() const { return exposures_; }
   const std::vector<Exposure>& target_exposure() const { return target_; }
   void set_stage_times(StageTimes* times) { times_ = times; }  // null: no timing
+  void set_frame_sink(FrameSink* sink) { frames_ = sink; }     // null: images are not kept
 
  private:
   sm7::GrayImage expose(int camera, SeedStream stream, int step);
   Exposure ground_truth(int camera, const sim::TagPose& tag) const;
-  std::optional<Eigen::Vector2d> detect(const sm7::GrayImage& image, int id,
-                                        const std::optional<vision::Roi>& roi = {});
+  std::optional<vision::Detection> detect(const sm7::GrayImage& image, int id,
+                                          const std::optional<vision::Roi>& roi = {});
   // Where to look for the tool tag in camera's next image: around the constant-velocity prediction
   // from its last two detections (nullopt: the whole image).
   std::optional<vision::Roi> predicted_roi(int camera) const;
@@ -98,6 +100,7 @@ class SimRig : public controller::CameraRig {
   std::vector<std::vector<Eigen::Vector2d>> track_;  // per camera, its tool-tag detections so far
   std::vector<Exposure> target_;
   StageTimes* times_ = nullptr;
+  FrameSink* frames_ = nullptr;
 };
 
 }  // namespace sm7::app

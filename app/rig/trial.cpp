@@ -95,13 +95,13 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-TrialResult run_trial(Cell& cell, int trial, StageTimes* times) {
-  return run_trial_methods(cell, trial, {cell.scenario().method}, times).at(0);
+TrialResult run_trial(Cell& cell, int trial, StageTimes* times, FrameSink* frames) {
+  return run_trial_methods(cell, trial, {cell.scenario().method}, times, frames).at(0);
 }
 
 std::vector<TrialResult> run_trial_methods(Cell& cell, int trial,
                                            const std::vector<controller::MethodChoice>& methods,
-                                           StageTimes* times) {
+                                           StageTimes* times, FrameSink* frames) {
   const ScopedTimer trial_timer(field(times, &StageTimes::trial_s));
   const Scenario& s = cell.scenario();
   const std::uint64_t seed = trial_seed(s, trial);
@@ -112,6 +112,7 @@ std::vector<TrialResult> run_trial_methods(Cell& cell, int trial,
   SimRig rig(cell.world(), cell.renderer(), s, seed);
   arm.set_stage_times(times);
   rig.set_stage_times(times);
+  rig.set_frame_sink(frames);
   // The trajectory's moves and looks once; then each method from the state they left.
   const controller::TrajectoryObservations observed = [&] {
     const ScopedTimer timer(field(times, &StageTimes::loop_s));

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/infra/stage_times.hpp"
+#include "app/rig/frame_sink.hpp"
 #include "app/rig/trial_result.hpp"
 #include "app/scenario/scenario.hpp"
 #include "controller/method_registry.hpp"
@@ -33,7 +34,9 @@ std::uint64_t trial_seed(const Scenario& scenario, int trial);
 
 // Runs trial `trial` (0-based) in `cell` with the scenario's method. With `times`, adds where the
 // trial's wall time went (nothing of it enters the result, which stays deterministic).
-TrialResult run_trial(Cell& cell, int trial, StageTimes* times = nullptr);
+// With `frames`, hands it every image the trial makes (app/rig/frame_sink.hpp).
+TrialResult run_trial(Cell& cell, int trial, StageTimes* times = nullptr,
+                      FrameSink* frames = nullptr);
 
 // Trial `trial` for every method on the same observations: the trajectory's moves, renders and
 // detections are made once; each method then starts from the state they left (the MuJoCo data and
@@ -41,6 +44,7 @@ TrialResult run_trial(Cell& cell, int trial, StageTimes* times = nullptr);
 // other methods. One result per method, in order.
 std::vector<TrialResult> run_trial_methods(Cell& cell, int trial,
                                            const std::vector<controller::MethodChoice>& methods,
-                                           StageTimes* times = nullptr);
+                                           StageTimes* times = nullptr,
+                                           FrameSink* frames = nullptr);
 
 }  // namespace sm7::app

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/infra/errors.hpp"
+#include "app/scenario/camera_motion_keys.hpp"
 #include "app/scenario/joint_fields.hpp"
 #include "app/scenario/yaml_reader.hpp"
 #include "controller/trajectory.hpp"
@@ -18,7 +19,7 @@ namespace {
 
 constexpr int kMinCameras = 2;
 
-sim::CameraSpec read_camera(const YamlValue& v) {
+sim::CameraSpec read_camera(const YamlValue& v, sim::CameraMotion& motion) {
   sim::CameraSpec c;
   c.name = v.at("name").string();
   static const std::regex kName("[A-Za-z0-9_-]{1,64}");
@@ -38,6 +39,7 @@ sim::CameraSpec read_camera(const YamlValue& v) {
   c.width_px = static_cast<int>(wh[0].integer_in(1, sim::kMaxImageSidePx));
   c.height_px = static_cast<int>(wh[1].integer_in(1, sim::kMaxImageSidePx));
   check_pixel_budget(c.width_px, c.height_px, res);
+  motion = read_camera_motion(v);
   v.expect_no_other_keys();
   return c;
 }
@@ -296,7 +298,8 @@ Scenario load_scenario(const std::string& path) {
   const YamlValue cams = root.at("cameras");
   std::set<std::string> names;
   for (const auto& item : cams.sequence()) {
-    s.cameras.push_back(read_camera(item));
+    s.camera_motions.emplace_back();
+    s.cameras.push_back(read_camera(item, s.camera_motions.back()));
     if (!names.insert(s.cameras.back().name).second)
       item.at("name").fail("a name no other camera has");
   }
@@ -334,6 +337,10 @@ Scenario load_scenario(const std::string& path) {
 
   s.trajectory = read_trajectory(root.at("trajectory"));
   const int n = static_cast<int>(s.trajectory.size());
+  for (std::size_t i = 0; i < s.cameras.size(); ++i) {
+    check_camera_motion(s.cameras[i], s.camera_motions[i], s.target_mm, s.trajectory,
+                        cams.sequence()[i]);
+  }
 
   if (const auto obs = root.find("obstacles")) {
     for (const auto& item : obs->sequence())

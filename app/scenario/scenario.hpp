@@ -11,6 +11,7 @@
 #include "controller/joint_estimator.hpp"
 #include "controller/method_registry.hpp"
 #include "controller/sm7_kinematics.hpp"
+#include "sim/camera_motion.hpp"
 #include "sim/scene_spec.hpp"
 #include "vision/parameter_estimator.hpp"
 #include "vision/sensor_model.hpp"
@@ -41,6 +42,9 @@ struct Scenario {
   std::string name;
   std::uint64_t seed = 1;
   std::vector<sim::CameraSpec> cameras;
+  // cameras[i].bump / .jitter (app/scenario/camera_motion_keys.hpp); one per camera as loaded, may
+  // be empty (or shorter) in a scenario built in code: camera_motion() reads it.
+  std::vector<sim::CameraMotion> camera_motions;
   Eigen::Vector3d target_mm = Eigen::Vector3d::Zero();
   TargetPixels target_pixels = TargetPixels::kObserved;
   double target_projection_noise_px = vision::kDetectorCentreNoisePx;  // σ per axis, kProjection
@@ -51,6 +55,12 @@ struct Scenario {
   double max_residual_px = controller::kDefaultMaxResidualPx;
   controller::MethodChoice method;   // the estimation method (default: paper)
 };
+
+// Camera `camera`'s motion: none when the scenario has none for it.
+inline sim::CameraMotion camera_motion(const Scenario& s, int camera) {
+  return camera < static_cast<int>(s.camera_motions.size()) ? s.camera_motions[camera]
+                                                            : sim::CameraMotion{};
+}
 
 // What a user knows of the scenario's cameras without calibrating them: the image centre and the
 // lens's nominal focal length (from fovy_deg and the image height).

@@ -1,0 +1,66 @@
+#pragma once
+// `run --frames`: what the method saw, drawn. Every camera's image of every trajectory step of trial
+// 0 with its overlays, DIR/frames/<camera>/step_KK.png, the target look DIR/frames/<camera>/target.png,
+// and one video per camera of the steps, DIR/frames/<camera>.avi (Motion JPEG, OpenCV's own AVI
+// writer: no external codec). Overlays (colours BGR, kFrame* below): the detection's quad and its
+// centre, the final model's pixel (3) for the step's F where the camera's fit converged, the pixel
+// where the camera saw the target, and a "hidden" label at the steps the scenario's obstacles hide
+// (or "no detection" where the detector found nothing at a step that is not hidden).
+#include <map>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "app/infra/staged_output.hpp"
+#include "app/rig/frame_sink.hpp"
+#include "app/rig/trial_result.hpp"
+#include "app/scenario/scenario.hpp"
+
+namespace sm7::app {
+
+// The overlays' colours (B, G, R). The detected centre is a filled dot of kFrameCentreRadiusPx
+// drawn last, so the pixel at the detected centre is kFrameDetectionColour.
+inline const cv::Scalar kFrameDetectionColour(0, 255, 0);
+inline const cv::Scalar kFrameModelColour(255, 0, 255);
+inline const cv::Scalar kFrameTargetColour(255, 255, 0);
+inline const cv::Scalar kFrameHiddenColour(0, 0, 255);
+inline constexpr int kFrameCentreRadiusPx = 2;
+inline constexpr double kFrameVideoFps = 2.0;
+
+// Keeps every image of the trajectory's steps and of the target look (a method's looks past the
+// trajectory are not kept).
+class FrameRecorder : public FrameSink {
+ public:
+  explicit FrameRecorder(int trajectory_steps) : steps_(trajectory_steps) {}
+  void frame(Look look, int step, int camera, const GrayImage& image,
+             const std::optional<vision::Detection>& found) override;
+
+  struct Frame {
+    GrayImage image;
+    std::optional<vision::Detection> found;
+  };
+  // (look, step, camera) -> frame
+  const std::map<std::tuple<Look, int, int>, Frame>& frames() const { return frames_; }
+
+ private:
+  int steps_;
+  std::map<std::tuple<Look, int, int>, Frame> frames_;
+};
+
+// The file names of camera `camera`'s frame of step `step` ("frames/cam_left/step_07.png": as many
+// digits as the last step needs, at least two) and of its video.
+std::string frame_file(const std::string& camera, int step, int steps);
+std::string frame_video_file(const std::string& camera);
+
+// The frame of one look with its overlays (8-bit BGR).
+cv::Mat draw_frame(const FrameRecorder::Frame& frame, const Scenario& s, const TrialResult& trial,
+                   Look look, int step, int camera);
+
+// Writes every frame and video of `trial` (the trial the recorder watched) into `out`, and returns
+// the files written.
+std::vector<std::string> write_run_frames(StagedOutput& out, const Scenario& s,
+                                          const TrialResult& trial, const FrameRecorder& frames);
+
+}  // namespace sm7::app
