@@ -9,7 +9,7 @@ packages=(
   cmake g++ pkg-config
   libmujoco-dev libosmesa6-dev libeigen3-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
-  libopencv-videoio-dev   # the videos of `run --frames` (Motion JPEG AVI, OpenCV's own writer)
+  libopencv-videoio-dev   # the videos of `run --frames` (Motion JPEG AVI through FFmpeg's libavcodec)
   libapriltag-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev libssl-dev
   pybind11-dev python3-dev python3-numpy python3-pytest

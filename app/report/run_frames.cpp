@@ -102,7 +102,9 @@ std::vector<std::string> write_run_frames(StagedOutput& out, const Scenario& s,
     const std::string video = frame_video_file(name);
     const std::filesystem::path video_path = out.stage(video);
     std::filesystem::create_directories(video_path.parent_path());
-    cv::VideoWriter writer(video_path.string(), cv::CAP_OPENCV_MJPEG,
+    // FFmpeg's Motion JPEG encoder (libavcodec, which libopencv-videoio406 depends on): OpenCV
+    // 4.6's own MJPEG writer (CAP_OPENCV_MJPEG) leaves some frames libjpeg reads as corrupt.
+    cv::VideoWriter writer(video_path.string(), cv::CAP_FFMPEG,
                            cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), kFrameVideoFps,
                            cv::Size(s.cameras[c].width_px, s.cameras[c].height_px), true);
     if (!writer.isOpened()) throw std::runtime_error("cannot write the video " + video);

@@ -1,8 +1,8 @@
 #pragma once
 // `run --frames`: what the method saw, drawn. Every camera's image of every trajectory step of trial
 // 0 with its overlays, DIR/frames/<camera>/step_KK.png, the target look DIR/frames/<camera>/target.png,
-// and one video per camera of the steps, DIR/frames/<camera>.avi (Motion JPEG, OpenCV's own AVI
-// writer: no external codec). Overlays (colours BGR, kFrame* below): the detection's quad and its
+// and one video per camera of the steps, DIR/frames/<camera>.avi (Motion JPEG in AVI, encoded by the
+// FFmpeg library OpenCV's videoio links: no codec for a user to install). Overlays (colours BGR, kFrame* below): the detection's quad and its
 // centre, the final model's pixel (3) for the step's F where the camera's fit converged, the pixel
 // where the camera saw the target, and a "hidden" label at the steps the scenario's obstacles hide
 // (or "no detection" where the detector found nothing at a step that is not hidden).

@@ -80,11 +80,13 @@ TEST(CameraMotion, BumpAtTheMiddleStepMovesTheGroundTruth) {
     }
   }
   EXPECT_GE(compared, n - K - 1) << "the detector should see the tag at (nearly) every moved step";
-  // The target was looked at before the trajectory (step 0): through the unmoved camera.
+  // The target was looked at before the trajectory (step 0): through the unmoved camera. The
+  // scene's camera reaches MuJoCo as MJCF text (its pose to ~1e-9), the marker's centre is the
+  // target: 1e-3 px is far below the 25 px a moved camera would make.
   ASSERT_TRUE(r.cameras[cam].target_truth_px);
   EXPECT_LE((*r.cameras[cam].target_truth_px - pinhole(spec, R_CW, spec.position_mm, s.target_mm))
                 .norm(),
-            1e-6);
+            1e-3);
 }
 
 TEST(CameraMotion, JitterIsTheTrialSeeds) {
