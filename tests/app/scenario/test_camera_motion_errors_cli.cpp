@@ -3,6 +3,7 @@
 // no output written. And the same keys when valid are accepted.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -110,7 +111,12 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"jitter with no spread", "    jitter: {}", "cameras[1].jitter", "at least one of"},
         Case{"jitter not a map", "    jitter: 0.5", "cameras[1].jitter", "a map"},
         Case{"jitter duplicated key", "    jitter: {translate_mm: 0.1, translate_mm: 0.2}",
-             "translate_mm", "each key once"}));
+             "translate_mm", "each key once"}),
+    [](const ::testing::TestParamInfo<Case>& param) {
+      std::string name = param.param.what;
+      for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+      return name;
+    });
 
 // A bump that only shifts the tool's track a little within the image is accepted.
 TEST(CameraMotionKeys, ValidBumpAndJitterLoad) {
