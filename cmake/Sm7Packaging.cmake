@@ -11,7 +11,7 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
 set(CPACK_PACKAGE_DESCRIPTION
     "A headless, reproducible MuJoCo simulation of a Samsung SM7 SCARA placed by an uncalibrated
 vision control algorithm (camera-space manipulation) with three simulated cameras rendered through
-OSMesa and an AprilTag found by libapriltag. The programs sm7sim and sm7bench, the static libraries
+OSMesa (or EGL, on a GPU, with MUJOCO_GL=egl) and an AprilTag found by libapriltag. The programs sm7sim and sm7bench, the static libraries
 with their headers, CMake package (find_package(sm7sim)) and pkg-config file, the Python module sm7,
 and the robot model and scenarios in /usr/share/sm7sim.")
 set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
@@ -19,8 +19,10 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # sm7sim_<version>_<arch>.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libc6 (>= 2.34), libstdc++6 (>= 12), libgcc-s1, libmujoco2.2.2, libosmesa6, libopencv-core406, libopencv-imgproc406, libopencv-imgcodecs406, libapriltag3, libyaml-cpp0.7, libbenchmark1debian, python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
+    "libc6 (>= 2.34), libstdc++6 (>= 12), libgcc-s1, libmujoco2.2.2, libosmesa6, libegl1, libopencv-core406, libopencv-imgproc406, libopencv-imgcodecs406, libapriltag3, libyaml-cpp0.7, libbenchmark1debian, python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
+# EGL without a GPU driver's own: Mesa's (llvmpipe).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libegl-mesa0")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS
-    "libmujoco-dev, libosmesa6-dev, libeigen3-dev, libopencv-core-dev, libopencv-imgproc-dev, libopencv-imgcodecs-dev, libapriltag-dev, libyaml-cpp-dev, nlohmann-json3-dev, pkg-config, cmake")
+    "libmujoco-dev, libosmesa6-dev, libegl-dev, libeigen3-dev, libopencv-core-dev, libopencv-imgproc-dev, libopencv-imgcodecs-dev, libapriltag-dev, libyaml-cpp-dev, nlohmann-json3-dev, pkg-config, cmake")
 set(CPACK_GENERATOR DEB)
 include(CPack)

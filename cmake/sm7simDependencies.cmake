@@ -63,12 +63,8 @@ _sm7_find_package(yaml-cpp)
 _sm7_find_package(nlohmann_json 3.11)
 
 _sm7_find_package(PkgConfig)
-if(NOT TARGET PkgConfig::OSMESA)
-  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
-  if(NOT OSMESA_FOUND)
-    _sm7_missing("OSMesa (libosmesa6-dev)")
-  endif()
-endif()
+# The GL back ends' libraries (libOSMesa, libEGL) are not linked: sim/gl_backend.cpp opens the chosen
+# one at run time, so OSMesa and EGL never share a process.
 
 # libapriltag 3.3: the detector is in libapriltag, the image_u8 helpers in libapriltag-utils.
 if(NOT TARGET apriltag::apriltag)

@@ -8,6 +8,7 @@ cd "$(dirname "$0")/.."
 packages=(
   cmake g++ pkg-config
   libmujoco-dev libosmesa6-dev libeigen3-dev
+  libegl-dev libegl-mesa0   # the EGL back end (MUJOCO_GL=egl): headers, and Mesa's EGL for no GPU
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libapriltag-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev libssl-dev

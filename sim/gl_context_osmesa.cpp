@@ -1,12 +1,24 @@
+// The OSMesa back end: libOSMesa is opened at run time (sim/gl_backend.hpp), never linked, so a
+// process rendering with EGL holds no trace of it.
 #include <GL/osmesa.h>
 
 #include <stdexcept>
 #include <vector>
 
+#include "sim/gl_backend.hpp"
 #include "sim/gl_context.hpp"
 
 namespace sm7::sim {
 namespace {
+
+// The few OSMesa calls the context makes, taken from the library once it is loaded.
+struct OsmesaApi {
+  decltype(&OSMesaCreateContextAttribs) create_context_attribs = nullptr;
+  decltype(&OSMesaDestroyContext) destroy_context = nullptr;
+  decltype(&OSMesaMakeCurrent) make_current = nullptr;
+  decltype(&OSMesaPixelStore) pixel_store = nullptr;
+};
+OsmesaApi g_api;
 
 class OsmesaContext final : public GlContext {
  public:
@@ -20,10 +32,10 @@ class OsmesaContext final : public GlContext {
                               OSMESA_PROFILE,
                               OSMESA_COMPAT_PROFILE,
                               0};
-    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+    context_ = g_api.create_context_attribs(attributes, nullptr);
     if (context_ == nullptr) throw std::runtime_error("OSMesaCreateContextAttribs failed");
   }
-  ~OsmesaContext() override { OSMesaDestroyContext(context_); }
+  ~OsmesaContext() override { g_api.destroy_context(context_); }
   OsmesaContext(const OsmesaContext&) = delete;
   OsmesaContext& operator=(const OsmesaContext&) = delete;
 
@@ -35,11 +47,13 @@ class OsmesaContext final : public GlContext {
       width_ = width;
       height_ = height;
     }
-    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
+    if (!g_api.make_current(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
       throw std::runtime_error("OSMesaMakeCurrent failed");
     }
-    OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 of buffer_ is the top of the image
+    g_api.pixel_store(OSMESA_Y_UP, 0);  // row 0 of buffer_ is the top of the image
   }
+  bool default_framebuffer() const override { return true; }
+  bool host_framebuffer() const override { return true; }
   const std::uint8_t* rgba() const override { return buffer_.data(); }
   const char* backend() const override { return "osmesa"; }
 
@@ -50,7 +64,20 @@ class OsmesaContext final : public GlContext {
   int height_ = 0;
 };
 
+template <typename F>
+void take(F& f, void* library, const char* symbol) {
+  f = reinterpret_cast<F>(gl_library_symbol(library, kOsmesaLibrary, symbol));
+}
+
 }  // namespace
+
+void load_osmesa_library() {
+  void* library = open_gl_library(kOsmesaLibrary);  // kept open for the process's life
+  take(g_api.create_context_attribs, library, "OSMesaCreateContextAttribs");
+  take(g_api.destroy_context, library, "OSMesaDestroyContext");
+  take(g_api.make_current, library, "OSMesaMakeCurrent");
+  take(g_api.pixel_store, library, "OSMesaPixelStore");
+}
 
 std::unique_ptr<GlContext> make_osmesa_context() {
   return std::make_unique<OsmesaContext>();

@@ -27,7 +27,7 @@ int camera_height(const World& w, int camera) {
 
 }  // namespace
 
-Renderer::Renderer(const World& world) : world_(world), gl_(make_osmesa_context()) {
+Renderer::Renderer(const World& world) : world_(world), gl_(make_gl_context()) {
   if (static_cast<int>(world_.spec().cameras.size()) != world_.camera_count()) {
     throw std::logic_error("the scene's cameras and its spec disagree");
   }
@@ -46,8 +46,20 @@ Renderer::Renderer(const World& world) : world_(world), gl_(make_osmesa_context(
 }
 
 Renderer::~Renderer() {
+  // MuJoCo frees the GL objects of whichever context is current: make it this renderer's own, or
+  // another renderer of the process (a dataset worker keeps several) would lose its textures and
+  // buffers, whose names are the same small numbers in every context.
+  try {
+    gl_->make_current(camera_width(world_, 0), camera_height(world_, 0));
+  } catch (...) {
+  }
   mjr_freeContext(&context_);
   mjv_freeScene(&scene_);
+}
+
+void Renderer::upload_textures() {
+  gl_->make_current(camera_width(world_, 0), camera_height(world_, 0));
+  for (int i = 0; i < world_.model()->ntex; ++i) mjr_uploadTexture(world_.model(), &context_, i);
 }
 
 void Renderer::update_scene(int camera) {
@@ -61,10 +73,29 @@ void Renderer::update_scene(int camera) {
 
 void Renderer::draw(int camera, int width, int height, bool offscreen) {
   gl_->make_current(width, height);
+  offscreen = offscreen || !gl_->default_framebuffer();
   mjr_setBuffer(offscreen ? mjFB_OFFSCREEN : mjFB_WINDOW, &context_);
   update_scene(camera);
   mjr_render(mjrRect{0, 0, width, height}, &scene_, &context_);
   mjr_finish();
+}
+
+const std::uint8_t* Renderer::frame_rgba(int width, int height) {
+  if (gl_->host_framebuffer()) return gl_->rgba();  // draw() used the default framebuffer
+  rgb_.resize(static_cast<std::size_t>(width) * height * 3);
+  mjr_readPixels(rgb_.data(), nullptr, mjrRect{0, 0, width, height}, &context_);
+  rgba_.resize(static_cast<std::size_t>(width) * height * 4);
+  for (int y = 0; y < height; ++y) {  // mjr_readPixels returns OpenGL's rows, bottom first
+    const unsigned char* in = rgb_.data() + static_cast<std::size_t>(height - 1 - y) * width * 3;
+    std::uint8_t* out = rgba_.data() + static_cast<std::size_t>(y) * width * 4;
+    for (int x = 0; x < width; ++x, in += 3, out += 4) {
+      out[0] = in[0];
+      out[1] = in[1];
+      out[2] = in[2];
+      out[3] = 255;
+    }
+  }
+  return rgba_.data();
 }
 
 sm7::GrayImage Renderer::render(int camera, RenderPath path) {
@@ -73,7 +104,7 @@ sm7::GrayImage Renderer::render(int camera, RenderPath path) {
   sm7::GrayImage image(width, height);
   if (path == RenderPath::kDirect) {
     draw(camera, width, height, false);
-    const std::uint8_t* rgba = gl_->rgba();
+    const std::uint8_t* rgba = frame_rgba(width, height);
     for (std::size_t i = 0, n = image.pixels.size(); i < n; ++i, rgba += 4) {
       image.pixels[i] = grey(rgba[0], rgba[1], rgba[2]);
     }
@@ -97,7 +128,7 @@ RgbImage Renderer::render_rgb(int camera) {
   image.height = camera_height(world_, camera);
   image.rgb.resize(static_cast<std::size_t>(image.width) * image.height * 3);
   draw(camera, image.width, image.height, false);
-  const std::uint8_t* rgba = gl_->rgba();
+  const std::uint8_t* rgba = frame_rgba(image.width, image.height);
   for (std::size_t i = 0, n = image.rgb.size() / 3; i < n; ++i, rgba += 4) {
     for (int c = 0; c < 3; ++c) image.rgb[3 * i + c] = rgba[c];
   }
@@ -117,7 +148,7 @@ std::vector<int> Renderer::render_geom_ids(int camera) {
   scene_.flags[mjRND_SKYBOX] = skybox;
   // With mjRND_IDCOLOR each geom is drawn in the colour segid + 1 (r + 256 g + 65536 b); 0 is none.
   std::vector<int> ids(static_cast<std::size_t>(width) * height, -1);
-  const std::uint8_t* rgba = gl_->rgba();
+  const std::uint8_t* rgba = frame_rgba(width, height);
   for (std::size_t i = 0; i < ids.size(); ++i, rgba += 4) {
     const int segid = rgba[0] + 256 * rgba[1] + 65536 * rgba[2] - 1;
     if (segid >= 0 && segid < scene_.ngeom) {

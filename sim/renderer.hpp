@@ -4,7 +4,9 @@
 //
 // The project's path renders straight into the OSMesa colour buffer at the camera's resolution and
 // converts it to grey while reading it from host memory: no multisampled framebuffer object, no
-// resolve blit, no glReadPixels. MuJoCo's standard off-screen path (mjFB_OFFSCREEN with the model's
+// resolve blit, no glReadPixels. A back end whose default framebuffer is not in host memory (EGL's
+// pbuffer, sim/gl_backend.hpp) is drawn the same way and read back (mjr_readPixels); one with no
+// default framebuffer would be drawn through MuJoCo's off-screen framebuffer object. MuJoCo's standard off-screen path (mjFB_OFFSCREEN with the model's
 // multisampling, then mjr_readPixels) is kept beside it for comparison (bench/).
 #include <mujoco/mujoco.h>
 
@@ -38,6 +40,9 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
+  // Uploads the world's textures again, after World::update changed their pixels.
+  void upload_textures();
+
   // The world's current state (call World::forward() after moving things by hand) seen by camera.
   sm7::GrayImage render(int camera, RenderPath path = RenderPath::kDirect);
 
@@ -55,6 +60,9 @@ class Renderer {
  private:
   void update_scene(int camera);
   void draw(int camera, int width, int height, bool offscreen);
+  // The frame draw() made, RGBA with row 0 at the top: the back end's own buffer in host memory
+  // (OSMesa), else MuJoCo's off-screen buffer read back into rgba_ (EGL).
+  const std::uint8_t* frame_rgba(int width, int height);
 
   const World& world_;
   std::unique_ptr<GlContext> gl_;
@@ -63,6 +71,7 @@ class Renderer {
   mjvCamera camera_;
   mjrContext context_;
   std::vector<unsigned char> rgb_;  // scratch for the off-screen path
+  std::vector<std::uint8_t> rgba_;  // scratch for frame_rgba
 };
 
 }  // namespace sm7::sim

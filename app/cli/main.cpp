@@ -11,14 +11,20 @@
 #include "app/cli/cli.hpp"
 #include "app/infra/errors.hpp"
 #include "app/infra/version.hpp"
+#include "sim/gl_backend.hpp"
 
 namespace {
 
 // The first argument that is not an option, when it names none of cli's commands ("" otherwise).
-// The top level has only flags (--help, --version), so that argument is the command.
+// The top level has flags (--help, --version) and one option with a value (--gl NAME, --gl=NAME),
+// so that argument is the command.
 std::string unknown_command(CLI::App& cli, int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
+    if (arg == "--gl") {
+      ++i;
+      continue;
+    }
     if (!arg.empty() && arg[0] == '-') continue;
     for (const CLI::App* sub : cli.get_subcommands([](CLI::App*) { return true; }))
       if (sub->check_name(arg)) return "";
@@ -42,6 +48,11 @@ int main(int argc, char** argv) {
   CLI::App cli{"sm7sim: the SM7 vision-control testbed (camera-space manipulation, simulated)"};
   cli.set_version_flag("--version", kVersion);
   cli.require_subcommand(1);
+  std::string gl;
+  cli.add_option("--gl", gl,
+                 "OpenGL back end: osmesa (software, the default) or egl (a GPU through EGL, else "
+                 "Mesa's software EGL); overrides the environment variable MUJOCO_GL")
+      ->type_name("osmesa|egl");
   Action action;
   add_scene_commands(cli, action);
   add_fit_commands(cli, action);
@@ -70,7 +81,18 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    // The GL back end, before any work: an unknown name or an unusable EGL is bad input (exit 2).
+    if (!gl.empty()) {
+      const auto backend = sm7::sim::parse_gl_backend(gl);
+      if (!backend)
+        throw UserError("--gl '" + gl + "': expected 'osmesa' (the default) or 'egl'");
+      sm7::sim::select_gl_backend(*backend);
+    }
+    if (sm7::sim::current_gl_backend() == sm7::sim::GlBackend::kEgl) sm7::sim::load_gl_backend();
     return action();
+  } catch (const sm7::sim::GlBackendError& e) {
+    std::cerr << "sm7sim: " << e.what() << "\n";
+    return 2;
   } catch (const Interrupted& e) {
     std::cerr << "sm7sim: " << e.what()
               << ": every worker stopped, no partial output written (a "

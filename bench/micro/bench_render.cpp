@@ -3,7 +3,9 @@
 // buffer) beside MuJoCo's standard off-screen path (mjFB_OFFSCREEN + mjr_readPixels), each on the
 // project's scene (no MSAA, no shadow map) and on the scene with MuJoCo's default <quality> (4x
 // MSAA, 4096² shadow map). The renderer draws no shadows in either (mjRND_SHADOW off,
-// sim/renderer.cpp), so the shadow map is allocated but not drawn.
+// sim/renderer.cpp), so the shadow map is allocated but not drawn. The GL back end is the process's
+// (sim/gl_backend.hpp): `MUJOCO_GL=egl build/sm7bench --benchmark_filter=BM_Render` measures EGL,
+// where the project's path draws into MuJoCo's off-screen buffer and reads it back.
 #include <benchmark/benchmark.h>
 
 #include "bench/micro/bench_fixture.hpp"
