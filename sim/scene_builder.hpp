@@ -28,6 +28,15 @@ inline constexpr double kParkedZMm = -5000.0;
 inline constexpr const char* kFloorTexture = "dr_floor";
 inline constexpr const char* kBackgroundTexture = "dr_background";
 
+// models/sm7.xml's headlight, which SceneSpec::headlight_scale scales.
+inline constexpr double kModelHeadlightAmbient = 0.35;
+inline constexpr double kModelHeadlightDiffuse = 0.45;
+
 SceneFiles build_scene_files(const SceneSpec& spec);
+
+// Only what a dataset sample changes in place (World::update): the cameras, the obstacles with their
+// materials, the headlight and the floor and background textures, as a scene of its own ("scene.xml"
+// and the textures) whose compiled numbers are those of the whole scene's same elements.
+SceneFiles build_scene_parts_files(const SceneSpec& spec);
 
 }  // namespace sm7::sim

@@ -41,6 +41,11 @@ struct VfsDeleter {
 
 }  // namespace
 
+const SceneFiles& World::files() const {
+  if (!files_) files_ = build_scene_files(spec_);
+  return *files_;
+}
+
 std::vector<std::string> take_mujoco_warnings() {
   std::lock_guard lock(g_warnings_mutex);
   std::vector<std::string> out;
@@ -48,11 +53,11 @@ std::vector<std::string> take_mujoco_warnings() {
   return out;
 }
 
-World::World(const SceneSpec& spec) : spec_(spec), files_(build_scene_files(spec)) {
+mjModel* load_scene_model(const SceneFiles& files, const std::string& models_dir) {
   install_hooks();
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
-  for (const auto& [name, bytes] : files_) {
+  for (const auto& [name, bytes] : files) {
     if (mj_makeEmptyFileVFS(vfs.get(), name.c_str(), static_cast<int>(bytes.size())) != 0) {
       throw std::runtime_error("cannot add " + name + " to MuJoCo's virtual file system");
     }
@@ -60,10 +65,24 @@ World::World(const SceneSpec& spec) : spec_(spec), files_(build_scene_files(spec
     std::memcpy(vfs->filedata[i], bytes.data(), bytes.size());
   }
   char error[1024] = "";
-  model_ = mj_loadXML(kSceneFile, vfs.get(), error, sizeof(error));
-  if (model_ == nullptr) {
-    throw std::runtime_error("cannot load the scene (models dir " +
-                             resolve_models_dir(spec.models_dir) + "): " + error);
+  mjModel* model = mj_loadXML(kSceneFile, vfs.get(), error, sizeof(error));
+  if (model == nullptr) {
+    throw std::runtime_error("cannot load the scene (models dir " + resolve_models_dir(models_dir) +
+                             "): " + error);
+  }
+  return model;
+}
+
+World::World(const SceneSpec& spec) : spec_(spec), files_(build_scene_files(spec)) {
+  model_ = load_scene_model(*files_, spec.models_dir);
+  if (const int light = mj_name2id(model_, mjOBJ_LIGHT, "key"); light >= 0) {
+    model_appearance_.light_dir.assign(model_->light_dir + 3 * light, model_->light_dir + 3 * light + 3);
+    model_appearance_.light_diffuse.assign(model_->light_diffuse + 3 * light,
+                                           model_->light_diffuse + 3 * light + 3);
+  }
+  if (const int tag = mj_name2id(model_, mjOBJ_GEOM, "tool_tag"); tag >= 0) {
+    model_appearance_.tag_size.assign(model_->geom_size + 3 * tag, model_->geom_size + 3 * tag + 3);
+    model_appearance_.tag_rbound = model_->geom_rbound[tag];
   }
   apply_appearance();
   data_ = mj_makeData(model_);

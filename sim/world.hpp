@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,17 @@ class World {
   mjData* data() { return data_; }
   const mjData* data() const { return data_; }
   const SceneSpec& spec() const { return spec_; }
-  const SceneFiles& files() const { return files_; }
+  // The scene's files as World(spec()) would build them (made again on demand after update()).
+  const SceneFiles& files() const;
+
+  // Makes this world the one World(next) would build, in place, when next has the same structure
+  // (same_structure below): the cameras' poses and fields of view, the obstacles' shapes, sizes,
+  // greys and emission, the headlight, the floor and background textures' pixels, the key light and
+  // the tag's size. The new values come from MuJoCo's compiler, run on those parts alone
+  // (build_scene_parts_files), and mj_setConst recomputes what the model derives from them, so the
+  // model is exactly the one a rebuild compiles. The data are reset (reset()). A Renderer of this
+  // world must then upload_textures(). Throws std::invalid_argument when the structures differ.
+  void update(const SceneSpec& next);
 
   int camera_count() const { return model_->ncam; }
   int camera_id(const std::string& name) const;  // throws if there is no such camera
@@ -55,11 +66,29 @@ class World {
   int mocap_index(const std::string& body) const;
   void apply_appearance();
 
+  // The compiled model's own key light and tool tag, before apply_appearance changed them.
+  struct ModelAppearance {
+    std::vector<double> light_dir, tag_size;
+    std::vector<float> light_diffuse;
+    double tag_rbound = 0.0;
+  };
+
   SceneSpec spec_;
-  SceneFiles files_;
+  mutable std::optional<SceneFiles> files_;
+  ModelAppearance model_appearance_;
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
 };
+
+// Compiles a scene's files (build_scene_files, or build_scene_parts_files) with MuJoCo; throws with
+// the compiler's message. The caller owns the model (mj_deleteModel).
+mjModel* load_scene_model(const SceneFiles& files, const std::string& models_dir);
+
+// Whether World::update can turn a world of `built` into one of `next`: the same cameras (names and
+// image sizes), the same obstacles (names; shapes, sizes and greys may differ), the same target marker
+// and tag ids, the same models folder, and a floor texture and a background texture in both or in
+// neither. Anything else (another number of bodies, cameras or textures) needs a new World.
+bool same_structure(const SceneSpec& built, const SceneSpec& next);
 
 // MuJoCo warnings and errors raised since the last call (MuJoCo reports them through global hooks,
 // which sim/ installs once). Tests use it to fail on any warning.

@@ -81,12 +81,13 @@ void run_dataset_samples(const DatasetSpec& spec, const fs::path& dir,
                          const std::vector<int>& pending, int jobs,
                          const std::function<void(const std::string&)>& on_done) {
   std::optional<vision::TagDetector> detector;  // one per worker process
+  SceneCache scenes;                            // the same: its scenes reused from sample to sample
   run_process_pool(
       static_cast<int>(pending.size()), jobs,
       [&](int task) {
         if (!detector) detector.emplace(make_dataset_detector());
         const int index = pending[task];
-        SampleFiles sample = make_sample(spec, index, *detector);
+        SampleFiles sample = make_sample(spec, index, *detector, scenes);
         std::vector<NamedFile> files;
         for (auto& [name, bytes] : sample.images)
           files.emplace_back(name, std::string(bytes.begin(), bytes.end()));

@@ -66,7 +66,13 @@ RgbShot colour_exposure(const sim::RgbImage& rgb, const vision::SensorModel& sen
 }  // namespace
 
 SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector& detector) {
-  // Draws that shape the scene come first: the scene is built once per sample.
+  SceneCache scenes;
+  return make_sample(spec, index, detector, scenes);
+}
+
+SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector& detector,
+                        SceneCache& scenes) {
+  // Draws that shape the scene come first: the scene is made for the sample (scene_cache.hpp).
   sim::SceneSpec scene = scene_spec_for(spec.scene);
   scene.obstacles.clear();
   scene.target_marker = false;
@@ -79,7 +85,8 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
       draw_obstacles(spec, index, static_cast<int>(scene.cameras.size()));
   for (const auto& o : obstacles) scene.obstacles.push_back(o.spec);
 
-  sim::World world(scene);
+  const SceneCache::Scene made = scenes.get(scene);
+  sim::World& world = made.world;
   world.forward();
   Json pose_source;
   const controller::JointSet command = draw_pose(spec, index, world, look.tag_scale, pose_source);
@@ -96,7 +103,7 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
   for (int c = 0; c < world.camera_count(); ++c) cams.push_back(sim::camera_geometry(world, c));
 
   // Segmentation without occluders: the tag's full (amodal) mask in each camera.
-  sim::Renderer renderer(world);
+  sim::Renderer& renderer = made.renderer;
   std::vector<std::vector<int>> unoccluded;
   for (int c = 0; c < world.camera_count(); ++c) unoccluded.push_back(renderer.render_geom_ids(c));
 

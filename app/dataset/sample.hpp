@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/dataset/scene_cache.hpp"
 #include "app/scenario/dataset_spec.hpp"
 #include "vision/tag_detector.hpp"
 
@@ -25,6 +26,9 @@ struct SampleFiles {
 vision::TagDetector make_dataset_detector();
 
 // Throws UserError for an impossible draw (naming the spec key), other exceptions for failures.
+// The scene is built for this sample alone, or (a worker's many samples) taken from `scenes`.
 SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector& detector);
+SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector& detector,
+                        SceneCache& scenes);
 
 }  // namespace sm7::app
