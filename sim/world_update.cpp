@@ -122,6 +122,9 @@ void World::update(const SceneSpec& next) {
   spec_ = next;
   files_.reset();
   apply_appearance();
+  // The new scene's camera poses are its own poses now (reset() and a moving camera return to them).
+  nominal_cam_pos_.assign(m->cam_pos, m->cam_pos + 3 * m->ncam);
+  nominal_cam_quat_.assign(m->cam_quat, m->cam_quat + 4 * m->ncam);
   reset();
 }
 
