@@ -7,7 +7,6 @@
 #include <iostream>
 #include <map>
 #include <optional>
-#include <regex>
 
 #include "app/dataset/files.hpp"
 #include "app/dataset/reports.hpp"
@@ -17,6 +16,7 @@
 #include "app/infra/json_util.hpp"
 #include "app/infra/process_pool.hpp"
 #include "app/infra/progress.hpp"
+#include "app/infra/shard.hpp"
 #include "app/infra/staged_output.hpp"
 #include "app/report/figures.hpp"
 #include "app/scenario/dataset_spec.hpp"
@@ -100,16 +100,9 @@ void run_dataset_samples(const DatasetSpec& spec, const fs::path& dir,
 }  // namespace
 
 void parse_shard(const std::string& text, DatasetOptions& o) {
-  static const std::regex kShard("([0-9]{1,9})/([0-9]{1,9})");
-  std::smatch m;
-  if (std::regex_match(text, m, kShard)) {
-    o.shard = std::stoi(m[1]);
-    o.shard_count = std::stoi(m[2]);
-    if (o.shard_count >= 1 && o.shard < o.shard_count) return;
-  }
-  throw UserError(
-      "--shard: expected K/N with 0 <= K < N (shard K makes the samples K, K+N, K+2N, ...), got '" +
-      text + "'");
+  const Shard s = app::parse_shard(text, "samples");
+  o.shard = s.index;
+  o.shard_count = s.count;
 }
 
 void parse_samples(int samples, DatasetOptions& o) {
@@ -161,7 +154,9 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir,
   const std::vector<int> complete = scan_samples(dir, true);
   std::vector<int> pending;
   int resumed = 0;
-  for (int i = options.shard; i < spec.samples; i += options.shard_count) {
+  const Shard shard{options.shard, options.shard_count};
+  for (int i = 0; i < spec.samples; ++i) {
+    if (!shard.owns(i)) continue;
     if (std::binary_search(complete.begin(), complete.end(), i)) {
       ++resumed;
     } else {
