@@ -207,10 +207,7 @@ void StagedOutput::write_bytes(const std::string& name, const std::vector<std::u
 }
 
 void StagedOutput::commit() {
-  nlohmann::ordered_json marker;
-  marker["written_by"] = "sm7sim";
-  marker["command"] = command_;
-  write_text(kOutputMarker, marker.dump(2) + "\n");
+  write_text(kOutputMarker, output_marker_text(command_));
   at(CommitPoint::kStaged);
   const auto fail = [&](const std::string& why) {
     throw UserError(dir_.string() + ": cannot be replaced by the new output (" + why + ")");
@@ -252,6 +249,13 @@ void StagedOutput::commit() {
     at(CommitPoint::kOldHalfRemoved);
   }
   fs::remove_all(old, ec);
+}
+
+std::string output_marker_text(const std::string& command) {
+  nlohmann::ordered_json marker;
+  marker["written_by"] = "sm7sim";
+  marker["command"] = command;
+  return marker.dump(2) + "\n";
 }
 
 void write_file_atomically(const fs::path& path, const std::string& text) {

@@ -63,6 +63,11 @@ void check_output_dir(const std::filesystem::path& dir);
 // parent cannot be written (the folder is replaced in its parent).
 void claim_output_dir(const std::filesystem::path& dir, const std::string& command, bool force);
 
+// The marker's text for `command` (what commit() writes). A command that fills its folder piece by
+// piece so that a killed run resumes (sweep) writes it first, so that claim_output_dir knows the
+// folder as its own.
+std::string output_marker_text(const std::string& command);
+
 // Writes one file atomically: a temporary file beside it, then rename.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
 
