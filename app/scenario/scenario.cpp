@@ -285,7 +285,10 @@ std::vector<int> hidden_steps(const Scenario& s, const std::string& camera) {
 }
 
 Scenario load_scenario(const std::string& path) {
-  const YamlValue root = YamlValue::load_file(path);
+  return load_scenario(YamlValue::load_file(path), path);
+}
+
+Scenario load_scenario(const YamlValue& root, const std::string& path) {
   Scenario s;
   s.file = path;
   s.name =

@@ -69,8 +69,10 @@ std::uint64_t parse_seed(const std::string& option, const std::string& text);
 
 // Loads and validates; any problem is a UserError naming the file, the key and what was expected.
 Scenario load_scenario(const std::string& path);
-
 class YamlValue;
+// The same for a tree already read (YamlValue::from_tree: a sweep's edited point), as file `path`.
+Scenario load_scenario(const YamlValue& root, const std::string& path);
+
 // The pixel budget (sim::kMaxImagePixels) of a camera's image read at `key`; fails naming it.
 void check_pixel_budget(int width_px, int height_px, const YamlValue& key);
 

@@ -86,7 +86,11 @@ YamlValue YamlValue::load_file(const std::string& path) {
         .fail("one YAML document (this file has " + std::to_string(documents.size()) +
               "; a second one starts with '---')");
   }
-  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+  return from_tree(documents.empty() ? YAML::Node() : documents.front(), path);
+}
+
+YamlValue YamlValue::from_tree(const YAML::Node& root, const std::string& path) {
+  const auto file = std::make_shared<const std::string>(path);
   YamlValue value(root, file, "");
   if (!root.IsMap()) value.fail("a YAML map at the top of the file");
   check_keys(root, file, "");
@@ -170,8 +174,12 @@ void YamlValue::expect_no_other_keys() const {
     if (read_keys_->count(key) == 0) {
       std::ostringstream known;
       for (const auto& k : *read_keys_) known << (known.tellp() > 0 ? ", " : "") << k;
-      YamlValue(entry.first, file_, join_key(key_, key))
-          .fail("one of the known keys (" + known.str() + ")");
+      const std::string unknown = join_key(key_, key);
+      try {
+        YamlValue(entry.first, file_, unknown).fail("one of the known keys (" + known.str() + ")");
+      } catch (const UserError& e) {
+        throw UnknownKeyError(e.what(), unknown);
+      }
     }
   }
 }

@@ -11,12 +11,27 @@
 #include <string>
 #include <vector>
 
+#include "app/infra/errors.hpp"
+
 namespace sm7::app {
+
+// The error of expect_no_other_keys: `key` ("cameras[0].distortion") is no key of the schema there.
+// A UserError like any other; a sweep tells by it a parameter path that names no key.
+struct UnknownKeyError : UserError {
+  UnknownKeyError(const std::string& message, std::string unknown_key)
+      : UserError(message), key(std::move(unknown_key)) {}
+  std::string key;
+};
 
 class YamlValue {
  public:
   // Loads a whole file; a missing, unreadable or malformed file is a UserError.
   static YamlValue load_file(const std::string& path);
+  // A tree built or edited in memory (a sweep's point), read as if it were the file `file`: the
+  // same checks as load_file, messages naming `file` (an edited value has no line).
+  static YamlValue from_tree(const YAML::Node& root, const std::string& file);
+  // The tree itself, to copy and edit (YAML::Clone), never to read from: reads go through YamlValue.
+  const YAML::Node& tree() const { return node_; }
 
   const std::string& file() const { return *file_; }
   const std::string& key() const { return key_; }  // "cameras[1].fovy_deg"; "" at the top
