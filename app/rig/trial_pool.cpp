@@ -31,11 +31,9 @@ class CellCache {
 
 }  // namespace
 
-std::vector<TrialResult> run_trial_tasks(const std::vector<Scenario>& scenarios,
-                                         const std::vector<TrialTask>& tasks, int jobs,
-                                         const TrialDone& on_done) {
-  std::vector<TrialResult> results(tasks.size());
-  int done = 0;
+void run_trial_tasks_each(const std::vector<Scenario>& scenarios,
+                          const std::vector<TrialTask>& tasks, int jobs,
+                          const TrialResultDone& on_result) {
   CellCache cells(scenarios);
   run_process_pool(
       static_cast<int>(tasks.size()), jobs,
@@ -44,10 +42,18 @@ std::vector<TrialResult> run_trial_tasks(const std::vector<Scenario>& scenarios,
         // One line of text, exact: the same path for every `jobs`, so the numbers cannot differ.
         return to_wire(run_trial(cells.of(t.scenario), t.trial));
       },
-      [&](int i, const std::string& line) {
-        results.at(i) = from_wire(line);
-        if (on_done) on_done(++done, tasks[i]);
-      });
+      [&](int i, const std::string& line) { on_result(i, from_wire(line)); });
+}
+
+std::vector<TrialResult> run_trial_tasks(const std::vector<Scenario>& scenarios,
+                                         const std::vector<TrialTask>& tasks, int jobs,
+                                         const TrialDone& on_done) {
+  std::vector<TrialResult> results(tasks.size());
+  int done = 0;
+  run_trial_tasks_each(scenarios, tasks, jobs, [&](int i, TrialResult result) {
+    results.at(i) = std::move(result);
+    if (on_done) on_done(++done, tasks[i]);
+  });
   return results;
 }
 

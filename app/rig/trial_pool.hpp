@@ -25,6 +25,13 @@ std::vector<TrialResult> run_trial_tasks(const std::vector<Scenario>& scenarios,
                                          const std::vector<TrialTask>& tasks, int jobs,
                                          const TrialDone& on_done = {});
 
+// The same, each result handed to on_result(task index, result) in the parent as it arrives (a
+// sweep stores a point as soon as its trials are in); the results are those of run_trial_tasks.
+using TrialResultDone = std::function<void(int task, TrialResult result)>;
+void run_trial_tasks_each(const std::vector<Scenario>& scenarios,
+                          const std::vector<TrialTask>& tasks, int jobs,
+                          const TrialResultDone& on_result);
+
 // Every method on the same observations of each task's trial (run_trial_methods):
 // results[task][method], the same for every `jobs`.
 std::vector<std::vector<TrialResult>> run_method_tasks(
