@@ -45,7 +45,8 @@ std::string figure_of(const fs::path& data_file) {
 
 const std::vector<std::string>& figure_names() {
   static const std::vector<std::string> names{kTracksFigure,   kRegionAFigure,  kRegionBFigure,
-                                              kDatasetFigure,  kCompareAFigure, kCompareBFigure};
+                                              kDatasetFigure,  kCompareAFigure, kCompareBFigure,
+                                              kSweepFigure};
   return names;
 }
 

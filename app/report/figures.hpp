@@ -16,6 +16,7 @@ inline constexpr const char* kRegionBFigure = "fig9_region_B";  // Fig 9, paper
 inline constexpr const char* kDatasetFigure = "summary";        // dataset, dataset-merge
 inline constexpr const char* kCompareAFigure = "compare_region_A";  // compare, region A
 inline constexpr const char* kCompareBFigure = "compare_region_B";  // compare, region B
+inline constexpr const char* kSweepFigure = "sweep";                // sweep, sweep-merge
 const std::vector<std::string>& figure_names();
 std::string figure_data_file(const std::string& figure);  // "tracks" -> "tracks_data.csv"
 const std::vector<std::string>& figure_formats();         // png, svg, pdf

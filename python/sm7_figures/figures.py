@@ -261,7 +261,47 @@ def compare_region_B(t):
                             "hidden)")
 
 
+SWEEP_COLUMNS = ["parameter", "x", "panel", "method", "placement_error_rms_mm_mean",
+                 "placement_error_rms_mm_std", "trials_placed"]
+
+
+def sweep(t):
+    """sweep: the placement error (9) against each varied number, mean ± std over a point's trials,
+    one line per method; one panel per varied number and values of the other grid keys."""
+    parameter = np.array(t.text("parameter"))
+    panel = np.array(t.text("panel"))
+    method = np.array(t.text("method"))
+    x = t.numbers("x")
+    value = t.numbers("placement_error_rms_mm_mean")
+    std = t.numbers("placement_error_rms_mm_std")
+    if np.isnan(x).any():
+        raise DataError(f"{t.path}: column x: expected a number in every row")
+    panels = _unique(zip(parameter, panel))
+    methods = _unique(method)
+    cols = min(4, len(panels))
+    rows = -(-len(panels) // cols)
+    fig = Figure(figsize=(3.6 * cols + 0.6, 3.0 * rows + 0.6))
+    for k, (p, q) in enumerate(panels):
+        ax = fig.add_subplot(rows, cols, k + 1)
+        for i, m in enumerate(methods):
+            r = np.flatnonzero((parameter == p) & (panel == q) & (method == m))
+            if len(r) == 0:
+                continue
+            r = r[np.argsort(x[r], kind="stable")]
+            ax.errorbar(x[r], value[r], yerr=np.nan_to_num(std[r]), color=f"C{i % 10}",
+                        marker=_MARKERS[i % len(_MARKERS)], ms=4, lw=1.2, capsize=2, label=m)
+        ax.set_xlabel(p)
+        ax.set_ylabel("placement error (9), mm")
+        if q:
+            ax.set_title(q, loc="left", fontsize=8)
+        if k == 0:
+            ax.legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
 FIGURES = {
+    "sweep": (sweep, SWEEP_COLUMNS),
     "compare_region_A": (compare_region_A, COMPARE_COLUMNS),
     "compare_region_B": (compare_region_B, COMPARE_COLUMNS),
     "tracks": (tracks, TRACKS_COLUMNS),

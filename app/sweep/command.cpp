@@ -1,0 +1,285 @@
+#include "app/sweep/command.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <map>
+#include <optional>
+
+#include "app/infra/errors.hpp"
+#include "app/infra/format.hpp"
+#include "app/infra/json_util.hpp"
+#include "app/infra/progress.hpp"
+#include "app/infra/staged_output.hpp"
+#include "app/report/report.hpp"
+#include "app/rig/trial_pool.hpp"
+#include "app/sweep/sweep_point.hpp"
+#include "app/sweep/sweep_report.hpp"
+#include "app/sweep/sweep_spec.hpp"
+
+namespace sm7::app {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr const char* kFormat = "sm7sim-sweep-1";
+
+std::string read_whole(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UserError(path.string() + ": cannot be read");
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A parameter's value in the files: a number where the text is one, else the text; lists and maps
+// as JSON arrays and objects.
+Json value_json(const YAML::Node& v) {
+  if (v.IsSequence()) {
+    Json a = Json::array();
+    for (const auto& item : v) a.push_back(value_json(item));
+    return a;
+  }
+  if (v.IsMap()) {
+    Json o = Json::object();
+    for (const auto& entry : v) o[entry.first.Scalar()] = value_json(entry.second);
+    return o;
+  }
+  if (!v.IsScalar()) return nullptr;
+  const std::string& text = v.Scalar();
+  double x = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
+  if (ec == std::errc() && end == text.data() + text.size() && std::isfinite(x)) return x;
+  return text;
+}
+
+// What identifies a sweep: the spec's and the base scenario's text, and its points. Shards of one
+// spec write the same; a folder is resumed or merged only under the same.
+Json sweep_json(const SweepSpec& spec, const std::vector<SweepPoint>& points) {
+  Json d;
+  d["format"] = kFormat;
+  d["name"] = spec.name;
+  d["spec_file"] = fs::path(spec.file).filename().string();  // not the path: shards run anywhere
+  d["scenario_file"] = fs::path(spec.scenario_file).filename().string();
+  d["trials"] = spec.trials;
+  d["seed"] = seed_json(spec.seed);
+  d["parameters"] = Json::array();
+  for (const auto& p : spec.parameters) {
+    Json keys = Json::array();
+    for (const auto& path : p.paths) keys.push_back(path.text);
+    d["parameters"].push_back({{"key", p.name}, {"keys", keys}, {"random", p.random}});
+  }
+  d["points"] = points.size();
+  d["spec_text"] = read_whole(spec.file);
+  d["scenario_text"] = read_whole(spec.scenario_file);
+  return d;
+}
+
+Json point_json(const SweepSpec& spec, const SweepPoint& p, const std::vector<TrialResult>& trials) {
+  Json j;
+  j["point"] = p.index;
+  j["parameters"] = Json::object();
+  for (std::size_t k = 0; k < spec.parameters.size(); ++k)
+    j["parameters"][spec.parameters[k].name] = value_json(p.values[k]);
+  j["status"] = p.scenario ? "run" : "invalid";
+  j["message"] = p.message;
+  j["method"] = p.scenario ? p.scenario->method.text() : "";
+  j["trials"] = Json::array();
+  for (const auto& t : trials) j["trials"].push_back(trial_json(t));
+  return j;
+}
+
+// The point file of `index` in dir, when it is complete (written whole, for this index).
+std::optional<std::string> complete_point(const fs::path& dir, int index) {
+  std::error_code ec;
+  const fs::path path = dir / point_file_name(index);
+  if (!fs::is_regular_file(path, ec)) return std::nullopt;
+  std::string text = read_whole(path);
+  try {
+    const Json j = Json::parse(text);
+    if (j.at("point").get<int>() != index) return std::nullopt;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  return text;
+}
+
+Json read_sweep_file(const fs::path& dir) {
+  const fs::path path = dir / kSweepFile;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw UserError(dir.string() + ": not a sweep folder (no " + kSweepFile + ")");
+  try {
+    Json j = Json::parse(read_whole(path));
+    if (j.value("format", "") != kFormat) throw std::runtime_error("format");
+    return j;
+  } catch (const std::exception&) {
+    throw UserError(path.string() + ": not a sweep file of this version (expected format " +
+                    kFormat + ")");
+  }
+}
+
+// Writes the folder's files from its point files and commits it as a whole; draws the figure.
+void commit_sweep(const fs::path& dir, const Json& sweep, const std::map<int, std::string>& points,
+                  const SweepOptions& options) {
+  std::vector<Json> parsed;
+  for (const auto& [i, text] : points) parsed.push_back(Json::parse(text));
+  const SweepFiles files = sweep_files(sweep, parsed);
+  StagedOutput out(dir, kSweepCommand);
+  out.write_text(kSweepFile, sweep.dump(2) + "\n");
+  for (const auto& [i, text] : points) out.write_text(point_file_name(i), text);
+  out.write_text(kSweepCsv, files.sweep_csv);
+  out.write_text(kSweepSummaryCsv, files.summary_csv);
+  out.write_text(kSweepSummaryJson, files.summary_json);
+  if (!files.figure_data.empty()) out.write_text(figure_data_file(kSweepFigure), files.figure_data);
+  out.commit();
+  if (!files.figure_data.empty())
+    draw_figures({dir / figure_data_file(kSweepFigure)}, options.figure_formats, dir);
+}
+
+}  // namespace
+
+std::string point_file_name(int index) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%s/%06d.json", kPointsDir, index);
+  return name;
+}
+
+int run_sweep(const std::string& spec_path, const std::string& out_dir,
+              const SweepOptions& options) {
+  check_output_dir(out_dir);
+  const SweepSpec spec = load_sweep_spec(spec_path);
+  const SweepBase base = load_sweep_base(spec);
+  std::vector<SweepPoint> points;
+  for (const auto& values : sweep_points(spec)) points.push_back(make_point(spec, base, values));
+  const Json sweep = sweep_json(spec, points);
+
+  // The folder: this sweep's own (resumed), or new. Nothing is written before every check.
+  const fs::path dir(out_dir);
+  claim_output_dir(dir, kSweepCommand, options.force);
+  std::error_code ec;
+  if (fs::exists(dir / kSweepFile, ec) && read_whole(dir / kSweepFile) != sweep.dump(2) + "\n") {
+    if (!options.force) {
+      throw UserError(out_dir + ": holds a sweep of another spec or base scenario (its " +
+                      std::string(kSweepFile) +
+                      " differs); write this one to another -o folder, or pass --force to "
+                      "replace it");
+    }
+  }
+  if (options.force && fs::exists(dir, ec) &&
+      (!fs::exists(dir / kSweepFile, ec) ||
+       read_whole(dir / kSweepFile) != sweep.dump(2) + "\n")) {
+    fs::remove_all(dir, ec);  // --force: the folder is replaced as a whole
+  }
+  // The marker first: a folder killed at any later point is this command's own.
+  fs::create_directories(dir, ec);
+  if (ec) throw UserError(out_dir + ": cannot be written (" + ec.message() + ")");
+  write_file_atomically(dir / kOutputMarker, output_marker_text(kSweepCommand));
+  fs::create_directories(dir / kPointsDir, ec);
+  if (ec) throw UserError(out_dir + ": cannot be written (" + ec.message() + ")");
+  write_file_atomically(dir / kSweepFile, sweep.dump(2) + "\n");
+
+  // Resume: keep the complete points of this shard, make the rest.
+  std::map<int, std::string> done;
+  std::vector<int> pending;
+  for (const SweepPoint& p : points) {
+    if (!options.shard.owns(p.index)) continue;
+    if (auto text = complete_point(dir, p.index)) {
+      done.emplace(p.index, std::move(*text));
+    } else {
+      pending.push_back(p.index);
+    }
+  }
+  const int resumed = static_cast<int>(done.size());
+  std::vector<Scenario> scenarios;
+  std::vector<int> scenario_point;  // scenarios[k] is point scenario_point[k]
+  std::vector<TrialTask> tasks;
+  for (int i : pending) {
+    const SweepPoint& p = points[i];
+    if (!p.scenario) {  // invalid: recorded with the loader's message, nothing to run
+      const std::string text = point_json(spec, p, {}).dump(1) + "\n";
+      write_file_atomically(dir / point_file_name(i), text);
+      done.emplace(i, text);
+      continue;
+    }
+    scenarios.push_back(*p.scenario);
+    scenario_point.push_back(i);
+    for (int t = 0; t < spec.trials; ++t)
+      tasks.push_back({static_cast<int>(scenarios.size()) - 1, t});
+  }
+  const auto start = std::chrono::steady_clock::now();
+  Progress progress("sweep " + spec.name, static_cast<int>(tasks.size()));
+  std::map<int, std::vector<TrialResult>> arrived;  // scenario -> its trials so far
+  int trials_done = 0;
+  run_trial_tasks_each(scenarios, tasks, options.jobs, [&](int task, TrialResult r) {
+    const TrialTask& t = tasks[task];
+    auto& trials = arrived[t.scenario];
+    trials.push_back(std::move(r));
+    progress.update(++trials_done, "point " + std::to_string(scenario_point[t.scenario]) +
+                                       " trial " + std::to_string(t.trial));
+    if (static_cast<int>(trials.size()) == spec.trials) {
+      std::sort(trials.begin(), trials.end(),
+                [](const TrialResult& a, const TrialResult& b) { return a.trial < b.trial; });
+      const int i = scenario_point[t.scenario];
+      const std::string text = point_json(spec, points[i], trials).dump(1) + "\n";
+      write_file_atomically(dir / point_file_name(i), text);  // the point is the unit of resume
+      done.emplace(i, text);
+      arrived.erase(t.scenario);
+    }
+  });
+  progress.finish();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  commit_sweep(dir, sweep, done, options);
+
+  int invalid = 0;
+  for (const auto& p : points) invalid += p.scenario ? 0 : 1;
+  std::cout << "sweep " << spec.name;
+  if (options.shard.count > 1) std::cout << ", shard " << options.shard.index << "/" << options.shard.count;
+  std::cout << ": " << points.size() << " points (" << invalid << " invalid) x " << spec.trials
+            << " trials; " << pending.size() << " points made now, " << resumed
+            << " already complete, " << tasks.size() << " trials in " << fixed(seconds, 1)
+            << " s; results in " << out_dir << "\n";
+  return 0;
+}
+
+int run_sweep_merge(const std::vector<std::string>& dirs, const std::string& out_dir,
+                    const SweepOptions& options) {
+  if (dirs.empty()) throw UserError("sweep-merge: expected at least one sweep folder");
+  check_output_dir(out_dir);
+  std::optional<Json> sweep;
+  std::string first;
+  std::map<int, std::string> points;
+  for (const auto& d : dirs) {
+    const Json here = read_sweep_file(d);
+    if (!sweep) {
+      sweep = here, first = d;
+    } else if (here != *sweep) {
+      throw UserError(d + ": a sweep of another spec or base scenario than " + first +
+                      " (their " + kSweepFile + " differ); only shards of one sweep merge");
+    }
+    const int n = here.at("points").get<int>();
+    for (int i = 0; i < n; ++i) {
+      if (points.count(i)) continue;
+      if (auto text = complete_point(d, i)) points.emplace(i, std::move(*text));
+    }
+  }
+  const int n = sweep->at("points").get<int>();
+  if (static_cast<int>(points.size()) != n) {
+    int missing = 0;
+    while (points.count(missing)) ++missing;
+    throw UserError("sweep-merge: " + std::to_string(n - points.size()) + " of " +
+                    std::to_string(n) + " points are missing from the folders given (the first: " +
+                    std::to_string(missing) +
+                    "); make or finish the missing shards (a run resumes) and merge again");
+  }
+  claim_output_dir(out_dir, kSweepCommand, options.force);
+  commit_sweep(out_dir, *sweep, points, options);
+  std::cout << "merged " << dirs.size() << " folders: " << n << " points in " << out_dir << "\n";
+  return 0;
+}
+
+}  // namespace sm7::app

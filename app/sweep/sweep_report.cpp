@@ -1,0 +1,155 @@
+#include "app/sweep/sweep_report.hpp"
+
+#include <map>
+#include <sstream>
+
+#include "app/infra/format.hpp"
+#include "app/infra/stats.hpp"
+
+namespace sm7::app {
+namespace {
+
+// A parameter's value in a CSV field or a panel title: a string as it is, anything else as JSON.
+std::string value_field(const Json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  return v.is_number() ? exact(v.get<double>()) : v.dump();
+}
+
+double number_or_nan(const Json& v) {
+  return v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::vector<std::string> keys_of(const Json& sweep) {
+  std::vector<std::string> keys;
+  for (const auto& p : sweep.at("parameters")) keys.push_back(p.at("key").get<std::string>());
+  return keys;
+}
+
+std::string stats_fields(const Stats& s, bool with_std) {
+  std::string out = exact(value_or_nan(s, s.mean));
+  if (with_std) out += "," + exact(s.n > 1 ? s.std : std::numeric_limits<double>::quiet_NaN());
+  return out + "," + exact(value_or_nan(s, s.max));
+}
+
+// The lists summarize_trials (app/report) takes its statistics over, from the point's trials.
+struct PointStats {
+  int trials = 0, placed = 0;
+  Stats rms, euclid, fit;
+};
+PointStats point_stats(const Json& point) {
+  std::vector<double> rms, euclid, fit;
+  PointStats s;
+  for (const auto& t : point.at("trials")) {
+    ++s.trials;
+    if (t.at("placement_error_rms_mm").is_number()) {
+      ++s.placed;
+      rms.push_back(t.at("placement_error_rms_mm").get<double>());
+      euclid.push_back(t.at("placement_error_euclid_mm").get<double>());
+    }
+    for (const auto& c : t.at("cameras"))
+      if (c.at("fit_rms_px").is_number()) fit.push_back(c.at("fit_rms_px").get<double>());
+  }
+  s.rms = stats_of(rms);
+  s.euclid = stats_of(euclid);
+  s.fit = stats_of(fit);
+  return s;
+}
+
+}  // namespace
+
+SweepFiles sweep_files(const Json& sweep, const std::vector<Json>& points) {
+  const std::vector<std::string> keys = keys_of(sweep);
+  std::ostringstream rows, summary;
+  rows << "point";
+  summary << "point";
+  for (const auto& k : keys) rows << "," << csv_field(k), summary << "," << csv_field(k);
+  rows << ",method,trial,seed,status,error_x_mm,error_y_mm,error_z_mm,placement_error_rms_mm,"
+          "placement_error_euclid_mm,fit_rms_px_max,message\n";
+  summary << ",method,status,trials,trials_placed,placement_error_rms_mm_mean,"
+             "placement_error_rms_mm_std,placement_error_rms_mm_max,placement_error_euclid_mm_mean,"
+             "placement_error_euclid_mm_std,placement_error_euclid_mm_max,fit_rms_px_mean,"
+             "fit_rms_px_max,message\n";
+  Json summary_json;
+  summary_json["name"] = sweep.at("name");
+  summary_json["points"] = Json::array();
+  for (const Json& p : points) {
+    std::string values;
+    for (const auto& k : keys) values += "," + csv_field(value_field(p.at("parameters").at(k)));
+    const std::string head = std::to_string(p.at("point").get<int>()) + values + "," +
+                             csv_field(p.at("method").get<std::string>());
+    const std::string status = p.at("status").get<std::string>();
+    if (status == "invalid") {
+      rows << head << ",,,invalid,,,,,,," << csv_field(p.at("message").get<std::string>()) << "\n";
+    }
+    for (const auto& t : p.at("trials")) {
+      rows << head << "," << t.at("trial").get<int>() << "," << t.at("seed").get<std::string>()
+           << "," << csv_field(t.at("status").get<std::string>());
+      const Json& f = t.at("final_position_mm");
+      for (int i = 0; i < 3; ++i) {
+        rows << "," << (f.is_array() ? exact(f[i].get<double>() - t.at("target_mm")[i].get<double>())
+                                     : std::string());
+      }
+      double fit_max = std::numeric_limits<double>::quiet_NaN();
+      for (const auto& c : t.at("cameras")) {
+        if (c.at("fit_rms_px").is_number() &&
+            !(c.at("fit_rms_px").get<double>() <= fit_max))  // the first, or a larger one
+          fit_max = c.at("fit_rms_px").get<double>();
+      }
+      rows << "," << exact(number_or_nan(t.at("placement_error_rms_mm"))) << ","
+           << exact(number_or_nan(t.at("placement_error_euclid_mm"))) << "," << exact(fit_max)
+           << "," << csv_field(t.at("message").get<std::string>()) << "\n";
+    }
+    const PointStats s = point_stats(p);
+    summary << head << "," << status << "," << s.trials << "," << s.placed << ","
+            << stats_fields(s.rms, true) << "," << stats_fields(s.euclid, true) << ","
+            << stats_fields(s.fit, false) << "," << csv_field(p.at("message").get<std::string>())
+            << "\n";
+    Json j;
+    j["point"] = p.at("point");
+    j["parameters"] = p.at("parameters");
+    j["method"] = p.at("method");
+    j["status"] = status;
+    j["message"] = p.at("message");
+    j["trials"] = s.trials;
+    j["trials_placed"] = s.placed;
+    j["placement_error_rms_mm"] = to_json(s.rms);
+    j["placement_error_euclid_mm"] = to_json(s.euclid);
+    j["fit_rms_px"] = to_json(s.fit);
+    summary_json["points"].push_back(j);
+  }
+
+  // The figure's data: for every varied key (but `method`) whose values are all numbers, a row per
+  // valid point: its value, the panel (the other grid keys' values) and the method.
+  std::ostringstream figure;
+  bool any = false;
+  figure << "parameter,x,panel,method,placement_error_rms_mm_mean,placement_error_rms_mm_std,"
+            "trials_placed\n";
+  const Json& params = sweep.at("parameters");
+  for (std::size_t j = 0; j < keys.size(); ++j) {
+    if (keys[j] == "method") continue;
+    bool numbers = true;
+    for (const Json& p : points)
+      if (p.at("status") != "invalid" && !p.at("parameters").at(keys[j]).is_number())
+        numbers = false;
+    if (!numbers) continue;
+    for (const Json& p : points) {
+      if (p.at("status") == "invalid") continue;
+      std::string panel;
+      for (std::size_t k = 0; k < keys.size(); ++k) {
+        if (k == j || keys[k] == "method" || params[k].at("random").get<bool>()) continue;
+        panel += (panel.empty() ? "" : "; ") + keys[k] + " = " +
+                 value_field(p.at("parameters").at(keys[k]));
+      }
+      const PointStats s = point_stats(p);
+      figure << csv_field(keys[j]) << "," << exact(p.at("parameters").at(keys[j]).get<double>())
+             << "," << csv_field(panel) << "," << csv_field(p.at("method").get<std::string>())
+             << "," << exact(value_or_nan(s.rms, s.rms.mean)) << ","
+             << exact(s.rms.n > 1 ? s.rms.std : std::numeric_limits<double>::quiet_NaN()) << ","
+             << s.placed << "\n";
+      any = true;
+    }
+  }
+  return {rows.str(), summary.str(), summary_json.dump(2) + "\n", any ? figure.str() : ""};
+}
+
+}  // namespace sm7::app
