@@ -18,6 +18,7 @@ void add_bench_commands(CLI::App& cli, Action& action);  // bench (cli_bench.cpp
 void add_dataset_commands(CLI::App& cli,
                           Action& action);              // dataset, dataset-merge (cli_dataset.cpp)
 void add_plot_commands(CLI::App& cli, Action& action);  // plot (cli_plot.cpp)
+void add_sweep_commands(CLI::App& cli, Action& action);  // sweep, sweep-merge (cli_sweep.cpp)
 
 // --figures png,svg,pdf|none, the same for every command that draws figures (cli_plot.cpp). The
 // text is parsed (app/report/figures.hpp) when the command runs, before any work: bad input stops

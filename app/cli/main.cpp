@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   add_bench_commands(cli, action);
   add_dataset_commands(cli, action);
   add_plot_commands(cli, action);
+  add_sweep_commands(cli, action);
 
   // CLI11 reports a word that names no command as "a subcommand is required": say what it is.
   if (const std::string unknown = unknown_command(cli, argc, argv); !unknown.empty()) {
