@@ -14,8 +14,9 @@ TEST(ShippedScenes, EveryScenarioLoads) {
   int loaded = 0;
   for (const auto& entry : fs::recursive_directory_iterator(fs::path(SM7_SOURCE_DIR) / "scenes")) {
     if (entry.path().extension() != ".yaml") continue;
-    if (entry.path().parent_path().filename() == "datasets")
-      continue;  // dataset specs, not scenarios
+    const auto folder = entry.path().parent_path().filename();
+    if (folder == "datasets" || folder == "studies")
+      continue;  // dataset and sweep specs, not scenarios
     SCOPED_TRACE(entry.path().string());
     const Scenario s = load_scenario(entry.path().string());
     EXPECT_GE(s.cameras.size(), 2u);
