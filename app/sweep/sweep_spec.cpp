@@ -130,8 +130,11 @@ SweepSpec load_sweep_spec(const std::string& path) {
     if (!names.insert(p.name).second)
       item.at(item.has("key") ? "key" : "name").fail("a name no other parameter has");
     for (const auto& q : p.paths) {
-      for (const auto& [other, where] : paths) {
-        if (q.starts_with(other) || parse_key_path(other)->starts_with(q.text)) {
+      for (std::size_t k = 0; k < paths.size(); ++k) {
+        const std::string& other = paths[k].first;
+        // A parameter may set a key inside a set entry (set comes first), nothing else nests.
+        const bool inside_set = k < s.set.size() && q.text != other;
+        if ((q.starts_with(other) && !inside_set) || parse_key_path(other)->starts_with(q.text)) {
           item.at(item.has("key") ? "key" : "keys")
               .fail(q.text == other ? "a key no other parameter or set entry varies (" + other + ")"
                                     : "a key that neither holds nor lies inside another "
