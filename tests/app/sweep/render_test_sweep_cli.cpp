@@ -152,9 +152,10 @@ parameters:
   const fs::path out = dir / "killed";
   const auto r = run_program(
       "/bin/sh", "-c \"'" + std::string(SM7_CLI) + "' " + s + "'" + out.string() +
-                     "' >/dev/null 2>&1 & pid=\\$!; while [ ! -e '" +
+                     "' >/dev/null 2>&1 & pid=\\$!; i=0; while [ ! -e '" +
                      (out / "points/000000.json").string() +
-                     "' ]; do sleep 0.02; done; kill -9 \\$pid; wait \\$pid; exit 0\"");
+                     "' ] && [ \\$i -lt 6000 ]; do sleep 0.02; i=\\$((i+1)); done; kill -9 \\$pid; "
+                     "wait \\$pid; exit 0\"");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_TRUE(fs::exists(out / "points/000000.json"));
   ASSERT_FALSE(fs::exists(out / "summary.csv")) << "the run ended before the kill";

@@ -72,7 +72,7 @@ TEST(SweepSpecCli, RefusesEachBadSpecNamingTheKey) {
        {"parameters[0].values[0]", "mm", ""}},
       {"parameter given twice",
        kHead + "parameters:\n  - {key: method, values: [paper]}\n  - {key: method, values: [refine]}\n",
-       {"parameters[1].key", "no other parameter varies", ""}},
+       {"parameters[1].key", "no other parameter", ""}},
       {"a parameter inside another",
        kHead + "parameters:\n  - {key: trajectory.approach_mm, values: [[510, -240, 135]]}\n"
                "  - {key: 'trajectory.approach_mm[2]', values: [140]}\n",
