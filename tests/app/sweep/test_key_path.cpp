@@ -15,23 +15,33 @@ trajectory:
   approach_mm: [510, -240, 135]
 )";
 
-// The same tree, compared as YAML text in one canonical (block) style.
-std::string canonical(const YAML::Node& n) {
-  YAML::Emitter e;
-  e << YAML::Block << n;
-  return e.c_str();
+// A tree's content as text, whatever the style it is written in (flow or block).
+std::string structure(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  std::string out;
+  if (n.IsSequence()) {
+    for (const auto& item : n) out += (out.empty() ? "" : ", ") + structure(item);
+    return "[" + out + "]";
+  }
+  if (n.IsMap()) {
+    for (const auto& e : n) out += (out.empty() ? "" : ", ") + e.first.Scalar() + ": " + structure(e.second);
+    return "{" + out + "}";
+  }
+  return "~";
 }
-std::string canonical_text(const std::string& text) {
-  // Re-read and re-emit without flow style, so that only the content is compared.
-  YAML::Node n = YAML::Load(text);
-  return canonical(YAML::Load(canonical(n)));
+std::string canonical_text(const std::string& text) { return structure(YAML::Load(text)); }
+// `text` with its one occurrence of `from` replaced by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
 }
 std::string edited(const std::string& path, const std::string& value_yaml) {
   YAML::Node root = YAML::Load(kBase);
   const auto p = parse_key_path(path);
   EXPECT_TRUE(p) << path;
   EXPECT_EQ(set_key(root, *p, YAML::Load(value_yaml)), "") << path;
-  return canonical_text(canonical(root));
+  return structure(root);
 }
 
 TEST(KeyPath, ParsesNamesAndIndices) {
@@ -59,32 +69,30 @@ TEST(KeyPath, StartsWithWholeSteps) {
 }
 
 TEST(KeyPath, SetsAnElementAsTheHandEditedFileSays) {
-  std::string by_hand = kBase;
-  by_hand.replace(by_hand.find("[510, -240, 135]"), 16, "[510, -240, 150.5]");
-  EXPECT_EQ(edited("trajectory.approach_mm[2]", "150.5"), canonical_text(by_hand));
+  EXPECT_EQ(edited("trajectory.approach_mm[2]", "150.5"),
+            canonical_text(replaced(kBase, "[510, -240, 135]", "[510, -240, 150.5]")));
+  // The comparison sees a change: the unedited file is another tree.
+  EXPECT_NE(edited("trajectory.approach_mm[2]", "150.5"), canonical_text(kBase));
 }
 
 TEST(KeyPath, SetsAWholeListAndAKeyInsideAListItem) {
-  std::string by_hand = kBase;
-  by_hand.replace(by_hand.find("[510, -240, 135]"), 16, "[500, -200, 140]");
-  EXPECT_EQ(edited("trajectory.approach_mm", "[500, -200, 140]"), canonical_text(by_hand));
-  std::string fovy = kBase;
-  fovy.replace(fovy.find("[4, 5, 6], fovy_deg: 18"), 23, "[4, 5, 6], fovy_deg: 25");
-  EXPECT_EQ(edited("cameras[1].fovy_deg", "25"), canonical_text(fovy));
+  EXPECT_EQ(edited("trajectory.approach_mm", "[500, -200, 140]"),
+            canonical_text(replaced(kBase, "[510, -240, 135]", "[500, -200, 140]")));
+  EXPECT_EQ(edited("cameras[1].fovy_deg", "25"),
+            canonical_text(replaced(kBase, "[4, 5, 6], fovy_deg: 18", "[4, 5, 6], fovy_deg: 25")));
 }
 
 TEST(KeyPath, CreatesTheMapsOfAMissingKeyAndLeavesTheRest) {
-  std::string by_hand = kBase;
-  by_hand.replace(by_hand.find("{name: a, position_mm: [1, 2, 3], fovy_deg: 18}"), 46,
-                  "{name: a, position_mm: [1, 2, 3], fovy_deg: 18, distortion: {k1: -0.2}}");
-  EXPECT_EQ(edited("cameras[0].distortion.k1", "-0.2"), canonical_text(by_hand));
-  std::string method = std::string(kBase) + "method: {name: refine}\n";
-  EXPECT_EQ(edited("method", "{name: refine}"), canonical_text(method));
+  EXPECT_EQ(edited("cameras[0].distortion.k1", "-0.2"),
+            canonical_text(replaced(kBase, "[1, 2, 3], fovy_deg: 18}",
+                                    "[1, 2, 3], fovy_deg: 18, distortion: {k1: -0.2}}")));
+  EXPECT_EQ(edited("method", "{name: refine}"),
+            canonical_text(std::string(kBase) + "method: {name: refine}\n"));
 }
 
 TEST(KeyPath, SaysWhyAPathCannotBeSet) {
   YAML::Node root = YAML::Load(kBase);
-  const std::string before = canonical(root);
+  const std::string before = structure(root);
   EXPECT_NE(set_key(root, *parse_key_path("cameras[2].fovy_deg"), YAML::Load("1"))
                 .find("cameras[2]: the list cameras has 2 items"),
             std::string::npos);
@@ -93,7 +101,7 @@ TEST(KeyPath, SaysWhyAPathCannotBeSet) {
             std::string::npos);
   EXPECT_NE(set_key(root, *parse_key_path("trajectory[0]"), YAML::Load("1")).find("not a list"),
             std::string::npos);
-  EXPECT_EQ(canonical(root), before);  // nothing changed by a refused edit
+  EXPECT_EQ(structure(root), before);  // nothing changed by a refused edit
 }
 
 }  // namespace
