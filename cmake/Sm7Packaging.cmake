@@ -19,8 +19,8 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # sm7sim_<version>_<arch>.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libc6 (>= 2.34), libstdc++6 (>= 12), libgcc-s1, libmujoco2.2.2, libosmesa6, libopencv-core406, libopencv-imgproc406, libopencv-imgcodecs406, libapriltag3, libyaml-cpp0.7, libbenchmark1debian, python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
+    "libc6 (>= 2.34), libstdc++6 (>= 12), libgcc-s1, libmujoco2.2.2, libosmesa6, libopencv-core406, libopencv-imgproc406, libopencv-imgcodecs406, libopencv-calib3d406, libapriltag3, libyaml-cpp0.7, libbenchmark1debian, python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS
-    "libmujoco-dev, libosmesa6-dev, libeigen3-dev, libopencv-core-dev, libopencv-imgproc-dev, libopencv-imgcodecs-dev, libapriltag-dev, libyaml-cpp-dev, nlohmann-json3-dev, pkg-config, cmake")
+    "libmujoco-dev, libosmesa6-dev, libeigen3-dev, libopencv-core-dev, libopencv-imgproc-dev, libopencv-imgcodecs-dev, libopencv-calib3d-dev, libapriltag-dev, libyaml-cpp-dev, nlohmann-json3-dev, pkg-config, cmake")
 set(CPACK_GENERATOR DEB)
 include(CPack)

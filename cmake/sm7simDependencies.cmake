@@ -39,14 +39,14 @@ endif()
 
 _sm7_find_package(Eigen3 3.4 NO_MODULE)
 
-# OpenCV: only core, imgproc and imgcodecs are needed. Their Debian -dev packages ship the libraries
-# and headers but not OpenCVConfig.cmake (that comes with the 100-package libopencv-dev), so they are
-# found directly.
+# OpenCV: only core, imgproc, imgcodecs and calib3d (lens distortion: sim/lens_distortion.hpp) are
+# needed. Their Debian -dev packages ship the libraries and headers but not OpenCVConfig.cmake (that
+# comes with the 100-package libopencv-dev), so they are found directly.
 find_path(OPENCV_INCLUDE_DIR NAMES opencv2/core.hpp PATH_SUFFIXES opencv4)
 if(NOT OPENCV_INCLUDE_DIR)
   _sm7_missing("OpenCV's headers (libopencv-core-dev)")
 endif()
-foreach(component core imgproc imgcodecs)
+foreach(component core imgproc imgcodecs calib3d)
   if(NOT TARGET opencv_${component})
     find_library(OPENCV_${component}_LIBRARY NAMES opencv_${component})
     if(NOT OPENCV_${component}_LIBRARY)

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "sim/lens_distortion.hpp"
 #include "sim/units.hpp"
 
 namespace sm7::sim {
@@ -17,6 +18,7 @@ Eigen::Matrix3d CameraGeometry::K() const {
 std::optional<Eigen::Vector2d> CameraGeometry::project(const Eigen::Vector3d& p_WP_mm) const {
   const Eigen::Vector3d p_C = to_camera(p_WP_mm);
   if (p_C.z() <= 1e-9) return std::nullopt;
+  if (!distortion.is_zero()) return lens_project({fx_px, fy_px, cx_px, cy_px}, distortion, p_C);
   return Eigen::Vector2d(cx_px + fx_px * p_C.x() / p_C.z(), cy_px + fy_px * p_C.y() / p_C.z());
 }
 
@@ -32,12 +34,18 @@ CameraGeometry camera_geometry(const World& world, int camera) {
   g.name = mj_id2name(m, mjOBJ_CAMERA, camera);
   g.width_px = spec.width_px;
   g.height_px = spec.height_px;
-  // MuJoCo's perspective frustum spans fovy vertically with square pixels.
-  const double fovy_rad = deg_times_pi_over_180(m->cam_fovy[camera]);
-  g.fy_px = 0.5 * g.height_px / std::tan(0.5 * fovy_rad);
-  g.fx_px = g.fy_px;
-  g.cx_px = 0.5 * (g.width_px - 1);
-  g.cy_px = 0.5 * (g.height_px - 1);
+  g.distortion = spec.distortion;
+  if (spec.intrinsics) {  // the renderer's own frustum (sim/render_plan.hpp)
+    g.fx_px = spec.intrinsics->fx_px, g.fy_px = spec.intrinsics->fy_px;
+    g.cx_px = spec.intrinsics->cx_px, g.cy_px = spec.intrinsics->cy_px;
+  } else {
+    // MuJoCo's perspective frustum spans fovy vertically with square pixels.
+    const double fovy_rad = deg_times_pi_over_180(m->cam_fovy[camera]);
+    g.fy_px = 0.5 * g.height_px / std::tan(0.5 * fovy_rad);
+    g.fx_px = g.fy_px;
+    g.cx_px = 0.5 * (g.width_px - 1);
+    g.cy_px = 0.5 * (g.height_px - 1);
+  }
   // cam_xmat's columns are MuJoCo's camera axes in world; C's axes are (x, −y, −z) of those.
   Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_WCmj(d->cam_xmat + 9 * camera);
   g.R_CW.row(0) = R_WCmj.col(0).transpose();

@@ -1,7 +1,9 @@
 #pragma once
 // Ground truth about a camera, read back from MuJoCo's compiled model and data (not from the
 // scenario): the pinhole intrinsics the renderer uses and the camera's pose. For tests, labels and
-// reports; never an input to the controller.
+// reports; never an input to the controller. A camera with calibrated intrinsics or lens distortion
+// takes them from the scene's spec, as the renderer does (sim/render_plan.hpp), and projects through
+// the distortion with cv::projectPoints (sim/lens_distortion.hpp).
 //
 // Camera frame C is OpenCV's: x right, y down, z forward (MuJoCo's camera looks along its own −z with
 // +y up, so C = MuJoCo's camera frame turned by 180° about x). Pixels follow vision/image.hpp: the
@@ -10,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "sim/lens_spec.hpp"
 #include "sim/world.hpp"
 
 namespace sm7::sim {
@@ -19,6 +22,7 @@ struct CameraGeometry {
   int width_px = 0;
   int height_px = 0;
   double fx_px = 0.0, fy_px = 0.0, cx_px = 0.0, cy_px = 0.0;
+  Distortion distortion;  // the lens's (OpenCV's k1, k2, p1, p2, k3); zero: a pinhole
   Eigen::Matrix3d R_CW = Eigen::Matrix3d::Identity();  // takes world vectors into camera frame C
   Eigen::Vector3d p_WC_mm = Eigen::Vector3d::Zero();   // the camera's centre in world, mm
 
@@ -27,7 +31,8 @@ struct CameraGeometry {
   Eigen::Vector3d to_camera(const Eigen::Vector3d& p_WP_mm) const {
     return R_CW * (p_WP_mm - p_WC_mm);
   }
-  // Pinhole projection; nullopt when the point is not in front of the camera.
+  // Projection (through the distortion when there is one); nullopt when the point is not in front
+  // of the camera.
   std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& p_WP_mm) const;
   bool in_image(const Eigen::Vector2d& px) const;
 };

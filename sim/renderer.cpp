@@ -2,6 +2,8 @@
 
 #include "sim/units.hpp"
 
+#include <opencv2/imgproc.hpp>
+
 #include <stdexcept>
 #include <string>
 
@@ -23,6 +25,23 @@ int camera_width(const World& w, int camera) {
 }
 int camera_height(const World& w, int camera) {
   return w.spec().cameras.at(camera).height_px;
+}
+
+// The lens's image from the ideal render (type: one OpenCV type for both, rows of width × elements).
+// Bilinear interpolation (cv::INTER_LINEAR, weights in steps of 1/32 pixel) keeps an edge's sub-pixel
+// position for the detector; nearest (cv::INTER_NEAREST) keeps segment ids and depths unblended.
+template <typename T>
+std::vector<T> remapped(std::vector<T>& ideal, const RenderPlan& plan, const LensRemap& r, int type,
+                        int interpolation, double border) {
+  const int width = r.map_x.cols, height = r.map_x.rows;
+  const std::size_t channels =
+      ideal.size() / (static_cast<std::size_t>(plan.width_px) * plan.height_px);
+  std::vector<T> out(static_cast<std::size_t>(width) * height * channels);
+  const cv::Mat src(plan.height_px, plan.width_px, type, ideal.data());
+  cv::Mat dst(height, width, type, out.data());
+  cv::remap(src, dst, r.map_x, r.map_y, interpolation, cv::BORDER_CONSTANT,
+            cv::Scalar::all(border));
+  return out;
 }
 
 }  // namespace
@@ -59,27 +78,48 @@ void Renderer::update_scene(int camera) {
                   mjCAT_ALL, &scene_);
 }
 
-void Renderer::draw(int camera, int width, int height, bool offscreen) {
-  gl_->make_current(width, height);
+const RenderPlan& Renderer::plan(int camera) {
+  if (camera < 0 || camera >= world_.camera_count()) {
+    throw std::out_of_range("no camera " + std::to_string(camera));
+  }
+  plans_.resize(world_.camera_count());
+  if (!plans_[camera]) plans_[camera] = render_plan(world_.spec().cameras[camera]);
+  return *plans_[camera];
+}
+
+void Renderer::draw(int camera, const RenderPlan& p, bool offscreen) {
+  gl_->make_current(p.width_px, p.height_px);
   mjr_setBuffer(offscreen ? mjFB_OFFSCREEN : mjFB_WINDOW, &context_);
   update_scene(camera);
-  mjr_render(mjrRect{0, 0, width, height}, &scene_, &context_);
+  if (p.frustum) apply_frustum(*p.frustum, scene_);
+  mjr_render(mjrRect{0, 0, p.width_px, p.height_px}, &scene_, &context_);
   mjr_finish();
 }
 
 sm7::GrayImage Renderer::render(int camera, RenderPath path) {
-  const int width = camera_width(world_, camera);
-  const int height = camera_height(world_, camera);
+  const RenderPlan& p = plan(camera);
+  const int width = p.width_px;
+  const int height = p.height_px;
   sm7::GrayImage image(width, height);
+  const auto lens = [&](sm7::GrayImage& ideal) {
+    if (!p.remap) return std::move(ideal);
+    sm7::GrayImage out;
+    out.width = camera_width(world_, camera), out.height = camera_height(world_, camera);
+    out.pixels = remapped(ideal.pixels, p, *p.remap, CV_8UC1, cv::INTER_LINEAR, 0.0);
+    return out;
+  };
   if (path == RenderPath::kDirect) {
-    draw(camera, width, height, false);
+    draw(camera, p, false);
     const std::uint8_t* rgba = gl_->rgba();
     for (std::size_t i = 0, n = image.pixels.size(); i < n; ++i, rgba += 4) {
       image.pixels[i] = grey(rgba[0], rgba[1], rgba[2]);
     }
-    return image;
+    return lens(image);
   }
-  draw(camera, width, height, true);
+  // The off-screen buffer is the images' size (scene.xml's offwidth, offheight), not an ideal one.
+  if (p.remap)
+    throw std::logic_error("the off-screen path draws no lens camera (sim/render_plan.hpp)");
+  draw(camera, p, true);
   rgb_.resize(static_cast<std::size_t>(width) * height * 3);
   mjr_readPixels(rgb_.data(), nullptr, mjrRect{0, 0, width, height}, &context_);
   // mjr_readPixels returns OpenGL's rows, bottom first.
@@ -88,30 +128,36 @@ sm7::GrayImage Renderer::render(int camera, RenderPath path) {
     for (int x = 0; x < width; ++x)
       image.at(x, y) = grey(row[3 * x], row[3 * x + 1], row[3 * x + 2]);
   }
-  return image;
+  return lens(image);
 }
 
 RgbImage Renderer::render_rgb(int camera) {
+  const RenderPlan& p = plan(camera);
   RgbImage image;
-  image.width = camera_width(world_, camera);
-  image.height = camera_height(world_, camera);
+  image.width = p.width_px;
+  image.height = p.height_px;
   image.rgb.resize(static_cast<std::size_t>(image.width) * image.height * 3);
-  draw(camera, image.width, image.height, false);
+  draw(camera, p, false);
   const std::uint8_t* rgba = gl_->rgba();
   for (std::size_t i = 0, n = image.rgb.size() / 3; i < n; ++i, rgba += 4) {
     for (int c = 0; c < 3; ++c) image.rgb[3 * i + c] = rgba[c];
+  }
+  if (p.remap) {
+    image.rgb = remapped(image.rgb, p, *p.remap, CV_8UC3, cv::INTER_LINEAR, 0.0);
+    image.width = camera_width(world_, camera), image.height = camera_height(world_, camera);
   }
   return image;
 }
 
 std::vector<int> Renderer::render_geom_ids(int camera) {
-  const int width = camera_width(world_, camera);
-  const int height = camera_height(world_, camera);
+  const RenderPlan& p = plan(camera);
+  const int width = p.width_px;
+  const int height = p.height_px;
   const mjtByte skybox = scene_.flags[mjRND_SKYBOX];
   scene_.flags[mjRND_SEGMENT] = 1;
   scene_.flags[mjRND_IDCOLOR] = 1;
   scene_.flags[mjRND_SKYBOX] = 0;  // the background is no geom: id -1
-  draw(camera, width, height, false);
+  draw(camera, p, false);
   scene_.flags[mjRND_SEGMENT] = 0;
   scene_.flags[mjRND_IDCOLOR] = 0;
   scene_.flags[mjRND_SKYBOX] = skybox;
@@ -125,13 +171,19 @@ std::vector<int> Renderer::render_geom_ids(int camera) {
       ids[i] = g.objtype == mjOBJ_GEOM ? g.objid : -1;
     }
   }
+  if (p.remap) {  // through floats, exact for ids below 2^24 (cv::remap has no 32-bit integers)
+    std::vector<float> f(ids.begin(), ids.end());
+    const std::vector<float> out = remapped(f, p, *p.remap, CV_32FC1, cv::INTER_NEAREST, -1.0);
+    ids.assign(out.begin(), out.end());
+  }
   return ids;
 }
 
 std::vector<double> Renderer::render_depth_mm(int camera) {
-  const int width = camera_width(world_, camera);
-  const int height = camera_height(world_, camera);
-  draw(camera, width, height, false);
+  const RenderPlan& p = plan(camera);
+  const int width = p.width_px;
+  const int height = p.height_px;
+  draw(camera, p, false);
   std::vector<float> buffer(static_cast<std::size_t>(width) * height);
   mjr_readPixels(nullptr, buffer.data(), mjrRect{0, 0, width, height}, &context_);
   // MuJoCo 2.2.2 draws with OpenGL's standard perspective projection (no reversed Z) between the
@@ -150,6 +202,8 @@ std::vector<double> Renderer::render_depth_mm(int camera) {
         depth[static_cast<std::size_t>(y) * width + x] = m_to_mm(n * f / (f - d * (f - n)));
     }
   }
+  // The camera-frame z of a surface is the same whichever pixel sees it: nearest, unblended.
+  if (p.remap) depth = remapped(depth, p, *p.remap, CV_64FC1, cv::INTER_NEAREST, 0.0);
   return depth;
 }
 

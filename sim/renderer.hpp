@@ -6,6 +6,10 @@
 // converts it to grey while reading it from host memory: no multisampled framebuffer object, no
 // resolve blit, no glReadPixels. MuJoCo's standard off-screen path (mjFB_OFFSCREEN with the model's
 // multisampling, then mjr_readPixels) is kept beside it for comparison (bench/).
+//
+// A camera with calibrated intrinsics or lens distortion is drawn as sim/render_plan.hpp says (its
+// own frustum, and for distortion or non-square pixels an ideal render remapped into the image:
+// bilinear for grey and colour, nearest for segmentation and depth, which must not blend surfaces).
 #include <mujoco/mujoco.h>
 
 #include <memory>
@@ -13,6 +17,7 @@
 
 #include "core/gray_image.hpp"
 #include "sim/gl_context.hpp"
+#include "sim/render_plan.hpp"
 #include "sim/world.hpp"
 
 namespace sm7::sim {
@@ -39,6 +44,7 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // The world's current state (call World::forward() after moving things by hand) seen by camera.
+  // RenderPath::kMujocoOffscreen draws cameras without a remap only (std::logic_error otherwise).
   sm7::GrayImage render(int camera, RenderPath path = RenderPath::kDirect);
 
   // The same scene in colour (the direct path), for colour datasets.
@@ -54,7 +60,10 @@ class Renderer {
 
  private:
   void update_scene(int camera);
-  void draw(int camera, int width, int height, bool offscreen);
+  // Draws the plan's viewport of camera (its frustum when it has one).
+  void draw(int camera, const RenderPlan& plan, bool offscreen);
+  // The camera's plan for the sensor's image, made once (its remap maps are cached).
+  const RenderPlan& plan(int camera);
 
   const World& world_;
   std::unique_ptr<GlContext> gl_;
@@ -63,6 +72,7 @@ class Renderer {
   mjvCamera camera_;
   mjrContext context_;
   std::vector<unsigned char> rgb_;  // scratch for the off-screen path
+  std::vector<std::optional<RenderPlan>> plans_;  // per camera
 };
 
 }  // namespace sm7::sim

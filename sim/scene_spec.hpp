@@ -8,15 +8,19 @@
 #include <string>
 #include <vector>
 
+#include "sim/lens_spec.hpp"
+
 namespace sm7::sim {
 
 struct CameraSpec {
   std::string name;
   Eigen::Vector3d position_mm = Eigen::Vector3d::Zero();
   Eigen::Vector3d look_at_mm = Eigen::Vector3d::Zero();
-  double fovy_deg = 18.0;  // vertical field of view; square pixels
+  double fovy_deg = 18.0;  // vertical field of view; square pixels (with intrinsics: fy's)
   int width_px = 640;
   int height_px = 480;
+  std::optional<Intrinsics> intrinsics;  // calibrated K instead of fovy_deg (sim/render_plan.hpp)
+  Distortion distortion;                 // none by default
 };
 
 // An opaque body moved in and out of lines of sight (a mocap body: no contact with the robot),

@@ -1,0 +1,34 @@
+#pragma once
+// How the renderer draws one camera's image (the one place that decides it):
+// - a fovy_deg camera without distortion: MuJoCo's own frustum on a viewport of the image's size;
+// - calibrated intrinsics with square pixels (fx = fy) and no distortion: the frustum of K
+//   (sim/gl_frustum.hpp) on a viewport of the image's size, an off-centre principal point exactly;
+// - otherwise (distortion, or fx ≠ fy, which MuJoCo's aspect-bound frustum cannot draw): an ideal
+//   pinhole image of square pixels over the region the image's pixels come from, remapped into the
+//   image (sim/lens_distortion.hpp).
+// A camera with a remap is always rendered as a full frame: a rectangle of its image is no
+// rectangle of the ideal one (lens_remapped()).
+#include <optional>
+
+#include "sim/gl_frustum.hpp"
+#include "sim/lens_distortion.hpp"
+#include "sim/scene_spec.hpp"
+
+namespace sm7::sim {
+
+struct RenderPlan {
+  int width_px = 0, height_px = 0;   // the viewport MuJoCo draws
+  std::optional<GlFrustum> frustum;  // nullopt: MuJoCo's own (fovy_deg)
+  std::optional<LensRemap> remap;    // nullopt: the viewport is the image
+};
+
+// The camera's intrinsics: its calibrated ones, or those of fovy_deg (square pixels, the principal
+// point at the image's centre ((w − 1) / 2, (h − 1) / 2)).
+Intrinsics intrinsics_of(const CameraSpec& camera);
+
+// Whether the camera's image is a remap of an ideal render (then always a full frame).
+bool lens_remapped(const CameraSpec& camera, LensImage image = LensImage::kSensor);
+
+RenderPlan render_plan(const CameraSpec& camera, LensImage image = LensImage::kSensor);
+
+}  // namespace sm7::sim
