@@ -16,6 +16,10 @@ Json camera_json(const sim::World& world, const sim::CameraGeometry& g, int came
   cam["R_CW"] = matrix_json(g.R_CW);
   cam["position_mm"] = to_json_vec(g.p_WC_mm);
   cam["fovy_deg"] = world.model()->cam_fovy[camera];  // as compiled (scene.xml rounds to 6 digits)
+  if (!g.distortion.is_zero()) {  // OpenCV's order and meaning (cv::projectPoints)
+    const sim::Distortion& d = g.distortion;
+    cam["distortion"] = {{"k1", d.k1}, {"k2", d.k2}, {"p1", d.p1}, {"p2", d.p2}, {"k3", d.k3}};
+  }
   return cam;
 }
 

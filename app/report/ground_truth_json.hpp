@@ -5,8 +5,10 @@
 // Camera block: {"name", "image", "width_px", "height_px", "K" (3 x 3 intrinsics, rows, pixels in
 // core/gray_image.hpp's convention), "R_CW" (3 x 3, rows: takes world vectors into the camera
 // frame, x right, y down, z forward), "position_mm" (the camera's centre in the world), "fovy_deg"
-// (as MuJoCo compiled it)}.
-// Point block: {"position_mm", "pixel_px" (its projection, or null behind the camera), "in_image",
+// (as MuJoCo compiled it), and for a distorted camera only "distortion" ({k1, k2, p1, p2, k3},
+// OpenCV's)}.
+// Point block: {"position_mm", "pixel_px" (its projection through the distortion, or null behind the
+// camera), "in_image",
 // "visible" (in the image and reached by a MuJoCo ray cast from the camera)}.
 #include <string>
 

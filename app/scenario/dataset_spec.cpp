@@ -87,6 +87,11 @@ void read_cameras(const YamlValue& v, DatasetSpec& s) {
   }
   read_range_key(v, "fovy_scale", s.fovy_scale, 0.5, 2.0, "(times each camera's fovy_deg)");
   if (const auto res = v.find("resolution_px")) {
+    // Calibrated intrinsics and distortion belong to their camera's own resolution and focal length.
+    for (const auto& c : s.scene.cameras)
+      if (c.intrinsics || !c.distortion.is_zero())
+        res->fail("no resolution_px: camera '" + c.name +
+                  "' has calibrated intrinsics or distortion, which hold for its own resolution");
     const auto wh = res->sequence();
     if (wh.size() != 2) res->fail("[width, height] in pixels");
     const int w = static_cast<int>(wh[0].integer_in(16, sim::kMaxImageSidePx)),
@@ -97,6 +102,12 @@ void read_cameras(const YamlValue& v, DatasetSpec& s) {
   for (const auto& c : s.scene.cameras) {
     if (c.fovy_deg * s.fovy_scale.hi >= 179.0)
       v.at("fovy_scale").fail("a scale that keeps every fovy_deg below 179");
+    if ((c.intrinsics || !c.distortion.is_zero()) &&
+        (s.fovy_scale.lo != 1.0 || s.fovy_scale.hi != 1.0))
+      v.at("fovy_scale")
+          .fail("no fovy_scale: camera '" + c.name +
+                "' has calibrated intrinsics or distortion, which hold for its own "
+                "focal length");
   }
   v.expect_no_other_keys();
 }

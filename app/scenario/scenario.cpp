@@ -8,10 +8,13 @@
 #include <sstream>
 
 #include "app/infra/errors.hpp"
+#include "app/scenario/camera_lens.hpp"
 #include "app/scenario/joint_fields.hpp"
 #include "app/scenario/yaml_reader.hpp"
 #include "controller/trajectory.hpp"
 #include "core/units.hpp"
+#include "sim/lens_distortion.hpp"
+#include "sim/render_plan.hpp"
 
 namespace sm7::app {
 namespace {
@@ -31,13 +34,13 @@ sim::CameraSpec read_camera(const YamlValue& v) {
   if ((c.look_at_mm - c.position_mm).norm() < 1.0) {
     v.at("look_at_mm").fail("a point at least 1 mm away from position_mm");
   }
-  c.fovy_deg = v.at("fovy_deg").number_in(0.0, 180.0, true, true, "degrees");
   const YamlValue res = v.at("resolution_px");
   const auto wh = res.sequence();
   if (wh.size() != 2) res.fail("[width, height] in pixels");
   c.width_px = static_cast<int>(wh[0].integer_in(1, sim::kMaxImageSidePx));
   c.height_px = static_cast<int>(wh[1].integer_in(1, sim::kMaxImageSidePx));
   check_pixel_budget(c.width_px, c.height_px, res);
+  read_camera_lens(v, c);  // fovy_deg or intrinsics, distortion
   v.expect_no_other_keys();
   return c;
 }
@@ -46,15 +49,16 @@ sim::CameraSpec read_camera(const YamlValue& v) {
 // looking at the workspace.
 void check_camera_sees(const sim::CameraSpec& c, const Eigen::Vector3d& p_mm, const YamlValue& v) {
   const Eigen::Vector3d p_C = sim::camera_rotation_CW(c) * (p_mm - c.position_mm);
-  const double f = 0.5 * c.height_px / std::tan(0.5 * c.fovy_deg / kDegPerRad);
-  const double u = 0.5 * (c.width_px - 1) + f * p_C.x() / p_C.z();
-  const double w = 0.5 * (c.height_px - 1) + f * p_C.y() / p_C.z();
+  const sim::Intrinsics K = sim::intrinsics_of(c);
+  const Eigen::Vector2d px =
+      p_C.z() <= 0.0 ? Eigen::Vector2d::Zero() : sim::lens_project(K, c.distortion, p_C);
+  const double u = px.x(), w = px.y();
   if (p_C.z() <= 0.0 || u < 0.0 || w < 0.0 || u > c.width_px - 1 || w > c.height_px - 1) {
     std::ostringstream s;
     s << "a camera that sees the target at (" << p_mm.transpose()
       << ") mm (it falls outside its image or behind it; point look_at_mm at the workspace or "
          "widen "
-         "fovy_deg)";
+         "fovy_deg or the intrinsics)";
     v.at("look_at_mm").fail(s.str());
   }
 }
