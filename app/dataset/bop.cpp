@@ -94,6 +94,12 @@ std::string size_key(const Json& size) {
 
 }  // namespace
 
+std::string bop_distortion_refusal(const std::string& file, const std::string& camera) {
+  return file + ": camera '" + camera +
+         "' has lens distortion, which BOP's cam_K cannot hold: expected --format without bop "
+         "(e.g. --format native,coco)";
+}
+
 std::string bop_image_folder(const std::string& png, const std::string& what) {
   // PNG: 8-byte signature, then the IHDR chunk (length, "IHDR", width, height, bit depth, colour
   // type at byte 25).
@@ -132,6 +138,11 @@ void write_bop(const fs::path& dir, const std::vector<Json>& labels) {
   }
   out.write_text("models/models_info.json", models_info.dump(2) + "\n");
 
+  for (const Json& L : labels)
+    for (const Json& cam : L.at("cameras"))
+      if (cam.contains("distortion"))
+        throw UserError(bop_distortion_refusal("sample " + std::to_string(L.at("index").get<int>()),
+                                               cam.at("name").get<std::string>()));
   if (!labels.empty()) {
     const Json& cam0 = labels.front().at("cameras").at(0);
     const Json& K = cam0.at("K");

@@ -33,7 +33,12 @@ inline constexpr const char* kBopSplit = "train";
 // "gray" for a one-channel PNG, "rgb" for a three-channel one; UserError naming `what` otherwise.
 std::string bop_image_folder(const std::string& png_bytes, const std::string& what);
 
-// Writes DIR/bop/ (through a staging folder: whole or not at all).
+// BOP's cameras have no distortion terms (cam_K only), so a dataset of distorted cameras is not
+// written in BOP's format: the message for its scenario file and camera.
+std::string bop_distortion_refusal(const std::string& file, const std::string& camera);
+
+// Writes DIR/bop/ (through a staging folder: whole or not at all); UserError when a camera of the
+// labels is distorted.
 void write_bop(const std::filesystem::path& dir, const std::vector<nlohmann::ordered_json>& labels);
 
 }  // namespace sm7::app
