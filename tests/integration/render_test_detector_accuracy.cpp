@@ -13,6 +13,10 @@
 // Clean images: every fully visible tag is detected, centre rms <= 0.15 px and |mean| <= 0.05 px
 // per axis (the project's stated bounds). With the scenario's default sensor noise the same figures are
 // printed, and only the detection rate (>= 95 %) is asserted.
+//
+// The same measurement through real lenses (DetectorAccuracyThroughLenses): the three cameras with
+// barrel and tangential distortion, calibrated non-square intrinsics with an off-centre principal
+// point, or both (sim/render_plan.hpp), against the ground truth's cv::projectPoints; the same bounds.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -162,11 +166,21 @@ void accumulate(CameraResult& r, const std::vector<vision::Detection>& detection
   }
 }
 
-Measurement measure() {
+// The paper's cameras through lenses: cam_left distorted, cam_centre calibrated (non-square pixels,
+// off-centre), cam_right both.
+void give_lenses(sim::SceneSpec& spec) {
+  spec.cameras.at(0).distortion = sim::Distortion{-0.3, 0.1, 0.0005, -0.0005, 0.0};
+  spec.cameras.at(1).intrinsics = sim::Intrinsics{1560.0, 1500.0, 331.2, 230.4};
+  spec.cameras.at(2).intrinsics = sim::Intrinsics{1530.0, 1500.0, 310.0, 245.0};
+  spec.cameras.at(2).distortion = sim::Distortion{-0.3, 0.2, -0.0005, 0.0005, 0.0};
+}
+
+Measurement measure(bool lenses) {
   const auto t0 = std::chrono::steady_clock::now();
   const app::Scenario scenario =
       app::load_scenario(std::string(SM7_SOURCE_DIR) + "/scenes/paper/no_obstacle.yaml");
-  const sim::SceneSpec spec = app::scene_spec_for(scenario);
+  sim::SceneSpec spec = app::scene_spec_for(scenario);
+  if (lenses) give_lenses(spec);
   sim::World world(spec);
   sim::SimRobot robot(world);
   sim::Renderer renderer(world);
@@ -224,7 +238,12 @@ Measurement measure() {
 }
 
 const Measurement& measurement() {
-  static const Measurement m = measure();
+  static const Measurement m = measure(false);
+  return m;
+}
+
+const Measurement& lens_measurement() {
+  static const Measurement m = measure(true);
   return m;
 }
 
@@ -249,25 +268,28 @@ void print_table(const std::string& title, const std::vector<CameraResult>& resu
   std::fflush(stdout);
 }
 
+void print_measurement(const Measurement& m) {
+  std::printf(
+      "poses: %d candidates, %d unreachable, %d unsettled, %d not fully visible in all "
+      "cameras, %d used; %.1f s (moves, 3 renders and 6 detections per pose)\n",
+      m.candidates, m.unreachable, m.unsettled, m.not_visible, m.used, m.seconds);
+  print_table(
+      "clean renders: detected - ground-truth projection (radial = corner error along "
+      "centre->corner, + outward)",
+      m.clean);
+  char title[160];
+  std::snprintf(
+      title, sizeof title,
+      "with the scenario's sensor noise (read %.2f DN, shot gain %.4f DN/e-, blur %.2f px)",
+      m.sensor.read_noise_sigma_dn, m.sensor.shot_noise_gain_dn, m.sensor.defocus_blur_sigma_px);
+  print_table(title, m.noisy);
+}
+
 class DetectorAccuracyOnRenders : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     sim::take_mujoco_warnings();
-    const Measurement& m = measurement();
-    std::printf(
-        "poses: %d candidates, %d unreachable, %d unsettled, %d not fully visible in all "
-        "cameras, %d used; %.1f s (moves, 3 renders and 6 detections per pose)\n",
-        m.candidates, m.unreachable, m.unsettled, m.not_visible, m.used, m.seconds);
-    print_table(
-        "clean renders: detected - ground-truth projection (radial = corner error along "
-        "centre->corner, + outward)",
-        m.clean);
-    char title[160];
-    std::snprintf(
-        title, sizeof title,
-        "with the scenario's sensor noise (read %.2f DN, shot gain %.4f DN/e-, blur %.2f px)",
-        m.sensor.read_noise_sigma_dn, m.sensor.shot_noise_gain_dn, m.sensor.defocus_blur_sigma_px);
-    print_table(title, m.noisy);
+    print_measurement(measurement());
   }
   void TearDown() override {
     for (const auto& w : sim::take_mujoco_warnings()) ADD_FAILURE() << "MuJoCo warning: " << w;
@@ -300,6 +322,44 @@ TEST_F(DetectorAccuracyOnRenders, CentreAccuracyOnCleanImages) {
 
 TEST_F(DetectorAccuracyOnRenders, MostTagsAreDetectedWithSensorNoise) {
   for (const auto& r : measurement().noisy) {
+    ASSERT_GT(r.visible, 0) << r.name;
+    EXPECT_GE(static_cast<double>(r.detected) / r.visible, kMinNoisyDetectionRate)
+        << r.name << ": " << r.detected << " of " << r.visible;
+  }
+}
+
+class DetectorAccuracyThroughLenses : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    sim::take_mujoco_warnings();
+    std::printf(
+        "\nthrough lenses (cam_left distorted, cam_centre non-square off-centre, cam_right "
+        "both)\n");
+    print_measurement(lens_measurement());
+  }
+  void TearDown() override {
+    for (const auto& w : sim::take_mujoco_warnings()) ADD_FAILURE() << "MuJoCo warning: " << w;
+  }
+};
+
+TEST_F(DetectorAccuracyThroughLenses, EveryFullyVisibleTagIsDetectedOnCleanImages) {
+  const Measurement& m = lens_measurement();
+  EXPECT_GE(m.used, kMinPoses);
+  for (const auto& r : m.clean) EXPECT_EQ(r.detected, r.visible) << r.name;
+}
+
+TEST_F(DetectorAccuracyThroughLenses, CentreAccuracyOnCleanImages) {
+  for (const auto& r : lens_measurement().clean) {
+    ASSERT_GE(r.centre.n(), kMinPoses) << r.name;
+    const Eigen::Vector2d mean = r.centre.mean();
+    EXPECT_LE(r.centre.rms(), kMaxCentreRmsPx) << r.name;
+    EXPECT_LE(std::abs(mean.x()), kMaxCentreMeanPx) << r.name << " mean x";
+    EXPECT_LE(std::abs(mean.y()), kMaxCentreMeanPx) << r.name << " mean y";
+  }
+}
+
+TEST_F(DetectorAccuracyThroughLenses, MostTagsAreDetectedWithSensorNoise) {
+  for (const auto& r : lens_measurement().noisy) {
     ASSERT_GT(r.visible, 0) << r.name;
     EXPECT_GE(static_cast<double>(r.detected) / r.visible, kMinNoisyDetectionRate)
         << r.name << ": " << r.detected << " of " << r.visible;

@@ -10,45 +10,26 @@
 #include "sim/camera_geometry.hpp"
 #include "sim/renderer.hpp"
 #include "sim/robot.hpp"
+#include "support_markers.hpp"
 #include "support_sim_fixture.hpp"
 
 namespace sm7::sim {
 namespace {
 
+using testing::bright_centroid;
 using testing::NoMujocoWarnings;
 
 constexpr double kMarkerRadiusMm = 8.0;
 
 // A camera looking away from the robot at bare floor, so every marker stands on a uniform background.
 CameraSpec floor_camera() {
-  return {"probe", {-1000.0, 0.0, 1000.0}, {-2500.0, 300.0, 0.0}, 30.0, 640, 480};
+  return {"probe", {-1000.0, 0.0, 1000.0}, {-2500.0, 300.0, 0.0}, 30.0, 640, 480, {}, {}};
 }
 
 // World point seen at pixel (u, v) at depth z_mm along the optical axis.
 Eigen::Vector3d back_project(const CameraGeometry& g, double u, double v, double z_mm) {
   const Eigen::Vector3d ray_C((u - g.cx_px) / g.fx_px, (v - g.cy_px) / g.fy_px, 1.0);
   return g.p_WC_mm + g.R_CW.transpose() * (z_mm * ray_C);
-}
-
-// Centroid of the pixels brighter than the midpoint between the window's darkest and brightest.
-Eigen::Vector2d bright_centroid(const sm7::GrayImage& img, const Eigen::Vector2d& around,
-                                int half) {
-  const int x0 = std::max(0, static_cast<int>(around.x()) - half);
-  const int y0 = std::max(0, static_cast<int>(around.y()) - half);
-  const int x1 = std::min(img.width - 1, static_cast<int>(around.x()) + half);
-  const int y1 = std::min(img.height - 1, static_cast<int>(around.y()) + half);
-  int lo = 255, hi = 0;
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x)
-      lo = std::min<int>(lo, img.at(x, y)), hi = std::max<int>(hi, img.at(x, y));
-  const int threshold = (lo + hi) / 2;
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  int n = 0;
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x)
-      if (img.at(x, y) > threshold) sum += Eigen::Vector2d(x, y), ++n;
-  EXPECT_GT(n, 50) << "marker near " << around.transpose() << " not found";
-  return n > 0 ? Eigen::Vector2d(sum / n) : Eigen::Vector2d(-1, -1);
 }
 
 class Projection : public NoMujocoWarnings {};
