@@ -8,6 +8,10 @@
 // pbuffer, sim/gl_backend.hpp) is drawn the same way and read back (mjr_readPixels); one with no
 // default framebuffer would be drawn through MuJoCo's off-screen framebuffer object. MuJoCo's standard off-screen path (mjFB_OFFSCREEN with the model's
 // multisampling, then mjr_readPixels) is kept beside it for comparison (bench/).
+//
+// A camera with calibrated intrinsics or lens distortion is drawn as sim/render_plan.hpp says (its
+// own frustum, and for distortion or non-square pixels an ideal render remapped into the image:
+// bilinear for grey and colour, nearest for segmentation and depth, which must not blend surfaces).
 #include <mujoco/mujoco.h>
 
 #include <memory>
@@ -15,6 +19,7 @@
 
 #include "core/gray_image.hpp"
 #include "sim/gl_context.hpp"
+#include "sim/render_plan.hpp"
 #include "sim/world.hpp"
 
 namespace sm7::sim {
@@ -44,6 +49,7 @@ class Renderer {
   void upload_textures();
 
   // The world's current state (call World::forward() after moving things by hand) seen by camera.
+  // RenderPath::kMujocoOffscreen draws cameras without a remap only (std::logic_error otherwise).
   sm7::GrayImage render(int camera, RenderPath path = RenderPath::kDirect);
 
   // The same scene in colour (the direct path), for colour datasets.
@@ -59,7 +65,10 @@ class Renderer {
 
  private:
   void update_scene(int camera);
-  void draw(int camera, int width, int height, bool offscreen);
+  // Draws the plan's viewport of camera (its frustum when it has one).
+  void draw(int camera, const RenderPlan& plan, bool offscreen);
+  // The camera's plan for the sensor's image, made once (its remap maps are cached).
+  const RenderPlan& plan(int camera);
   // The frame draw() made, RGBA with row 0 at the top: the back end's own buffer in host memory
   // (OSMesa), else MuJoCo's off-screen buffer read back into rgba_ (EGL).
   const std::uint8_t* frame_rgba(int width, int height);
@@ -72,6 +81,7 @@ class Renderer {
   mjrContext context_;
   std::vector<unsigned char> rgb_;  // scratch for the off-screen path
   std::vector<std::uint8_t> rgba_;  // scratch for frame_rgba
+  std::vector<std::optional<RenderPlan>> plans_;  // per camera
 };
 
 }  // namespace sm7::sim

@@ -15,8 +15,11 @@ namespace {
 bool same_cameras(const std::vector<CameraSpec>& a, const std::vector<CameraSpec>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
+    // The lens too: a Renderer makes each camera's render plan (and its remap) once
+    // (sim/render_plan.hpp).
     if (a[i].name != b[i].name || a[i].width_px != b[i].width_px ||
-        a[i].height_px != b[i].height_px)
+        a[i].height_px != b[i].height_px || a[i].intrinsics != b[i].intrinsics ||
+        !(a[i].distortion == b[i].distortion))
       return false;
   return true;
 }
