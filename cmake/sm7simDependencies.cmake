@@ -39,14 +39,15 @@ endif()
 
 _sm7_find_package(Eigen3 3.4 NO_MODULE)
 
-# OpenCV: only core, imgproc and imgcodecs are needed. Their Debian -dev packages ship the libraries
-# and headers but not OpenCVConfig.cmake (that comes with the 100-package libopencv-dev), so they are
-# found directly.
+# OpenCV: only core, imgproc, imgcodecs, videoio (the videos of `run --frames`) and calib3d (lens
+# distortion: sim/lens_distortion.hpp) are needed. Their Debian -dev packages ship the libraries and
+# headers but not OpenCVConfig.cmake (that comes with the 100-package libopencv-dev), so they are found
+# directly.
 find_path(OPENCV_INCLUDE_DIR NAMES opencv2/core.hpp PATH_SUFFIXES opencv4)
 if(NOT OPENCV_INCLUDE_DIR)
   _sm7_missing("OpenCV's headers (libopencv-core-dev)")
 endif()
-foreach(component core imgproc imgcodecs)
+foreach(component core imgproc imgcodecs videoio calib3d)
   if(NOT TARGET opencv_${component})
     find_library(OPENCV_${component}_LIBRARY NAMES opencv_${component})
     if(NOT OPENCV_${component}_LIBRARY)
@@ -63,12 +64,8 @@ _sm7_find_package(yaml-cpp)
 _sm7_find_package(nlohmann_json 3.11)
 
 _sm7_find_package(PkgConfig)
-if(NOT TARGET PkgConfig::OSMESA)
-  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
-  if(NOT OSMESA_FOUND)
-    _sm7_missing("OSMesa (libosmesa6-dev)")
-  endif()
-endif()
+# The GL back ends' libraries (libOSMesa, libEGL) are not linked: sim/gl_backend.cpp opens the chosen
+# one at run time, so OSMesa and EGL never share a process.
 
 # libapriltag 3.3: the detector is in libapriltag, the image_u8 helpers in libapriltag-utils.
 if(NOT TARGET apriltag::apriltag)

@@ -2,6 +2,8 @@
 
 #include "sim/units.hpp"
 
+#include <opencv2/imgproc.hpp>
+
 #include <stdexcept>
 #include <string>
 
@@ -25,9 +27,26 @@ int camera_height(const World& w, int camera) {
   return w.spec().cameras.at(camera).height_px;
 }
 
+// The lens's image from the ideal render (type: one OpenCV type for both, rows of width × elements).
+// Bilinear interpolation (cv::INTER_LINEAR, weights in steps of 1/32 pixel) keeps an edge's sub-pixel
+// position for the detector; nearest (cv::INTER_NEAREST) keeps segment ids and depths unblended.
+template <typename T>
+std::vector<T> remapped(std::vector<T>& ideal, const RenderPlan& plan, const LensRemap& r, int type,
+                        int interpolation, double border) {
+  const int width = r.map_x.cols, height = r.map_x.rows;
+  const std::size_t channels =
+      ideal.size() / (static_cast<std::size_t>(plan.width_px) * plan.height_px);
+  std::vector<T> out(static_cast<std::size_t>(width) * height * channels);
+  const cv::Mat src(plan.height_px, plan.width_px, type, ideal.data());
+  cv::Mat dst(height, width, type, out.data());
+  cv::remap(src, dst, r.map_x, r.map_y, interpolation, cv::BORDER_CONSTANT,
+            cv::Scalar::all(border));
+  return out;
+}
+
 }  // namespace
 
-Renderer::Renderer(const World& world) : world_(world), gl_(make_osmesa_context()) {
+Renderer::Renderer(const World& world) : world_(world), gl_(make_gl_context()) {
   if (static_cast<int>(world_.spec().cameras.size()) != world_.camera_count()) {
     throw std::logic_error("the scene's cameras and its spec disagree");
   }
@@ -46,8 +65,20 @@ Renderer::Renderer(const World& world) : world_(world), gl_(make_osmesa_context(
 }
 
 Renderer::~Renderer() {
+  // MuJoCo frees the GL objects of whichever context is current: make it this renderer's own, or
+  // another renderer of the process (a dataset worker keeps several) would lose its textures and
+  // buffers, whose names are the same small numbers in every context.
+  try {
+    gl_->make_current(camera_width(world_, 0), camera_height(world_, 0));
+  } catch (...) {
+  }
   mjr_freeContext(&context_);
   mjv_freeScene(&scene_);
+}
+
+void Renderer::upload_textures() {
+  gl_->make_current(camera_width(world_, 0), camera_height(world_, 0));
+  for (int i = 0; i < world_.model()->ntex; ++i) mjr_uploadTexture(world_.model(), &context_, i);
 }
 
 void Renderer::update_scene(int camera) {
@@ -59,27 +90,67 @@ void Renderer::update_scene(int camera) {
                   mjCAT_ALL, &scene_);
 }
 
-void Renderer::draw(int camera, int width, int height, bool offscreen) {
-  gl_->make_current(width, height);
+const RenderPlan& Renderer::plan(int camera) {
+  if (camera < 0 || camera >= world_.camera_count()) {
+    throw std::out_of_range("no camera " + std::to_string(camera));
+  }
+  plans_.resize(world_.camera_count());
+  if (!plans_[camera]) plans_[camera] = render_plan(world_.spec().cameras[camera]);
+  return *plans_[camera];
+}
+
+void Renderer::draw(int camera, const RenderPlan& p, bool offscreen) {
+  gl_->make_current(p.width_px, p.height_px);
+  offscreen = offscreen || !gl_->default_framebuffer();
   mjr_setBuffer(offscreen ? mjFB_OFFSCREEN : mjFB_WINDOW, &context_);
   update_scene(camera);
-  mjr_render(mjrRect{0, 0, width, height}, &scene_, &context_);
+  if (p.frustum) apply_frustum(*p.frustum, scene_);
+  mjr_render(mjrRect{0, 0, p.width_px, p.height_px}, &scene_, &context_);
   mjr_finish();
 }
 
+const std::uint8_t* Renderer::frame_rgba(int width, int height) {
+  if (gl_->host_framebuffer()) return gl_->rgba();  // draw() used the default framebuffer
+  rgb_.resize(static_cast<std::size_t>(width) * height * 3);
+  mjr_readPixels(rgb_.data(), nullptr, mjrRect{0, 0, width, height}, &context_);
+  rgba_.resize(static_cast<std::size_t>(width) * height * 4);
+  for (int y = 0; y < height; ++y) {  // mjr_readPixels returns OpenGL's rows, bottom first
+    const unsigned char* in = rgb_.data() + static_cast<std::size_t>(height - 1 - y) * width * 3;
+    std::uint8_t* out = rgba_.data() + static_cast<std::size_t>(y) * width * 4;
+    for (int x = 0; x < width; ++x, in += 3, out += 4) {
+      out[0] = in[0];
+      out[1] = in[1];
+      out[2] = in[2];
+      out[3] = 255;
+    }
+  }
+  return rgba_.data();
+}
+
 sm7::GrayImage Renderer::render(int camera, RenderPath path) {
-  const int width = camera_width(world_, camera);
-  const int height = camera_height(world_, camera);
+  const RenderPlan& p = plan(camera);
+  const int width = p.width_px;
+  const int height = p.height_px;
   sm7::GrayImage image(width, height);
+  const auto lens = [&](sm7::GrayImage& ideal) {
+    if (!p.remap) return std::move(ideal);
+    sm7::GrayImage out;
+    out.width = camera_width(world_, camera), out.height = camera_height(world_, camera);
+    out.pixels = remapped(ideal.pixels, p, *p.remap, CV_8UC1, cv::INTER_LINEAR, 0.0);
+    return out;
+  };
   if (path == RenderPath::kDirect) {
-    draw(camera, width, height, false);
-    const std::uint8_t* rgba = gl_->rgba();
+    draw(camera, p, false);
+    const std::uint8_t* rgba = frame_rgba(width, height);
     for (std::size_t i = 0, n = image.pixels.size(); i < n; ++i, rgba += 4) {
       image.pixels[i] = grey(rgba[0], rgba[1], rgba[2]);
     }
-    return image;
+    return lens(image);
   }
-  draw(camera, width, height, true);
+  // The off-screen buffer is the images' size (scene.xml's offwidth, offheight), not an ideal one.
+  if (p.remap)
+    throw std::logic_error("the off-screen path draws no lens camera (sim/render_plan.hpp)");
+  draw(camera, p, true);
   rgb_.resize(static_cast<std::size_t>(width) * height * 3);
   mjr_readPixels(rgb_.data(), nullptr, mjrRect{0, 0, width, height}, &context_);
   // mjr_readPixels returns OpenGL's rows, bottom first.
@@ -88,36 +159,42 @@ sm7::GrayImage Renderer::render(int camera, RenderPath path) {
     for (int x = 0; x < width; ++x)
       image.at(x, y) = grey(row[3 * x], row[3 * x + 1], row[3 * x + 2]);
   }
-  return image;
+  return lens(image);
 }
 
 RgbImage Renderer::render_rgb(int camera) {
+  const RenderPlan& p = plan(camera);
   RgbImage image;
-  image.width = camera_width(world_, camera);
-  image.height = camera_height(world_, camera);
+  image.width = p.width_px;
+  image.height = p.height_px;
   image.rgb.resize(static_cast<std::size_t>(image.width) * image.height * 3);
-  draw(camera, image.width, image.height, false);
-  const std::uint8_t* rgba = gl_->rgba();
+  draw(camera, p, false);
+  const std::uint8_t* rgba = frame_rgba(image.width, image.height);
   for (std::size_t i = 0, n = image.rgb.size() / 3; i < n; ++i, rgba += 4) {
     for (int c = 0; c < 3; ++c) image.rgb[3 * i + c] = rgba[c];
+  }
+  if (p.remap) {
+    image.rgb = remapped(image.rgb, p, *p.remap, CV_8UC3, cv::INTER_LINEAR, 0.0);
+    image.width = camera_width(world_, camera), image.height = camera_height(world_, camera);
   }
   return image;
 }
 
 std::vector<int> Renderer::render_geom_ids(int camera) {
-  const int width = camera_width(world_, camera);
-  const int height = camera_height(world_, camera);
+  const RenderPlan& p = plan(camera);
+  const int width = p.width_px;
+  const int height = p.height_px;
   const mjtByte skybox = scene_.flags[mjRND_SKYBOX];
   scene_.flags[mjRND_SEGMENT] = 1;
   scene_.flags[mjRND_IDCOLOR] = 1;
   scene_.flags[mjRND_SKYBOX] = 0;  // the background is no geom: id -1
-  draw(camera, width, height, false);
+  draw(camera, p, false);
   scene_.flags[mjRND_SEGMENT] = 0;
   scene_.flags[mjRND_IDCOLOR] = 0;
   scene_.flags[mjRND_SKYBOX] = skybox;
   // With mjRND_IDCOLOR each geom is drawn in the colour segid + 1 (r + 256 g + 65536 b); 0 is none.
   std::vector<int> ids(static_cast<std::size_t>(width) * height, -1);
-  const std::uint8_t* rgba = gl_->rgba();
+  const std::uint8_t* rgba = frame_rgba(width, height);
   for (std::size_t i = 0; i < ids.size(); ++i, rgba += 4) {
     const int segid = rgba[0] + 256 * rgba[1] + 65536 * rgba[2] - 1;
     if (segid >= 0 && segid < scene_.ngeom) {
@@ -125,13 +202,19 @@ std::vector<int> Renderer::render_geom_ids(int camera) {
       ids[i] = g.objtype == mjOBJ_GEOM ? g.objid : -1;
     }
   }
+  if (p.remap) {  // through floats, exact for ids below 2^24 (cv::remap has no 32-bit integers)
+    std::vector<float> f(ids.begin(), ids.end());
+    const std::vector<float> out = remapped(f, p, *p.remap, CV_32FC1, cv::INTER_NEAREST, -1.0);
+    ids.assign(out.begin(), out.end());
+  }
   return ids;
 }
 
 std::vector<double> Renderer::render_depth_mm(int camera) {
-  const int width = camera_width(world_, camera);
-  const int height = camera_height(world_, camera);
-  draw(camera, width, height, false);
+  const RenderPlan& p = plan(camera);
+  const int width = p.width_px;
+  const int height = p.height_px;
+  draw(camera, p, false);
   std::vector<float> buffer(static_cast<std::size_t>(width) * height);
   mjr_readPixels(nullptr, buffer.data(), mjrRect{0, 0, width, height}, &context_);
   // MuJoCo 2.2.2 draws with OpenGL's standard perspective projection (no reversed Z) between the
@@ -150,6 +233,8 @@ std::vector<double> Renderer::render_depth_mm(int camera) {
         depth[static_cast<std::size_t>(y) * width + x] = m_to_mm(n * f / (f - d * (f - n)));
     }
   }
+  // The camera-frame z of a surface is the same whichever pixel sees it: nearest, unblended.
+  if (p.remap) depth = remapped(depth, p, *p.remap, CV_64FC1, cv::INTER_NEAREST, 0.0);
   return depth;
 }
 

@@ -5,9 +5,11 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "sim/camera_motion.hpp"
 #include "sim/scene_builder.hpp"
 #include "sim/scene_spec.hpp"
 
@@ -24,7 +26,17 @@ class World {
   mjData* data() { return data_; }
   const mjData* data() const { return data_; }
   const SceneSpec& spec() const { return spec_; }
-  const SceneFiles& files() const { return files_; }
+  // The scene's files as World(spec()) would build them (made again on demand after update()).
+  const SceneFiles& files() const;
+
+  // Makes this world the one World(next) would build, in place, when next has the same structure
+  // (same_structure below): the cameras' poses and fields of view, the obstacles' shapes, sizes,
+  // greys and emission, the headlight, the floor and background textures' pixels, the key light and
+  // the tag's size. The new values come from MuJoCo's compiler, run on those parts alone
+  // (build_scene_parts_files), and mj_setConst recomputes what the model derives from them, so the
+  // model is exactly the one a rebuild compiles. The data are reset (reset()). A Renderer of this
+  // world must then upload_textures(). Throws std::invalid_argument when the structures differ.
+  void update(const SceneSpec& next);
 
   int camera_count() const { return model_->ncam; }
   int camera_id(const std::string& name) const;  // throws if there is no such camera
@@ -40,11 +52,24 @@ class World {
   // Recompute positions (mj_forward) after anything was moved by hand.
   void forward();
 
-  // Back to the state just after loading: robot at qpos0, at rest, every mocap body parked.
+  // Back to the state just after loading: robot at qpos0, at rest, every mocap body parked, every
+  // camera where the scene put it.
   void reset();
 
-  // The whole working data now (mj_copyData), and back to it exactly: the same physics after.
-  using State = std::shared_ptr<const mjData>;
+  // A camera's pose (OpenCV frame C, sim/camera_motion.hpp) set in the model between frames (a
+  // camera that moves); forward() makes it current. The pose is model data, not mjData, so the
+  // World keeps the scene's own poses to restore: restore_camera_pose(camera) puts one back
+  // exactly, reset() all of them, restore_state() those of the saved state.
+  void set_camera_pose(int camera, const CameraPose& pose);
+  void restore_camera_pose(int camera);
+  CameraPose nominal_camera_pose(int camera) const;  // the scene's own pose
+
+  // The whole working data now (mj_copyData) with the cameras' poses, and back to them exactly: the
+  // same physics and the same images after.
+  struct State {
+    std::shared_ptr<const mjData> data;
+    std::vector<mjtNum> cam_pos, cam_quat;
+  };
   State save_state() const;
   void restore_state(const State& state);
 
@@ -54,12 +79,32 @@ class World {
  private:
   int mocap_index(const std::string& body) const;
   void apply_appearance();
+  int world_camera(int camera) const;  // camera, checked to be a camera fixed in the world
+
+  // The compiled model's own key light and tool tag, before apply_appearance changed them.
+  struct ModelAppearance {
+    std::vector<double> light_dir, tag_size;
+    std::vector<float> light_diffuse;
+    double tag_rbound = 0.0;
+  };
 
   SceneSpec spec_;
-  SceneFiles files_;
+  mutable std::optional<SceneFiles> files_;
+  ModelAppearance model_appearance_;
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
+  std::vector<mjtNum> nominal_cam_pos_, nominal_cam_quat_;  // the scene's camera poses
 };
+
+// Compiles a scene's files (build_scene_files, or build_scene_parts_files) with MuJoCo; throws with
+// the compiler's message. The caller owns the model (mj_deleteModel).
+mjModel* load_scene_model(const SceneFiles& files, const std::string& models_dir);
+
+// Whether World::update can turn a world of `built` into one of `next`: the same cameras (names and
+// image sizes), the same obstacles (names; shapes, sizes and greys may differ), the same target marker
+// and tag ids, the same models folder, and a floor texture and a background texture in both or in
+// neither. Anything else (another number of bodies, cameras or textures) needs a new World.
+bool same_structure(const SceneSpec& built, const SceneSpec& next);
 
 // MuJoCo warnings and errors raised since the last call (MuJoCo reports them through global hooks,
 // which sim/ installs once). Tests use it to fail on any warning.
