@@ -191,9 +191,8 @@ void load_egl_library() {
   if (!(surfaceless_only ? false : open_device_display()) && !open_surfaceless_display()) {
     throw GlBackendError(std::string(kGlBackendVariable) +
                          "=egl: no EGL display could be initialized (neither a device of "
-                         "EGL_EXT_platform_device nor Mesa's surfaceless platform; EGL error " +
-                         std::to_string(g_api.get_error()) +
-                         "); is a GPU driver's or Mesa's EGL (libegl-mesa0) installed?");
+                         "EGL_EXT_platform_device nor Mesa's surfaceless platform); is a GPU "
+                         "driver's or Mesa's EGL (libegl-mesa0) installed?");
   }
   const EGLint config_attributes[] = {
       EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE,   8,
