@@ -10,7 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   sm7::fuzz::write_input_file(data, size);
   sm7::fuzz::expect_only_user_errors([] {
     const sm7::app::DatasetSpec spec = sm7::app::load_dataset_spec(sm7::fuzz::kInputFile);
-    sm7::app::dataset_spec_identity(spec);
+    (void)sm7::app::dataset_spec_identity_text(spec);
   });
   return 0;
 }
