@@ -6,10 +6,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cctype>
 #include <filesystem>
 #include <fstream>
 
+#include "support_bad_input.hpp"
 #include "support_cli.hpp"
 
 namespace sm7::app {
@@ -19,32 +19,9 @@ using testing::run_cli;
 using testing::ScratchDir;
 namespace fs = std::filesystem;
 
-// A small valid scenario; LENS stands for the first camera's lens keys.
-const char* kTemplate = R"(name: small
-seed: 3
-cameras:
-  - name: front
-    position_mm: [2650, -50, 800]
-    look_at_mm: [450, -50, 200]
-LENS
-    resolution_px: [640, 480]
-  - name: side
-    position_mm: [2300, 900, 700]
-    look_at_mm: [450, -50, 200]
-    fovy_deg: 18
-    resolution_px: [640, 480]
-target:
-  position_mm: [512.949, -243.686, 132.3]
-trajectory:
-  steps: 5
-  start: {theta1_deg: 40, theta2_deg: -95, d3_mm: 40, theta4_deg: 55}
-  approach_mm: [510, -240, 135]
-)";
-
+// The small valid scenario with `lens` in place of its first camera's `fovy_deg: 18`.
 std::string with_lens(const std::string& lens) {
-  std::string text = kTemplate;
-  text.replace(text.find("LENS"), 4, lens);
-  return text;
+  return testing::replace_once(testing::kSmallScenario, "    fovy_deg: 18\n", lens + "\n");
 }
 
 struct Case {
@@ -58,18 +35,7 @@ class LensErrors : public ::testing::TestWithParam<Case> {};
 
 TEST_P(LensErrors, ExitTwoNamingFileAndKeyWithNoOutput) {
   const Case& c = GetParam();
-  const ScratchDir dir("lens");
-  const fs::path file = dir.write("bad.yaml", with_lens(c.lens));
-  const fs::path out = dir / "out";
-  const auto r = run_cli("render '" + file.string() + "' --step 0 -o '" + out.string() + "'");
-  EXPECT_EQ(r.exit_code, 2) << c.what << "\n" << r.err;
-  EXPECT_NE(r.err.find(file.string()), std::string::npos) << c.what << ": " << r.err;
-  EXPECT_NE(r.err.find(c.key), std::string::npos)
-      << c.what << ": no '" << c.key << "' in " << r.err;
-  EXPECT_NE(r.err.find(c.expected), std::string::npos)
-      << c.what << ": no '" << c.expected << "' in " << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_FALSE(fs::exists(out)) << c.what << ": output written";
+  testing::expect_rejected("render", with_lens(c.lens), c.what, c.key, c.expected, "--step 0");
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -111,9 +77,7 @@ INSTANTIATE_TEST_SUITE_P(
              "    intrinsics: {fx_px: 1500, fy_px: 1500, cx_px: -0.5, cy_px: 240}",
              "cameras[0].look_at_mm", "a camera that sees the target"}),
     [](const ::testing::TestParamInfo<Case>& param) {
-      std::string name = param.param.what;
-      for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
-      return name;
+      return testing::param_name(param.param.what);
     });
 
 TEST(LensKeys, ValidLensReachesTheGroundTruth) {

@@ -3,11 +3,11 @@
 // no output written. And the same keys when valid are accepted.
 #include <gtest/gtest.h>
 
-#include <cctype>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "support_bad_input.hpp"
 #include "support_cli.hpp"
 
 namespace sm7::app {
@@ -17,33 +17,9 @@ using testing::run_cli;
 using testing::ScratchDir;
 namespace fs = std::filesystem;
 
-// A small valid scenario; MOTION is replaced by each case's keys of camera `side`.
-const char* kTemplate = R"(name: small
-seed: 3
-cameras:
-  - name: front
-    position_mm: [2650, -50, 800]
-    look_at_mm: [450, -50, 200]
-    fovy_deg: 18
-    resolution_px: [640, 480]
-  - name: side
-    position_mm: [2300, 900, 700]
-    look_at_mm: [450, -50, 200]
-    fovy_deg: 18
-    resolution_px: [640, 480]
-MOTION
-target:
-  position_mm: [512.949, -243.686, 132.3]
-trajectory:
-  steps: 5
-  start: {theta1_deg: 40, theta2_deg: -95, d3_mm: 40, theta4_deg: 55}
-  approach_mm: [510, -240, 135]
-)";
-
+// The small valid scenario with `motion` (keys of camera `side`) after its cameras.
 std::string with_motion(const std::string& motion) {
-  std::string text = kTemplate;
-  text.replace(text.find("MOTION"), 6, motion);
-  return text;
+  return testing::replace_once(testing::kSmallScenario, "target:\n", motion + "\ntarget:\n");
 }
 
 struct Case {
@@ -57,24 +33,11 @@ class CameraMotionErrors : public ::testing::TestWithParam<Case> {};
 
 TEST_P(CameraMotionErrors, ExitTwoNamingFileAndKeyWithNoOutput) {
   const Case& c = GetParam();
-  // `run` and `render` read the scenario through the same loader; both are checked on one case.
-  const std::vector<std::string> commands =
-      std::string(c.what) == "bump past the trajectory"
-          ? std::vector<std::string>{"run", "render --step 0"}
-          : std::vector<std::string>{"run"};
-  for (const std::string& command : commands) {
-    SCOPED_TRACE(command);
-    const ScratchDir dir("motion");
-    const fs::path file = dir.write("bad.yaml", with_motion(c.motion));
-    const fs::path out = dir / "out";
-    const auto r = run_cli(command + " '" + file.string() + "' -o '" + out.string() + "'");
-    EXPECT_EQ(r.exit_code, 2) << c.what << "\n" << r.err;
-    EXPECT_NE(r.err.find(file.string()), std::string::npos) << c.what << ": " << r.err;
-    EXPECT_NE(r.err.find(c.key), std::string::npos) << c.what << ": no key in: " << r.err;
-    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.what << ": " << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-    EXPECT_FALSE(fs::exists(out)) << c.what << ": output written";
-  }
+  testing::expect_rejected("run", with_motion(c.motion), c.what, c.key, c.expected);
+  // `render` reads the scenario through the same loader; it is checked on one case.
+  if (std::string(c.what) == "bump past the trajectory")
+    testing::expect_rejected("render", with_motion(c.motion), c.what, c.key, c.expected,
+                             "--step 0");
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -113,9 +76,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"jitter duplicated key", "    jitter: {translate_mm: 0.1, translate_mm: 0.2}",
              "translate_mm", "each key once"}),
     [](const ::testing::TestParamInfo<Case>& param) {
-      std::string name = param.param.what;
-      for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
-      return name;
+      return testing::param_name(param.param.what);
     });
 
 // A bump that only shifts the tool's track a little within the image is accepted.

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "app/scenario/dataset_spec.hpp"
+#include "support_bad_input.hpp"
 #include "support_cli.hpp"
 
 namespace sm7::app {
@@ -142,9 +143,7 @@ INSTANTIATE_TEST_SUITE_P(
                      "theta1_deg: [100, 110], theta2_deg: [0, 5]"),
              "poses: sample 0: no pose in 1000 draws"}),
     [](const ::testing::TestParamInfo<Case>& param) {
-      std::string name = param.param.what;
-      for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
-      return name;
+      return testing::param_name(param.param.what);
     });
 
 TEST(DatasetCli, BadShardIsRejected) {

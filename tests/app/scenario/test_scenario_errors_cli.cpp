@@ -2,9 +2,9 @@
 // and what was expected; exit status 2; and no output written.
 #include <gtest/gtest.h>
 
-#include <cctype>
 #include <filesystem>
 
+#include "support_bad_input.hpp"
 #include "support_cli.hpp"
 
 namespace sm7::app {
@@ -15,32 +15,10 @@ using testing::ScratchDir;
 namespace fs = std::filesystem;
 
 // A small valid scenario; each case below breaks one thing in it.
-const char* kValid = R"(name: small
-seed: 3
-cameras:
-  - name: front
-    position_mm: [2650, -50, 800]
-    look_at_mm: [450, -50, 200]
-    fovy_deg: 18
-    resolution_px: [640, 480]
-  - name: side
-    position_mm: [2300, 900, 700]
-    look_at_mm: [450, -50, 200]
-    fovy_deg: 18
-    resolution_px: [640, 480]
-target:
-  position_mm: [512.949, -243.686, 132.3]
-trajectory:
-  steps: 5
-  start: {theta1_deg: 40, theta2_deg: -95, d3_mm: 40, theta4_deg: 55}
-  approach_mm: [510, -240, 135]
-)";
+const std::string kValid = testing::kSmallScenario;
 
-std::string replace(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "test bug: '" << from << "' not in the scenario";
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
+std::string replace(const std::string& text, const std::string& from, const std::string& to) {
+  return testing::replace_once(text, from, to);
 }
 
 struct Case {
@@ -54,22 +32,7 @@ class ScenarioErrors : public ::testing::TestWithParam<Case> {};
 
 // Every command that reads a scenario rejects it the same way.
 void expect_rejected(const Case& c, const std::string& command) {
-  SCOPED_TRACE(command);
-  const ScratchDir dir("scenario");
-  const fs::path file = dir.write("bad.yaml", c.yaml);
-  const fs::path out = dir / "out";
-  const auto r = run_cli(command + " '" + file.string() + "' -o '" + out.string() + "'");
-  EXPECT_EQ(r.exit_code, 2) << c.what << "\n" << r.err;
-  EXPECT_NE(r.err.find(file.string()), std::string::npos)
-      << c.what << ": no file name in: " << r.err;
-  EXPECT_NE(r.err.find(c.key), std::string::npos)
-      << c.what << ": no key '" << c.key << "' in: " << r.err;
-  EXPECT_NE(r.err.find(c.expected), std::string::npos)
-      << c.what << ": no '" << c.expected << "' in: " << r.err;
-  // One message: a single line on stderr.
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_FALSE(fs::exists(out)) << c.what << ": output written";
-  EXPECT_TRUE(r.out.empty()) << r.out;
+  testing::expect_rejected(command, c.yaml, c.what, c.key, c.expected);
 }
 
 TEST_P(ScenarioErrors, ExitTwoNamingFileAndKeyWithNoOutput) {
@@ -210,9 +173,7 @@ INSTANTIATE_TEST_SUITE_P(
                      "hides_refinement: maybe}\n"),
              "obstacles[0].hides_refinement", "true or false"}),
     [](const ::testing::TestParamInfo<Case>& param) {
-      std::string name = param.param.what;
-      for (char& ch : name) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
-      return name;
+      return testing::param_name(param.param.what);
     });
 
 // A ',' outside any [list] or {map} is invalid YAML, refused at its line. yaml-cpp's own LoadAll never
