@@ -15,12 +15,17 @@
 
 #include "sim/camera_geometry.hpp"
 #include "sim/renderer.hpp"
+#include "support_markers.hpp"
 #include "support_sim_fixture.hpp"
 
 namespace sm7::sim {
 namespace {
 
+using testing::add_markers;
+using testing::back_project;
 using testing::NoMujocoWarnings;
+using testing::place_markers;
+using testing::weighted_centroid;
 
 constexpr double kMarkerRadiusMm = 10.0;
 // Per marker, the project's bound for a rendered marker against its projection (0.25 px, as
@@ -46,31 +51,6 @@ std::vector<CameraSpec> lens_cameras() {
   return cams;
 }
 
-// The intensity-weighted centroid of the window around `around`: each pixel weighs its grey level
-// above the midpoint of the window's darkest and brightest (the floor's shading weighs nothing). The remap's bilinear interpolation softens a marker's edge, and a
-// thresholded centroid (support_markers.hpp) then jitters by ~0.2 px from pixel to pixel; the
-// weighted centroid of the softened, symmetric spot stays on its centre.
-Eigen::Vector2d weighted_centroid(const sm7::GrayImage& img, const Eigen::Vector2d& around,
-                                  int half) {
-  const int x0 = std::max(0, static_cast<int>(around.x()) - half);
-  const int y0 = std::max(0, static_cast<int>(around.y()) - half);
-  const int x1 = std::min(img.width - 1, static_cast<int>(around.x()) + half);
-  const int y1 = std::min(img.height - 1, static_cast<int>(around.y()) + half);
-  int lo = 255, hi = 0;
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x)
-      lo = std::min<int>(lo, img.at(x, y)), hi = std::max<int>(hi, img.at(x, y));
-  EXPECT_GT(hi - lo, 100) << "no marker near " << around.transpose();
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  double w = 0.0;
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) {
-      const double weight = std::max(0, img.at(x, y) - (lo + hi) / 2);
-      sum += weight * Eigen::Vector2d(x, y), w += weight;
-    }
-  return w > 0.0 ? Eigen::Vector2d(sum / w) : Eigen::Vector2d(-1, -1);
-}
-
 class LensRender : public NoMujocoWarnings {};
 
 TEST_F(LensRender, MarkerGridMatchesTheProjectionThroughEachLens) {
@@ -85,22 +65,11 @@ TEST_F(LensRender, MarkerGridMatchesTheProjectionThroughEachLens) {
   std::vector<Eigen::Vector3d> points;
   for (double u : {50.3, 180.0, 319.5, 461.7, 590.2})
     for (double v : {50.8, 170.1, 310.4, 430.6}) {
-      const Eigen::Vector3d ray((u - g0.cx_px) / g0.fx_px, (v - g0.cy_px) / g0.fy_px, 1.0);
-      points.push_back(g0.p_WC_mm + g0.R_CW.transpose() * ((900.0 + 0.5 * u) * ray));
+      points.push_back(back_project(g0, u, v, 900.0 + 0.5 * u));
     }
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    ObstacleSpec m;
-    m.name = "marker" + std::to_string(i);
-    m.shape = ObstacleShape::kSphere;
-    m.half_size_mm = Eigen::Vector3d::Constant(kMarkerRadiusMm);
-    m.grey = 1.0;
-    m.emissive = true;
-    spec.obstacles.push_back(m);
-  }
+  add_markers(spec, points.size(), kMarkerRadiusMm);
   World world(spec);
-  for (std::size_t i = 0; i < points.size(); ++i)
-    world.place_mocap("marker" + std::to_string(i), points[i]);
-  world.forward();
+  place_markers(world, points);
   Renderer renderer(world);
   for (int c = 0; c < world.camera_count(); ++c) {
     SCOPED_TRACE(spec.cameras[c].name);

@@ -16,7 +16,10 @@
 namespace sm7::sim {
 namespace {
 
+using testing::add_markers;
+using testing::back_project;
 using testing::bright_centroid;
+using testing::place_markers;
 using testing::NoMujocoWarnings;
 
 constexpr double kMarkerRadiusMm = 8.0;
@@ -24,12 +27,6 @@ constexpr double kMarkerRadiusMm = 8.0;
 // A camera looking away from the robot at bare floor, so every marker stands on a uniform background.
 CameraSpec floor_camera() {
   return {"probe", {-1000.0, 0.0, 1000.0}, {-2500.0, 300.0, 0.0}, 30.0, 640, 480, {}, {}};
-}
-
-// World point seen at pixel (u, v) at depth z_mm along the optical axis.
-Eigen::Vector3d back_project(const CameraGeometry& g, double u, double v, double z_mm) {
-  const Eigen::Vector3d ray_C((u - g.cx_px) / g.fx_px, (v - g.cy_px) / g.fy_px, 1.0);
-  return g.p_WC_mm + g.R_CW.transpose() * (z_mm * ray_C);
 }
 
 class Projection : public NoMujocoWarnings {};
@@ -47,19 +44,9 @@ TEST_F(Projection, RenderedMarkerCentroidsMatchGroundTruthProjection) {
   for (double u : {40.3, 180.0, 319.5, 461.7, 600.2})
     for (double v : {40.8, 170.1, 310.4, 440.6})
       points.push_back(back_project(g, u, v, 700.0 + 0.6 * u));
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    ObstacleSpec m;
-    m.name = "marker" + std::to_string(i);
-    m.shape = ObstacleShape::kSphere;
-    m.half_size_mm = Eigen::Vector3d::Constant(kMarkerRadiusMm);
-    m.grey = 1.0;
-    m.emissive = true;
-    spec.obstacles.push_back(m);
-  }
+  add_markers(spec, points.size(), kMarkerRadiusMm);
   World world(spec);
-  for (std::size_t i = 0; i < points.size(); ++i)
-    world.place_mocap("marker" + std::to_string(i), points[i]);
-  world.forward();
+  place_markers(world, points);
   const CameraGeometry truth = camera_geometry(world, 0);
   Renderer renderer(world);
   const sm7::GrayImage image = renderer.render(0);
