@@ -79,6 +79,11 @@ Renderer::~Renderer() {
 void Renderer::upload_textures() {
   gl_->make_current(camera_width(world_, 0), camera_height(world_, 0));
   for (int i = 0; i < world_.model()->ntex; ++i) mjr_uploadTexture(world_.model(), &context_, i);
+  if (memo_) memo_->clear();
+}
+
+void Renderer::keep_frames(std::size_t capacity_bytes) {
+  memo_ = std::make_unique<FrameMemo>(capacity_bytes);
 }
 
 void Renderer::update_scene(int camera) {
@@ -99,14 +104,22 @@ const RenderPlan& Renderer::plan(int camera) {
   return *plans_[camera];
 }
 
-void Renderer::draw(int camera, const RenderPlan& p, bool offscreen) {
+void Renderer::prepare(int camera, const RenderPlan& p) {
+  update_scene(camera);
+  if (p.frustum) apply_frustum(*p.frustum, scene_);
+}
+
+void Renderer::draw_prepared(const RenderPlan& p, bool offscreen) {
   gl_->make_current(p.width_px, p.height_px);
   offscreen = offscreen || !gl_->default_framebuffer();
   mjr_setBuffer(offscreen ? mjFB_OFFSCREEN : mjFB_WINDOW, &context_);
-  update_scene(camera);
-  if (p.frustum) apply_frustum(*p.frustum, scene_);
   mjr_render(mjrRect{0, 0, p.width_px, p.height_px}, &scene_, &context_);
   mjr_finish();
+}
+
+void Renderer::draw(int camera, const RenderPlan& p, bool offscreen) {
+  prepare(camera, p);
+  draw_prepared(p, offscreen);
 }
 
 const std::uint8_t* Renderer::frame_rgba(int width, int height) {
@@ -140,12 +153,20 @@ sm7::GrayImage Renderer::render(int camera, RenderPath path) {
     return out;
   };
   if (path == RenderPath::kDirect) {
-    draw(camera, p, false);
+    prepare(camera, p);
+    std::string key;
+    if (memo_) {
+      key = FrameMemo::key(camera, scene_);
+      if (const sm7::GrayImage* kept = memo_->find(key)) return *kept;
+    }
+    draw_prepared(p, false);
     const std::uint8_t* rgba = frame_rgba(width, height);
     for (std::size_t i = 0, n = image.pixels.size(); i < n; ++i, rgba += 4) {
       image.pixels[i] = grey(rgba[0], rgba[1], rgba[2]);
     }
-    return lens(image);
+    sm7::GrayImage frame = lens(image);
+    if (memo_) memo_->insert(std::move(key), frame);
+    return frame;
   }
   // The off-screen buffer is the images' size (scene.xml's offwidth, offheight), not an ideal one.
   if (p.remap)

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/gray_image.hpp"
+#include "sim/frame_memo.hpp"
 #include "sim/gl_context.hpp"
 #include "sim/render_plan.hpp"
 #include "sim/world.hpp"
@@ -45,8 +46,16 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Uploads the world's textures again, after World::update changed their pixels.
+  // Uploads the world's textures again, after World::update changed their pixels (and forgets the
+  // frames kept, which were drawn with the old ones).
   void upload_textures();
+
+  // From now on render(camera) keeps its grey frames, up to capacity_bytes, and gives a frame of a
+  // scene equal in every value to one already drawn without drawing it again: the same pixels
+  // (sim/frame_memo.hpp). Off by default.
+  void keep_frames(std::size_t capacity_bytes);
+  // The frames kept, or null when keep_frames was not called.
+  const FrameMemo* frame_memo() const { return memo_.get(); }
 
   // The world's current state (call World::forward() after moving things by hand) seen by camera.
   // RenderPath::kMujocoOffscreen draws cameras without a remap only (std::logic_error otherwise).
@@ -65,8 +74,12 @@ class Renderer {
 
  private:
   void update_scene(int camera);
-  // Draws the plan's viewport of camera (its frustum when it has one).
+  // Draws the plan's viewport of camera (its frustum when it has one): prepare(), then draw_prepared().
   void draw(int camera, const RenderPlan& plan, bool offscreen);
+  // The scene of camera as the plan draws it (mjv_updateScene, the plan's frustum).
+  void prepare(int camera, const RenderPlan& plan);
+  // Draws the scene prepare() made.
+  void draw_prepared(const RenderPlan& plan, bool offscreen);
   // The camera's plan for the sensor's image, made once (its remap maps are cached).
   const RenderPlan& plan(int camera);
   // The frame draw() made, RGBA with row 0 at the top: the back end's own buffer in host memory
@@ -82,6 +95,7 @@ class Renderer {
   std::vector<unsigned char> rgb_;  // scratch for the off-screen path
   std::vector<std::uint8_t> rgba_;  // scratch for frame_rgba
   std::vector<std::optional<RenderPlan>> plans_;  // per camera
+  std::unique_ptr<FrameMemo> memo_;              // keep_frames
 };
 
 }  // namespace sm7::sim

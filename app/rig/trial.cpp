@@ -13,7 +13,9 @@ namespace sm7::app {
 Cell::Cell(const Scenario& scenario)
     : scenario_(scenario),
       world_(std::make_unique<sim::World>(scene_spec_for(scenario))),
-      renderer_(std::make_unique<sim::Renderer>(*world_)) {}
+      renderer_(std::make_unique<sim::Renderer>(*world_)) {
+  renderer_->keep_frames(kCellFrameMemoBytes);
+}
 
 std::uint64_t trial_seed(const Scenario& scenario, int trial) {
   return derive_seed(scenario.seed, {static_cast<std::uint64_t>(trial)});

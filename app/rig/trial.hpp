@@ -1,6 +1,7 @@
 #pragma once
 // One trial of a scenario: a fresh start of the simulated cell, the vision control loop closed on it,
 // and everything measured (app/rig/trial_result.hpp).
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -14,6 +15,12 @@
 #include "sim/world.hpp"
 
 namespace sm7::app {
+
+// What a cell's renderer keeps of the frames it drew (sim/frame_memo.hpp): every look of a trial's
+// trajectory recurs bit for bit in the next trial, so later trials take them from there. 128 MiB holds
+// about 400 frames of 640 x 480 with their keys (the 22 looks, 21 steps and the target, of 18
+// cameras); looks beyond it are drawn every time.
+inline constexpr std::size_t kCellFrameMemoBytes = std::size_t{128} << 20;
 
 // A scenario's simulated cell, built once and reset for every trial.
 class Cell {

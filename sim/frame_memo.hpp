@@ -1,0 +1,53 @@
+#pragma once
+// An exact memo of a renderer's grey frames, so that noise trials do not draw again what an earlier
+// trial drew.
+//
+// A frame is a function of what mjr_render reads: the scene mjv_updateScene made (its geoms, lights,
+// skins, the GL cameras with their frusta, the rendering flags and the model transform), the GL
+// context (the model's meshes and textures, uploaded once) and the camera's render plan (its size,
+// frustum and remap, made once per renderer and camera). The key holds the camera's index and every
+// value of the scene mjr_render reads byte for byte (floats as their bits; not the two fields it
+// computes itself, frame_memo.cpp), so a frame is found only for a scene
+// equal to the one it was drawn from in every value the renderer reads; the renderer clears the memo
+// whenever its textures are uploaded again. Noise trials of a scenario move the robot along the same
+// trajectory and see the same states bit for bit, so from the second trial on their looks are found
+// here (tests/sim/render_test_frame_memo.cpp: a found frame equals a new render).
+//
+// Our own code: MuJoCo 2.2.2 has no scene comparison, and a hash alone could collide; the full key
+// is compared.
+#include <mujoco/mujoco.h>
+
+#include <cstddef>
+#include <string>
+#include <unordered_map>
+
+#include "core/gray_image.hpp"
+
+namespace sm7::sim {
+
+class FrameMemo {
+ public:
+  // Holds frames (their keys and pixels) up to capacity_bytes; a full memo keeps what it has and
+  // stores nothing more.
+  explicit FrameMemo(std::size_t capacity_bytes);
+
+  // Every value of `scene` that mjr_render reads, with the camera's index: equal keys, equal frames.
+  static std::string key(int camera, const mjvScene& scene);
+
+  // The frame stored under key, or null.
+  const GrayImage* find(const std::string& key);
+  void insert(std::string key, const GrayImage& frame);
+  void clear();
+
+  std::size_t size_bytes() const { return bytes_; }
+  long long hits() const { return hits_; }
+  long long misses() const { return misses_; }
+
+ private:
+  std::size_t capacity_;
+  std::size_t bytes_ = 0;
+  long long hits_ = 0, misses_ = 0;
+  std::unordered_map<std::string, GrayImage> frames_;
+};
+
+}  // namespace sm7::sim
