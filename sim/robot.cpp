@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/move_memo.hpp"
 #include "sim/units.hpp"
 
 namespace sm7::sim {
@@ -69,6 +70,16 @@ MoveResult SimRobot::move_to(const JointVector& command) {
   if (!command.allFinite()) throw std::invalid_argument("SimRobot::move_to: non-finite command");
   const mjModel* m = world_.model();
   mjData* d = world_.data();
+  std::string key;
+  if (memo_) {
+    key = MoveMemo::key(m, d, command, setpoint_, integral_, options_);
+    if (const MoveMemo::After* kept = memo_->find(key)) {
+      MoveMemo::restore(m, d, kept->physics);
+      setpoint_ = kept->setpoint;
+      integral_ = kept->integral;
+      return kept->result;
+    }
+  }
   const double dt = m->opt.timestep;
   const JointVector start = setpoint_;
   const JointVector goal = to_mujoco(command);
@@ -101,10 +112,15 @@ MoveResult SimRobot::move_to(const JointVector& command) {
     }
     steady = within ? steady + 1 : 0;
   }
+  // The data's computed quantities of the state the move left (mj_step's are of the step before).
+  mj_forward(m, d);
   result.settled = steady >= hold_steps;
   result.sim_time_s = step * dt;
   result.encoders = encoders();
   result.residual = joint_positions() - command;
+  if (memo_) {
+    memo_->insert(std::move(key), {MoveMemo::physics_state(m, d), setpoint_, integral_, result});
+  }
   return result;
 }
 

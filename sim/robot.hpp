@@ -12,6 +12,8 @@ namespace sm7::sim {
 
 using JointVector = Eigen::Vector4d;  // θ1 [rad], θ2 [rad], d3 [mm], θ4 [rad]
 
+class MoveMemo;  // sim/move_memo.hpp
+
 struct ServoOptions {
   // Setpoint ramp: the drive moves its setpoint along a quintic (zero velocity and acceleration at
   // both ends) taking max(min_move_s, |Δq_i| / speed_i) seconds.
@@ -47,8 +49,14 @@ class SimRobot {
   explicit SimRobot(World& world, ServoOptions options = {});
 
   // Ramp to the command, then hold until settled (or max_settle_s). Obstacles and other mocap
-  // bodies keep their places during the move.
+  // bodies keep their places during the move. The data's computed quantities (body poses, sites)
+  // are then those of the state the move left (it ends with mj_forward).
   MoveResult move_to(const JointVector& command);
+
+  // From now on a move that starts from exactly the state of one kept in memo (not owned; null:
+  // none) is taken from it, and each new move is kept there (sim/move_memo.hpp): the same data,
+  // drive state and result as simulating it. Copies of the robot share the memo.
+  void keep_moves(MoveMemo* memo) { memo_ = memo; }
 
   JointVector joint_positions() const;  // true (unquantised) positions
   JointVector encoders() const;         // quantised readings
@@ -62,6 +70,7 @@ class SimRobot {
   int actuator_[4];
   JointVector integral_ = JointVector::Zero();  // in MuJoCo units (rad, m)
   JointVector setpoint_ = JointVector::Zero();  // last command, MuJoCo units
+  MoveMemo* memo_ = nullptr;
 };
 
 }  // namespace sm7::sim

@@ -110,6 +110,9 @@ std::vector<TrialResult> run_trial_methods(Cell& cell, int trial,
   const std::vector<controller::CameraKnowledge> cameras = camera_knowledge(s);
   cell.world().reset();
   sim::SimRobot robot(cell.world());
+  // The trajectory's commands are the same in every trial, and so is each move's start: kept. A
+  // method's moves follow its noisy estimates and are simulated.
+  robot.keep_moves(&cell.moves());
   SimArm arm(robot);
   SimRig rig(cell.world(), cell.renderer(), s, seed);
   arm.set_stage_times(times);
@@ -128,6 +131,7 @@ std::vector<TrialResult> run_trial_methods(Cell& cell, int trial,
     const auto start = std::chrono::steady_clock::now();
     cell.world().restore_state(after_trajectory);
     sim::SimRobot method_robot = robot;  // the servo's state after the trajectory
+    method_robot.keep_moves(nullptr);
     SimArm method_arm(method_robot);
     method_arm.set_stage_times(times);
     const std::unique_ptr<controller::EstimationMethod> method =

@@ -11,6 +11,7 @@
 #include "app/rig/trial_result.hpp"
 #include "app/scenario/scenario.hpp"
 #include "controller/method_registry.hpp"
+#include "sim/move_memo.hpp"
 #include "sim/renderer.hpp"
 #include "sim/world.hpp"
 
@@ -21,6 +22,9 @@ namespace sm7::app {
 // about 400 frames of 640 x 480 with their keys (the 22 looks, 21 steps and the target, of 18
 // cameras); looks beyond it are drawn every time.
 inline constexpr std::size_t kCellFrameMemoBytes = std::size_t{128} << 20;
+// What a cell keeps of the trajectory's moves (sim/move_memo.hpp): an entry is a few hundred bytes
+// of physics state, so 4 MiB holds thousands of moves; moves beyond it are simulated every time.
+inline constexpr std::size_t kCellMoveMemoBytes = std::size_t{4} << 20;
 
 // A scenario's simulated cell, built once and reset for every trial.
 class Cell {
@@ -29,11 +33,14 @@ class Cell {
   const Scenario& scenario() const { return scenario_; }
   sim::World& world() { return *world_; }
   sim::Renderer& renderer() { return *renderer_; }
+  // The trajectory's moves kept between trials.
+  sim::MoveMemo& moves() { return moves_; }
 
  private:
   const Scenario& scenario_;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<sim::Renderer> renderer_;
+  sim::MoveMemo moves_{kCellMoveMemoBytes};
 };
 
 // The seed of trial k of a scenario.

@@ -1,0 +1,76 @@
+#include "sim/move_memo.hpp"
+
+#include <cstring>
+
+namespace sm7::sim {
+namespace {
+
+// The physics state's arrays in one order: (pointer, count) pairs of mjtNum.
+template <typename D, typename F>
+void for_each_array(const mjModel* m, D* d, F f) {
+  f(&d->time, 1);
+  f(d->qpos, m->nq), f(d->qvel, m->nv), f(d->act, m->na), f(d->qacc_warmstart, m->nv);
+  f(d->ctrl, m->nu), f(d->qfrc_applied, m->nv), f(d->xfrc_applied, 6 * m->nbody);
+  f(d->mocap_pos, 3 * m->nmocap), f(d->mocap_quat, 4 * m->nmocap), f(d->userdata, m->nuserdata);
+}
+
+void append(std::string& out, const void* p, std::size_t n) {
+  out.append(static_cast<const char*>(p), n);
+}
+void append(std::string& out, const JointVector& v) {
+  for (int i = 0; i < 4; ++i) append(out, &v[i], sizeof(double));
+}
+
+}  // namespace
+
+MoveMemo::MoveMemo(std::size_t capacity_bytes) : capacity_(capacity_bytes) {}
+
+std::string MoveMemo::physics_state(const mjModel* m, const mjData* d) {
+  std::string out;
+  for_each_array(m, d, [&](const mjtNum* a, int n) {
+    append(out, a, sizeof(mjtNum) * static_cast<std::size_t>(n));
+  });
+  return out;
+}
+
+void MoveMemo::restore(const mjModel* m, mjData* d, const std::string& physics) {
+  std::size_t at = 0;
+  for_each_array(m, d, [&](mjtNum* a, int n) {
+    const std::size_t bytes = sizeof(mjtNum) * static_cast<std::size_t>(n);
+    std::memcpy(a, physics.data() + at, bytes);
+    at += bytes;
+  });
+  mj_forward(m, d);
+}
+
+std::string MoveMemo::key(const mjModel* m, const mjData* d, const JointVector& command,
+                          const JointVector& setpoint, const JointVector& integral,
+                          const ServoOptions& o) {
+  std::string out;
+  append(out, command), append(out, setpoint), append(out, integral);
+  for (double v : {o.min_move_s, o.speed_rad_s, o.speed_mm_s, o.integral_gain_per_s,
+                   o.position_tol_rad, o.position_tol_mm, o.velocity_tol_rad_s, o.velocity_tol_mm_s,
+                   o.hold_s, o.max_settle_s, o.encoder_counts_per_rev, o.encoder_resolution_mm}) {
+    append(out, &v, sizeof v);
+  }
+  return out + physics_state(m, d);
+}
+
+const MoveMemo::After* MoveMemo::find(const std::string& key) {
+  const auto it = moves_.find(key);
+  if (it == moves_.end()) {
+    ++misses_;
+    return nullptr;
+  }
+  ++hits_;
+  return &it->second;
+}
+
+void MoveMemo::insert(std::string key, After after) {
+  const std::size_t bytes = key.size() + after.physics.size() + sizeof(After);
+  if (bytes_ + bytes > capacity_ || moves_.count(key)) return;
+  bytes_ += bytes;
+  moves_.emplace(std::move(key), std::move(after));
+}
+
+}  // namespace sm7::sim
