@@ -48,20 +48,27 @@ std::uint8_t quantise(double v) {
   return static_cast<std::uint8_t>(std::clamp(v, 0.0, 255.0) + 0.5);
 }
 
-// Pixel k's noise: counter-based, four 16-bit draws per 64-bit hash of (seed, k / 4).
+// Pixel k's noise: counter-based, four 16-bit draws per 64-bit hash of (seed, k / 4); draw k & 3
+// of that hash. Any order of k gives each pixel the same draw.
 struct NoiseStream {
   std::uint64_t key;
   const NormalTable& table = normal_table();
+  std::uint64_t block = ~std::uint64_t{0};
   std::uint64_t bits = 0;
 
   float z(std::size_t k) {
-    if ((k & 3u) == 0)
-      bits = mix64(key ^ (static_cast<std::uint64_t>(k) >> 2) * 0xd1b54a32d192ed03ULL);
-    const float v = table[bits & 0xffffu];
-    bits >>= kNormalBits;
-    return v;
+    const std::uint64_t b = static_cast<std::uint64_t>(k) >> 2;
+    if (b != block) block = b, bits = mix64(key ^ b * 0xd1b54a32d192ed03ULL);
+    return table[(bits >> (kNormalBits * (k & 3u))) & 0xffffu];
   }
 };
+
+// OpenCV's kernel size for a float image's Gaussian of sigma (cv::getGaussianKernel through
+// cv::GaussianBlur with Size(0, 0): cvRound(sigma * 4 * 2 + 1) | 1): the blur reads this many
+// pixels each side.
+int blur_radius_px(double sigma) {
+  return sigma > 0.0 ? (cvRound(sigma * 4 * 2 + 1) | 1) / 2 : 0;
+}
 
 }  // namespace
 
@@ -90,36 +97,57 @@ GrayImage SensorModel::apply(const GrayImage& ideal, std::uint64_t seed) const {
 }
 
 void SensorModel::apply_in_place(GrayImage& image, std::uint64_t seed) const {
+  apply_in_place(image, seed, PixelRect{0, 0, image.width, image.height});
+}
+
+PixelRect SensorModel::region_for(const PixelRect& window, int width, int height) const {
+  const int r = blur_radius_px(params_.defocus_blur_sigma_px);
+  if (r == 0) return clip(window, width, height);
+  return clip({0, window.y - r, width, window.height + 2 * r}, width, height);
+}
+
+void SensorModel::apply_in_place(GrayImage& image, std::uint64_t seed,
+                                 const PixelRect& region) const {
   if (image.pixels.size() != static_cast<std::size_t>(image.width) * image.height) {
     std::ostringstream msg;
     msg << "SensorModel::apply: image " << image.width << "x" << image.height << " with "
         << image.pixels.size() << " pixels";
     throw std::invalid_argument(msg.str());
   }
-  if (image.empty()) return;
+  const PixelRect r = clip(region, image.width, image.height);
+  if (r.empty()) return;
   NoiseStream noise{mix64(seed)};
-  const std::size_t n = image.pixels.size();
-  std::uint8_t* px = image.pixels.data();
+  const std::size_t W = static_cast<std::size_t>(image.width);
 
   if (params_.defocus_blur_sigma_px <= 0.0) {
     // Integer signal: the noise sigma of each grey level from a table.
     std::array<float, 256> sigma{};
     for (int s = 0; s < 256; ++s) sigma[s] = static_cast<float>(predicted_sigma_dn(s));
-    for (std::size_t k = 0; k < n; ++k) px[k] = quantise(px[k] + sigma[px[k]] * noise.z(k));
+    for (int y = r.y; y < r.y + r.height; ++y) {
+      std::uint8_t* px = image.pixels.data() + y * W;
+      for (std::size_t k = y * W + r.x, e = k + r.width; k < e; ++k) {
+        std::uint8_t& p = px[k - y * W];
+        p = quantise(p + sigma[p] * noise.z(k));
+      }
+    }
     return;
   }
   // The optics blur the ideal irradiance before the sensor's noise is added.
-  cv::Mat src(image.height, image.width, CV_8UC1, px);
+  cv::Mat src(r.height, r.width, CV_8UC1, image.pixels.data() + r.y * W + r.x, W);
   cv::Mat blurred;
   src.convertTo(blurred, CV_32F);
   cv::GaussianBlur(blurred, blurred, cv::Size(0, 0), params_.defocus_blur_sigma_px, 0.0,
                    cv::BORDER_REFLECT_101);
-  const float* s = blurred.ptr<float>();
   const float read_var =
       static_cast<float>(params_.read_noise_sigma_dn * params_.read_noise_sigma_dn);
   const float gain = static_cast<float>(params_.shot_noise_gain_dn);
-  for (std::size_t k = 0; k < n; ++k)
-    px[k] = quantise(s[k] + std::sqrt(read_var + gain * std::max(s[k], 0.0f)) * noise.z(k));
+  for (int y = 0; y < r.height; ++y) {
+    const float* s = blurred.ptr<float>(y);
+    std::uint8_t* px = src.ptr<std::uint8_t>(y);
+    const std::size_t k0 = (r.y + y) * W + r.x;
+    for (int x = 0; x < r.width; ++x)
+      px[x] = quantise(s[x] + std::sqrt(read_var + gain * std::max(s[x], 0.0f)) * noise.z(k0 + x));
+  }
 }
 
 }  // namespace sm7::vision

@@ -130,20 +130,12 @@ std::vector<Detection> TagDetector::detect(const GrayImage& image, const std::op
   // The search window, clipped to the image.
   Roi r{0, 0, image.width, image.height};
   if (roi) {
-    const int x0 = std::max(roi->x, 0), y0 = std::max(roi->y, 0);
-    const int x1 = static_cast<int>(std::min<long long>(1LL * roi->x + roi->width, image.width));
-    const int y1 = static_cast<int>(std::min<long long>(1LL * roi->y + roi->height, image.height));
-    if (x1 <= x0 || y1 <= y0) return {};
-    r = {x0, y0, x1 - x0, y1 - y0};
+    r = clip(*roi, image.width, image.height);
+    if (r.empty()) return {};
   }
   if (r.width < kMinWindowPx || r.height < kMinWindowPx) return {};
-  // libapriltag thresholds in 4x4-px tiles counted from its image's origin: with the window's
-  // origin on that grid of the full image, an ROI gives the full frame's coordinates (measured on
-  // noisy images: 0.03 px apart otherwise, ~2e-5 px, i.e. float rounding, with the alignment).
-  // The window so grows by <= 3 px up and left; detections are held to r below.
-  const int wx = r.x / kThresholdTilePx * kThresholdTilePx;
-  const int wy = r.y / kThresholdTilePx * kThresholdTilePx;
-  const int ww = r.x + r.width - wx, wh = r.y + r.height - wy;
+  const Roi window = search_window(r, image.width, image.height);
+  const int wx = window.x, wy = window.y, ww = window.width, wh = window.height;
   // libapriltag 3.3 gets a copy: with quad_decimate == 1 and quad_sigma > 0 it blurs its input
   // image IN PLACE (measured; it then decodes and refines on the blurred image). Copying the window
   // costs ~0.1 ms for a full frame, against ~3-5 ms for the detection itself.
@@ -183,6 +175,18 @@ std::vector<Detection> TagDetector::detect(const GrayImage& image, const std::op
     out.push_back(d);
   }
   return out;
+}
+
+Roi search_window(const Roi& roi, int width, int height) {
+  const Roi r = clip(roi, width, height);
+  if (r.empty()) return {};
+  // libapriltag thresholds in 4x4-px tiles counted from its image's origin: with the window's
+  // origin on that grid of the full image, an ROI gives the full frame's coordinates (measured on
+  // noisy images: 0.03 px apart otherwise, ~2e-5 px, i.e. float rounding, with the alignment).
+  // The window so grows by <= 3 px up and left; detections are held to the ROI in detect().
+  const int wx = r.x / kThresholdTilePx * kThresholdTilePx;
+  const int wy = r.y / kThresholdTilePx * kThresholdTilePx;
+  return {wx, wy, r.x + r.width - wx, r.y + r.height - wy};
 }
 
 std::optional<Detection> unique_detection(const std::vector<Detection>& detections, int id) {

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "core/gray_image.hpp"
+#include "core/pixel_rect.hpp"
 
 namespace sm7::vision {
 
@@ -52,12 +53,7 @@ struct TagDetectorOptions {
 };
 
 // A sub-image in full-image pixels: columns [x, x + width), rows [y, y + height).
-struct Roi {
-  int x = 0;
-  int y = 0;
-  int width = 0;
-  int height = 0;
-};
+using Roi = sm7::PixelRect;
 
 struct Detection {
   int id = -1;
@@ -94,6 +90,10 @@ class TagDetector {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The pixels detect(image, roi) reads for a width x height image: roi clipped to the image and
+// grown up and left onto libapriltag's 4-px threshold grid (empty when the clipped roi is).
+Roi search_window(const Roi& roi, int width, int height);
 
 // The rule for "the tag was seen": the one detection of tag `id`; none when it is missing or
 // ambiguous (found twice in one image).
