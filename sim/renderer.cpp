@@ -91,6 +91,54 @@ sm7::GrayImage Renderer::render(int camera, RenderPath path) {
   return image;
 }
 
+bool Renderer::may_crop(int camera) const {
+  return camera >= 0 && camera < world_.camera_count();  // every camera of today's scenes
+}
+
+// The region's pixels exactly as in the whole frame: the same viewport (so the same projection,
+// aspect and window coordinates, float for float) drawn into a smaller colour buffer holding only
+// the frame's top-left corner up to the region's far corner; GL clips away the rest. The viewport
+// is moved down by the rows the buffer lacks, so that Mesa's window coordinates (counted from the
+// buffer's top, as gallium counts them) are the whole frame's. A frustum of the region alone
+// (mjvGLCamera's frustum_* cut to the region, drawn into a region-sized buffer) is ~4x cheaper
+// but not exact: measured on 2026-12-13 over the crops of tests/sim/render_test_region.cpp, 1417
+// of 18.6 million pixels differed (float rounding of the projection and of the viewport
+// transform), and so did a buffer of the frame's bottom-left corner (371 pixels, by up to 15 grey
+// levels: Mesa flips y with the buffer's height).
+void Renderer::draw_crop(int camera, const PixelRect& rect) {
+  if (!may_crop(camera)) {
+    throw std::invalid_argument("Renderer::render: camera " + std::to_string(camera) +
+                                " is not rendered by regions");
+  }
+  const int width = camera_width(world_, camera);
+  const int height = camera_height(world_, camera);
+  if (rect.x < 0 || rect.y < 0 || rect.width <= 0 || rect.height <= 0 ||
+      rect.x + rect.width > width || rect.y + rect.height > height) {
+    throw std::invalid_argument("Renderer::render: region " + std::to_string(rect.width) + "x" +
+                                std::to_string(rect.height) + " at (" + std::to_string(rect.x) +
+                                ", " + std::to_string(rect.y) + ") of camera " +
+                                std::to_string(camera) + " is not inside its " +
+                                std::to_string(width) + "x" + std::to_string(height) + " image");
+  }
+  const int buffer_height = rect.y + rect.height;
+  gl_->make_current(rect.x + rect.width, buffer_height);
+  mjr_setBuffer(mjFB_WINDOW, &context_);
+  update_scene(camera);
+  mjr_render(mjrRect{0, buffer_height - height, width, height}, &scene_, &context_);
+  mjr_finish();
+}
+
+sm7::GrayImage Renderer::render(int camera, const PixelRect& rect) {
+  draw_crop(camera, rect);
+  sm7::GrayImage image(rect.width, rect.height);
+  const std::size_t buffer_width = static_cast<std::size_t>(rect.x) + rect.width;
+  for (int y = 0; y < rect.height; ++y) {
+    const std::uint8_t* rgba = gl_->rgba() + 4 * ((rect.y + y) * buffer_width + rect.x);
+    for (int x = 0; x < rect.width; ++x, rgba += 4) image.at(x, y) = grey(rgba[0], rgba[1], rgba[2]);
+  }
+  return image;
+}
+
 RgbImage Renderer::render_rgb(int camera) {
   RgbImage image;
   image.width = camera_width(world_, camera);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/gray_image.hpp"
+#include "core/pixel_rect.hpp"
 #include "sim/gl_context.hpp"
 #include "sim/world.hpp"
 
@@ -41,6 +42,16 @@ class Renderer {
   // The world's current state (call World::forward() after moving things by hand) seen by camera.
   sm7::GrayImage render(int camera, RenderPath path = RenderPath::kDirect);
 
+  // Only the pixels `rect` of camera's image (rect in full-image pixels, inside the image, and
+  // may_crop(camera)): a rect.width x rect.height image whose pixel (x, y) is exactly the whole
+  // frame's (rect.x + x, rect.y + y) (tests/sim/render_test_region.cpp). Its cost grows with the
+  // frame's top-left corner up to the region's far corner (renderer.cpp says why).
+  sm7::GrayImage render(int camera, const sm7::PixelRect& rect);
+
+  // Whether render(camera, rect) may stand in for the whole frame's pixels of rect for this camera:
+  // the one place that decides which cameras are rendered by regions (today every camera).
+  bool may_crop(int camera) const;
+
   // The same scene in colour (the direct path), for colour datasets.
   RgbImage render_rgb(int camera);
 
@@ -55,6 +66,7 @@ class Renderer {
  private:
   void update_scene(int camera);
   void draw(int camera, int width, int height, bool offscreen);
+  void draw_crop(int camera, const sm7::PixelRect& rect);
 
   const World& world_;
   std::unique_ptr<GlContext> gl_;
