@@ -31,6 +31,7 @@ void add_bench_commands(CLI::App& cli, Action& action) {
   bench->add_option("--method", o->method,
                     "Estimation method NAME[:key=value,...] (default paper; its baseline is "
                     "bench/baseline.json, another method's bench/baseline_NAME.json)");
+  add_full_frames_option(bench, o->full_frames);
   bench->callback([o, bench, &action] {
     if (o->update_baseline && o->baseline.empty()) {
       throw CLI::ValidationError("--update-baseline", "needs --baseline FILE to write");

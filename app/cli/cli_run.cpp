@@ -38,6 +38,7 @@ CLI::App* add_run_like(CLI::App& cli, const std::string& name, const std::string
                   "Estimation method NAME[:key=value,...] instead of the scenario's (default "
                   "paper); known: " +
                       controller::known_methods() + " (docs/methods.md)");
+  add_full_frames_option(sub, a->options.full_frames);
   sub->preparse_callback([a, default_trials](std::size_t) { a->options.trials = default_trials; });
   return sub;
 }
@@ -97,6 +98,7 @@ void add_run_commands(CLI::App& cli, Action& action) {
       ->default_val(1)
       ->check(CLI::Range(1, 256));
   add_force_option(compare, c->force);
+  add_full_frames_option(compare, c->full_frames);
   compare->add_option("--seed", *seed, "Override the scenario's seed (a whole number in [0, 2^62])");
   add_figures_option(compare, *figures);
   compare->callback([c, out_dir, seed, figures, compare, &action] {

@@ -67,6 +67,7 @@ int run_compare(const std::string& out_dir, const CompareOptions& options) {
   claim_output_dir(out_dir, "compare", options.force);
   Scenario base = load_scenario(options.paper ? default_paper_scenario() : options.scenario);
   if (options.seed) base.seed = *options.seed;
+  base.full_frames = options.full_frames;
   const std::vector<controller::MethodChoice> methods = parse_methods(options.methods, base);
 
   CompareInput in;

@@ -45,6 +45,7 @@ int run_run(const std::string& scenario_path, const std::string& out_dir,
   if (!options.method.empty()) {
     scenario.method = parse_method_option("--method", options.method, scenario);
   }
+  scenario.full_frames = options.full_frames;
   const auto start = std::chrono::steady_clock::now();
   Progress progress("run " + scenario.name, options.trials);
   const std::vector<TrialResult> trials = run_trial_tasks(
@@ -76,6 +77,7 @@ int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
   Scenario base = load_scenario(base_scenario_path);
   if (options.seed) base.seed = *options.seed;
   if (!options.method.empty()) base.method = parse_method_option("--method", options.method, base);
+  base.full_frames = options.full_frames;
   const std::vector<PaperCondition> conditions = paper_conditions(base);
   std::vector<Scenario> scenarios;
   for (const auto& c : conditions) scenarios.push_back(c.scenario);

@@ -27,6 +27,7 @@ struct RunOptions {
   std::string method;  // --method NAME[:key=value,...]; empty: the scenario's
   std::vector<std::string> figure_formats{kDefaultFigures};  // --figures; empty: none
   bool force = false;  // --force: replace a folder that is not this command's output
+  bool full_frames = false;  // --full-frames: every look renders the whole image (Scenario)
 };
 
 int run_run(const std::string& scenario_path, const std::string& out_dir,

@@ -35,6 +35,11 @@ CLI::Option* add_force_option(CLI::App* command, bool& force) {
                            "Replace the -o folder as a whole even if it is not this command's "
                            "output (everything in it is removed)");
 }
+CLI::Option* add_full_frames_option(CLI::App* command, bool& full_frames) {
+  return command->add_flag("--full-frames", full_frames,
+                           "Render every look's whole image, not only the region the track "
+                           "predicts (the same results; docs/performance.md)");
+}
 }  // namespace sm7::app
 
 int main(int argc, char** argv) {

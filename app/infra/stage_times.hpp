@@ -16,7 +16,7 @@ struct StageTimes {
   double observe_s = 0.0;  // whole observe_tool/observe_target calls (the above plus ground truth)
   double loop_s = 0.0;     // whole VisionControlLoop::run
   double trial_s = 0.0;    // whole run_trial (reset, loop, JSON)
-  int frames = 0;          // images rendered
+  int frames = 0;          // looks (a region and then the whole image, where the region failed: one)
   int detections = 0;      // detector calls (ROI and full frame)
   int full_frame_detections = 0;
 

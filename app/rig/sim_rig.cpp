@@ -1,5 +1,6 @@
 #include "app/rig/sim_rig.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "app/rig/seed_streams.hpp"
@@ -30,6 +31,13 @@ SimRig::SimRig(sim::World& world, sim::Renderer& renderer, const Scenario& scena
       trial_seed_(trial_seed),
       sensor_(scenario.sensor) {}
 
+int SimRig::image_width(int camera) const {
+  return scenario_.cameras.at(camera).width_px;
+}
+int SimRig::image_height(int camera) const {
+  return scenario_.cameras.at(camera).height_px;
+}
+
 int SimRig::camera_count() const {
   return world_.camera_count();
 }
@@ -37,16 +45,34 @@ std::string SimRig::camera_name(int camera) const {
   return scenario_.cameras.at(camera).name;
 }
 
-sm7::GrayImage SimRig::expose(int camera, SeedStream stream, int step) {
-  if (times_) ++times_->frames;
-  sm7::GrayImage image = [&] {
+sm7::GrayImage SimRig::expose(int camera, SeedStream stream, int step,
+                              const std::optional<PixelRect>& window) {
+  const std::uint64_t seed =
+      derive_seed(trial_seed_, {static_cast<std::uint64_t>(stream), static_cast<std::uint64_t>(step),
+                                static_cast<std::uint64_t>(camera)});
+  const int width = image_width(camera), height = image_height(camera);
+  const PixelRect region = window && !scenario_.full_frames && renderer_.may_crop(camera)
+                               ? sensor_.region_for(*window, width, height)
+                               : PixelRect{0, 0, width, height};
+  if (region == PixelRect{0, 0, width, height} || region.empty()) {
+    sm7::GrayImage image = [&] {
+      const ScopedTimer timer(field(times_, &StageTimes::render_s));
+      return renderer_.render(camera);
+    }();
+    const ScopedTimer timer(field(times_, &StageTimes::sensor_s));
+    sensor_.apply_in_place(image, seed);
+    return image;
+  }
+  sm7::GrayImage image(width, height);
+  {
     const ScopedTimer timer(field(times_, &StageTimes::render_s));
-    return renderer_.render(camera);
-  }();
+    const sm7::GrayImage crop = renderer_.render(camera, region);
+    for (int y = 0; y < region.height; ++y)
+      std::copy_n(crop.pixels.data() + static_cast<std::size_t>(y) * region.width, region.width,
+                  &image.at(region.x, region.y + y));
+  }
   const ScopedTimer timer(field(times_, &StageTimes::sensor_s));
-  sensor_.apply_in_place(image, derive_seed(trial_seed_, {static_cast<std::uint64_t>(stream),
-                                                          static_cast<std::uint64_t>(step),
-                                                          static_cast<std::uint64_t>(camera)}));
+  sensor_.apply_in_place(image, seed, region);
   return image;
 }
 
@@ -129,12 +155,21 @@ std::vector<controller::Observation> SimRig::observe_tool(int step) {
   for (int c = 0; c < camera_count(); ++c) {
     Exposure e = ground_truth(c, tag);
     // The tag where the track predicts it, else anywhere in the image: a prediction only saves time.
-    // An extra look searches the whole image and leaves the track alone, so what it sees does not
-    // depend on the looks before it.
-    const sm7::GrayImage image = expose(c, SeedStream::kToolImage, step);
+    // With a prediction only the pixels its search reads are rendered and exposed (the same pixels
+    // as in the whole image); when it finds nothing, the whole image is. An extra look searches the
+    // whole image and leaves the track alone, so what it sees does not depend on the looks before
+    // it.
     const std::optional<vision::Roi> roi = extra_look ? std::nullopt : predicted_roi(c);
-    e.detected_px = roi ? detect(image, world_.spec().tool_tag_id, roi) : std::nullopt;
-    if (!e.detected_px) e.detected_px = detect(image, world_.spec().tool_tag_id);
+    if (times_) ++times_->frames;  // one a look, however many renders it takes
+    if (roi) {
+      const sm7::GrayImage image = expose(c, SeedStream::kToolImage, step,
+                                          vision::search_window(*roi, image_width(c),
+                                                                image_height(c)));
+      e.detected_px = detect(image, world_.spec().tool_tag_id, roi);
+    }
+    if (!e.detected_px) {
+      e.detected_px = detect(expose(c, SeedStream::kToolImage, step), world_.spec().tool_tag_id);
+    }
     if (e.detected_px && !extra_look) {
       track_.resize(camera_count()), track_[c].push_back(*e.detected_px);
     }
@@ -163,6 +198,7 @@ std::vector<controller::Observation> SimRig::observe_target() {
   for (int c = 0; c < camera_count(); ++c) {
     Exposure e = ground_truth(c, marker);
     if (scenario_.target_pixels == TargetPixels::kObserved) {
+      if (times_) ++times_->frames;
       e.detected_px = detect(expose(c, SeedStream::kTargetImage, 0), world_.spec().target_tag_id);
     } else if (e.truth_px) {
       const double dx = sigma_px * rng.normal();

@@ -78,7 +78,14 @@ class SimRig : public controller::CameraRig {
   void set_stage_times(StageTimes* times) { times_ = times; }  // null: no timing
 
  private:
-  sm7::GrayImage expose(int camera, SeedStream stream, int step);
+  // The camera's exposure at `step`: the whole image, or with `window` only the pixels the sensor
+  // model needs for the window's pixels to be the whole image's (the rest of the image is black,
+  // and nothing may read it). The window is rendered alone where the renderer may crop that camera
+  // and the scenario does not ask for full frames.
+  sm7::GrayImage expose(int camera, SeedStream stream, int step,
+                        const std::optional<PixelRect>& window = {});
+  int image_width(int camera) const;
+  int image_height(int camera) const;
   Exposure ground_truth(int camera, const sim::TagPose& tag) const;
   std::optional<Eigen::Vector2d> detect(const sm7::GrayImage& image, int id,
                                         const std::optional<vision::Roi>& roi = {});

@@ -50,6 +50,9 @@ struct Scenario {
   // controller.max_residual_px: the residual (6)-(7) may leave per camera (JointEstimatorOptions).
   double max_residual_px = controller::kDefaultMaxResidualPx;
   controller::MethodChoice method;   // the estimation method (default: paper)
+  // Not a file key (--full-frames): every look renders, exposes and may search the whole image;
+  // false: a look with a predicted region renders only that region (the same pixels there).
+  bool full_frames = false;
 };
 
 // What a user knows of the scenario's cameras without calibrating them: the image centre and the

@@ -3,9 +3,11 @@
 // model adds noise, the detector searches the predicted region of interest, then every camera's fit
 // (4)-(5) and the joint estimate (6)-(7) are redone. The counters split the step into its parts
 // (ms per step); BM_LoopStep_ThreeRendersAlone is the reference for the loop step's cost as a
-// multiple of its renders (docs/performance.md).
+// multiple of its renders (docs/performance.md). BM_LoopStep_ThreeCamerasRegions is the same step
+// rendering and exposing only the pixels its ROI search reads, as the loop does with a prediction.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -26,7 +28,9 @@ double ms_since(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
-void BM_LoopStep_ThreeCameras(benchmark::State& state) {
+// regions: as the loop renders with a prediction (only the pixels the ROI search reads,
+// app::SimRig::expose), else whole frames (--full-frames).
+void loop_step(benchmark::State& state, bool regions) {
   BenchCell& b = default_cell();
   sim::World& world = b.cell->world();
   const int cameras = world.camera_count();
@@ -57,12 +61,6 @@ void BM_LoopStep_ThreeCameras(benchmark::State& state) {
     const Eigen::Vector3d F = controller::forward_kinematics(app::from_sim(move.encoders));
     std::vector<std::optional<vision::CameraParams>> models;
     for (int c = 0; c < cameras; ++c) {
-      t = Clock::now();
-      sm7::GrayImage image = b.cell->renderer().render(c);
-      render += ms_since(t);
-      t = Clock::now();
-      sensor.apply_in_place(image, seed++);
-      noise += ms_since(t);
       // The ROI as the loop predicts it: the motion of one step, around the tag's last position.
       const sim::CameraGeometry g = sim::camera_geometry(world, c);
       const Eigen::Vector2d p = *g.project(controller::forward_kinematics(traj[step]));
@@ -72,6 +70,27 @@ void BM_LoopStep_ThreeCameras(benchmark::State& state) {
       const vision::Roi roi{static_cast<int>(std::floor(p.x() + 0.3 * v.x())) - half,
                             static_cast<int>(std::floor(p.y() + 0.3 * v.y())) - half, 2 * half + 1,
                             2 * half + 1};
+      const int width = g.width_px, height = g.height_px;
+      const sm7::PixelRect region =
+          sensor.region_for(vision::search_window(roi, width, height), width, height);
+      t = Clock::now();
+      sm7::GrayImage image(width, height);
+      if (regions) {
+        const sm7::GrayImage crop = b.cell->renderer().render(c, region);
+        for (int y = 0; y < region.height; ++y)
+          std::copy_n(crop.pixels.data() + static_cast<std::size_t>(y) * region.width,
+                      region.width, &image.at(region.x, region.y + y));
+      } else {
+        image = b.cell->renderer().render(c);
+      }
+      render += ms_since(t);
+      t = Clock::now();
+      if (regions) {
+        sensor.apply_in_place(image, seed++, region);
+      } else {
+        sensor.apply_in_place(image, seed++);
+      }
+      noise += ms_since(t);
       t = Clock::now();
       const auto d = detector.detect(image, roi);
       detect += ms_since(t);
@@ -97,6 +116,13 @@ void BM_LoopStep_ThreeCameras(benchmark::State& state) {
   state.counters["detected"] = found / (n * cameras);
 }
 
+void BM_LoopStep_ThreeCameras(benchmark::State& state) {
+  loop_step(state, false);
+}
+void BM_LoopStep_ThreeCamerasRegions(benchmark::State& state) {
+  loop_step(state, true);
+}
+
 void BM_LoopStep_ThreeRendersAlone(benchmark::State& state) {
   BenchCell& b = default_cell();
   for (auto _ : state) {
@@ -107,6 +133,7 @@ void BM_LoopStep_ThreeRendersAlone(benchmark::State& state) {
 }
 
 BENCHMARK(BM_LoopStep_ThreeCameras)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LoopStep_ThreeCamerasRegions)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LoopStep_ThreeRendersAlone)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

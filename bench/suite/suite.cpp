@@ -33,6 +33,7 @@ int run_bench(const BenchOptions& options) {
   if (!options.method.empty()) {
     base.method = app::parse_method_option("--method", options.method, base);
   }
+  base.full_frames = options.full_frames;
   const std::vector<app::PaperCondition> all = app::paper_conditions(base);
 
   const auto start = std::chrono::steady_clock::now();
