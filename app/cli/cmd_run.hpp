@@ -29,6 +29,7 @@ struct RunOptions {
   std::vector<std::string> figure_formats{kDefaultFigures};  // --figures; empty: none
   bool force = false;  // --force: replace a folder that is not this command's output
   bool frames = false;  // run --frames: trial 0's images with overlays and videos (run_frames.hpp)
+  bool full_frames = false;  // --full-frames: every look renders the whole image (Scenario)
 };
 
 int run_run(const std::string& scenario_path, const std::string& out_dir,

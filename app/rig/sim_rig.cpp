@@ -1,5 +1,6 @@
 #include "app/rig/sim_rig.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "app/rig/camera_poses.hpp"
@@ -31,6 +32,13 @@ SimRig::SimRig(sim::World& world, sim::Renderer& renderer, const Scenario& scena
       trial_seed_(trial_seed),
       sensor_(scenario.sensor) {}
 
+int SimRig::image_width(int camera) const {
+  return scenario_.cameras.at(camera).width_px;
+}
+int SimRig::image_height(int camera) const {
+  return scenario_.cameras.at(camera).height_px;
+}
+
 int SimRig::camera_count() const {
   return world_.camera_count();
 }
@@ -38,16 +46,40 @@ std::string SimRig::camera_name(int camera) const {
   return scenario_.cameras.at(camera).name;
 }
 
-sm7::GrayImage SimRig::expose(int camera, SeedStream stream, int step) {
-  if (times_) ++times_->frames;
-  sm7::GrayImage image = [&] {
+std::optional<PixelRect> SimRig::crop_region(int camera, const vision::Roi& roi) const {
+  // A frame sink keeps every look's whole image; --full-frames asks for whole images.
+  if (scenario_.full_frames || frames_ || !renderer_.may_crop(camera)) return std::nullopt;
+  const int width = image_width(camera), height = image_height(camera);
+  const PixelRect region =
+      sensor_.region_for(vision::search_window(roi, width, height), width, height);
+  if (region.empty() || region == PixelRect{0, 0, width, height}) return std::nullopt;
+  return region;
+}
+
+sm7::GrayImage SimRig::expose(int camera, SeedStream stream, int step,
+                              const std::optional<PixelRect>& region) {
+  const std::uint64_t seed =
+      derive_seed(trial_seed_, {static_cast<std::uint64_t>(stream), static_cast<std::uint64_t>(step),
+                                static_cast<std::uint64_t>(camera)});
+  if (!region) {
+    sm7::GrayImage image = [&] {
+      const ScopedTimer timer(field(times_, &StageTimes::render_s));
+      return renderer_.render(camera);
+    }();
+    const ScopedTimer timer(field(times_, &StageTimes::sensor_s));
+    sensor_.apply_in_place(image, seed);
+    return image;
+  }
+  sm7::GrayImage image(image_width(camera), image_height(camera));
+  {
     const ScopedTimer timer(field(times_, &StageTimes::render_s));
-    return renderer_.render(camera);
-  }();
+    const sm7::GrayImage crop = renderer_.render(camera, *region);
+    for (int y = 0; y < region->height; ++y)
+      std::copy_n(crop.pixels.data() + static_cast<std::size_t>(y) * region->width, region->width,
+                  &image.at(region->x, region->y + y));
+  }
   const ScopedTimer timer(field(times_, &StageTimes::sensor_s));
-  sensor_.apply_in_place(image, derive_seed(trial_seed_, {static_cast<std::uint64_t>(stream),
-                                                          static_cast<std::uint64_t>(step),
-                                                          static_cast<std::uint64_t>(camera)}));
+  sensor_.apply_in_place(image, seed, *region);
   return image;
 }
 
@@ -129,15 +161,22 @@ std::vector<controller::Observation> SimRig::observe_tool(int step) {
   for (int c = 0; c < camera_count(); ++c) {
     Exposure e = ground_truth(c, tag);
     // The tag where the track predicts it, else anywhere in the image: a prediction only saves time.
-    // An extra look searches the whole image and leaves the track alone, so what it sees does not
-    // depend on the looks before it.
-    const sm7::GrayImage image = expose(c, SeedStream::kToolImage, step);
+    // With a prediction only the pixels its search reads are rendered and exposed (the same pixels
+    // as in the whole image); when it finds nothing, the whole image is. An extra look searches the
+    // whole image and leaves the track alone, so what it sees does not depend on the looks before
+    // it.
     const std::optional<vision::Roi> roi = extra_look ? std::nullopt : predicted_roi(c);
+    if (times_) ++times_->frames;  // one a look, however many renders it takes
+    const std::optional<PixelRect> region = roi ? crop_region(c, *roi) : std::nullopt;
+    sm7::GrayImage image = expose(c, SeedStream::kToolImage, step, region);
     std::optional<vision::Detection> found =
         roi ? detect(image, world_.spec().tool_tag_id, roi) : std::nullopt;
-    if (!found) found = detect(image, world_.spec().tool_tag_id);
+    if (!found) {
+      if (region) image = expose(c, SeedStream::kToolImage, step);  // the region held no tag
+      found = detect(image, world_.spec().tool_tag_id);
+    }
     if (found) e.detected_px = found->centre;
-    if (frames_) frames_->frame(Look::kTool, step, c, image, found);
+    if (frames_) frames_->frame(Look::kTool, step, c, image, found);  // a whole image (crop_region)
     if (e.detected_px && !extra_look) {
       track_.resize(camera_count()), track_[c].push_back(*e.detected_px);
     }
@@ -167,6 +206,7 @@ std::vector<controller::Observation> SimRig::observe_target() {
   for (int c = 0; c < camera_count(); ++c) {
     Exposure e = ground_truth(c, marker);
     if (scenario_.target_pixels == TargetPixels::kObserved) {
+      if (times_) ++times_->frames;
       const sm7::GrayImage image = expose(c, SeedStream::kTargetImage, 0);
       const std::optional<vision::Detection> found = detect(image, world_.spec().target_tag_id);
       if (found) e.detected_px = found->centre;

@@ -80,7 +80,18 @@ class SimRig : public controller::CameraRig {
   void set_frame_sink(FrameSink* sink) { frames_ = sink; }     // null: images are not kept
 
  private:
-  sm7::GrayImage expose(int camera, SeedStream stream, int step);
+  // The pixels to render and expose for a search of `roi` in camera's image, exactly the whole
+  // image's there (vision::search_window, SensorModel::region_for), or nullopt: the whole image.
+  // Whole images where the renderer may not crop the camera (Renderer::may_crop), with
+  // --full-frames, with a frame sink (it keeps every look's whole image), and where the region is
+  // the whole image anyway.
+  std::optional<PixelRect> crop_region(int camera, const vision::Roi& roi) const;
+  // The camera's exposure at `step`: the whole image, or only `region`'s pixels (crop_region; the
+  // rest of the image is black, and nothing may read it).
+  sm7::GrayImage expose(int camera, SeedStream stream, int step,
+                        const std::optional<PixelRect>& region = {});
+  int image_width(int camera) const;
+  int image_height(int camera) const;
   Exposure ground_truth(int camera, const sim::TagPose& tag) const;
   std::optional<vision::Detection> detect(const sm7::GrayImage& image, int id,
                                           const std::optional<vision::Roi>& roi = {});
