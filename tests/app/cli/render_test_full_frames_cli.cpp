@@ -1,8 +1,11 @@
 // --full-frames gives the same files as the region render (only the pixels a predicted search
 // reads are rendered and exposed, exactly the whole frame's there): `run` on the paper's scene and
 // on a scene with obstacles (a step hidden from one camera, the last steps in region B, so the
-// track is lost and found again), and `compare` with a method that adds refinement looks. Every
-// file of each output folder is compared byte for byte (compare's timing.json, wall times, aside).
+// track is lost and found again), and `compare` with a method that adds refinement looks; `run`
+// of the lens scene (a pinhole camera cropped beside remapped ones, which Renderer::may_crop keeps
+// whole), of a scene whose cameras move (a bump and jitter), and `run --frames` (a frame sink gets
+// every look's whole image, so the frames and videos are the same files too). Every file of each
+// output folder is compared byte for byte (compare's timing.json, wall times, aside).
 #include <gtest/gtest.h>
 
 #include <set>
@@ -32,14 +35,22 @@ void expect_same_files(const fs::path& a, const fs::path& b) {
   }
 }
 
-void expect_both_ways_equal(const std::string& command, const std::string& tag) {
-  const ScratchDir dir(tag);
+void expect_both_ways_equal_in(const ScratchDir& dir, const std::string& command) {
+  int exit_code[2] = {-1, -1};
   for (const char* way : {"", " --full-frames"}) {
     const auto r = run_cli(command + way + " --figures none -o '" +
                            (dir / (*way ? "full" : "regions")).string() + "'");
-    ASSERT_EQ(r.exit_code, 0) << command << way << ": " << r.err;
+    // 1: a trial the run reports as failed (a moving camera's robot may not settle); both ways alike.
+    ASSERT_LE(r.exit_code, 1) << command << way << ": " << r.err;
+    exit_code[*way ? 1 : 0] = r.exit_code;
   }
+  EXPECT_EQ(exit_code[0], exit_code[1]);
   expect_same_files(dir / "regions", dir / "full");
+}
+
+void expect_both_ways_equal(const std::string& command, const std::string& tag) {
+  const ScratchDir dir(tag);
+  expect_both_ways_equal_in(dir, command);
 }
 
 const std::string kObstacleScene = std::string(SM7_SOURCE_DIR) + "/scenes/examples/minimal.yaml";
@@ -55,6 +66,31 @@ TEST(FullFramesCli, RunWithObstaclesGivesTheSameFiles) {
 TEST(FullFramesCli, CompareWithRefinementLooksGivesTheSameFiles) {
   expect_both_ways_equal(
       "compare '" + kObstacleScene + "' --methods paper,refine:rounds=2 --trials 1", "ff-compare");
+}
+
+TEST(FullFramesCli, RunOfTheLensSceneGivesTheSameFiles) {
+  expect_both_ways_equal("run '" + std::string(SM7_SOURCE_DIR) + "/scenes/examples/lens.yaml'",
+                         "ff-lens");
+}
+
+TEST(FullFramesCli, RunWithAMovingCameraGivesTheSameFiles) {
+  const ScratchDir dir("ff-moving");
+  std::string yaml = read_text(kObstacleScene);
+  const std::string side = "resolution_px: [640, 480]}\n";
+  const auto at = yaml.rfind(side);
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, side.size(),
+               "resolution_px: [640, 480], jitter: {translate_mm: 0.3, rotate_deg: 0.03}, bump: "
+               "{at_step: 10, translate_mm: [10, 0, 0], rotate_deg: [0, 1, 0]}}\n");
+  const fs::path file = dir.write("moving.yaml", yaml);
+  expect_both_ways_equal_in(dir, "run '" + file.string() + "' --trials 2");
+}
+
+TEST(FullFramesCli, RunWithFramesGivesTheSameFramesAndVideos) {
+  const ScratchDir dir("ff-frames");
+  expect_both_ways_equal_in(dir, "run '" + kObstacleScene + "' --trials 2 --frames");
+  EXPECT_TRUE(fs::exists(dir / "regions/frames/front/step_10.png"));
+  EXPECT_TRUE(fs::exists(dir / "regions/frames/side.avi"));
 }
 
 }  // namespace
