@@ -80,7 +80,21 @@ class SimRig : public controller::CameraRig {
   void set_frame_sink(FrameSink* sink) { frames_ = sink; }     // null: images are not kept
 
  private:
-  sm7::GrayImage expose(int camera, SeedStream stream, int step);
+  // The pixels to render and expose for a search of `roi` in camera's image, exactly the whole
+  // image's there (vision::search_window, SensorModel::region_for), or nullopt: the whole image.
+  // Whole images with --full-frames, with a frame sink (it keeps every look's whole image), and
+  // where the region is the whole image anyway.
+  std::optional<PixelRect> crop_region(int camera, const vision::Roi& roi) const;
+  // Whether camera's frames come back in later trials of the cell: the renderer keeps them
+  // (sim/frame_memo.hpp) and the camera does not jitter (its pose is drawn anew every frame).
+  bool frames_recur(int camera) const;
+  // The camera's exposure at `step`: the whole image, or only `region`'s pixels exposed (crop_region;
+  // nothing may read the rest). The region alone is rendered where the frame does not recur and
+  // the renderer may crop the camera (Renderer::may_crop); else the whole frame (kept or drawn).
+  sm7::GrayImage expose(int camera, SeedStream stream, int step,
+                        const std::optional<PixelRect>& region = {});
+  int image_width(int camera) const;
+  int image_height(int camera) const;
   Exposure ground_truth(int camera, const sim::TagPose& tag) const;
   std::optional<vision::Detection> detect(const sm7::GrayImage& image, int id,
                                           const std::optional<vision::Roi>& roi = {});

@@ -14,7 +14,8 @@ Cell::Cell(const Scenario& scenario)
     : scenario_(scenario),
       world_(std::make_unique<sim::World>(scene_spec_for(scenario))),
       renderer_(std::make_unique<sim::Renderer>(*world_)) {
-  renderer_->keep_frames(kCellFrameMemoBytes);
+  // --full-frames: every look drawn and exposed whole, as before regions and kept frames.
+  if (!scenario.full_frames) renderer_->keep_frames(kCellFrameMemoBytes);
 }
 
 std::uint64_t trial_seed(const Scenario& scenario, int trial) {

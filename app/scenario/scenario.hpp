@@ -54,6 +54,11 @@ struct Scenario {
   // controller.max_residual_px: the residual (6)-(7) may leave per camera (JointEstimatorOptions).
   double max_residual_px = controller::kDefaultMaxResidualPx;
   controller::MethodChoice method;   // the estimation method (default: paper)
+  // Not a file key (--full-frames): every look renders, exposes and may search the whole image,
+  // and no frame is kept between trials; false: a look with a predicted region exposes only that
+  // region, renders only it where the frame does not recur (app/rig/sim_rig.hpp), and the cell
+  // keeps its frames (the same pixels either way).
+  bool full_frames = false;
 };
 
 // Camera `camera`'s motion: none when the scenario has none for it.
