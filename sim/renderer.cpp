@@ -90,13 +90,14 @@ void Renderer::update_scene(int camera) {
                   mjCAT_ALL, &scene_);
 }
 
-const RenderPlan& Renderer::plan(int camera) {
+const RenderPlan& Renderer::plan(int camera, LensImage image) {
   if (camera < 0 || camera >= world_.camera_count()) {
     throw std::out_of_range("no camera " + std::to_string(camera));
   }
-  plans_.resize(world_.camera_count());
-  if (!plans_[camera]) plans_[camera] = render_plan(world_.spec().cameras[camera]);
-  return *plans_[camera];
+  auto& plans = plans_[image == LensImage::kSensor ? 0 : 1];
+  plans.resize(world_.camera_count());
+  if (!plans[camera]) plans[camera] = render_plan(world_.spec().cameras[camera], image);
+  return *plans[camera];
 }
 
 void Renderer::draw(int camera, const RenderPlan& p, bool offscreen) {
@@ -127,8 +128,8 @@ const std::uint8_t* Renderer::frame_rgba(int width, int height) {
   return rgba_.data();
 }
 
-sm7::GrayImage Renderer::render(int camera, RenderPath path) {
-  const RenderPlan& p = plan(camera);
+sm7::GrayImage Renderer::render(int camera, RenderPath path, LensImage lens_image) {
+  const RenderPlan& p = plan(camera, lens_image);
   const int width = p.width_px;
   const int height = p.height_px;
   sm7::GrayImage image(width, height);
@@ -162,8 +163,8 @@ sm7::GrayImage Renderer::render(int camera, RenderPath path) {
   return lens(image);
 }
 
-RgbImage Renderer::render_rgb(int camera) {
-  const RenderPlan& p = plan(camera);
+RgbImage Renderer::render_rgb(int camera, LensImage lens_image) {
+  const RenderPlan& p = plan(camera, lens_image);
   RgbImage image;
   image.width = p.width_px;
   image.height = p.height_px;
@@ -180,8 +181,8 @@ RgbImage Renderer::render_rgb(int camera) {
   return image;
 }
 
-std::vector<int> Renderer::render_geom_ids(int camera) {
-  const RenderPlan& p = plan(camera);
+std::vector<int> Renderer::render_geom_ids(int camera, LensImage lens_image) {
+  const RenderPlan& p = plan(camera, lens_image);
   const int width = p.width_px;
   const int height = p.height_px;
   const mjtByte skybox = scene_.flags[mjRND_SKYBOX];
@@ -210,8 +211,8 @@ std::vector<int> Renderer::render_geom_ids(int camera) {
   return ids;
 }
 
-std::vector<double> Renderer::render_depth_mm(int camera) {
-  const RenderPlan& p = plan(camera);
+std::vector<double> Renderer::render_depth_mm(int camera, LensImage lens_image) {
+  const RenderPlan& p = plan(camera, lens_image);
   const int width = p.width_px;
   const int height = p.height_px;
   draw(camera, p, false);

@@ -12,6 +12,9 @@
 // A camera with calibrated intrinsics or lens distortion is drawn as sim/render_plan.hpp says (its
 // own frustum, and for distortion or non-square pixels an ideal render remapped into the image:
 // bilinear for grey and colour, nearest for segmentation and depth, which must not blend surfaces).
+// Each call draws the sensor's image (LensImage::kSensor) or the rectified one (kRectified: the
+// same K without the distortion, for a dataset's BOP files); the two differ only for a distorted
+// camera.
 #include <mujoco/mujoco.h>
 
 #include <memory>
@@ -50,25 +53,26 @@ class Renderer {
 
   // The world's current state (call World::forward() after moving things by hand) seen by camera.
   // RenderPath::kMujocoOffscreen draws cameras without a remap only (std::logic_error otherwise).
-  sm7::GrayImage render(int camera, RenderPath path = RenderPath::kDirect);
+  sm7::GrayImage render(int camera, RenderPath path = RenderPath::kDirect,
+                        LensImage image = LensImage::kSensor);
 
   // The same scene in colour (the direct path), for colour datasets.
-  RgbImage render_rgb(int camera);
+  RgbImage render_rgb(int camera, LensImage image = LensImage::kSensor);
 
   // Segmentation: per pixel the geom id drawn there (−1 for background), row 0 at the top.
-  std::vector<int> render_geom_ids(int camera);
+  std::vector<int> render_geom_ids(int camera, LensImage image = LensImage::kSensor);
 
   // Depth: per pixel the Z coordinate in the camera frame (OpenCV's, z forward) of the surface drawn
   // there, in mm, from MuJoCo's depth buffer; 0 where nothing is drawn (the far plane). Row 0 at the
   // top. Not the ray's length.
-  std::vector<double> render_depth_mm(int camera);
+  std::vector<double> render_depth_mm(int camera, LensImage image = LensImage::kSensor);
 
  private:
   void update_scene(int camera);
   // Draws the plan's viewport of camera (its frustum when it has one).
   void draw(int camera, const RenderPlan& plan, bool offscreen);
-  // The camera's plan for the sensor's image, made once (its remap maps are cached).
-  const RenderPlan& plan(int camera);
+  // The camera's plan for the image asked for, made once (its remap maps are cached).
+  const RenderPlan& plan(int camera, LensImage image);
   // The frame draw() made, RGBA with row 0 at the top: the back end's own buffer in host memory
   // (OSMesa), else MuJoCo's off-screen buffer read back into rgba_ (EGL).
   const std::uint8_t* frame_rgba(int width, int height);
@@ -81,7 +85,7 @@ class Renderer {
   mjrContext context_;
   std::vector<unsigned char> rgb_;  // scratch for the off-screen path
   std::vector<std::uint8_t> rgba_;  // scratch for frame_rgba
-  std::vector<std::optional<RenderPlan>> plans_;  // per camera
+  std::vector<std::optional<RenderPlan>> plans_[2];  // per LensImage, per camera
 };
 
 }  // namespace sm7::sim

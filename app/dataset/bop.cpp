@@ -92,12 +92,37 @@ std::string size_key(const Json& size) {
   return size.dump();
 }
 
+// bop/dataset_info.md (the BOP datasets' own note file): which scenes hold a distorted camera's
+// rectified view, and that lens's coefficients (a dataset spec does not change a lens, so the first
+// sample's are every sample's); empty when no camera is distorted.
+std::string rectified_scenes_info(const Json& first) {
+  std::ostringstream rows;
+  const Json& cameras = first.at("cameras");
+  for (std::size_t c = 0; c < cameras.size(); ++c) {
+    if (!cameras[c].contains("distortion")) continue;
+    const Json& d = cameras[c].at("distortion");
+    rows << "| " << id6(static_cast<long>(c)) << " | " << cameras[c].at("name").get<std::string>()
+         << " | " << d.at("k1").dump() << ", " << d.at("k2").dump() << ", " << d.at("p1").dump()
+         << ", " << d.at("p2").dump() << ", " << d.at("k3").dump() << " |\n";
+  }
+  if (rows.str().empty()) return "";
+  return "# Rectified scenes\n\n"
+         "BOP's cameras have no distortion terms (cam_K only). The scenes below are of distorted "
+         "cameras: their images, masks (mask/, mask_visib/) and depth are rectified, rendered as an "
+         "ideal pinhole camera with cam_K and the same image size, so that cam_K is exact for "
+         "them; cam_R_m2c and cam_t_m2c do not depend on the lens, and scene_gt_info.json counts "
+         "the rectified masks. The lens's own images and labels (pixels through the distortion) "
+         "are the dataset's native files: samples/NNNNNN/labels.json, whose camera block holds "
+         "`distortion` and, in `rectified`, the files and counts used here.\n\n"
+         "| scene_id | camera | distortion k1, k2, p1, p2, k3 (OpenCV's) |\n"
+         "|---|---|---|\n" +
+         rows.str();
+}
+
 }  // namespace
 
-std::string bop_distortion_refusal(const std::string& file, const std::string& camera) {
-  return file + ": camera '" + camera +
-         "' has lens distortion, which BOP's cam_K cannot hold: expected --format without bop "
-         "(e.g. --format native,coco)";
+bool has_rectified_view(const sim::CameraSpec& camera) {
+  return !camera.distortion.is_zero();
 }
 
 std::string bop_image_folder(const std::string& png, const std::string& what) {
@@ -112,6 +137,16 @@ std::string bop_image_folder(const std::string& png, const std::string& what) {
 }
 
 void write_bop(const fs::path& dir, const std::vector<Json>& labels) {
+  // A distorted camera's files are its rectified view (bop.hpp), which its samples must hold.
+  for (const Json& L : labels)
+    for (const Json& cam : L.at("cameras"))
+      if (cam.contains("distortion") && !cam.contains("rectified"))
+        throw UserError(
+            (dir / sample_dir_name(L.at("index").get<int>()) / kLabelsFile).string() +
+            ": camera '" + cam.at("name").get<std::string>() +
+            "' is distorted, and BOP's files of a distorted camera are made from its rectified "
+            "view: expected a `rectified` block (make the sample again: remove its folder and run "
+            "the same dataset command, which resumes)");
   // The folder is the dataset's, whether `dataset` or `dataset-merge` writes it: one marker for both, so
   // a merged folder stays byte-identical to an unsharded run.
   StagedOutput out(dir / kBopDir, "dataset");
@@ -138,12 +173,9 @@ void write_bop(const fs::path& dir, const std::vector<Json>& labels) {
   }
   out.write_text("models/models_info.json", models_info.dump(2) + "\n");
 
-  for (const Json& L : labels)
-    for (const Json& cam : L.at("cameras"))
-      if (cam.contains("distortion"))
-        throw UserError(bop_distortion_refusal("sample " + std::to_string(L.at("index").get<int>()),
-                                               cam.at("name").get<std::string>()));
   if (!labels.empty()) {
+    const std::string info = rectified_scenes_info(labels.front());
+    if (!info.empty()) out.write_text("dataset_info.md", info);
     const Json& cam0 = labels.front().at("cameras").at(0);
     const Json& K = cam0.at("K");
     const Json camera = {{"cx", K[0][2]},
@@ -179,30 +211,32 @@ void write_bop(const fs::path& dir, const std::vector<Json>& labels) {
       scene_gt[im] = Json::array({{{"cam_R_m2c", row_major(R_CW * R_WM)},
                                    {"cam_t_m2c", list3(R_CW * (p_WM - p_WC))},
                                    {"obj_id", obj_of_size.at(size_key(model.at("size_mm")))}}});
-      const long all = cam.at("tag_pixels_unoccluded").get<long>();
-      const long visib = cam.at("tag_pixels_visible").get<long>();
-      const Json& extent = cam.at("tag_extent_px");
+      // The files and pixel counts of what cam_K describes exactly (bop.hpp).
+      const Json& view = cam.contains("rectified") ? cam.at("rectified") : cam;
+      const long all = view.at("tag_pixels_unoccluded").get<long>();
+      const long visib = view.at("tag_pixels_visible").get<long>();
+      const Json& extent = view.at("tag_extent_px");
       scene_gt_info[im] =
           Json::array({{{"bbox_obj", bop_box(extent.at("mask"), visib > 0)},
                         {"bbox_visib", bop_box(extent.at("mask_visib"), visib > 0)},
                         {"px_count_all", all},
-                        {"px_count_valid", cam.at("tag_pixels_valid_depth")},
+                        {"px_count_valid", view.at("tag_pixels_valid_depth")},
                         {"px_count_visib", visib},
                         {"visib_fract",
                          all > 0 ? static_cast<double>(visib) / static_cast<double>(all) : 0.0}}});
 
       const fs::path sample = dir / sample_dir_name(index);
-      const std::string image = read_bytes(sample / cam.at("image").get<std::string>());
+      const std::string image = read_bytes(sample / view.at("image").get<std::string>());
       const std::string folder =
-          bop_image_folder(image, (sample / cam.at("image").get<std::string>()).string());
+          bop_image_folder(image, (sample / view.at("image").get<std::string>()).string());
       const std::string name = id6(index) + ".png", mask_name = id6(index) + "_000000.png";
       out.write_text(scene + folder + "/" + name, image);
       out.write_text(scene + "depth/" + name,
-                     read_bytes(sample / cam.at("depth_image").get<std::string>()));
+                     read_bytes(sample / view.at("depth_image").get<std::string>()));
       out.write_text(scene + "mask/" + mask_name,
-                     read_bytes(sample / cam.at("mask_image").get<std::string>()));
+                     read_bytes(sample / view.at("mask_image").get<std::string>()));
       out.write_text(scene + "mask_visib/" + mask_name,
-                     read_bytes(sample / cam.at("mask_visib_image").get<std::string>()));
+                     read_bytes(sample / view.at("mask_visib_image").get<std::string>()));
     }
     out.write_text(scene + "scene_camera.json", scene_camera.dump(2) + "\n");
     out.write_text(scene + "scene_gt.json", scene_gt.dump(2) + "\n");

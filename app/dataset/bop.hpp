@@ -14,6 +14,13 @@
 //     gray/ (or rgb/)  <im_id>.png  the image (the folder follows the PNG's channels)
 //     depth/<im_id>.png             16-bit depth, depth_scale mm per unit, 0 = no depth
 //     mask/ and mask_visib/ <im_id>_000000.png   the tag's full and visible masks
+//   bop/dataset_info.md             only when some camera is distorted: which scenes are rectified
+//
+// BOP's cameras have no distortion terms (cam_K only). A distorted camera's BOP files are therefore
+// its rectified view, which every sample holds beside the sensor's (labels.json's `rectified`
+// block): the images, masks and depth of an ideal pinhole camera with the same K and image size,
+// rendered as such (sim::LensImage::kRectified), so that cam_K is exact for them; scene_gt (which
+// does not depend on the lens) is the same, scene_gt_info counts the rectified masks.
 //
 // Rotations are row-major lists of 9, translations in mm, the camera frame OpenCV's, pixels with
 // the centre of pixel (0, 0) at (0, 0) (as cam_K), boxes [x, y, w, h] as the BOP toolkit computes
@@ -25,6 +32,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/scene_spec.hpp"
+
 namespace sm7::app {
 
 inline constexpr const char* kBopDir = "bop";
@@ -33,12 +42,11 @@ inline constexpr const char* kBopSplit = "train";
 // "gray" for a one-channel PNG, "rgb" for a three-channel one; UserError naming `what` otherwise.
 std::string bop_image_folder(const std::string& png_bytes, const std::string& what);
 
-// BOP's cameras have no distortion terms (cam_K only), so a dataset of distorted cameras is not
-// written in BOP's format: the message for its scenario file and camera.
-std::string bop_distortion_refusal(const std::string& file, const std::string& camera);
+// Whether a sample holds a rectified view of the camera beside the sensor's: the distorted ones.
+bool has_rectified_view(const sim::CameraSpec& camera);
 
-// Writes DIR/bop/ (through a staging folder: whole or not at all); UserError when a camera of the
-// labels is distorted.
+// Writes DIR/bop/ (through a staging folder: whole or not at all); UserError when a distorted
+// camera's sample holds no rectified view.
 void write_bop(const std::filesystem::path& dir, const std::vector<nlohmann::ordered_json>& labels);
 
 }  // namespace sm7::app

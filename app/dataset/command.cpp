@@ -8,7 +8,6 @@
 #include <map>
 #include <optional>
 
-#include "app/dataset/bop.hpp"
 #include "app/dataset/files.hpp"
 #include "app/dataset/reports.hpp"
 #include "app/dataset/sample.hpp"
@@ -144,10 +143,6 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir,
                 const DatasetOptions& options) {
   check_output_dir(out_dir);
   DatasetSpec spec = load_dataset_spec(spec_path);
-  if (options.formats.bop) {
-    for (const auto& c : spec.scene.cameras)
-      if (!c.distortion.is_zero()) throw UserError(bop_distortion_refusal(spec.scene_file, c.name));
-  }
   if (options.samples > 0) spec.samples = options.samples;  // --samples: the same samples, fewer
   const Json dataset = dataset_json(spec);
   const fs::path dir(out_dir);

@@ -17,6 +17,9 @@ namespace sm7::app {
 inline constexpr const char* kDepthSuffix = "_depth.png";
 inline constexpr const char* kMaskSuffix = "_mask.png";
 inline constexpr const char* kMaskVisibSuffix = "_mask_visib.png";
+// A distorted camera's rectified view (app/dataset/bop.hpp) has the same files under the stem
+// <name>_rectified: <name>_rectified.png, <name>_rectified_depth.png, ….
+inline constexpr const char* kRectifiedSuffix = "_rectified";
 
 // Depth image units: 0.1 mm per unit, so 16 bits reach 6553.5 mm (the cell is about 3 m across).
 inline constexpr double kDepthScaleMm = 0.1;

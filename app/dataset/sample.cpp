@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "app/dataset/bop.hpp"
 #include "app/dataset/draws.hpp"
 #include "app/dataset/labels.hpp"
 #include "app/dataset/masks.hpp"
@@ -102,10 +103,15 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
   std::vector<sim::CameraGeometry> cams;
   for (int c = 0; c < world.camera_count(); ++c) cams.push_back(sim::camera_geometry(world, c));
 
-  // Segmentation without occluders: the tag's full (amodal) mask in each camera.
+  // Segmentation without occluders: the tag's full (amodal) mask in each camera (and in a distorted
+  // camera's rectified view).
   sim::Renderer& renderer = made.renderer;
-  std::vector<std::vector<int>> unoccluded;
-  for (int c = 0; c < world.camera_count(); ++c) unoccluded.push_back(renderer.render_geom_ids(c));
+  std::vector<std::vector<int>> unoccluded, unoccluded_rectified(world.camera_count());
+  for (int c = 0; c < world.camera_count(); ++c) {
+    unoccluded.push_back(renderer.render_geom_ids(c));
+    if (has_rectified_view(scene.cameras[c]))
+      unoccluded_rectified[c] = renderer.render_geom_ids(c, sim::LensImage::kRectified);
+  }
 
   place_obstacles(spec, index, cams, tag.centre_mm, look.tag_scale, obstacles);
   std::map<int, int> obstacle_of_geom;
@@ -139,37 +145,53 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
   L["tag_model"] = tag_model_json(world, sim::kToolTagGeom);
   L["cameras"] = Json::array();
 
-  for (int c = 0; c < world.camera_count(); ++c) {
+  // One view of camera c: the image (the sensor model applied, with the camera's noise seeds), the
+  // depth and the masks appended to out.images as <stem>.png, <stem>_depth.png, …; its pixel
+  // counts and mask labels added to `block`. Returns the grey image the detector sees.
+  const auto shoot = [&](int c, sim::LensImage lens_image, const std::vector<int>& unoccluded_ids,
+                         const std::string& stem, Json& block) {
     const sim::CameraGeometry& g = cams[c];
     GrayImage image;
-    const std::string image_name = g.name + ".png";
     if (spec.appearance.rgb) {
-      const RgbShot shot = colour_exposure(renderer.render_rgb(c), sensor, spec, index, c);
+      const RgbShot shot =
+          colour_exposure(renderer.render_rgb(c, lens_image), sensor, spec, index, c);
       image = shot.grey;
-      out.images.emplace_back(image_name, shot.png);
+      out.images.emplace_back(stem + ".png", shot.png);
     } else {
-      image = renderer.render(c);
+      image = renderer.render(c, sim::RenderPath::kDirect, lens_image);
       sensor.apply_in_place(image, image_noise_seed(spec, index, c));
-      out.images.emplace_back(image_name, encode_png(image));
+      out.images.emplace_back(stem + ".png", encode_png(image));
     }
-    const std::vector<int> occluded = renderer.render_geom_ids(c);
+    const std::vector<int> occluded = renderer.render_geom_ids(c, lens_image);
     const TagPixels pixels =
-        count_tag_pixels(unoccluded[c], occluded, tag_geom, g.width_px, obstacle_of_geom);
-    const TagMasks masks = tag_masks(unoccluded[c], occluded, renderer.render_depth_mm(c), tag_geom,
-                                     g.width_px, g.height_px);
-    out.images.emplace_back(g.name + kDepthSuffix, encode_png(masks.depth));
-    out.images.emplace_back(g.name + kMaskSuffix, encode_png(masks.mask));
-    out.images.emplace_back(g.name + kMaskVisibSuffix, encode_png(masks.mask_visib));
+        count_tag_pixels(unoccluded_ids, occluded, tag_geom, g.width_px, obstacle_of_geom);
+    const TagMasks masks = tag_masks(unoccluded_ids, occluded,
+                                     renderer.render_depth_mm(c, lens_image), tag_geom, g.width_px,
+                                     g.height_px);
+    out.images.emplace_back(stem + kDepthSuffix, encode_png(masks.depth));
+    out.images.emplace_back(stem + kMaskSuffix, encode_png(masks.mask));
+    out.images.emplace_back(stem + kMaskVisibSuffix, encode_png(masks.mask_visib));
+    add_visibility_labels(block, pixels, obstacles);
+    add_mask_labels(block, stem, masks);
+    return image;
+  };
 
-    Json cam = camera_json(world, g, c, image_name);
+  for (int c = 0; c < world.camera_count(); ++c) {
+    const sim::CameraGeometry& g = cams[c];
+    Json cam = camera_json(world, g, c, g.name + ".png");
     cam["P"] = point_json(world, g, c, tag.centre_mm, tag.body);
     cam["tag_corners"] = Json::array();
     for (const auto& corner : tag.corners_mm)
       cam["tag_corners"].push_back(point_json(world, g, c, corner, tag.body));
-    add_visibility_labels(cam, pixels, obstacles);
-    add_mask_labels(cam, g.name, masks);
+    const GrayImage image = shoot(c, sim::LensImage::kSensor, unoccluded[c], g.name, cam);
     cam["detection"] =
         detection_label(vision::unique_detection(detector.detect(image), tool_tag_id), g, tag);
+    if (has_rectified_view(scene.cameras[c])) {
+      const std::string stem = g.name + kRectifiedSuffix;
+      Json rectified = {{"image", stem + ".png"}};
+      shoot(c, sim::LensImage::kRectified, unoccluded_rectified[c], stem, rectified);
+      cam["rectified"] = rectified;
+    }
     L["cameras"].push_back(cam);
   }
   return out;

@@ -1,7 +1,7 @@
-// Dataset specs over a scene with lens cameras (scenes/examples/lens.yaml): BOP's format cannot
-// hold a distortion, so `--format` with bop is exit 2 naming the scenario file and the camera, with
-// nothing written; the spec may not change such a camera's resolution or field of view. Nothing
-// here renders: each case fails before the first sample is made.
+// Dataset specs over a scene with lens cameras (scenes/examples/lens.yaml): the spec may not change
+// such a camera's resolution or field of view. Nothing here renders: each case fails before the
+// first sample is made. (Every format, bop too, is made for such cameras: BOP's files of a
+// distorted camera are its rectified view, tests/app/dataset/render_test_dataset_bop_lens_cli.cpp.)
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -22,18 +22,6 @@ std::string spec(const std::string& extra = "") {
          "\nposes: {mode: joint_limits, theta1_deg: [-20, 60], theta2_deg: [-120, 0], d3_mm: [0, "
          "150]}\n" +
          extra;
-}
-
-TEST(DatasetLens, BopRefusesADistortedCamera) {
-  const ScratchDir dir("dataset-lens");
-  const fs::path file = dir.write("spec.yaml", spec());
-  const fs::path out = dir / "out";
-  const auto r = run_cli("dataset '" + file.string() + "' -o '" + out.string() + "'");
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find(kScene), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("camera 'cam_left' has lens distortion"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("--format native,coco"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(DatasetLens, SpecKeepsACalibratedCameraAsGiven) {
