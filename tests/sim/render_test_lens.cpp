@@ -31,8 +31,19 @@ constexpr double kMarkerRadiusMm = 10.0;
 // Per marker, the project's bound for a rendered marker against its projection (0.25 px, as
 // render_test_projection). The goal for a grid through the remap is 0.1 px rms; measured on
 // 2026-12-13 (2 cores, load ~13): 0.07 px without a remap, 0.10 px (non-square) and 0.15 px
-// (distorted) through it, unexplained so far, so the rms is printed and only the per-marker bound
-// and the absence of a systematic offset are asserted.
+// (distorted) through it, so the rms is printed and only the per-marker bound and the absence of a
+// systematic offset are asserted. Where it comes from (measured the same day, load ~7, with a probe
+// of these cameras, not kept): (1) the ideal render is not antialiased, and the remap resamples its hard
+// edges: the square camera drawn through a near-identity remap goes from 0.07 to 0.10 px; drawing
+// the ideal image at 2x (box-filtered back to its grid, the same maps) gives 0.05 px (that square
+// camera), 0.07 (non-square) and 0.10 (distorted), and 3x to 8x about 0.05, 0.06, 0.09; (2) the
+// rest is this estimator: the weighted centroid above the window's midpoint depends on a marker's
+// sub-pixel phase (0.01 to 0.2 px per marker on a 4x render). A linear centroid (grey level above a
+// plane fitted to the window's border) of self-lit cubes, whose outline is exact, on an 8x render
+// of the square camera is within 0.005 px of the projected outline's area centroid for 18 of the
+// 20 markers (the other two: 0.3 px, a background the plane does not fit). So an honest 0.1 px rms
+// bound needs an antialiased ideal render and a linear estimator against the marker-free
+// background; neither is in place.
 constexpr double kMaxMarkerErrorPx = 0.25;
 constexpr double kMaxBiasPx = 0.1;  // a half-pixel convention error would show as 0.5
 
