@@ -95,13 +95,14 @@ void Renderer::update_scene(int camera) {
                   mjCAT_ALL, &scene_);
 }
 
-const RenderPlan& Renderer::plan(int camera) {
+const RenderPlan& Renderer::plan(int camera, LensImage image) {
   if (camera < 0 || camera >= world_.camera_count()) {
     throw std::out_of_range("no camera " + std::to_string(camera));
   }
-  plans_.resize(world_.camera_count());
-  if (!plans_[camera]) plans_[camera] = render_plan(world_.spec().cameras[camera]);
-  return *plans_[camera];
+  auto& plans = plans_[image == LensImage::kSensor ? 0 : 1];
+  plans.resize(world_.camera_count());
+  if (!plans[camera]) plans[camera] = render_plan(world_.spec().cameras[camera], image);
+  return *plans[camera];
 }
 
 void Renderer::prepare(int camera, const RenderPlan& p) {
@@ -140,8 +141,8 @@ const std::uint8_t* Renderer::frame_rgba(int width, int height) {
   return rgba_.data();
 }
 
-sm7::GrayImage Renderer::render(int camera, RenderPath path) {
-  const RenderPlan& p = plan(camera);
+sm7::GrayImage Renderer::render(int camera, RenderPath path, LensImage lens_image) {
+  const RenderPlan& p = plan(camera, lens_image);
   const int width = p.width_px;
   const int height = p.height_px;
   sm7::GrayImage image(width, height);
@@ -154,8 +155,10 @@ sm7::GrayImage Renderer::render(int camera, RenderPath path) {
   };
   if (path == RenderPath::kDirect) {
     prepare(camera, p);
+    // Kept: the sensor's images (the memo's key names the camera, not the image asked for).
+    const bool keep = memo_ && lens_image == LensImage::kSensor;
     std::string key;
-    if (memo_) {
+    if (keep) {
       key = FrameMemo::key(camera, scene_);
       if (const sm7::GrayImage* kept = memo_->find(key)) return *kept;
     }
@@ -165,7 +168,7 @@ sm7::GrayImage Renderer::render(int camera, RenderPath path) {
       image.pixels[i] = grey(rgba[0], rgba[1], rgba[2]);
     }
     sm7::GrayImage frame = lens(image);
-    if (memo_) memo_->insert(std::move(key), frame);
+    if (keep) memo_->insert(std::move(key), frame);
     return frame;
   }
   // The off-screen buffer is the images' size (scene.xml's offwidth, offheight), not an ideal one.
@@ -206,7 +209,7 @@ void Renderer::draw_crop(int camera, const PixelRect& rect) {
     throw std::invalid_argument("Renderer::render: camera " + std::to_string(camera) +
                                 " is not rendered by regions (Renderer::may_crop)");
   }
-  const RenderPlan& p = plan(camera);
+  const RenderPlan& p = plan(camera, LensImage::kSensor);
   const int width = p.width_px;
   const int height = p.height_px;
   if (rect.x < 0 || rect.y < 0 || rect.width <= 0 || rect.height <= 0 ||
@@ -236,8 +239,8 @@ sm7::GrayImage Renderer::render(int camera, const PixelRect& rect) {
   return image;
 }
 
-RgbImage Renderer::render_rgb(int camera) {
-  const RenderPlan& p = plan(camera);
+RgbImage Renderer::render_rgb(int camera, LensImage lens_image) {
+  const RenderPlan& p = plan(camera, lens_image);
   RgbImage image;
   image.width = p.width_px;
   image.height = p.height_px;
@@ -254,8 +257,8 @@ RgbImage Renderer::render_rgb(int camera) {
   return image;
 }
 
-std::vector<int> Renderer::render_geom_ids(int camera) {
-  const RenderPlan& p = plan(camera);
+std::vector<int> Renderer::render_geom_ids(int camera, LensImage lens_image) {
+  const RenderPlan& p = plan(camera, lens_image);
   const int width = p.width_px;
   const int height = p.height_px;
   const mjtByte skybox = scene_.flags[mjRND_SKYBOX];
@@ -284,8 +287,8 @@ std::vector<int> Renderer::render_geom_ids(int camera) {
   return ids;
 }
 
-std::vector<double> Renderer::render_depth_mm(int camera) {
-  const RenderPlan& p = plan(camera);
+std::vector<double> Renderer::render_depth_mm(int camera, LensImage lens_image) {
+  const RenderPlan& p = plan(camera, lens_image);
   const int width = p.width_px;
   const int height = p.height_px;
   draw(camera, p, false);

@@ -12,6 +12,9 @@
 // A camera with calibrated intrinsics or lens distortion is drawn as sim/render_plan.hpp says (its
 // own frustum, and for distortion or non-square pixels an ideal render remapped into the image:
 // bilinear for grey and colour, nearest for segmentation and depth, which must not blend surfaces).
+// Each call draws the sensor's image (LensImage::kSensor) or the rectified one (kRectified: the
+// same K without the distortion, for a dataset's BOP files); the two differ only for a distorted
+// camera.
 #include <mujoco/mujoco.h>
 
 #include <memory>
@@ -51,7 +54,7 @@ class Renderer {
   // frames kept, which were drawn with the old ones).
   void upload_textures();
 
-  // From now on render(camera) keeps its grey frames, up to capacity_bytes, and gives a frame of a
+  // From now on render(camera) keeps its grey frames of the sensor's image, up to capacity_bytes, and gives a frame of a
   // scene equal in every value to one already drawn without drawing it again: the same pixels
   // (sim/frame_memo.hpp). Off by default.
   void keep_frames(std::size_t capacity_bytes);
@@ -60,7 +63,8 @@ class Renderer {
 
   // The world's current state (call World::forward() after moving things by hand) seen by camera.
   // RenderPath::kMujocoOffscreen draws cameras without a remap only (std::logic_error otherwise).
-  sm7::GrayImage render(int camera, RenderPath path = RenderPath::kDirect);
+  sm7::GrayImage render(int camera, RenderPath path = RenderPath::kDirect,
+                        LensImage image = LensImage::kSensor);
 
   // Only the pixels `rect` of camera's image (rect in full-image pixels, inside the image, and
   // may_crop(camera)): a rect.width x rect.height image whose pixel (x, y) is exactly the whole
@@ -78,15 +82,15 @@ class Renderer {
   bool may_crop(int camera) const;
 
   // The same scene in colour (the direct path), for colour datasets.
-  RgbImage render_rgb(int camera);
+  RgbImage render_rgb(int camera, LensImage image = LensImage::kSensor);
 
   // Segmentation: per pixel the geom id drawn there (−1 for background), row 0 at the top.
-  std::vector<int> render_geom_ids(int camera);
+  std::vector<int> render_geom_ids(int camera, LensImage image = LensImage::kSensor);
 
   // Depth: per pixel the Z coordinate in the camera frame (OpenCV's, z forward) of the surface drawn
   // there, in mm, from MuJoCo's depth buffer; 0 where nothing is drawn (the far plane). Row 0 at the
   // top. Not the ray's length.
-  std::vector<double> render_depth_mm(int camera);
+  std::vector<double> render_depth_mm(int camera, LensImage image = LensImage::kSensor);
 
  private:
   void update_scene(int camera);
@@ -98,8 +102,8 @@ class Renderer {
   void draw_prepared(const RenderPlan& plan, bool offscreen);
   // Draws the same viewport into a buffer of the frame's top-left corner up to rect's far corner.
   void draw_crop(int camera, const sm7::PixelRect& rect);
-  // The camera's plan for the sensor's image, made once (its remap maps are cached).
-  const RenderPlan& plan(int camera);
+  // The camera's plan for the image asked for, made once (its remap maps are cached).
+  const RenderPlan& plan(int camera, LensImage image);
   // The frame draw() made, RGBA with row 0 at the top: the back end's own buffer in host memory
   // (OSMesa), else MuJoCo's off-screen buffer read back into rgba_ (EGL).
   const std::uint8_t* frame_rgba(int width, int height);
@@ -112,8 +116,8 @@ class Renderer {
   mjrContext context_;
   std::vector<unsigned char> rgb_;  // scratch for the off-screen path
   std::vector<std::uint8_t> rgba_;  // scratch for frame_rgba
-  std::vector<std::optional<RenderPlan>> plans_;  // per camera
-  std::unique_ptr<FrameMemo> memo_;              // keep_frames
+  std::vector<std::optional<RenderPlan>> plans_[2];  // per LensImage, per camera
+  std::unique_ptr<FrameMemo> memo_;                  // keep_frames
 };
 
 }  // namespace sm7::sim
