@@ -23,6 +23,6 @@ set(CPACK_DEBIAN_PACKAGE_DEPENDS
 # EGL without a GPU driver's own: Mesa's (llvmpipe).
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libegl-mesa0")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS
-    "libmujoco-dev, libosmesa6-dev, libegl-dev, libeigen3-dev, libopencv-core-dev, libopencv-imgproc-dev, libopencv-imgcodecs-dev, libopencv-videoio-dev, libopencv-calib3d-dev, libapriltag-dev, libyaml-cpp-dev, nlohmann-json3-dev, pkg-config, cmake")
+    "libmujoco-dev, libosmesa6-dev, libegl-dev, libeigen3-dev, libopencv-core-dev, libopencv-imgproc-dev, libopencv-imgcodecs-dev, libopencv-videoio-dev, libopencv-calib3d-dev, libapriltag-dev, libyaml-cpp-dev, nlohmann-json3-dev, libboost-dev, pkg-config, cmake")
 set(CPACK_GENERATOR DEB)
 include(CPack)

@@ -38,6 +38,8 @@ if(NOT TARGET mujoco::mujoco)
 endif()
 
 _sm7_find_package(Eigen3 3.4 NO_MODULE)
+# Boost.Math (header-only, libboost-dev): the chi-square quantiles of controller/changepoint_method.cpp.
+_sm7_find_package(Boost 1.74 CONFIG)
 
 # OpenCV: only core, imgproc, imgcodecs, videoio (the videos of `run --frames`) and calib3d (lens
 # distortion: sim/lens_distortion.hpp) are needed. Their Debian -dev packages ship the libraries and

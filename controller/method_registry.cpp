@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "controller/changepoint_method.hpp"
 #include "controller/orthographic_method.hpp"
 #include "controller/pinhole_method.hpp"
 
@@ -106,6 +107,21 @@ std::vector<MethodSpec> build_registry() {
                [](const MethodValues& v, const std::vector<CameraKnowledge>&) {
                  return std::unique_ptr<EstimationMethod>(std::make_unique<PinholeMethod>(
                      PinholeOptions{static_cast<int>(v.at("grid")), v.at("margin_mm")}));
+               }});
+  r.push_back({"changepoint",
+               "a camera that moved: per camera a chi-square test of the one-C fit; if it fails, the "
+               "step K that splits the samples into two explained segments, and the camera is left "
+               "out of (6)-(7)",
+               {{"model_error_px", 0, 5, false, 0.3,
+                 "the orthographic model's own error per axis, added to the detector's noise"},
+                {"min_segment", 4, 10, true, 6, "samples each segment of a split needs"}},
+               nothing_missing,
+               [](const MethodValues& v, const std::vector<CameraKnowledge>&) {
+                 ChangePointRule rule;
+                 rule.model_error_px = v.at("model_error_px");
+                 rule.min_segment = static_cast<int>(v.at("min_segment"));
+                 return std::unique_ptr<EstimationMethod>(
+                     std::make_unique<ChangePointMethod>(rule));
                }});
   return r;
 }

@@ -40,7 +40,7 @@ struct MethodSpec {
 
 const std::vector<MethodSpec>& method_registry();
 const MethodSpec* find_method(const std::string& name);
-// "paper, weighted, refine, flattened"
+// "paper, weighted, refine, flattened, pinhole, changepoint"
 std::string known_methods();
 // "rounds (whole number in [1, 10], default 3), weight (...)"; "none" for no parameters.
 std::string known_parameters(const MethodSpec& spec);

@@ -32,19 +32,13 @@ Eigen::Vector2d flatten_pixel(const vision::CameraParams& C, const Eigen::Vector
   return principal_px + scale * (pixel_px - principal_px);
 }
 
-namespace {
-
-// Weights, fits (4)-(5) and the joint estimate (6)-(7) from the given pixels.
-MethodEstimate fit_and_estimate(const std::vector<std::vector<vision::Sample>>& samples,
-                                const MethodInput& input, const EstimationContext& context) {
-  const size_t n = samples.size();
+MethodEstimate estimate_from_fits(std::vector<vision::FitResult> fits, const MethodInput& input,
+                                  const EstimationContext& context) {
+  const size_t n = fits.size();
   MethodEstimate e;
-  e.fits.resize(n);
+  e.fits = std::move(fits);
   std::vector<std::optional<vision::CameraParams>> models(n);
   for (size_t q = 0; q < n; ++q) {
-    if (samples[q].size() >= static_cast<size_t>(vision::kMinFitSamples)) {
-      e.fits[q] = vision::fit_camera(samples[q], context.fit);
-    }
     if (!e.fits[q].ok()) continue;
     models[q] = e.fits[q].C;
     if (input.target_px[q]) ++e.usable_cameras;
@@ -54,6 +48,20 @@ MethodEstimate fit_and_estimate(const std::vector<std::vector<vision::Sample>>& 
                                context.geometry, context.limits);
   }
   return e;
+}
+
+namespace {
+
+// Weights, fits (4)-(5) and the joint estimate (6)-(7) from the given pixels.
+MethodEstimate fit_and_estimate(const std::vector<std::vector<vision::Sample>>& samples,
+                                const MethodInput& input, const EstimationContext& context) {
+  std::vector<vision::FitResult> fits(samples.size());
+  for (size_t q = 0; q < samples.size(); ++q) {
+    if (samples[q].size() >= static_cast<size_t>(vision::kMinFitSamples)) {
+      fits[q] = vision::fit_camera(samples[q], context.fit);
+    }
+  }
+  return estimate_from_fits(std::move(fits), input, context);
 }
 
 }  // namespace

@@ -57,6 +57,11 @@ Eigen::Vector2d flatten_pixel(const vision::CameraParams& C, const Eigen::Vector
                               const Eigen::Vector3d& F_mm, const Eigen::Vector3d& F_target_mm,
                               double target_distance_mm, const Eigen::Vector2d& principal_px);
 
+// The joint estimate (6)-(7) from each camera's fit (4)-(5): every camera with a converged fit and a
+// target observation is used; none is estimated with fewer than max(2, min_cameras) of them.
+MethodEstimate estimate_from_fits(std::vector<vision::FitResult> fits, const MethodInput& input,
+                                  const EstimationContext& context);
+
 class OrthographicMethod : public EstimationMethod {
  public:
   // cameras: what is known of each camera (flattening needs the image centre, and the nominal

@@ -12,6 +12,7 @@ packages=(
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-calib3d-dev
   libopencv-videoio-dev   # the videos of `run --frames` (Motion JPEG AVI through FFmpeg's libavcodec)
   libapriltag-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
+  libboost-dev   # Boost.Math, header-only: the chi-square bounds of the `changepoint` method
   libgtest-dev libbenchmark-dev libssl-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   python3-matplotlib   # the figures (python/sm7_figures)

@@ -231,6 +231,8 @@ const char* to_string(FitStatus s) {
       return "ill_conditioned";
     case FitStatus::kAmbiguous:
       return "ambiguous";
+    case FitStatus::kInconsistentSamples:
+      return "inconsistent_samples";
   }
   return "unknown";
 }

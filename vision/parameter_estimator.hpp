@@ -39,6 +39,8 @@ enum class FitStatus {
   kIllConditioned,  // converged, but the data cannot determine C against the noise (see below)
   kAmbiguous,       // converged, but a different C (the mirror solution of near-planar samples)
                     // fits the data as well to within the noise
+  kInconsistentSamples,  // set by an estimation method, never by fit_camera: no one C explains the
+                         // samples within the noise (a camera that moved: controller/changepoint_method.hpp)
 };
 const char* to_string(FitStatus s);
 

@@ -8,6 +8,6 @@ trials: 2
 set:
   cameras[1].bump: {at_step: 10, translate_mm: [0, 0, 0], rotate_deg: [0, 0, 0]}
 parameters:
-  - {key: method, values: [paper, weighted, refine, flattened, pinhole]}
+  - {key: method, values: [paper, weighted, refine, flattened, pinhole, changepoint]}
   - {key: 'cameras[1].bump.translate_mm[1]', values: [0, 5, 10, 20]}
   - {key: 'cameras[1].bump.rotate_deg[2]', values: [0, 1, 2]}

@@ -5,7 +5,7 @@ name: distortion
 scenario: ../paper/no_obstacle.yaml
 trials: 2
 parameters:
-  - {key: method, values: [paper, weighted, refine, flattened, pinhole]}
+  - {key: method, values: [paper, weighted, refine, flattened, pinhole, changepoint]}
   - name: k1
     keys: ['cameras[0].distortion.k1', 'cameras[1].distortion.k1', 'cameras[2].distortion.k1']
     values: [0, -0.05, -0.1, -0.2, -0.3]

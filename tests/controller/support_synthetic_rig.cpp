@@ -102,8 +102,11 @@ Eigen::Vector2d SyntheticRig::exact_pixel(int camera, const Eigen::Vector3d& p_m
   return pinhole_[static_cast<size_t>(camera)].project(p_mm);
 }
 
-Observation SyntheticRig::observe(int camera, const Eigen::Vector3d& p_mm) {
-  Eigen::Vector2d px = exact_pixel(camera, p_mm);
+Observation SyntheticRig::observe(int camera, const Eigen::Vector3d& p_mm, int step) {
+  const auto moved = moved_.find(camera);
+  Eigen::Vector2d px = moved != moved_.end() && step >= moved->second.first
+                           ? orthographic_project(moved->second.second, p_mm)
+                           : exact_pixel(camera, p_mm);
   if (sigma_px_ > 0.0) {
     std::normal_distribution<double> n(0.0, sigma_px_);
     px += Eigen::Vector2d(n(rng_), n(rng_));
@@ -115,7 +118,7 @@ Observation SyntheticRig::observe(int camera, const Eigen::Vector3d& p_mm) {
 std::vector<Observation> SyntheticRig::observe_tool(int step) {
   std::vector<Observation> out;
   for (int q = 0; q < camera_count(); ++q) {
-    const Observation o = observe(q, robot_.tool_mm());  // draw noise even when occluded
+    const Observation o = observe(q, robot_.tool_mm(), step);  // draw noise even when occluded
     out.push_back(occluded_.count({q, step}) ? std::nullopt : o);
   }
   return out;

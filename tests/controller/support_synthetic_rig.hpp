@@ -5,6 +5,7 @@
 //   independently of vision/) or pinhole perspective cameras, optional seeded Gaussian pixel noise
 //   and occlusions at chosen steps.
 #include <Eigen/Core>
+#include <map>
 #include <random>
 #include <set>
 #include <string>
@@ -80,6 +81,11 @@ class SyntheticRig : public CameraRig {
     rng_.seed(seed);
   }
   void occlude(int camera, int step) { occluded_.insert({camera, step}); }
+  // A knocked tripod: from trajectory step `from_step` on, orthographic camera q is `after` (the
+  // target look, made before the trajectory, sees it as it was).
+  void move_camera(int camera, int from_step, const vision::CameraParams& after) {
+    moved_[camera] = {from_step, after};
+  }
 
   int camera_count() const override;
   std::string camera_name(int camera) const override { return "cam" + std::to_string(camera); }
@@ -90,7 +96,7 @@ class SyntheticRig : public CameraRig {
   Eigen::Vector2d exact_pixel(int camera, const Eigen::Vector3d& p_mm) const;
 
  private:
-  Observation observe(int camera, const Eigen::Vector3d& p_mm);
+  Observation observe(int camera, const Eigen::Vector3d& p_mm, int step = -1);
 
   const SyntheticRobot& robot_;
   std::vector<vision::CameraParams> ortho_;
@@ -99,6 +105,7 @@ class SyntheticRig : public CameraRig {
   double sigma_px_ = 0.0;
   std::mt19937 rng_{0};
   std::set<std::pair<int, int>> occluded_;  // (camera, step)
+  std::map<int, std::pair<int, vision::CameraParams>> moved_;  // camera -> (from step, C)
 };
 
 // A joint set that puts P at p_mm (throws std::runtime_error when IK has no in-limit solution).

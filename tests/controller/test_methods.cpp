@@ -3,9 +3,12 @@
 // pinhole perspective cameras, optional seeded pixel noise, no rendering.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
+#include "controller/changepoint_method.hpp"
 #include "controller/method_registry.hpp"
 #include "controller/orthographic_method.hpp"
 #include "controller/pinhole_method.hpp"
@@ -76,7 +79,7 @@ Outcome run(const MethodChoice& choice, double noise_px = 0.0, unsigned seed = 1
 }
 
 TEST(MethodRegistry, NamesEveryMethodOnceWithItsSchema) {
-  EXPECT_EQ(known_methods(), "paper, weighted, refine, flattened, pinhole");
+  EXPECT_EQ(known_methods(), "paper, weighted, refine, flattened, pinhole, changepoint");
   for (const MethodSpec& m : method_registry()) {
     EXPECT_EQ(find_method(m.name), &m);
     for (const MethodParameter& p : m.parameters) {
@@ -312,7 +315,7 @@ TEST(Methods, AnEstimateThatFailsIsReportedAndNotPlaced) {
   // A target no pose reaches (110 mm beyond the arm's 650 mm reach): every method reports the
   // estimator's status and sends no final command.
   const auto cams = testing::default_pinhole_cameras();
-  for (const char* name : {"paper", "weighted", "refine", "flattened", "pinhole"}) {
+  for (const char* name : {"paper", "weighted", "refine", "flattened", "pinhole", "changepoint"}) {
     testing::SyntheticRobot robot;
     testing::SyntheticRig rig(robot, cams, Eigen::Vector3d(720.0, -243.7, 132.3));
     const auto method = make_method({name, {}}, knowledge(cams));
@@ -350,6 +353,162 @@ TEST(Methods, PinholeIgnoresTheTrajectorysObstacles) {
   const Outcome hidden = run({"pinhole", {}}, 0.1, 2, {18, 19, 20}, {0, 1});
   ASSERT_TRUE(free.loop.ok() && hidden.loop.ok());
   EXPECT_EQ(*free.loop.final_mm, *hidden.loop.final_mm);
+}
+
+// The exact orthographic cameras of the default pinholes (their model at the workspace centre), and
+// camera 1 as it is after a knock: its pinhole moved 10 mm along its own x (8 px at 2.25 m, f 1800
+// px) and turned 0.3 degrees about its optical axis, modelled the same way.
+std::vector<vision::CameraParams> exact_orthographic_cameras() {
+  std::vector<vision::CameraParams> c;
+  for (const auto& cam : testing::default_pinhole_cameras())
+    c.push_back(testing::orthographic_from_pinhole(cam, testing::kWorkspaceCentreMm));
+  return c;
+}
+
+vision::CameraParams knocked_camera_1() {
+  testing::PinholeCamera cam = testing::default_pinhole_cameras()[1];
+  cam.p_WC_mm += cam.R_CW.transpose() * Eigen::Vector3d(10.0, 0.0, 0.0);
+  const double a = 0.3 * M_PI / 180.0;
+  cam.R_CW = Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix() * cam.R_CW;
+  return testing::orthographic_from_pinhole(cam, testing::kWorkspaceCentreMm);
+}
+
+// One camera's samples along the trajectory: exact model `before` up to step K - 1, `after` from K
+// on, Gaussian noise sigma_px per axis (seeded).
+std::vector<MethodSample> knocked_samples(int K, double sigma_px, unsigned seed) {
+  const vision::CameraParams before = exact_orthographic_cameras()[1];
+  const vision::CameraParams after = knocked_camera_1();
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, sigma_px);
+  std::vector<MethodSample> out;
+  const std::vector<JointSet> steps = trajectory();
+  for (size_t i = 0; i < steps.size(); ++i) {
+    MethodSample m;
+    m.step = static_cast<int>(i);
+    m.F_mm = forward_kinematics(steps[i], {});
+    m.pixel_px = testing::orthographic_project(m.step < K ? before : after, m.F_mm);
+    m.pixel_px += Eigen::Vector2d(noise(rng), noise(rng));
+    out.push_back(m);
+  }
+  return out;
+}
+
+vision::FitResult paper_fit(const std::vector<MethodSample>& samples) {
+  std::vector<vision::Sample> s;
+  for (const auto& m : samples) s.push_back({m.F_mm, m.pixel_px, 1.0});
+  return vision::fit_camera(s);
+}
+
+TEST(ChangePoint, ChiSquareBoundIsTheQuantile) {
+  // chi-square with 2 degrees of freedom is exponential with mean 2: its upper alpha quantile is
+  // -2 ln(alpha). With 36 (21 samples, one C) the tables give 67.985 at alpha = 0.001.
+  EXPECT_NEAR(chi_square_bound_px2(2, 1.0, 1e-3), -2.0 * std::log(1e-3), 1e-9);
+  EXPECT_NEAR(chi_square_bound_px2(2, 0.5, 0.05), 0.25 * -2.0 * std::log(0.05), 1e-9);
+  EXPECT_NEAR(chi_square_bound_px2(36, 1.0, 1e-3), 67.985, 1e-3);
+}
+
+TEST(ChangePoint, FindsTheStepAtWhichACameraMoved) {
+  // 21 samples, 0.035 px noise (the detector's): a knock at any K that leaves six samples on each
+  // side is found at K exactly, and the fit kept is the one before it (K samples).
+  const ChangePointRule rule;
+  for (int K : {6, 10, 15}) {
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+      const auto samples = knocked_samples(K, vision::kDetectorCentreNoisePx, seed);
+      const vision::FitResult all = paper_fit(samples);
+      const CameraChangeCheck c = check_camera_change(samples, all, rule, {});
+      ASSERT_EQ(c.verdict, CameraChange::kChanged) << "K " << K << " seed " << seed;
+      // The one-C cost fails its bound (2n - 6 = 36 degrees of freedom), the split's passes its own.
+      const double sigma2 = std::pow(vision::kDetectorCentreNoisePx, 2) + std::pow(0.3, 2);
+      EXPECT_GT(all.samples_used * all.rms_px * all.rms_px, sigma2 * 67.985) << K;
+      EXPECT_LE(c.cost_px2, c.bound_px2);
+      EXPECT_EQ(c.change_step, K) << "seed " << seed;
+      ASSERT_TRUE(c.before);
+      EXPECT_EQ(c.before->samples_used, K);
+      // Flagged: the estimate does not use the camera.
+      EXPECT_EQ(c.fit.status, vision::FitStatus::kInconsistentSamples);
+      EXPECT_FALSE(c.fit.ok());
+      // Why not the fit before K: its model at the target extrapolates from the far end of the
+      // trajectory (printed; 0.2-13 px off for K = 6 and 10 at this noise, 0.03-0.15 px for 15).
+      const Eigen::Vector2d off =
+          vision::project(c.before->C, kTargetMm) -
+          testing::orthographic_project(exact_orthographic_cameras()[1], kTargetMm);
+      std::printf("K %d seed %u: the fit before K is %.3f px off at the target\n", K, seed,
+                  off.norm());
+    }
+  }
+  // A knock at step 3 leaves three samples before it, too few for a segment: the camera is
+  // flagged, and no model of it is used.
+  const auto early = knocked_samples(3, vision::kDetectorCentreNoisePx, 1);
+  const CameraChangeCheck c = check_camera_change(early, paper_fit(early), rule, {});
+  EXPECT_EQ(c.verdict, CameraChange::kUnexplained);
+  EXPECT_FALSE(c.change_step);
+  EXPECT_EQ(c.fit.status, vision::FitStatus::kInconsistentSamples);
+  EXPECT_FALSE(c.fit.ok());
+  // No knock: one C explains the samples, the paper's fit is kept as it is.
+  const auto still = knocked_samples(100, vision::kDetectorCentreNoisePx, 1);
+  const vision::FitResult all = paper_fit(still);
+  const CameraChangeCheck s = check_camera_change(still, all, rule, {});
+  EXPECT_EQ(s.verdict, CameraChange::kConsistent);
+  EXPECT_EQ(s.fit.C, all.C);
+  EXPECT_LE(s.cost_px2, s.bound_px2);
+}
+
+Outcome run_knocked(const char* method, int K, double noise_px, unsigned seed) {
+  testing::SyntheticRobot robot;
+  testing::SyntheticRig rig(robot, exact_orthographic_cameras());
+  rig.set_noise(noise_px, seed);
+  if (K >= 0) rig.move_camera(1, K, knocked_camera_1());
+  const auto m = make_method({method, {}}, {});
+  LoopOptions options;
+  options.method = m.get();
+  Outcome o;
+  o.loop = VisionControlLoop(robot, rig, options).run(trajectory());
+  if (o.loop.final_mm) o.error_mm = placement_error_rms_mm(*o.loop.final_mm, kTargetMm);
+  std::printf("[%s] camera 1 knocked at step %d, noise %.3f px: %s, placement error (9) %.4f mm\n",
+              method, K, noise_px, to_string(o.loop.status), o.error_mm);
+  return o;
+}
+
+TEST(ChangePoint, PlacesWhereThePaperDoesNot) {
+  // Exact orthographic cameras, the detector's noise, camera 1 knocked at step 10 (8 px): the
+  // paper's fit of camera 1 mixes both poses and the placement misses by millimetres or fails;
+  // changepoint flags camera 1 and places from the two others within 0.1 mm, the order of what the
+  // noise leaves without a knock (printed beside: 0.02-0.04 mm).
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const Outcome paper = run_knocked("paper", 10, vision::kDetectorCentreNoisePx, seed);
+    const Outcome moved = run_knocked("changepoint", 10, vision::kDetectorCentreNoisePx, seed);
+    const Outcome still = run_knocked("paper", -1, vision::kDetectorCentreNoisePx, seed);
+    ASSERT_TRUE(moved.loop.ok()) << moved.loop.message;
+    EXPECT_LT(moved.error_mm, 0.1);
+    EXPECT_TRUE(!paper.loop.ok() || paper.error_mm > 1.0) << paper.error_mm;
+    EXPECT_EQ(moved.loop.cameras[1].fit.status, vision::FitStatus::kInconsistentSamples);
+    EXPECT_TRUE(moved.loop.cameras[0].fit.ok() && moved.loop.cameras[2].fit.ok());
+    ASSERT_TRUE(moved.loop.final_estimate);
+    EXPECT_EQ(moved.loop.final_estimate->cameras_used, 2);
+    EXPECT_TRUE(still.loop.ok());
+  }
+}
+
+TEST(ChangePoint, WithoutAChangeItIsThePaperToTheBit) {
+  // Perspective cameras (the model's own error, ~1 mm at the target) with 0.1 px noise, and with
+  // the last steps hidden: no camera moved, every step's estimate and the placement are the
+  // paper's exactly.
+  for (const std::vector<int>& hidden : {std::vector<int>{}, std::vector<int>{18, 19, 20}}) {
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+      const Outcome paper = run({"paper", {}}, 0.1, seed, hidden);
+      const Outcome moved = run({"changepoint", {}}, 0.1, seed, hidden);
+      ASSERT_TRUE(paper.loop.ok() && moved.loop.ok());
+      EXPECT_EQ(*paper.loop.final_mm, *moved.loop.final_mm);
+      for (size_t i = 0; i < paper.loop.steps.size(); ++i) {
+        const auto& a = paper.loop.steps[i].target_estimate_mm;
+        const auto& b = moved.loop.steps[i].target_estimate_mm;
+        ASSERT_EQ(a.has_value(), b.has_value()) << i;
+        if (a) {
+          EXPECT_EQ(*a, *b) << i;
+        }
+      }
+    }
+  }
 }
 
 TEST(CalibrationGrid, SpansTheBoxWithItsMargin) {

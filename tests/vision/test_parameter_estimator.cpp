@@ -444,6 +444,7 @@ TEST(ParameterEstimator, StatusNames) {
   EXPECT_STREQ(to_string(FitStatus::kDiverged), "diverged");
   EXPECT_STREQ(to_string(FitStatus::kIllConditioned), "ill_conditioned");
   EXPECT_STREQ(to_string(FitStatus::kAmbiguous), "ambiguous");
+  EXPECT_STREQ(to_string(FitStatus::kInconsistentSamples), "inconsistent_samples");
 }
 
 TEST(ParameterEstimator, FitRmsIsEquationEight) {

@@ -151,7 +151,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"unknown controller key", kValid + std::string("controller:\n  max_residual: 3\n"),
              "controller.max_residual", "one of the known keys"},
         Case{"unknown method", replace(kValid, "seed: 3", "seed: 3\nmethod: magic"), "method",
-             "known methods (paper, weighted, refine, flattened, pinhole)"},
+             "known methods (paper, weighted, refine, flattened, pinhole, changepoint)"},
         Case{"unknown method in a map",
              replace(kValid, "seed: 3", "seed: 3\nmethod: {name: magic, rounds: 2}"),
              "method.name", "known methods (paper, weighted"},
