@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sim/lens_distortion.hpp"
+#include "sim/render_plan.hpp"
 #include "sim/units.hpp"
 
 namespace sm7::sim {
@@ -53,6 +54,19 @@ CameraGeometry camera_geometry(const World& world, int camera) {
   g.R_CW.row(2) = -R_WCmj.col(2).transpose();
   g.p_WC_mm = m_to_mm(Eigen::Vector3d(d->cam_xpos[3 * camera], d->cam_xpos[3 * camera + 1],
                                       d->cam_xpos[3 * camera + 2]));
+  return g;
+}
+
+CameraGeometry camera_geometry(const CameraSpec& spec, const CameraPose& pose) {
+  CameraGeometry g;
+  g.name = spec.name;
+  g.width_px = spec.width_px;
+  g.height_px = spec.height_px;
+  g.distortion = spec.distortion;
+  const Intrinsics K = intrinsics_of(spec);
+  g.fx_px = K.fx_px, g.fy_px = K.fy_px, g.cx_px = K.cx_px, g.cy_px = K.cy_px;
+  g.R_CW = pose.R_CW;
+  g.p_WC_mm = pose.p_WC_mm;
   return g;
 }
 

@@ -12,7 +12,9 @@
 #include <optional>
 #include <string>
 
+#include "sim/camera_motion.hpp"
 #include "sim/lens_spec.hpp"
+#include "sim/scene_spec.hpp"
 #include "sim/world.hpp"
 
 namespace sm7::sim {
@@ -39,5 +41,10 @@ struct CameraGeometry {
 
 // The camera's geometry in the world's current state (after mj_forward).
 CameraGeometry camera_geometry(const World& world, int camera);
+
+// The geometry a scene's camera spec gives at `pose`, before any world exists (the scenario's checks
+// of a moved camera): the intrinsics the renderer takes from the spec (sim/render_plan.hpp,
+// intrinsics_of: calibrated K, or fovy_deg's), its lens distortion, the pose.
+CameraGeometry camera_geometry(const CameraSpec& spec, const CameraPose& pose);
 
 }  // namespace sm7::sim

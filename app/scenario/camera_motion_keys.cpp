@@ -3,27 +3,13 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/units.hpp"
 #include "sim/camera_geometry.hpp"
 
 namespace sm7::app {
 namespace {
 
-// The pinhole the renderer uses for this spec (sim/camera_geometry.hpp), at `pose`.
-sim::CameraGeometry geometry_at(const sim::CameraSpec& c, const sim::CameraPose& pose) {
-  sim::CameraGeometry g;
-  g.name = c.name;
-  g.width_px = c.width_px;
-  g.height_px = c.height_px;
-  g.fy_px = 0.5 * c.height_px / std::tan(0.5 * c.fovy_deg / kDegPerRad);
-  g.fx_px = g.fy_px;
-  g.cx_px = 0.5 * (c.width_px - 1);
-  g.cy_px = 0.5 * (c.height_px - 1);
-  g.R_CW = pose.R_CW;
-  g.p_WC_mm = pose.p_WC_mm;
-  return g;
-}
-
+// Through the camera's own projection (its intrinsics and lens, sim/camera_geometry.hpp), as the
+// ground truth projects.
 bool sees(const sim::CameraGeometry& g, const Eigen::Vector3d& p_mm) {
   const auto px = g.project(p_mm);
   return px && g.in_image(*px);
@@ -74,7 +60,8 @@ void check_camera_motion(const sim::CameraSpec& spec, const sim::CameraMotion& m
     bump.at("at_step").fail("a step of the trajectory, 0.." + std::to_string(n - 1));
   }
   const sim::CameraPose nominal{sim::camera_rotation_CW(spec), spec.position_mm};
-  const sim::CameraGeometry moved = geometry_at(spec, sim::offset_pose(nominal, motion.bump->offset));
+  const sim::CameraGeometry moved =
+      sim::camera_geometry(spec, sim::offset_pose(nominal, motion.bump->offset));
   std::ostringstream s;
   if (!sees(moved, target_mm)) {
     s << "a bump that leaves the target at (" << target_mm.transpose()

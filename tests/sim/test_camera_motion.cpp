@@ -177,5 +177,34 @@ TEST_F(WorldCameraPose, SetReadBackAndRestored) {
   EXPECT_EQ(camera_geometry(world, 1).p_WC_mm, before.p_WC_mm);
 }
 
+TEST_F(WorldCameraPose, GeometryFromTheSpecIsTheGroundTruths) {
+  // A camera with calibrated intrinsics (principal point off-centre, fx != fy) and distortion, and
+  // one with fovy_deg: the geometry the scenario's checks build from the spec at a pose projects
+  // as the ground truth of a world whose camera stands there.
+  SceneSpec spec = testing::two_camera_scene();
+  spec.cameras[1].intrinsics = Intrinsics{1600.0, 1580.0, 290.0, 250.0};
+  spec.cameras[1].fovy_deg = 2.0 * std::atan(0.5 * 480 / 1580.0) * 180.0 / std::numbers::pi;
+  spec.cameras[1].distortion = Distortion{-0.2, 0.05, 0.001, -0.002, 0.0};
+  World world(spec);
+  for (int c = 0; c < 2; ++c) {
+    const CameraPose moved =
+        offset_pose(world.nominal_camera_pose(c), PoseOffset{{10.0, -4.0, 2.0}, {1.0, -3.0, 2.0}});
+    world.set_camera_pose(c, moved);
+    world.forward();
+    const CameraGeometry truth = camera_geometry(world, c);
+    const CameraGeometry from_spec = camera_geometry(spec.cameras[c], moved);
+    EXPECT_EQ(from_spec.name, truth.name);
+    EXPECT_EQ(from_spec.K(), truth.K()) << c;
+    EXPECT_TRUE(from_spec.distortion == truth.distortion) << c;
+    EXPECT_EQ(from_spec.distortion.is_zero(), c == 0);
+    for (const Eigen::Vector3d p : {Eigen::Vector3d(450, -50, 200), Eigen::Vector3d(520, 60, 140),
+                                    Eigen::Vector3d(380, -200, 260)}) {
+      const auto a = truth.project(p), b = from_spec.project(p);
+      ASSERT_TRUE(a && b) << c;
+      EXPECT_LE((*a - *b).norm(), 1e-6) << c << ": " << p.transpose();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sm7::sim

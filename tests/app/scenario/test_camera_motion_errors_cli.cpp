@@ -89,5 +89,37 @@ TEST(CameraMotionKeys, ValidBumpAndJitterLoad) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
+// The view check projects through the camera's own lens, as the ground truth does. Turned 9
+// degrees left, `side` has the start of the trajectory at x ~ 628 px through its 18-degree pinhole
+// (inside, < 639.5), and at ~ 647 px through a pincushion k1 = 1.5 (outside); turned 10 degrees, at
+// ~ 655 px (outside), and at ~ 586 px with intrinsics whose principal point is 69.5 px left of the
+// centre (inside).
+TEST(CameraMotionKeys, TheViewCheckProjectsThroughTheCamerasOwnLens) {
+  const ScratchDir dir("motion_lens");
+  const auto loads = [&](const std::string& name, const std::string& yaml) {
+    const fs::path file = dir.write(name + ".yaml", yaml);
+    const auto r =
+        run_cli("export-scene '" + file.string() + "' -o '" + (dir / name).string() + "'");
+    EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+  };
+  const std::string turned_9 = "    bump: {at_step: 0, rotate_deg: [0, -9, 0]}";
+  const std::string turned_10 = "    bump: {at_step: 0, rotate_deg: [0, -10, 0]}";
+  loads("pinhole_9", with_motion(turned_9));
+  testing::expect_rejected("run", with_motion("    distortion: {k1: 1.5}\n" + turned_9),
+                           "bump with a lens moving the tool out of view", "cameras[1].bump",
+                           "tool point of step 0");
+  // `side` is the last camera: its fovy_deg replaced by intrinsics.
+  const auto with_intrinsics = [](double cx_px, const std::string& motion) {
+    return testing::replace_once(
+        testing::kSmallScenario, "    fovy_deg: 18\n    resolution_px: [640, 480]\ntarget:\n",
+        "    intrinsics: {fx_px: 1515.3, fy_px: 1515.3, cx_px: " + std::to_string(cx_px) +
+            ", cy_px: 239.5}\n    resolution_px: [640, 480]\n" + motion + "\ntarget:\n");
+  };
+  loads("intrinsics_10", with_intrinsics(250.0, turned_10));
+  testing::expect_rejected("run", with_intrinsics(319.5, turned_10),
+                           "bump with centred intrinsics moving the tool out of view",
+                           "cameras[1].bump", "tool point of step 0");
+}
+
 }  // namespace
 }  // namespace sm7::app
