@@ -11,7 +11,7 @@ namespace sm7::app {
 namespace {
 
 struct SweepArgs {
-  std::string spec, out_dir, shard, figures = kDefaultFigures;
+  std::string spec, out_dir, shard, frames, figures = kDefaultFigures;
   SweepOptions options;
   std::vector<std::string> inputs;
 };
@@ -31,11 +31,15 @@ void add_sweep_commands(CLI::App& cli, Action& action) {
   sweep->add_option("--jobs", a->options.jobs, "Worker processes on this machine")
       ->default_val(1)
       ->check(CLI::Range(1, 256));
+  sweep->add_option("--frames", a->frames,
+                    "P,Q,...: those points' trial 0 drawn like `run --frames`, into "
+                    "DIR/points/NNNNNN/frames (docs/sweeps.md)");
   add_force_option(sweep, a->options.force);
   add_figures_option(sweep, a->figures);
   sweep->callback([a, &action] {
     action = [a] {
       if (!a->shard.empty()) a->options.shard = parse_shard(a->shard, "points");
+      if (!a->frames.empty()) a->options.frames = parse_frames_points(a->frames);
       a->options.figure_formats = parse_figure_formats(a->figures);
       return run_sweep(a->spec, a->out_dir, a->options);
     };

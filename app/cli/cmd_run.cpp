@@ -38,23 +38,6 @@ std::vector<std::filesystem::path> in_folder(const std::string& dir,
   return paths;
 }
 
-// Trial 0 once more in this process, keeping its images (the pool's workers do not send images
-// back): a trial depends only on its seed, so these are the images trial 0 was computed from, which
-// the two results' detections confirm.
-void write_trial0_frames(StagedOutput& out, const Scenario& scenario, const TrialResult& trial0) {
-  FrameRecorder recorder(static_cast<int>(scenario.trajectory.size()));
-  Cell cell(scenario);
-  const TrialResult again = run_trial(cell, 0, nullptr, &recorder);
-  for (std::size_t k = 0; k < trial0.steps.size(); ++k) {
-    for (std::size_t c = 0; c < trial0.steps[k].cameras.size(); ++c) {
-      if (again.steps.at(k).cameras.at(c).detected_px != trial0.steps[k].cameras[c].detected_px) {
-        throw std::logic_error("trial 0 run again for --frames did not see what it saw");
-      }
-    }
-  }
-  write_run_frames(out, scenario, trial0, recorder);
-}
-
 }  // namespace
 
 int run_run(const std::string& scenario_path, const std::string& out_dir,

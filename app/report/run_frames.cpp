@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "app/infra/png.hpp"
+#include "app/rig/trial.hpp"
 
 namespace sm7::app {
 namespace {
@@ -124,6 +125,21 @@ std::vector<std::string> write_run_frames(StagedOutput& out, const Scenario& s,
     written.push_back(video);
   }
   return written;
+}
+
+std::vector<std::string> write_trial0_frames(StagedOutput& out, const Scenario& scenario,
+                                             const TrialResult& trial0) {
+  FrameRecorder recorder(static_cast<int>(scenario.trajectory.size()));
+  Cell cell(scenario);
+  const TrialResult again = run_trial(cell, 0, nullptr, &recorder);
+  for (std::size_t k = 0; k < trial0.steps.size(); ++k) {
+    for (std::size_t c = 0; c < trial0.steps[k].cameras.size(); ++c) {
+      if (again.steps.at(k).cameras.at(c).detected_px != trial0.steps[k].cameras[c].detected_px) {
+        throw std::logic_error("trial 0 run again for --frames did not see what it saw");
+      }
+    }
+  }
+  return write_run_frames(out, scenario, trial0, recorder);
 }
 
 }  // namespace sm7::app

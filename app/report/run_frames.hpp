@@ -63,4 +63,11 @@ cv::Mat draw_frame(const FrameRecorder::Frame& frame, const Scenario& s, const T
 std::vector<std::string> write_run_frames(StagedOutput& out, const Scenario& s,
                                           const TrialResult& trial, const FrameRecorder& frames);
 
+// Trial 0 of `scenario` once more in this process with a FrameRecorder (the trial pool's workers do
+// not send images back), checked against `trial0` (a trial depends only on its seed: the same
+// detections), and its frames and videos written into `out` (write_run_frames). `run --frames` and
+// `sweep --frames` write their frames through it.
+std::vector<std::string> write_trial0_frames(StagedOutput& out, const Scenario& scenario,
+                                             const TrialResult& trial0);
+
 }  // namespace sm7::app

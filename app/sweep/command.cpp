@@ -18,6 +18,7 @@
 #include "app/infra/progress.hpp"
 #include "app/infra/staged_output.hpp"
 #include "app/report/report.hpp"
+#include "app/report/run_frames.hpp"
 #include "app/rig/trial_pool.hpp"
 #include "app/sweep/sweep_point.hpp"
 #include "app/sweep/sweep_report.hpp"
@@ -122,15 +123,32 @@ Json read_sweep_file(const fs::path& dir) {
   }
 }
 
-// Writes the folder's files from its point files and commits it as a whole; draws the figure.
+bool has_frames(const fs::path& dir, int index) {
+  std::error_code ec;
+  return fs::is_directory(dir / point_frames_dir(index) / "frames", ec);
+}
+
+// Writes the folder's files from its point files and commits it as a whole; draws the figure. A
+// point's frames folder (--frames) is copied from the folder its point came from (`from`).
 void commit_sweep(const fs::path& dir, const Json& sweep, const std::map<int, std::string>& points,
-                  const SweepOptions& options) {
+                  const std::map<int, fs::path>& from, const SweepOptions& options) {
   std::vector<Json> parsed;
   for (const auto& [i, text] : points) parsed.push_back(Json::parse(text));
   const SweepFiles files = sweep_files(sweep, parsed);
   StagedOutput out(dir, kSweepCommand);
   out.write_text(kSweepFile, sweep.dump(2) + "\n");
-  for (const auto& [i, text] : points) out.write_text(point_file_name(i), text);
+  for (const auto& [i, text] : points) {
+    out.write_text(point_file_name(i), text);
+    const auto source = from.find(i);
+    if (source == from.end() || !has_frames(source->second, i)) continue;
+    std::error_code ec;
+    const fs::path target = out.stage(point_frames_dir(i));
+    fs::copy(source->second / point_frames_dir(i), target, fs::copy_options::recursive, ec);
+    if (ec) {
+      throw UserError((source->second / point_frames_dir(i)).string() + ": cannot be copied (" +
+                      ec.message() + ")");
+    }
+  }
   out.write_text(kSweepCsv, files.sweep_csv);
   out.write_text(kSweepSummaryCsv, files.summary_csv);
   out.write_text(kSweepSummaryJson, files.summary_json);
@@ -148,6 +166,34 @@ std::string point_file_name(int index) {
   return name;
 }
 
+std::string point_frames_dir(int index) {
+  char name[32];
+  std::snprintf(name, sizeof(name), "%s/%06d", kPointsDir, index);
+  return name;
+}
+
+std::vector<int> parse_frames_points(const std::string& text) {
+  std::vector<int> points;
+  std::size_t at = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', at);
+    const std::string item = text.substr(at, comma == std::string::npos ? comma : comma - at);
+    int v = -1;
+    const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
+    if (item.empty() || ec != std::errc() || end != item.data() + item.size() || v < 0) {
+      throw UserError("--frames: expected point indices (whole numbers >= 0) separated by commas, "
+                      "e.g. 3,7; got '" + text + "'");
+    }
+    if (std::find(points.begin(), points.end(), v) != points.end()) {
+      throw UserError("--frames: point " + item + " given twice in '" + text + "'");
+    }
+    points.push_back(v);
+    if (comma == std::string::npos) break;
+    at = comma + 1;
+  }
+  return points;
+}
+
 int run_sweep(const std::string& spec_path, const std::string& out_dir,
               const SweepOptions& options) {
   check_output_dir(out_dir);
@@ -156,6 +202,19 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
   std::vector<SweepPoint> points;
   for (const auto& values : sweep_points(spec)) points.push_back(make_point(spec, base, values));
   const Json sweep = sweep_json(spec, points);
+  for (int i : options.frames) {
+    if (i >= static_cast<int>(points.size())) {
+      throw UserError("--frames: point " + std::to_string(i) + " is not a point of " + spec_path +
+                      " (its points are 0.." + std::to_string(points.size() - 1) + ")");
+    }
+    if (!points[i].scenario) {
+      throw UserError("--frames: point " + std::to_string(i) + " of " + spec_path +
+                      " is invalid (" + points[i].message + "): it has no trial to draw");
+    }
+  }
+  const auto wants_frames = [&](int i) {
+    return std::find(options.frames.begin(), options.frames.end(), i) != options.frames.end();
+  };
 
   // The folder: this sweep's own (resumed), or new. Nothing is written before every check.
   const fs::path dir(out_dir);
@@ -187,7 +246,10 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
   std::vector<int> pending;
   for (const SweepPoint& p : points) {
     if (!options.shard.owns(p.index)) continue;
-    if (auto text = complete_point(dir, p.index)) {
+    auto text = complete_point(dir, p.index);
+    // A point chosen by --frames is complete with its frames only (else it is made again: a trial
+    // depends only on its seed, so its file comes out the same).
+    if (text && (!wants_frames(p.index) || has_frames(dir, p.index))) {
       done.emplace(p.index, std::move(*text));
     } else {
       pending.push_back(p.index);
@@ -213,6 +275,7 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
   const auto start = std::chrono::steady_clock::now();
   Progress progress("sweep " + spec.name, static_cast<int>(tasks.size()));
   std::map<int, std::vector<TrialResult>> arrived;  // scenario -> its trials so far
+  std::map<int, std::vector<TrialResult>> to_draw;  // point -> its trials, for --frames
   int trials_done = 0;
   run_trial_tasks_each(scenarios, tasks, options.jobs, [&](int task, TrialResult r) {
     const TrialTask& t = tasks[task];
@@ -224,16 +287,32 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
       std::sort(trials.begin(), trials.end(),
                 [](const TrialResult& a, const TrialResult& b) { return a.trial < b.trial; });
       const int i = scenario_point[t.scenario];
-      const std::string text = point_json(spec, points[i], trials).dump(1) + "\n";
-      write_file_atomically(dir / point_file_name(i), text);  // the point is the unit of resume
-      done.emplace(i, text);
+      if (wants_frames(i)) {
+        to_draw.emplace(i, std::move(trials));  // its file after its frames, below
+      } else {
+        const std::string text = point_json(spec, points[i], trials).dump(1) + "\n";
+        write_file_atomically(dir / point_file_name(i), text);  // the point is the unit of resume
+        done.emplace(i, text);
+      }
       arrived.erase(t.scenario);
     }
   });
   progress.finish();
+  // --frames: trial 0 of each chosen point drawn in this process, its folder committed whole, then
+  // the point's file: a kill in between leaves the point to be made again.
+  for (const auto& [i, trials] : to_draw) {
+    StagedOutput frames(dir / point_frames_dir(i), kSweepCommand);
+    write_trial0_frames(frames, *points[i].scenario, trials.at(0));
+    frames.commit();
+    const std::string text = point_json(spec, points[i], trials).dump(1) + "\n";
+    write_file_atomically(dir / point_file_name(i), text);
+    done.emplace(i, text);
+  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  commit_sweep(dir, sweep, done, options);
+  std::map<int, fs::path> from;
+  for (const auto& [i, text] : done) from.emplace(i, dir);
+  commit_sweep(dir, sweep, done, from, options);
 
   int invalid = 0;
   for (const auto& p : points) invalid += p.scenario ? 0 : 1;
@@ -253,6 +332,7 @@ int run_sweep_merge(const std::vector<std::string>& dirs, const std::string& out
   std::optional<Json> sweep;
   std::string first;
   std::map<int, std::string> points;
+  std::map<int, fs::path> from;  // the folder each point came from (its frames too)
   for (const auto& d : dirs) {
     const Json here = read_sweep_file(d);
     if (!sweep) {
@@ -264,7 +344,10 @@ int run_sweep_merge(const std::vector<std::string>& dirs, const std::string& out
     const int n = here.at("points").get<int>();
     for (int i = 0; i < n; ++i) {
       if (points.count(i)) continue;
-      if (auto text = complete_point(d, i)) points.emplace(i, std::move(*text));
+      if (auto text = complete_point(d, i)) {
+        points.emplace(i, std::move(*text));
+        from.emplace(i, d);
+      }
     }
   }
   const int n = sweep->at("points").get<int>();
@@ -277,7 +360,7 @@ int run_sweep_merge(const std::vector<std::string>& dirs, const std::string& out
                     "); make or finish the missing shards (a run resumes) and merge again");
   }
   claim_output_dir(out_dir, kSweepCommand, options.force);
-  commit_sweep(out_dir, *sweep, points, options);
+  commit_sweep(out_dir, *sweep, points, from, options);
   std::cout << "merged " << dirs.size() << " folders: " << n << " points in " << out_dir << "\n";
   return 0;
 }

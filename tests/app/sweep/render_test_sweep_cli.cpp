@@ -179,3 +179,88 @@ parameters:
 
 }  // namespace
 }  // namespace sm7::app
+
+namespace sm7::app {
+namespace {
+
+using namespace testing;  // run_cli, ScratchDir, read_text
+namespace fs = std::filesystem;
+
+// `sweep --frames`: the chosen points only, the images `run --frames` draws for the same scenario,
+// the results byte for byte those without it; resumed, sharded and merged; bad lists refused.
+TEST(SweepCli, FramesOfTheChosenPointsOnlyWithTheResultsUnchanged) {
+  const ScratchDir dir("sweep_frames");
+  dir.write("small.yaml", scene("142.3"));
+  const fs::path spec = dir.write("study.yaml", R"(scenario: small.yaml
+trials: 1
+parameters:
+  - {key: 'trajectory.approach_mm[2]', values: [142.3, 150]}
+)");
+  const std::string s = "sweep '" + spec.string() + "' --figures none ";
+  ASSERT_EQ(run_cli(s + "-o '" + (dir / "plain").string() + "'").exit_code, 0);
+  auto r = run_cli(s + "--frames 1 -o '" + (dir / "framed").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto plain = files_of(dir / "plain");
+  const auto framed = files_of(dir / "framed");
+  // Every file of the plain folder is in the framed one, the same; the framed one adds point 1's
+  // frames and nothing else.
+  for (const auto& [name, bytes] : plain) {
+    ASSERT_TRUE(framed.count(name)) << name;
+    EXPECT_TRUE(framed.at(name) == bytes) << name << " differs with --frames";
+  }
+  int added = 0;
+  for (const auto& [name, bytes] : framed) {
+    if (plain.count(name)) continue;
+    ++added;
+    EXPECT_EQ(name.rfind("points/000001/", 0), 0u) << name;
+  }
+  EXPECT_FALSE(fs::exists(dir / "framed/points/000000"));
+  // The point's frames are those `run --frames` draws for the same scenario, image for image.
+  const fs::path by_hand = dir.write("point1.yaml", scene("150"));
+  r = run_cli("run '" + by_hand.string() + "' --frames --figures none -o '" +
+              (dir / "run").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  int images = 0;
+  for (const auto& [name, bytes] : files_of(dir / "run")) {
+    if (name.rfind("frames/", 0) != 0) continue;
+    const std::string in_point = "points/000001/" + name;
+    ASSERT_TRUE(framed.count(in_point)) << in_point;
+    if (fs::path(name).extension() == ".png") {
+      EXPECT_TRUE(framed.at(in_point) == bytes) << in_point;
+      ++images;
+    }
+  }
+  EXPECT_EQ(images, 2 * (5 + 1));  // two cameras, five steps and the target look
+  EXPECT_GE(added, images + 2);    // and the two videos
+  EXPECT_TRUE(fs::is_regular_file(dir / "framed/points/000001/frames/front.avi"));
+
+  // Resumed with --frames 0: the folder made without frames gets point 0's, its results unchanged.
+  r = run_cli(s + "--frames 0 -o '" + (dir / "plain").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(read_text(dir / "plain/sweep.csv") == plain.at("sweep.csv"));
+  EXPECT_TRUE(fs::is_regular_file(dir / "plain/points/000000/frames/side/step_04.png"));
+  EXPECT_FALSE(fs::exists(dir / "plain/points/000001"));
+  // Shards: each draws the chosen points it owns; the merge keeps them.
+  ASSERT_EQ(run_cli(s + "--shard 1/2 --frames 1 -o '" + (dir / "s1").string() + "'").exit_code, 0);
+  ASSERT_EQ(run_cli(s + "--shard 0/2 -o '" + (dir / "s0").string() + "'").exit_code, 0);
+  r = run_cli("sweep-merge '" + (dir / "s0").string() + "' '" + (dir / "s1").string() +
+              "' --figures none -o '" + (dir / "m").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto merged = files_of(dir / "m");
+  for (const auto& [name, bytes] : framed) {
+    ASSERT_TRUE(merged.count(name)) << name;
+    if (fs::path(name).extension() != ".avi") EXPECT_TRUE(merged.at(name) == bytes) << name;
+  }
+  EXPECT_EQ(merged.size(), framed.size());
+
+  // Bad lists: exit 2 naming the option, nothing written.
+  for (const char* bad : {"2", "x", "1,,0", "-1", "0,0"}) {
+    r = run_cli(s + "--frames '" + bad + "' -o '" + (dir / "bad").string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find("--frames"), std::string::npos) << bad << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir / "bad")) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace sm7::app
