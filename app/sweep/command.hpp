@@ -2,8 +2,9 @@
 // `sm7sim sweep SPEC.yaml -o DIR [--shard K/N] [--jobs J] [--frames P,Q] [--force] [--figures F]`:
 // a study over a base scenario's keys (spec: app/sweep/sweep_spec.hpp, docs/sweeps.md). Each point
 // runs like `run` of the equivalent scenario file (the same trial seeds, the same numbers). A point
-// is the unit of resume: DIR/points/NNNNNN.json is written whole as soon as the point's trials are in, and the same
-// command run again after a kill makes only the missing points; a folder of another spec is refused.
+// is the unit of resume: DIR/points/NNNNNN.json is written whole as soon as the point's trials are
+// in, and the same command run again after a kill makes only the missing points; a folder of another
+// spec is refused.
 // Once every point of the shard is in, DIR is committed as a whole (app/infra/staged_output.hpp)
 // with sweep.csv, summary.csv, summary.json and the figure `sweep`. With --frames P,Q,... those
 // points' trial 0 is drawn as `run --frames` draws it, into points/NNNNNN/ (committed whole before the
