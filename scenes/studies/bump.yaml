@@ -1,5 +1,6 @@
-# A camera bumped at the middle step (10 of 0-20): cam_centre moved 0-20 mm sideways, or turned
-# 0-2 degrees about its optical axis' vertical, per estimation method. Needs the scenario key
+# A camera bumped at the middle step (10 of 0-20): cam_centre moved 0-20 mm along its own y axis
+# (down in its image) and rolled 0-2 degrees about its optical axis (the camera frame of
+# docs/scenarios.md: x right, y down, z forward), per estimation method. Needs the scenario key
 # cameras[i].bump (docs/scenarios.md); a build without it refuses this spec naming the key.
 # Results: docs/studies.md.
 name: bump
