@@ -73,4 +73,9 @@ void MoveMemo::insert(std::string key, After after) {
   moves_.emplace(std::move(key), std::move(after));
 }
 
+void MoveMemo::clear() {
+  moves_.clear();
+  bytes_ = 0;
+}
+
 }  // namespace sm7::sim

@@ -49,6 +49,7 @@ class MoveMemo {
 
   const After* find(const std::string& key);
   void insert(std::string key, After after);
+  void clear();
 
   std::size_t size_bytes() const { return bytes_; }
   long long hits() const { return hits_; }

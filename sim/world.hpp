@@ -34,9 +34,10 @@ class World {
   // greys and emission, the headlight, the floor and background textures' pixels, the key light and
   // the tag's size. The new values come from MuJoCo's compiler, run on those parts alone
   // (build_scene_parts_files), and mj_setConst recomputes what the model derives from them, so the
-  // model is exactly the one a rebuild compiles. The data are reset (reset()). A Renderer of this
-  // world must then upload_textures(). Throws std::invalid_argument when the structures differ.
-  void update(const SceneSpec& next);
+  // model is exactly the one a rebuild compiles. The data are reset (reset()). Returns whether a
+  // texture's pixels changed: a Renderer of this world must then upload_textures(). Throws
+  // std::invalid_argument when the structures differ.
+  bool update(const SceneSpec& next);
 
   int camera_count() const { return model_->ncam; }
   int camera_id(const std::string& name) const;  // throws if there is no such camera

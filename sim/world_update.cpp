@@ -59,7 +59,7 @@ bool same_structure(const SceneSpec& built, const SceneSpec& next) {
              next.appearance.background_texture_png.empty();
 }
 
-void World::update(const SceneSpec& next) {
+bool World::update(const SceneSpec& next) {
   if (!same_structure(spec_, next))
     throw std::invalid_argument("World::update: the new scene's structure differs; build a World");
   const std::unique_ptr<mjModel, ModelDeleter> parts(
@@ -92,6 +92,7 @@ void World::update(const SceneSpec& next) {
   // The headlight's ambient and diffuse colours (its specular stays models/sm7.xml's).
   std::memcpy(m->vis.headlight.ambient, p->vis.headlight.ambient, sizeof(m->vis.headlight.ambient));
   std::memcpy(m->vis.headlight.diffuse, p->vis.headlight.diffuse, sizeof(m->vis.headlight.diffuse));
+  bool textures_changed = false;
   for (const char* name : {kFloorTexture, kBackgroundTexture}) {
     const int to = mj_name2id(m, mjOBJ_TEXTURE, name);
     if (to < 0) continue;  // same_structure: absent from both
@@ -99,6 +100,8 @@ void World::update(const SceneSpec& next) {
     const std::size_t bytes = 3u * static_cast<std::size_t>(m->tex_width[to]) * m->tex_height[to];
     if (m->tex_width[to] != p->tex_width[from] || m->tex_height[to] != p->tex_height[from])
       throw std::invalid_argument(std::string("World::update: texture ") + name + " changed size");
+    textures_changed = textures_changed || std::memcmp(m->tex_rgb + m->tex_adr[to],
+                                                       p->tex_rgb + p->tex_adr[from], bytes) != 0;
     std::memcpy(m->tex_rgb + m->tex_adr[to], p->tex_rgb + p->tex_adr[from], bytes);
   }
 
@@ -129,6 +132,7 @@ void World::update(const SceneSpec& next) {
   nominal_cam_pos_.assign(m->cam_pos, m->cam_pos + 3 * m->ncam);
   nominal_cam_quat_.assign(m->cam_quat, m->cam_quat + 4 * m->ncam);
   reset();
+  return textures_changed;
 }
 
 }  // namespace sm7::sim

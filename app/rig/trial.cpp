@@ -11,11 +11,22 @@
 
 namespace sm7::app {
 Cell::Cell(const Scenario& scenario)
-    : scenario_(scenario),
+    : scenario_(&scenario),
       world_(std::make_unique<sim::World>(scene_spec_for(scenario))),
       renderer_(std::make_unique<sim::Renderer>(*world_)) {
   // --full-frames: every look drawn and exposed whole, as before regions and kept frames.
   if (!scenario.full_frames) renderer_->keep_frames(kCellFrameMemoBytes);
+}
+
+bool Cell::take(const Scenario& next) {
+  const sim::SceneSpec scene = scene_spec_for(next);
+  if (next.full_frames != scenario_->full_frames || !sim::same_structure(world_->spec(), scene)) {
+    return false;
+  }
+  if (world_->update(scene)) renderer_->upload_textures();
+  moves_.clear();
+  scenario_ = &next;
+  return true;
 }
 
 std::uint64_t trial_seed(const Scenario& scenario, int trial) {

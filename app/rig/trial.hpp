@@ -30,14 +30,20 @@ inline constexpr std::size_t kCellMoveMemoBytes = std::size_t{4} << 20;
 class Cell {
  public:
   explicit Cell(const Scenario& scenario);
-  const Scenario& scenario() const { return scenario_; }
+  // Makes this the cell of `next` in place when its scene has the same structure
+  // (sim::same_structure; World::update) and the same --full-frames, and says whether it did. The
+  // frames kept stay (a frame is found only for a scene equal in every value drawn, and the memo is
+  // cleared when the textures change); the moves kept are forgotten (the model changed). next must
+  // outlive the cell's use of it, as the constructor's scenario.
+  bool take(const Scenario& next);
+  const Scenario& scenario() const { return *scenario_; }
   sim::World& world() { return *world_; }
   sim::Renderer& renderer() { return *renderer_; }
   // The trajectory's moves kept between trials.
   sim::MoveMemo& moves() { return moves_; }
 
  private:
-  const Scenario& scenario_;
+  const Scenario* scenario_;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<sim::Renderer> renderer_;
   sim::MoveMemo moves_{kCellMoveMemoBytes};

@@ -9,15 +9,18 @@
 namespace sm7::app {
 namespace {
 
-// A worker's simulated cell: one at a time, rebuilt when its tasks move on to the next scenario
-// (tasks come grouped by scenario). Each worker process (a fork) has its own copy.
+// A worker's simulated cell: one at a time, made the next scenario's in place when its tasks move on
+// to one of the same scene structure (Cell::take: the paper's conditions of one region), else
+// rebuilt (tasks come grouped by scenario). Each worker process (a fork) has its own copy.
 class CellCache {
  public:
   explicit CellCache(const std::vector<Scenario>& scenarios) : scenarios_(scenarios) {}
   Cell& of(int scenario) {
     if (scenario != scenario_) {
-      cell_.reset();
-      cell_ = std::make_unique<Cell>(scenarios_.at(scenario));
+      if (!(cell_ && cell_->take(scenarios_.at(scenario)))) {
+        cell_.reset();
+        cell_ = std::make_unique<Cell>(scenarios_.at(scenario));
+      }
       scenario_ = scenario;
     }
     return *cell_;

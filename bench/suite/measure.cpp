@@ -56,8 +56,13 @@ Json mean_max(const app::Stats& s) {
 
 }  // namespace
 
-Json measure_condition(const app::PaperCondition& cond, int trials) {
-  app::Cell cell(cond.scenario);
+Json measure_condition(const app::PaperCondition& cond, int trials,
+                       std::unique_ptr<app::Cell>& cell_slot) {
+  if (!(cell_slot && cell_slot->take(cond.scenario))) {
+    cell_slot.reset();
+    cell_slot = std::make_unique<app::Cell>(cond.scenario);
+  }
+  app::Cell& cell = *cell_slot;
   std::vector<double> placement, fit, centre;
   int detections = 0, truth_visible = 0;
   app::StageTimes t;

@@ -4,10 +4,12 @@
 // (placement error (9), fit error (8), the detector's centre error against ground truth, counts)
 // and where the time went (the stage timers), plus a reference workload timed in the same run so
 // that times compare across machines and loads as ratios.
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "app/infra/json_util.hpp"
+#include "app/rig/trial.hpp"
 #include "app/scenario/paper_conditions.hpp"
 
 namespace sm7::bench {
@@ -22,7 +24,10 @@ double reference_workload_s();
 // How many times the reference runs before and after the suite (the median is used).
 inline constexpr int kReferenceRepeats = 5;
 
-// One condition's trials: accuracy from the typed trial results, time from the timers.
-Json measure_condition(const app::PaperCondition& condition, int trials);
+// One condition's trials: accuracy from the typed trial results, time from the timers. `cell` is the
+// suite's simulated cell: made for this condition, or taken over from the previous one when its scene
+// has the same structure (app::Cell::take), as a worker of `paper` does.
+Json measure_condition(const app::PaperCondition& condition, int trials,
+                       std::unique_ptr<app::Cell>& cell);
 
 }  // namespace sm7::bench

@@ -49,11 +49,12 @@ int run_bench(const BenchOptions& options) {
   if (base.method.text() != "paper") s["method"] = base.method.text();  // paper: as it always was
   doc["suite"] = s;
   doc["conditions"] = Json::array();
+  std::unique_ptr<app::Cell> cell;
   for (const auto& n : names) {
     const auto it = std::find_if(all.begin(), all.end(),
                                  [&](const app::PaperCondition& c) { return c.name == n; });
     std::cerr << "bench: " << n << " (" << options.trials << " trials)\n";
-    doc["conditions"].push_back(measure_condition(*it, options.trials));
+    doc["conditions"].push_back(measure_condition(*it, options.trials, cell));
   }
   for (int i = 0; i < kReferenceRepeats; ++i) reference.push_back(reference_workload_s());
   const double ref = app::median(reference);
