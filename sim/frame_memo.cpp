@@ -58,8 +58,6 @@ void put_camera(KeyWriter& w, const mjvGLCamera& c) {
 
 }  // namespace
 
-FrameMemo::FrameMemo(std::size_t capacity_bytes) : capacity_(capacity_bytes) {}
-
 std::string FrameMemo::key(int camera, const mjvScene& s) {
   std::string out;
   out.reserve(64 + static_cast<std::size_t>(s.ngeom) * sizeof(mjvGeom));
@@ -80,28 +78,6 @@ std::string FrameMemo::key(int camera, const mjvScene& s) {
   w.put(s.enabletransform), w.put(s.translate), w.put(s.rotate), w.put(s.scale);
   w.put(s.stereo), w.put(s.flags), w.put(s.framewidth), w.put(s.framergb);
   return out;
-}
-
-const GrayImage* FrameMemo::find(const std::string& key) {
-  const auto it = frames_.find(key);
-  if (it == frames_.end()) {
-    ++misses_;
-    return nullptr;
-  }
-  ++hits_;
-  return &it->second;
-}
-
-void FrameMemo::insert(std::string key, const GrayImage& frame) {
-  const std::size_t bytes = key.size() + frame.pixels.size();
-  if (bytes_ + bytes > capacity_ || frames_.count(key)) return;
-  bytes_ += bytes;
-  frames_.emplace(std::move(key), frame);
-}
-
-void FrameMemo::clear() {
-  frames_.clear();
-  bytes_ = 0;
 }
 
 }  // namespace sm7::sim

@@ -19,35 +19,26 @@
 
 #include <cstddef>
 #include <string>
-#include <unordered_map>
 
 #include "core/gray_image.hpp"
+#include "sim/bounded_memo.hpp"
 
 namespace sm7::sim {
 
-class FrameMemo {
+class FrameMemo : public BoundedMemo<GrayImage> {
  public:
   // Holds frames (their keys and pixels) up to capacity_bytes; a full memo keeps what it has and
   // stores nothing more.
-  explicit FrameMemo(std::size_t capacity_bytes);
+  explicit FrameMemo(std::size_t capacity_bytes) : BoundedMemo(capacity_bytes) {}
 
   // Every value of `scene` that mjr_render reads, with the camera's index: equal keys, equal frames.
   static std::string key(int camera, const mjvScene& scene);
 
-  // The frame stored under key, or null.
-  const GrayImage* find(const std::string& key);
-  void insert(std::string key, const GrayImage& frame);
-  void clear();
-
-  std::size_t size_bytes() const { return bytes_; }
-  long long hits() const { return hits_; }
-  long long misses() const { return misses_; }
-
- private:
-  std::size_t capacity_;
-  std::size_t bytes_ = 0;
-  long long hits_ = 0, misses_ = 0;
-  std::unordered_map<std::string, GrayImage> frames_;
+  // Keeps frame under key (find() gives it back).
+  void insert(std::string key, const GrayImage& frame) {
+    const std::size_t bytes = key.size() + frame.pixels.size();
+    BoundedMemo::insert(std::move(key), frame, bytes);
+  }
 };
 
 }  // namespace sm7::sim

@@ -23,8 +23,6 @@ void append(std::string& out, const JointVector& v) {
 
 }  // namespace
 
-MoveMemo::MoveMemo(std::size_t capacity_bytes) : capacity_(capacity_bytes) {}
-
 std::string MoveMemo::physics_state(const mjModel* m, const mjData* d) {
   std::string out;
   for_each_array(m, d, [&](const mjtNum* a, int n) {
@@ -54,28 +52,6 @@ std::string MoveMemo::key(const mjModel* m, const mjData* d, const JointVector& 
     append(out, &v, sizeof v);
   }
   return out + physics_state(m, d);
-}
-
-const MoveMemo::After* MoveMemo::find(const std::string& key) {
-  const auto it = moves_.find(key);
-  if (it == moves_.end()) {
-    ++misses_;
-    return nullptr;
-  }
-  ++hits_;
-  return &it->second;
-}
-
-void MoveMemo::insert(std::string key, After after) {
-  const std::size_t bytes = key.size() + after.physics.size() + sizeof(After);
-  if (bytes_ + bytes > capacity_ || moves_.count(key)) return;
-  bytes_ += bytes;
-  moves_.emplace(std::move(key), std::move(after));
-}
-
-void MoveMemo::clear() {
-  moves_.clear();
-  bytes_ = 0;
 }
 
 }  // namespace sm7::sim

@@ -19,23 +19,25 @@
 
 #include <cstddef>
 #include <string>
-#include <unordered_map>
 
+#include "sim/bounded_memo.hpp"
 #include "sim/robot.hpp"
 
 namespace sm7::sim {
 
-class MoveMemo {
+// What a move left behind.
+struct MoveAfter {
+  std::string physics;             // MoveMemo::physics_state() after the move
+  JointVector setpoint, integral;  // the drive's state, MuJoCo units
+  MoveResult result;
+};
+
+class MoveMemo : public BoundedMemo<MoveAfter> {
  public:
-  // What a move left behind.
-  struct After {
-    std::string physics;             // physics_state() after the move
-    JointVector setpoint, integral;  // the drive's state, MuJoCo units
-    MoveResult result;
-  };
+  using After = MoveAfter;
 
   // Holds entries (keys and values) up to capacity_bytes; a full memo keeps what it has.
-  explicit MoveMemo(std::size_t capacity_bytes);
+  explicit MoveMemo(std::size_t capacity_bytes) : BoundedMemo(capacity_bytes) {}
 
   // The physics state of d (the arrays above, byte for byte).
   static std::string physics_state(const mjModel* m, const mjData* d);
@@ -47,19 +49,11 @@ class MoveMemo {
                          const JointVector& setpoint, const JointVector& integral,
                          const ServoOptions& options);
 
-  const After* find(const std::string& key);
-  void insert(std::string key, After after);
-  void clear();
-
-  std::size_t size_bytes() const { return bytes_; }
-  long long hits() const { return hits_; }
-  long long misses() const { return misses_; }
-
- private:
-  std::size_t capacity_;
-  std::size_t bytes_ = 0;
-  long long hits_ = 0, misses_ = 0;
-  std::unordered_map<std::string, After> moves_;
+  // Keeps what the move from key left (find() gives it back).
+  void insert(std::string key, After after) {
+    const std::size_t bytes = key.size() + after.physics.size() + sizeof(After);
+    BoundedMemo::insert(std::move(key), std::move(after), bytes);
+  }
 };
 
 }  // namespace sm7::sim

@@ -145,7 +145,6 @@ sm7::GrayImage Renderer::render(int camera, RenderPath path, LensImage lens_imag
   const RenderPlan& p = plan(camera, lens_image);
   const int width = p.width_px;
   const int height = p.height_px;
-  sm7::GrayImage image(width, height);
   const auto lens = [&](sm7::GrayImage& ideal) {
     if (!p.remap) return std::move(ideal);
     sm7::GrayImage out;
@@ -163,6 +162,7 @@ sm7::GrayImage Renderer::render(int camera, RenderPath path, LensImage lens_imag
       if (const sm7::GrayImage* kept = memo_->find(key)) return *kept;
     }
     draw_prepared(p, false);
+    sm7::GrayImage image(width, height);  // after the memo: a kept frame needs no new buffer
     const std::uint8_t* rgba = frame_rgba(width, height);
     for (std::size_t i = 0, n = image.pixels.size(); i < n; ++i, rgba += 4) {
       image.pixels[i] = grey(rgba[0], rgba[1], rgba[2]);
@@ -175,6 +175,7 @@ sm7::GrayImage Renderer::render(int camera, RenderPath path, LensImage lens_imag
   if (p.remap)
     throw std::logic_error("the off-screen path draws no lens camera (sim/render_plan.hpp)");
   draw(camera, p, true);
+  sm7::GrayImage image(width, height);
   rgb_.resize(static_cast<std::size_t>(width) * height * 3);
   mjr_readPixels(rgb_.data(), nullptr, mjrRect{0, 0, width, height}, &context_);
   // mjr_readPixels returns OpenGL's rows, bottom first.

@@ -29,6 +29,14 @@ bool Cell::take(const Scenario& next) {
   return true;
 }
 
+Cell& cell_for(std::unique_ptr<Cell>& slot, const Scenario& scenario) {
+  if (!(slot && slot->take(scenario))) {
+    slot.reset();
+    slot = std::make_unique<Cell>(scenario);
+  }
+  return *slot;
+}
+
 std::uint64_t trial_seed(const Scenario& scenario, int trial) {
   return derive_seed(scenario.seed, {static_cast<std::uint64_t>(trial)});
 }

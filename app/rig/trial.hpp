@@ -49,6 +49,10 @@ class Cell {
   sim::MoveMemo moves_{kCellMoveMemoBytes};
 };
 
+// The cell for `scenario` in `slot`: the one there taken over (Cell::take), else a new one (the old
+// one destroyed first, so its GL context is gone before the next is made).
+Cell& cell_for(std::unique_ptr<Cell>& slot, const Scenario& scenario);
+
 // The seed of trial k of a scenario.
 std::uint64_t trial_seed(const Scenario& scenario, int trial);
 

@@ -17,10 +17,7 @@ class CellCache {
   explicit CellCache(const std::vector<Scenario>& scenarios) : scenarios_(scenarios) {}
   Cell& of(int scenario) {
     if (scenario != scenario_) {
-      if (!(cell_ && cell_->take(scenarios_.at(scenario)))) {
-        cell_.reset();
-        cell_ = std::make_unique<Cell>(scenarios_.at(scenario));
-      }
+      cell_for(cell_, scenarios_.at(scenario));
       scenario_ = scenario;
     }
     return *cell_;

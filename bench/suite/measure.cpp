@@ -58,11 +58,7 @@ Json mean_max(const app::Stats& s) {
 
 Json measure_condition(const app::PaperCondition& cond, int trials,
                        std::unique_ptr<app::Cell>& cell_slot) {
-  if (!(cell_slot && cell_slot->take(cond.scenario))) {
-    cell_slot.reset();
-    cell_slot = std::make_unique<app::Cell>(cond.scenario);
-  }
-  app::Cell& cell = *cell_slot;
+  app::Cell& cell = app::cell_for(cell_slot, cond.scenario);
   std::vector<double> placement, fit, centre;
   int detections = 0, truth_visible = 0;
   app::StageTimes t;
