@@ -1,6 +1,7 @@
 // Lenses rendered: self-lit white spheres at known world points all over the image, seen by three
-// cameras of one pose with different lenses, and their image centroids compared with the ground
-// truth's projection (sim/camera_geometry: cv::projectPoints with the camera's K and distortion):
+// cameras of one pose with different lenses, and their image centroids compared with those of the
+// ground truth's projection of each sphere (sim/camera_geometry: cv::projectPoints with the camera's
+// K and distortion):
 // - square pixels with an off-centre principal point (MuJoCo's frustum of K, no remap);
 // - non-square pixels, off-centre (an ideal render remapped to the aspect);
 // - non-square, off-centre and distorted (barrel and tangential terms, through the remap).
@@ -23,29 +24,27 @@ namespace {
 
 using testing::add_markers;
 using testing::back_project;
+using testing::coverage_centroid;
 using testing::NoMujocoWarnings;
 using testing::place_markers;
-using testing::weighted_centroid;
+using testing::sphere_image_centroid;
 
 constexpr double kMarkerRadiusMm = 10.0;
-// Per marker, the project's bound for a rendered marker against its projection (0.25 px, as
-// render_test_projection). The goal for a grid through the remap is 0.1 px rms; measured on
-// 2026-12-13 (2 cores, load ~13): 0.07 px without a remap, 0.10 px (non-square) and 0.15 px
-// (distorted) through it, so the rms is printed and only the per-marker bound and the absence of a
-// systematic offset are asserted. Where it comes from (measured the same day, load ~7, with a probe
-// of these cameras, not kept): (1) the ideal render is not antialiased, and the remap resamples its hard
-// edges: the square camera drawn through a near-identity remap goes from 0.07 to 0.10 px; drawing
-// the ideal image at 2x (box-filtered back to its grid, the same maps) gives 0.05 px (that square
-// camera), 0.07 (non-square) and 0.10 (distorted), and 3x to 8x about 0.05, 0.06, 0.09; (2) the
-// rest is this estimator: the weighted centroid above the window's midpoint depends on a marker's
-// sub-pixel phase (0.01 to 0.2 px per marker on a 4x render). A linear centroid (grey level above a
-// plane fitted to the window's border) of self-lit cubes, whose outline is exact, on an 8x render
-// of the square camera is within 0.005 px of the projected outline's area centroid for 18 of the
-// 20 markers (the other two: 0.3 px, a background the plane does not fit). So an honest 0.1 px rms
-// bound needs an antialiased ideal render and a linear estimator against the marker-free
-// background; neither is in place.
-constexpr double kMaxMarkerErrorPx = 0.25;
-constexpr double kMaxBiasPx = 0.1;  // a half-pixel convention error would show as 0.5
+// The bound for the grid through each lens: 0.1 px rms of the markers' image centroids against the
+// centroids cv::projectPoints gives their images (sphere_image_centroid; a sphere's image centroid
+// lies up to 0.04 px outward of its centre's projection here). Measured on 2026-12-13 (2 cores,
+// idle), 80 markers per camera: square 0.074 px rms (worst 0.175), non-square 0.069 (0.146),
+// distorted 0.084 (0.176). All three are the same point-sampled (not antialiased) MuJoCo render:
+// the remap adds little to its aliasing. A probe on the unshifted 20 markers that drew the ideal
+// image 2x (3x) finer and box-filtered it before the remap, not kept, gave 0.018 (0.012) px
+// non-square and 0.028 (0.018) px distorted, against 0.078 and 0.056 px. It is not the renderer's
+// way: a camera without a remap would then be drawn less accurately than one with, and a study
+// of k1 from 0 would compare two renderers. An earlier estimator, a centroid weighted by the
+// grey level above the window's midpoint, measured 0.07 / 0.10 / 0.15 px on the same renders: its
+// threshold follows a marker's sub-pixel phase and a background edge behind it.
+constexpr double kMaxRmsPx = 0.1;
+constexpr double kMaxMarkerErrorPx = 0.25;  // the project's bound for one rendered marker
+constexpr int kWindowHalfPx = 14;           // markers are 7-9 px in radius; 130 px apart
 
 // Three cameras at one pose looking at bare floor (away from the robot), each with its own lens.
 std::vector<CameraSpec> lens_cameras() {
@@ -68,51 +67,68 @@ TEST_F(LensRender, MarkerGridMatchesTheProjectionThroughEachLens) {
   SceneSpec spec;
   spec.cameras = lens_cameras();
   // Markers placed through the first camera's pinhole, 5 x 4 over its image (the others see them
-  // too: the same pose, similar focal lengths, barrel distortion pulls the corners in).
+  // too: the same pose, similar focal lengths, barrel distortion pulls the corners in), the grid
+  // shifted by a quarter pixel at a time so that each marker is seen at four sub-pixel phases.
   const CameraGeometry g0 = [&] {
     World probe(spec);
     return camera_geometry(probe, 0);
   }();
-  std::vector<Eigen::Vector3d> points;
-  for (double u : {50.3, 180.0, 319.5, 461.7, 590.2})
-    for (double v : {50.8, 170.1, 310.4, 430.6}) {
-      points.push_back(back_project(g0, u, v, 900.0 + 0.5 * u));
-    }
-  add_markers(spec, points.size(), kMarkerRadiusMm);
+  const auto grid = [&](double shift_px) {
+    std::vector<Eigen::Vector3d> points;
+    for (double u : {50.3, 180.0, 319.5, 461.7, 590.2})
+      for (double v : {50.8, 170.1, 310.4, 430.6})
+        points.push_back(back_project(g0, u + shift_px, v + shift_px, 900.0 + 0.5 * u));
+    return points;
+  };
+  const std::size_t n = grid(0.0).size();
+  add_markers(spec, n, kMarkerRadiusMm);
   World world(spec);
-  place_markers(world, points);
   Renderer renderer(world);
-  for (int c = 0; c < world.camera_count(); ++c) {
-    SCOPED_TRACE(spec.cameras[c].name);
-    const CameraGeometry truth = camera_geometry(world, c);
-    const sm7::GrayImage image = renderer.render(c);
-    ASSERT_EQ(image.width, 640);
-    ASSERT_EQ(image.height, 480);
-    const std::vector<int> ids = renderer.render_geom_ids(c);
-    const std::vector<double> depth = renderer.render_depth_mm(c);
-    double sum2 = 0.0, worst = 0.0;
-    Eigen::Vector2d bias = Eigen::Vector2d::Zero();
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const Eigen::Vector2d expected = *truth.project(points[i]);
-      ASSERT_TRUE(truth.in_image(expected)) << expected.transpose();
-      const Eigen::Vector2d e = weighted_centroid(image, expected, 14) - expected;
-      EXPECT_LE(e.norm(), kMaxMarkerErrorPx) << "marker " << i << " at " << expected.transpose();
-      sum2 += e.squaredNorm(), worst = std::max(worst, e.norm());
-      bias += e / static_cast<double>(points.size());
-      // The pixel nearest the projection shows the marker's own geom, at the depth of its front.
-      const std::size_t at = static_cast<std::size_t>(std::lround(expected.y())) * image.width +
-                             static_cast<std::size_t>(std::lround(expected.x()));
-      EXPECT_EQ(ids[at], world.geom_id("marker" + std::to_string(i))) << "marker " << i;
-      const double z = truth.to_camera(points[i]).z();
-      EXPECT_GE(depth[at], z - kMarkerRadiusMm - 0.5) << "marker " << i;
-      EXPECT_LE(depth[at], z - 0.5 * kMarkerRadiusMm) << "marker " << i;
+  // The views without the markers (behind the cameras, which share one pose).
+  const Eigen::Vector3d behind = g0.p_WC_mm - 3000.0 * g0.R_CW.row(2).transpose();
+  place_markers(world, std::vector<Eigen::Vector3d>(n, behind));
+  std::vector<sm7::GrayImage> backgrounds;
+  for (int c = 0; c < world.camera_count(); ++c) backgrounds.push_back(renderer.render(c));
+  std::vector<double> sum2(world.camera_count()), worst(world.camera_count());
+  double outward = 0.0;  // how far a sphere's image centroid lies from its centre's projection
+  for (const double shift_px : {0.0, 0.25, 0.5, 0.75}) {
+    const std::vector<Eigen::Vector3d> points = grid(shift_px);
+    place_markers(world, points);
+    for (int c = 0; c < world.camera_count(); ++c) {
+      SCOPED_TRACE(spec.cameras[c].name + " shifted by " + std::to_string(shift_px) + " px");
+      const CameraGeometry truth = camera_geometry(world, c);
+      const sm7::GrayImage image = renderer.render(c);
+      ASSERT_EQ(image.width, 640);
+      ASSERT_EQ(image.height, 480);
+      const std::vector<int> ids = renderer.render_geom_ids(c);
+      const std::vector<double> depth = renderer.render_depth_mm(c);
+      for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::Vector2d centre = *truth.project(points[i]);
+        ASSERT_TRUE(truth.in_image(centre)) << centre.transpose();
+        const Eigen::Vector2d expected = sphere_image_centroid(truth, points[i], kMarkerRadiusMm);
+        outward = std::max(outward, (expected - centre).norm());
+        const Eigen::Vector2d e =
+            coverage_centroid(image, backgrounds[c], centre, kWindowHalfPx) - expected;
+        EXPECT_LE(e.norm(), kMaxMarkerErrorPx) << "marker " << i << " at " << expected.transpose();
+        sum2[c] += e.squaredNorm(), worst[c] = std::max(worst[c], e.norm());
+        // The pixel nearest the projection shows the marker's own geom, at the depth of its front.
+        const std::size_t at = static_cast<std::size_t>(std::lround(centre.y())) * image.width +
+                               static_cast<std::size_t>(std::lround(centre.x()));
+        EXPECT_EQ(ids[at], world.geom_id("marker" + std::to_string(i))) << "marker " << i;
+        const double z = truth.to_camera(points[i]).z();
+        EXPECT_GE(depth[at], z - kMarkerRadiusMm - 0.5) << "marker " << i;
+        EXPECT_LE(depth[at], z - 0.5 * kMarkerRadiusMm) << "marker " << i;
+      }
     }
-    const double rms = std::sqrt(sum2 / static_cast<double>(points.size()));
-    std::cout << spec.cameras[c].name << ": marker centroid vs projection over " << points.size()
-              << " markers: rms " << rms << " px, worst " << worst << " px, mean ("
-              << bias.transpose() << ") px\n";
-    EXPECT_LE(bias.norm(), kMaxBiasPx);
   }
+  for (int c = 0; c < world.camera_count(); ++c) {
+    const double rms = std::sqrt(sum2[c] / (4.0 * static_cast<double>(n)));
+    std::cout << spec.cameras[c].name << ": marker centroid vs the projected sphere's over "
+              << 4 * n << " markers: rms " << rms << " px, worst " << worst[c] << " px\n";
+    EXPECT_LE(rms, kMaxRmsPx) << spec.cameras[c].name;
+  }
+  std::cout << "a sphere's image centroid lies up to " << outward
+            << " px from its centre's projection\n";
 }
 
 TEST_F(LensRender, TheDistortionIsVisible) {

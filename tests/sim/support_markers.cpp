@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace sm7::sim::testing {
@@ -67,18 +70,47 @@ Eigen::Vector2d bright_centroid(const sm7::GrayImage& img, const Eigen::Vector2d
   return n > 0 ? Eigen::Vector2d(sum / n) : Eigen::Vector2d(-1, -1);
 }
 
-Eigen::Vector2d weighted_centroid(const sm7::GrayImage& img, const Eigen::Vector2d& around,
-                                  int half) {
-  const Window w = window_around(img, around, half);
-  EXPECT_GT(w.hi - w.lo, 100) << "no marker near " << around.transpose();
+Eigen::Vector2d coverage_centroid(const sm7::GrayImage& with, const sm7::GrayImage& without,
+                                  const Eigen::Vector2d& around, int half) {
+  const Window w = window_around(with, around, half);
+  EXPECT_EQ(w.hi, 255) << "no full-white marker near " << around.transpose();
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   double total = 0.0;
   for (int y = w.y0; y <= w.y1; ++y)
     for (int x = w.x0; x <= w.x1; ++x) {
-      const double weight = std::max(0, img.at(x, y) - w.midpoint());
-      sum += weight * Eigen::Vector2d(x, y), total += weight;
+      const int b = without.at(x, y);
+      if (b == 255) continue;  // full white behind: no contrast, no coverage to measure
+      const double coverage = static_cast<double>(with.at(x, y) - b) / (255 - b);
+      sum += coverage * Eigen::Vector2d(x, y), total += coverage;
     }
   return total > 0.0 ? Eigen::Vector2d(sum / total) : Eigen::Vector2d(-1, -1);
+}
+
+Eigen::Vector2d sphere_image_centroid(const CameraGeometry& g, const Eigen::Vector3d& centre_W_mm,
+                                      double radius_mm) {
+  const Eigen::Vector3d c = g.to_camera(centre_W_mm);
+  const double d2 = c.squaredNorm(), shrink = 1.0 - radius_mm * radius_mm / d2;
+  EXPECT_GT(shrink, 0.0) << "the camera is inside the sphere";
+  // The circle of tangency: centre c (1 − R²/d²), radius R √(1 − R²/d²), in the plane normal to c.
+  const Eigen::Vector3d centre = shrink * c, axis = c.normalized();
+  const Eigen::Vector3d e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
+  const double rho = radius_mm * std::sqrt(shrink);
+  constexpr int kPoints = 720;
+  std::vector<Eigen::Vector2d> outline;
+  for (int k = 0; k < kPoints; ++k) {
+    const double t = 2.0 * M_PI * k / kPoints;
+    const Eigen::Vector3d p_C = centre + rho * (std::cos(t) * e1 + std::sin(t) * e2);
+    outline.push_back(*g.project(g.p_WC_mm + g.R_CW.transpose() * p_C));
+  }
+  double area2 = 0.0;  // twice the signed area
+  Eigen::Vector2d moment = Eigen::Vector2d::Zero();
+  for (int k = 0; k < kPoints; ++k) {
+    const Eigen::Vector2d& a = outline[k];
+    const Eigen::Vector2d& b = outline[(k + 1) % kPoints];
+    const double cross = a.x() * b.y() - b.x() * a.y();
+    area2 += cross, moment += cross * (a + b);
+  }
+  return moment / (3.0 * area2);
 }
 
 }  // namespace sm7::sim::testing

@@ -25,12 +25,21 @@ void place_markers(World& world, const std::vector<Eigen::Vector3d>& points);
 // (2 half + 1)² window around `around`; a test failure when fewer than 50 pixels are that bright.
 Eigen::Vector2d bright_centroid(const sm7::GrayImage& img, const Eigen::Vector2d& around, int half);
 
-// Intensity-weighted centroid of the same window: each pixel weighs its grey level above that
-// midpoint (the background's shading weighs nothing); a test failure when the window's contrast is
-// 100 grey levels or less. An interpolated (remapped) image softens a marker's edge, and a
-// thresholded centroid then jitters by ~0.2 px from pixel to pixel; the weighted centroid of the
-// softened, symmetric spot stays on its centre.
-Eigen::Vector2d weighted_centroid(const sm7::GrayImage& img, const Eigen::Vector2d& around,
-                                  int half);
+// Where a marker is in `with` against `without`, the same view rendered without it: the centroid of
+// the marker's coverage of each pixel over the (2 half + 1)² window around `around`. A marker is
+// full white (an emissive white sphere saturates), and the renderer's supersampling, box filter and
+// remap are linear in the scene's light, so a pixel of background level b is covered by the fraction
+// (with − b) / (255 − b) — whatever the background behind the marker (the floor's far edge crosses
+// some). No threshold, so no dependence on a marker's sub-pixel phase. A test failure when the
+// window's brightest pixel is not full white.
+Eigen::Vector2d coverage_centroid(const sm7::GrayImage& with, const sm7::GrayImage& without,
+                                  const Eigen::Vector2d& around, int half);
+
+// The area centroid (pixels) of a sphere's image: its silhouette is the circle where the cone of
+// rays from the camera's centre touches the sphere, projected (through the distortion) by g; the
+// centroid is the shoelace formula's over 720 points of it. Off the optical axis it lies outward of
+// the centre's projection (a sphere's image is an ellipse, stretched away from the axis).
+Eigen::Vector2d sphere_image_centroid(const CameraGeometry& g, const Eigen::Vector3d& centre_W_mm,
+                                      double radius_mm);
 
 }  // namespace sm7::sim::testing
