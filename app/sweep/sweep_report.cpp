@@ -62,7 +62,9 @@ SweepFiles sweep_files(const Json& sweep, const std::vector<Json>& points) {
   std::ostringstream rows, summary;
   rows << "point";
   summary << "point";
-  for (const auto& k : keys) rows << "," << csv_field(k), summary << "," << csv_field(k);
+  // A varied `method` is in the method column (one column of that name), not also among the values.
+  for (const auto& k : keys)
+    if (k != "method") rows << "," << csv_field(k), summary << "," << csv_field(k);
   rows << ",method,trial,seed,status,error_x_mm,error_y_mm,error_z_mm,placement_error_rms_mm,"
           "placement_error_euclid_mm,fit_rms_px_max,message\n";
   summary << ",method,status,trials,trials_placed,placement_error_rms_mm_mean,"
@@ -74,9 +76,14 @@ SweepFiles sweep_files(const Json& sweep, const std::vector<Json>& points) {
   summary_json["points"] = Json::array();
   for (const Json& p : points) {
     std::string values;
-    for (const auto& k : keys) values += "," + csv_field(value_field(p.at("parameters").at(k)));
-    const std::string head = std::to_string(p.at("point").get<int>()) + values + "," +
-                             csv_field(p.at("method").get<std::string>());
+    for (const auto& k : keys)
+      if (k != "method") values += "," + csv_field(value_field(p.at("parameters").at(k)));
+    // The scenario's method; a point the loader refused has none: the varied value, if any.
+    std::string method = p.at("method").get<std::string>();
+    if (method.empty() && p.at("parameters").contains("method"))
+      method = value_field(p.at("parameters").at("method"));
+    const std::string head =
+        std::to_string(p.at("point").get<int>()) + values + "," + csv_field(method);
     const std::string status = p.at("status").get<std::string>();
     if (status == "invalid") {
       rows << head << ",,,invalid,,,,,,," << csv_field(p.at("message").get<std::string>()) << "\n";

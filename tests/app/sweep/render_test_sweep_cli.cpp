@@ -4,6 +4,7 @@
 // and run again is the folder of a clean run; another spec in the folder is refused.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -104,6 +105,40 @@ parameters:
   ASSERT_GE(f.size(), 12u);
   EXPECT_DOUBLE_EQ(std::stod(f[6]), ex);
   EXPECT_DOUBLE_EQ(std::stod(f[9]), t0["placement_error_rms_mm"].get<double>());
+}
+
+// The fields of a CSV line without quoted commas.
+std::vector<std::string> fields_of(const std::string& line) {
+  std::stringstream in(line);
+  std::vector<std::string> f;
+  for (std::string x; std::getline(in, x, ',');) f.push_back(x);
+  return f;
+}
+
+TEST(SweepCli, AVariedMethodIsTheMethodColumnOnce) {
+  const ScratchDir dir("sweep_method");
+  dir.write("small.yaml", scene("142.3"));
+  const fs::path spec = dir.write("study.yaml", R"(scenario: small.yaml
+trials: 1
+parameters:
+  - {key: method, values: [paper, refine, no_such_method]}
+)");
+  const auto r =
+      run_cli("sweep '" + spec.string() + "' -o '" + (dir / "out").string() + "' --figures none");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* file : {"sweep.csv", "summary.csv"}) {
+    SCOPED_TRACE(file);
+    std::stringstream csv(read_text(dir / "out" / file));
+    std::string line;
+    std::getline(csv, line);
+    const std::vector<std::string> header = fields_of(line);
+    ASSERT_EQ(std::count(header.begin(), header.end(), "method"), 1) << line;
+    const auto column = std::find(header.begin(), header.end(), "method") - header.begin();
+    // Each point's method, the refused one's (no scenario) from its varied value.
+    std::vector<std::string> methods;
+    while (std::getline(csv, line)) methods.push_back(fields_of(line).at(column));
+    EXPECT_EQ(methods, (std::vector<std::string>{"paper", "refine", "no_such_method"}));
+  }
 }
 
 const char* kShardSpec = R"(scenario: small.yaml
