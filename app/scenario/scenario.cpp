@@ -8,14 +8,13 @@
 #include <sstream>
 
 #include "app/infra/errors.hpp"
-#include "app/scenario/camera_motion_keys.hpp"
 #include "app/scenario/camera_lens.hpp"
+#include "app/scenario/camera_motion_keys.hpp"
 #include "app/scenario/joint_fields.hpp"
 #include "app/scenario/yaml_reader.hpp"
 #include "controller/trajectory.hpp"
 #include "core/units.hpp"
-#include "sim/lens_distortion.hpp"
-#include "sim/render_plan.hpp"
+#include "sim/camera_geometry.hpp"
 
 namespace sm7::app {
 namespace {
@@ -47,20 +46,18 @@ sim::CameraSpec read_camera(const YamlValue& v, sim::CameraMotion& motion) {
   return c;
 }
 
-// The target must be in front of the camera and inside its image: otherwise the camera is not
-// looking at the workspace.
+// The target must be in front of the camera and inside its image (the ground truth's projection,
+// its intrinsics and lens: sim/camera_geometry.hpp): otherwise the camera is not looking at the
+// workspace.
 void check_camera_sees(const sim::CameraSpec& c, const Eigen::Vector3d& p_mm, const YamlValue& v) {
-  const Eigen::Vector3d p_C = sim::camera_rotation_CW(c) * (p_mm - c.position_mm);
-  const sim::Intrinsics K = sim::intrinsics_of(c);
-  const Eigen::Vector2d px =
-      p_C.z() <= 0.0 ? Eigen::Vector2d::Zero() : sim::lens_project(K, c.distortion, p_C);
-  const double u = px.x(), w = px.y();
-  if (p_C.z() <= 0.0 || u < 0.0 || w < 0.0 || u > c.width_px - 1 || w > c.height_px - 1) {
+  const sim::CameraGeometry g =
+      sim::camera_geometry(c, sim::CameraPose{sim::camera_rotation_CW(c), c.position_mm});
+  const auto px = g.project(p_mm);
+  if (!px || !g.in_image(*px)) {
     std::ostringstream s;
     s << "a camera that sees the target at (" << p_mm.transpose()
       << ") mm (it falls outside its image or behind it; point look_at_mm at the workspace or "
-         "widen "
-         "fovy_deg or the intrinsics)";
+         "widen fovy_deg or the intrinsics)";
     v.at("look_at_mm").fail(s.str());
   }
 }
@@ -363,7 +360,8 @@ Scenario load_scenario(const YamlValue& root, const std::string& path) {
   if (const auto sensor = root.find("sensor")) s.sensor = read_sensor(*sensor);
   if (const auto ctrl = root.find("controller")) {
     if (const auto bound = ctrl->find("max_residual_px"))
-      s.max_residual_px = bound->number_in(0.0, controller::kUnreachableResidualPx, true, false, "px");
+      s.max_residual_px =
+          bound->number_in(0.0, controller::kUnreachableResidualPx, true, false, "px");
     ctrl->expect_no_other_keys();
   }
   if (const auto method = root.find("method")) s.method = read_method(*method, camera_knowledge(s));

@@ -100,5 +100,19 @@ TEST(LensKeys, ValidLensReachesTheGroundTruth) {
   EXPECT_FALSE(frame.at("cameras").at(1).contains("distortion"));
 }
 
+TEST(LensKeys, ATargetOnTheImagesOuterHalfPixelIsSeen) {
+  // Looking straight at the target with the principal point at u = -0.4: the target's pixel is
+  // -0.4, inside the image by the pixel convention (pixel 0 spans [-0.5, 0.5]) that the ground truth
+  // uses (sim::CameraGeometry::in_image), so the scenario loads.
+  const ScratchDir dir("lens-edge");
+  const std::string lens = "    intrinsics: {fx_px: 1500, fy_px: 1500, cx_px: -0.4, cy_px: 240}";
+  const fs::path file =
+      dir.write("edge.yaml", testing::replace_once(with_lens(lens), "look_at_mm: [450, -50, 200]",
+                                                   "look_at_mm: [512.949, -243.686, 132.3]"));
+  const auto r =
+      run_cli("render '" + file.string() + "' --step 0 -o '" + (dir / "out").string() + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
 }  // namespace
 }  // namespace sm7::app
