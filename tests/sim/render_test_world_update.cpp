@@ -31,8 +31,8 @@ std::string differing_fields(const mjModel* a, const mjModel* b) {
 #define X(name) const int name = m->name;
   MJMODEL_INTS
 #undef X
-#define X(type, name, nr, nc)                                                          \
-  if (a->nr != b->nr ||                                                                \
+#define X(type, name, nr, nc)                                                            \
+  if (a->nr != b->nr ||                                                                  \
       std::memcmp(a->name, b->name, sizeof(type) * static_cast<std::size_t>(nr) * (nc))) \
     out += std::string(#name) + " ";
   MJMODEL_POINTERS
@@ -109,9 +109,9 @@ TEST_F(WorldUpdate, GivesTheModelAndTheImagesOfANewWorld) {
       w->place_mocap("ob1", w->tool_point_mm() + Eigen::Vector3d(200.0, -120.0, 60.0));
       w->forward();
     }
-    ASSERT_EQ(std::memcmp(updated.data()->qpos, fresh.data()->qpos,
-                          sizeof(mjtNum) * updated.model()->nq),
-              0)
+    ASSERT_EQ(
+        std::memcmp(updated.data()->qpos, fresh.data()->qpos, sizeof(mjtNum) * updated.model()->nq),
+        0)
         << "variant " << k << ": the physics differs";
     Renderer fresh_renderer(fresh);
     {
@@ -144,6 +144,35 @@ TEST_F(WorldUpdate, GivesTheModelAndTheImagesOfANewWorld) {
     EXPECT_THROW(updated.update(*other), std::invalid_argument);
   }
   EXPECT_TRUE(same_structure(updated.spec(), variant(3)));
+}
+
+TEST_F(WorldUpdate, SaysWhetherATexturesPixelsChanged) {
+  World updated(variant(0));
+  Renderer renderer(updated);
+  const auto texture_bytes = [&] {
+    const mjModel* m = updated.model();
+    return std::vector<mjtByte>(m->tex_rgb, m->tex_rgb + m->ntexdata);
+  };
+  // Moved cameras and changed obstacles, the same texture pixels: false, and a renderer that did
+  // not upload its textures again draws what a new world's renderer draws.
+  SceneSpec moved = variant(0);
+  for (auto& c : moved.cameras) c.position_mm += Eigen::Vector3d(25.0, -10.0, 5.0);
+  moved.obstacles[0].grey = 0.9;
+  const std::vector<mjtByte> before = texture_bytes();
+  EXPECT_FALSE(updated.update(moved));
+  EXPECT_EQ(texture_bytes(), before);
+  World fresh(moved);
+  Renderer fresh_renderer(fresh);
+  for (int c = 0; c < fresh.camera_count(); ++c)
+    EXPECT_EQ(renderer.render(c).pixels, fresh_renderer.render(c).pixels) << "camera " << c;
+  // Other floor and background textures: true, and the model's texture bytes did change.
+  EXPECT_TRUE(updated.update(variant(1)));
+  EXPECT_NE(texture_bytes(), before);
+  // The tag's size alone: the answer is again whether the model's texture bytes changed.
+  SceneSpec tag = variant(1);
+  tag.appearance.tag_scale = 1.3;
+  const std::vector<mjtByte> textured = texture_bytes();
+  EXPECT_EQ(updated.update(tag), texture_bytes() != textured);
 }
 
 TEST_F(WorldUpdate, FilesAreThoseOfTheNewScene) {
