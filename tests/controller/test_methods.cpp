@@ -56,8 +56,8 @@ struct Outcome {
 
 // One run of the loop with the chosen method on the default pinhole cameras.
 Outcome run(const MethodChoice& choice, double noise_px = 0.0, unsigned seed = 1,
-            const std::vector<int>& hidden_steps = {}, const std::vector<int>& hidden_from = {0, 1, 2},
-            bool zigzag = false) {
+            const std::vector<int>& hidden_steps = {},
+            const std::vector<int>& hidden_from = {0, 1, 2}, bool zigzag = false) {
   const auto cams = testing::default_pinhole_cameras();
   testing::SyntheticRobot robot;
   testing::SyntheticRig rig(robot, cams);
@@ -105,8 +105,7 @@ TEST(MethodRegistry, RefusesUnknownNamesParametersAndValuesNamingThem) {
   problem = check_method({"refine", {{"round", 2}}}, cams);
   ASSERT_TRUE(problem);
   EXPECT_EQ(problem->parameter, "round");
-  EXPECT_NE(problem->message.find("rounds (whole number in [1, 10], default 3)"),
-            std::string::npos)
+  EXPECT_NE(problem->message.find("rounds (whole number in [1, 10], default 3)"), std::string::npos)
       << problem->message;
   for (double bad : {0.0, 11.0, 2.5, std::nan("")}) {
     problem = check_method({"refine", {{"rounds", bad}}}, cams);
@@ -151,8 +150,8 @@ TEST(Flattening, PixelOfAPinholeBecomesTheOrthographicPixelAtTheTargetsDepth) {
     const vision::CameraParams C = testing::orthographic_from_pinhole(cam, kTargetMm);
     const double Z_t = (cam.R_CW * (kTargetMm - cam.p_WC_mm)).z();
     const Eigen::Vector2d c(cam.cx_px, cam.cy_px);
-    for (const Eigen::Vector3d d : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(80, -40, 60),
-                                    Eigen::Vector3d(-150, 120, -90)}) {
+    for (const Eigen::Vector3d& d : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(80, -40, 60),
+                                     Eigen::Vector3d(-150, 120, -90)}) {
       const Eigen::Vector3d F = kTargetMm + d;
       const Eigen::Vector3d p_C = cam.R_CW * (F - cam.p_WC_mm);
       const Eigen::Vector2d expected = c + cam.f_px / Z_t * p_C.head<2>();
@@ -327,7 +326,9 @@ TEST(Methods, AnEstimateThatFailsIsReportedAndNotPlaced) {
     EXPECT_FALSE(r.final_estimate->ok()) << name;
     EXPECT_FALSE(r.final_command) << name;
     // No refinement look at an estimate that failed (the calibration looks come regardless).
-    if (std::string(name) != "pinhole") EXPECT_TRUE(r.refinements.empty()) << name;
+    if (std::string(name) != "pinhole") {
+      EXPECT_TRUE(r.refinements.empty()) << name;
+    }
   }
 }
 

@@ -31,7 +31,7 @@ namespace {
 
 SceneSpec textured_scene() {
   SceneSpec s = testing::two_camera_scene();
-  s.cameras.push_back({"top", {900.0, -400.0, 2200.0}, {450.0, -50.0, 150.0}, 30.0, 320, 240});
+  s.cameras.push_back({"top", {900.0, -400.0, 2200.0}, {450.0, -50.0, 150.0}, 30.0, 320, 240, {}, {}});
   s.obstacles.push_back({"box", ObstacleShape::kBox, {60.0, 40.0, 80.0}, 0.25, false});
   s.headlight_scale = 0.8;
   TextureParams floor;
