@@ -53,19 +53,26 @@ void expect_same_folders(const fs::path& a, const fs::path& b) {
   for (const auto& [k, v] : fa) EXPECT_TRUE(v == fb.at(k)) << k << " differs";
 }
 
+// Writes the small scene and a study of it (`study` follows its scenario line) into dir, and runs
+// the study into dir/out without figures.
+CliResult sweep_small(const ScratchDir& dir, const std::string& study) {
+  dir.write("small.yaml", scene("142.3"));
+  const fs::path spec = dir.write("study.yaml", "scenario: small.yaml\n" + study);
+  return run_cli("sweep '" + spec.string() + "' -o '" + (dir / "out").string() +
+                 "' --figures none");
+}
+
 TEST(SweepCli, APointIsRunOfTheSameScenarioAndAnInvalidPointIsRecorded) {
   const ScratchDir dir("sweep");
-  dir.write("small.yaml", scene("142.3"));
-  const fs::path spec = dir.write("study.yaml", R"(scenario: small.yaml
-trials: 2
+  auto r = sweep_small(dir, R"(trials: 2
 parameters:
   - {key: 'trajectory.approach_mm[2]', values: [150, 5000]}
 )");
-  auto r = run_cli("sweep '" + spec.string() + "' -o '" + (dir / "out").string() + "' --figures none");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // The same scenario as a file, edited by hand.
   const fs::path by_hand = dir.write("point0.yaml", scene("150"));
-  r = run_cli("run '" + by_hand.string() + "' --trials 2 --figures none -o '" + (dir / "run").string() + "'");
+  r = run_cli("run '" + by_hand.string() + "' --trials 2 --figures none -o '" +
+              (dir / "run").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Json run = Json::parse(read_text(dir / "run/result.json"));
   const Json point = Json::parse(read_text(dir / "out/points/000000.json"));
@@ -75,7 +82,8 @@ parameters:
   EXPECT_EQ(point["parameters"]["trajectory.approach_mm[2]"], 150);
   // The summary's statistics are those of run's summary.
   const Json summary = Json::parse(read_text(dir / "out/summary.json"));
-  EXPECT_EQ(summary["points"][0]["placement_error_rms_mm"], run["summary"]["placement_error_rms_mm"]);
+  EXPECT_EQ(summary["points"][0]["placement_error_rms_mm"],
+            run["summary"]["placement_error_rms_mm"]);
   EXPECT_EQ(summary["points"][0]["fit_rms_px"], run["summary"]["fit_rms_px"]);
 
   // 5 m above the target is out of the SM7's reach: the loader's message, recorded.
@@ -90,7 +98,8 @@ parameters:
   std::istringstream csv(read_text(dir / "out/sweep.csv"));
   std::string header, line;
   std::getline(csv, header);
-  EXPECT_EQ(header.rfind("point,trajectory.approach_mm[2],method,trial,seed,status,error_x_mm", 0), 0u)
+  EXPECT_EQ(header.rfind("point,trajectory.approach_mm[2],method,trial,seed,status,error_x_mm", 0),
+            0u)
       << header;
   std::vector<std::string> rows;
   while (std::getline(csv, line)) rows.push_back(line);
@@ -117,14 +126,10 @@ std::vector<std::string> fields_of(const std::string& line) {
 
 TEST(SweepCli, AVariedMethodIsTheMethodColumnOnce) {
   const ScratchDir dir("sweep_method");
-  dir.write("small.yaml", scene("142.3"));
-  const fs::path spec = dir.write("study.yaml", R"(scenario: small.yaml
-trials: 1
+  const auto r = sweep_small(dir, R"(trials: 1
 parameters:
   - {key: method, values: [paper, refine, no_such_method]}
 )");
-  const auto r =
-      run_cli("sweep '" + spec.string() + "' -o '" + (dir / "out").string() + "' --figures none");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* file : {"sweep.csv", "summary.csv"}) {
     SCOPED_TRACE(file);
@@ -157,7 +162,8 @@ TEST(SweepCli, ShardsMergedAreTheUnshardedFolder) {
   ASSERT_EQ(run_cli(s + "--shard 0/2 -o '" + (dir / "s0").string() + "'").exit_code, 0);
   ASSERT_EQ(run_cli(s + "--shard 1/2 --jobs 2 -o '" + (dir / "s1").string() + "'").exit_code, 0);
   // One shard alone is not the whole.
-  auto r = run_cli("sweep-merge '" + (dir / "s0").string() + "' --figures none -o '" + (dir / "m").string() + "'");
+  auto r = run_cli("sweep-merge '" + (dir / "s0").string() + "' --figures none -o '" +
+                   (dir / "m").string() + "'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("missing"), std::string::npos) << r.err;
   r = run_cli("sweep-merge '" + (dir / "s1").string() + "' '" + (dir / "s0").string() +
@@ -206,7 +212,8 @@ trials: 1
 parameters:
   - {key: 'trajectory.approach_mm[2]', values: [142.3]}
 )");
-  const auto refused = run_cli("sweep '" + other.string() + "' --figures none -o '" + out.string() + "'");
+  const auto refused =
+      run_cli("sweep '" + other.string() + "' --figures none -o '" + out.string() + "'");
   EXPECT_EQ(refused.exit_code, 2);
   EXPECT_NE(refused.err.find("another spec"), std::string::npos) << refused.err;
   expect_same_folders(dir / "clean", out);
