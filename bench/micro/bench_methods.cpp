@@ -4,6 +4,9 @@
 // the default scene's ground-truth projections with seeded 0.1 px noise, so no rendering is timed.
 #include <benchmark/benchmark.h>
 
+#include <optional>
+#include <stdexcept>
+
 #include "bench/micro/bench_fixture.hpp"
 #include "controller/method_registry.hpp"
 #include "controller/pinhole_method.hpp"
@@ -40,7 +43,9 @@ MethodWork method_work(const std::string& name) {
   for (int c = 0; c < cams; ++c) {
     const sim::CameraGeometry g = sim::camera_geometry(b.cell->world(), c);
     auto seen = [&](const Eigen::Vector3d& p) {
-      return *g.project(p) + 0.1 * Eigen::Vector2d(rng.normal(), rng.normal());
+      const std::optional<Eigen::Vector2d> px = g.project(p);
+      if (!px) throw std::logic_error("bench_methods: a sample point behind a camera");
+      return Eigen::Vector2d(*px + 0.1 * Eigen::Vector2d(rng.normal(), rng.normal()));
     };
     for (int i = 0; i < n; ++i) w.samples[c].push_back({i, false, points[i], seen(points[i])});
     for (size_t k = 0; k < extra.size(); ++k) {
