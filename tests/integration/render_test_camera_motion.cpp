@@ -84,9 +84,9 @@ TEST(CameraMotion, BumpAtTheMiddleStepMovesTheGroundTruth) {
   // scene's camera reaches MuJoCo as MJCF text (its pose to ~1e-9), the marker's centre is the
   // target: 1e-3 px is far below the 25 px a moved camera would make.
   ASSERT_TRUE(r.cameras[cam].target_truth_px);
-  EXPECT_LE((*r.cameras[cam].target_truth_px - pinhole(spec, R_CW, spec.position_mm, s.target_mm))
-                .norm(),
-            1e-3);
+  EXPECT_LE(
+      (*r.cameras[cam].target_truth_px - pinhole(spec, R_CW, spec.position_mm, s.target_mm)).norm(),
+      1e-3);
 }
 
 TEST(CameraMotion, JitterIsTheTrialSeeds) {
@@ -108,7 +108,7 @@ TEST(CameraMotion, JitterIsTheTrialSeeds) {
                     .norm();
   }
   // 0.05° of rotation is ~1.3 px at f = 1515 px: the jittered truth is off the still projection.
-  EXPECT_GE(moved_px / r1.steps.size(), 0.3);
+  EXPECT_GE(moved_px / static_cast<double>(r1.steps.size()), 0.3);
   // Each frame's pose is the one look_camera_pose gives for its seed.
   const sim::CameraPose p = look_camera_pose(a.world(), s, trial_seed(s, 0), Look::kTool, 3, 0);
   const sim::CameraPose q = look_camera_pose(b.world(), s, trial_seed(s, 0), Look::kTool, 3, 0);

@@ -14,8 +14,8 @@ namespace {
 
 sim::SceneSpec minimal_scene() {
   sim::SceneSpec s;
-  s.cameras.push_back({"a", {2600.0, 0.0, 800.0}, {450.0, 0.0, 200.0}, 18.0, 64, 48});
-  s.cameras.push_back({"b", {2300.0, 900.0, 700.0}, {450.0, 0.0, 200.0}, 18.0, 64, 48});
+  s.cameras.push_back({"a", {2600.0, 0.0, 800.0}, {450.0, 0.0, 200.0}, 18.0, 64, 48, {}, {}});
+  s.cameras.push_back({"b", {2300.0, 900.0, 700.0}, {450.0, 0.0, 200.0}, 18.0, 64, 48, {}, {}});
   return s;
 }
 

@@ -197,8 +197,8 @@ TEST_F(WorldCameraPose, GeometryFromTheSpecIsTheGroundTruths) {
     EXPECT_EQ(from_spec.K(), truth.K()) << c;
     EXPECT_TRUE(from_spec.distortion == truth.distortion) << c;
     EXPECT_EQ(from_spec.distortion.is_zero(), c == 0);
-    for (const Eigen::Vector3d p : {Eigen::Vector3d(450, -50, 200), Eigen::Vector3d(520, 60, 140),
-                                    Eigen::Vector3d(380, -200, 260)}) {
+    for (const Eigen::Vector3d& p : {Eigen::Vector3d(450, -50, 200), Eigen::Vector3d(520, 60, 140),
+                                     Eigen::Vector3d(380, -200, 260)}) {
       const auto a = truth.project(p), b = from_spec.project(p);
       ASSERT_TRUE(a && b) << c;
       EXPECT_LE((*a - *b).norm(), 1e-6) << c << ": " << p.transpose();

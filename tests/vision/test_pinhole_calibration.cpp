@@ -16,9 +16,9 @@ namespace {
 ProjectionMatrix known_camera() {
   const Eigen::Vector3d centre(480.0, -50.0, 200.0);
   const Eigen::Vector3d eye = centre + 2200.0 * Eigen::Vector3d(0.8, 0.3, 0.52).normalized();
-  const Eigen::Vector3d z = (centre - eye).normalized();            // forward
+  const Eigen::Vector3d z = (centre - eye).normalized();                     // forward
   const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();  // right
-  const Eigen::Vector3d y = z.cross(x);                             // down
+  const Eigen::Vector3d y = z.cross(x);                                      // down
   Eigen::Matrix3d R;
   R.row(0) = x.transpose();
   R.row(1) = y.transpose();
@@ -36,7 +36,8 @@ Eigen::Vector2d pixel(const ProjectionMatrix& P, const Eigen::Vector3d& X) {
   return {x(0) / x(2), x(1) / x(2)};
 }
 
-std::vector<PointPixel> grid_points(const ProjectionMatrix& P, double noise_px, std::uint64_t seed) {
+std::vector<PointPixel> grid_points(const ProjectionMatrix& P, double noise_px,
+                                    std::uint64_t seed) {
   CounterRng rng(seed);
   std::vector<PointPixel> pts;
   for (int i = 0; i < 3; ++i)
@@ -57,8 +58,8 @@ TEST(PinholeCalibration, ExactPixelsGiveTheCameraUpToScale) {
   const double sign = (fit.P.cwiseProduct(Pn)).sum() > 0 ? 1.0 : -1.0;
   EXPECT_LT((sign * fit.P - Pn).norm(), 1e-9);
   // Points off the grid project where the camera puts them.
-  for (const Eigen::Vector3d X : {Eigen::Vector3d(512.9, -243.7, 132.3),
-                                  Eigen::Vector3d(350.0, 100.0, 250.0)}) {
+  for (const Eigen::Vector3d& X :
+       {Eigen::Vector3d(512.9, -243.7, 132.3), Eigen::Vector3d(350.0, 100.0, 250.0)}) {
     EXPECT_LT((project_pinhole(fit.P, X) - pixel(P, X)).norm(), 1e-6);
   }
 }

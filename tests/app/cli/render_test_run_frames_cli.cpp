@@ -48,22 +48,23 @@ TEST(RunFramesCli, ImagesVideosAndOverlays) {
   int centres = 0;
   for (const std::string camera : {"front", "side"}) {
     for (int k = 0; k < steps; ++k) {
-      const fs::path png = out / "frames" / camera / ((k < 10 ? "step_0" : "step_") +
-                                                      std::to_string(k) + ".png");
+      const fs::path png =
+          out / "frames" / camera / ((k < 10 ? "step_0" : "step_") + std::to_string(k) + ".png");
       ASSERT_TRUE(fs::exists(png)) << png;
       const cv::Mat image = cv::imread(png.string(), cv::IMREAD_COLOR);
       ASSERT_EQ(image.cols, 640);
       ASSERT_EQ(image.rows, 480);
       // steps.csv's row of trial 0, this step and camera.
-      const auto row = std::find_if(rows.begin(), rows.end(), [&](const CsvRow& row) {
-        return row.at("trial") == "0" && row.at("step") == std::to_string(k) &&
-               row.at("camera") == camera;
+      const auto row = std::find_if(rows.begin(), rows.end(), [&](const CsvRow& candidate) {
+        return candidate.at("trial") == "0" && candidate.at("step") == std::to_string(k) &&
+               candidate.at("camera") == camera;
       });
       ASSERT_NE(row, rows.end());
-      const double x = csv_number(row->at("detected_x_px")), y = csv_number(row->at("detected_y_px"));
+      const double x = csv_number(row->at("detected_x_px")),
+                   y = csv_number(row->at("detected_y_px"));
       if (!std::isnan(x)) {
-        const cv::Vec3b p = image.at<cv::Vec3b>(static_cast<int>(std::lround(y)),
-                                                static_cast<int>(std::lround(x)));
+        const cv::Vec3b p =
+            image.at<cv::Vec3b>(static_cast<int>(std::lround(y)), static_cast<int>(std::lround(x)));
         EXPECT_EQ(p, cv::Vec3b(0, 255, 0)) << camera << " step " << k << " at " << x << ", " << y;
         ++centres;
       }
@@ -97,13 +98,13 @@ TEST(RunFramesCli, ImagesVideosAndOverlays) {
 // The results do not depend on --frames: result.json and steps.csv are the same without it.
 TEST(RunFramesCli, FramesChangeNoResult) {
   const ScratchDir dir("frames");
-  ASSERT_EQ(run_cli("run '" + kMinimal + "' --frames --figures none -o '" + (dir / "a").string() +
-                    "'")
-                .exit_code,
-            0);
-  ASSERT_EQ(run_cli("run '" + kMinimal + "' --figures none -o '" + (dir / "b").string() + "'")
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      run_cli("run '" + kMinimal + "' --frames --figures none -o '" + (dir / "a").string() + "'")
+          .exit_code,
+      0);
+  ASSERT_EQ(
+      run_cli("run '" + kMinimal + "' --figures none -o '" + (dir / "b").string() + "'").exit_code,
+      0);
   EXPECT_EQ(read_text(dir / "a/result.json"), read_text(dir / "b/result.json"));
   EXPECT_EQ(read_text(dir / "a/steps.csv"), read_text(dir / "b/steps.csv"));
   EXPECT_FALSE(fs::exists(dir / "b/frames"));

@@ -143,7 +143,7 @@ MaskStats mask_stats(const cv::Mat& mask) {
         x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
       }
   if (s.count) {
-    s.centroid = {sx / s.count, sy / s.count};
+    s.centroid = {sx / static_cast<double>(s.count), sy / static_cast<double>(s.count)};
     s.bbox = {x0, y0, x1 - x0, y1 - y0};
   }
   return s;
@@ -156,8 +156,8 @@ class BopLens : public ::testing::Test {
     const fs::path scene = dir_->write("lens.yaml", kScene);
     const fs::path spec = dir_->write(
         "spec.yaml",
-        "name: bop-lens\nseed: 7\nsamples: " + std::to_string(kSamples) + "\nscene: " +
-            scene.string() +
+        "name: bop-lens\nseed: 7\nsamples: " + std::to_string(kSamples) +
+            "\nscene: " + scene.string() +
             "\nposes: {mode: joint_limits, theta1_deg: [-20, 60], theta2_deg: [-120, 0], d3_mm: "
             "[0, 150]}\nobstacles: {count: [0, 1], size_mm: [40, 80], distance_mm: [150, 400], "
             "occluded_share: 0.5}\n");
@@ -196,9 +196,10 @@ TEST_F(BopLens, NativeLabelsKeepTheDistortion) {
         EXPECT_NEAR(corner["pixel_px"][1].get<double>(), px.y, kProjectionTolPx) << name << i;
       }
       // The native image is the sensor's, not the rectified one.
-      if (distorted)
+      if (distorted) {
         EXPECT_NE(read_text(sample(i) / cam.at("image").get<std::string>()),
                   read_text(sample(i) / cam.at("rectified").at("image").get<std::string>()));
+      }
     }
   }
 }
@@ -240,9 +241,10 @@ TEST_F(BopLens, BopMasksAndDepthAreTheRectifiedView) {
           << distorted.centroid;
       // Where the lens moves the plate by more than the tolerance twice over, the mask is nearer
       // the projection without it.
-      if (cv::norm(ideal.centroid - distorted.centroid) > 2 * kCentroidTolPx)
+      if (cv::norm(ideal.centroid - distorted.centroid) > 2 * kCentroidTolPx) {
         EXPECT_LT(cv::norm(m.centroid - ideal.centroid), cv::norm(m.centroid - distorted.centroid))
             << c << " " << i;
+      }
       EXPECT_NEAR(m.bbox[0], ideal.x0, kBoxTolPx) << c << " " << i;
       EXPECT_NEAR(m.bbox[1], ideal.y0, kBoxTolPx) << c << " " << i;
       EXPECT_NEAR(m.bbox[0] + m.bbox[2], ideal.x1, kBoxTolPx) << c << " " << i;

@@ -291,7 +291,9 @@ parameters:
   const auto merged = files_of(dir / "m");
   for (const auto& [name, bytes] : framed) {
     ASSERT_TRUE(merged.count(name)) << name;
-    if (fs::path(name).extension() != ".avi") EXPECT_TRUE(merged.at(name) == bytes) << name;
+    if (fs::path(name).extension() != ".avi") {
+      EXPECT_TRUE(merged.at(name) == bytes) << name;
+    }
   }
   EXPECT_EQ(merged.size(), framed.size());
 
