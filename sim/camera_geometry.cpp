@@ -27,6 +27,15 @@ bool CameraGeometry::in_image(const Eigen::Vector2d& px) const {
   return px.x() >= -0.5 && px.y() >= -0.5 && px.x() <= width_px - 0.5 && px.y() <= height_px - 0.5;
 }
 
+bool CameraGeometry::sees(const Eigen::Vector3d& p_WP_mm) const {
+  const auto px = project(p_WP_mm);
+  return px && in_image(*px);
+}
+
+CameraPose stated_pose(const CameraSpec& spec) {
+  return {camera_rotation_CW(spec), spec.position_mm};
+}
+
 CameraGeometry camera_geometry(const World& world, int camera) {
   const mjModel* m = world.model();
   const mjData* d = world.data();

@@ -37,6 +37,8 @@ struct CameraGeometry {
   // of the camera.
   std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& p_WP_mm) const;
   bool in_image(const Eigen::Vector2d& px) const;
+  // Whether the point is in front of the camera and projects inside its image.
+  bool sees(const Eigen::Vector3d& p_WP_mm) const;
 };
 
 // The camera's geometry in the world's current state (after mj_forward).
@@ -46,5 +48,8 @@ CameraGeometry camera_geometry(const World& world, int camera);
 // of a moved camera): the intrinsics the renderer takes from the spec (sim/render_plan.hpp,
 // intrinsics_of: calibrated K, or fovy_deg's), its lens distortion, the pose.
 CameraGeometry camera_geometry(const CameraSpec& spec, const CameraPose& pose);
+
+// The pose a camera spec states: at position_mm, turned by camera_rotation_CW (sim/scene_spec.hpp).
+CameraPose stated_pose(const CameraSpec& spec);
 
 }  // namespace sm7::sim

@@ -6,16 +6,6 @@
 #include "sim/camera_geometry.hpp"
 
 namespace sm7::app {
-namespace {
-
-// Through the camera's own projection (its intrinsics and lens, sim/camera_geometry.hpp), as the
-// ground truth projects.
-bool sees(const sim::CameraGeometry& g, const Eigen::Vector3d& p_mm) {
-  const auto px = g.project(p_mm);
-  return px && g.in_image(*px);
-}
-
-}  // namespace
 
 sim::CameraMotion read_camera_motion(const YamlValue& camera) {
   sim::CameraMotion m;
@@ -59,19 +49,20 @@ void check_camera_motion(const sim::CameraSpec& spec, const sim::CameraMotion& m
   if (motion.bump->at_step >= n) {
     bump.at("at_step").fail("a step of the trajectory, 0.." + std::to_string(n - 1));
   }
-  const sim::CameraPose nominal{sim::camera_rotation_CW(spec), spec.position_mm};
+  // Through the camera's own projection (its intrinsics and lens), as the ground truth projects.
   const sim::CameraGeometry moved =
-      sim::camera_geometry(spec, sim::offset_pose(nominal, motion.bump->offset));
+      sim::camera_geometry(spec, sim::offset_pose(sim::stated_pose(spec), motion.bump->offset));
   std::ostringstream s;
-  if (!sees(moved, target_mm)) {
+  if (!moved.sees(target_mm)) {
     s << "a bump that leaves the target at (" << target_mm.transpose()
       << ") mm in the camera's image (moved, the camera has it outside its image or behind it)";
     bump.fail(s.str());
   }
   for (int k = motion.bump->at_step; k < n; ++k) {
     const Eigen::Vector3d p_mm = controller::forward_kinematics(trajectory[k]);
-    if (!sees(moved, p_mm)) {
-      s << "a bump that leaves the tool in the camera's image at every step from at_step on (moved, "
+    if (!moved.sees(p_mm)) {
+      s << "a bump that leaves the tool in the camera's image at every step from at_step on "
+           "(moved, "
            "the camera has the tool point of step "
         << k << " at (" << p_mm.transpose() << ") mm outside its image or behind it)";
       bump.fail(s.str());

@@ -50,10 +50,7 @@ sim::CameraSpec read_camera(const YamlValue& v, sim::CameraMotion& motion) {
 // its intrinsics and lens: sim/camera_geometry.hpp): otherwise the camera is not looking at the
 // workspace.
 void check_camera_sees(const sim::CameraSpec& c, const Eigen::Vector3d& p_mm, const YamlValue& v) {
-  const sim::CameraGeometry g =
-      sim::camera_geometry(c, sim::CameraPose{sim::camera_rotation_CW(c), c.position_mm});
-  const auto px = g.project(p_mm);
-  if (!px || !g.in_image(*px)) {
+  if (!sim::camera_geometry(c, sim::stated_pose(c)).sees(p_mm)) {
     std::ostringstream s;
     s << "a camera that sees the target at (" << p_mm.transpose()
       << ") mm (it falls outside its image or behind it; point look_at_mm at the workspace or "

@@ -206,5 +206,29 @@ TEST_F(WorldCameraPose, GeometryFromTheSpecIsTheGroundTruths) {
   }
 }
 
+TEST_F(WorldCameraPose, StatedPoseIsTheWorldsNominalPoseAndSeesWhatIsInItsImage) {
+  SceneSpec spec = testing::two_camera_scene();
+  World world(spec);
+  for (int c = 0; c < 2; ++c) {
+    const CameraSpec& cam = spec.cameras[c];
+    const CameraPose stated = stated_pose(cam), nominal = world.nominal_camera_pose(c);
+    // MuJoCo keeps the camera's orientation as a quaternion of doubles: equal to rounding.
+    EXPECT_LE((stated.R_CW - nominal.R_CW).norm(), 1e-9) << c;
+    EXPECT_LE((stated.p_WC_mm - nominal.p_WC_mm).norm(), 1e-9) << c;
+    const CameraGeometry g = camera_geometry(cam, stated);
+    // The look-at point is on the optical axis, at the principal point; behind the camera is not
+    // seen, and neither is a point half a pixel and more outside the image's left edge.
+    EXPECT_TRUE(g.sees(cam.look_at_mm)) << c;
+    EXPECT_LE((*g.project(cam.look_at_mm) - Eigen::Vector2d(g.cx_px, g.cy_px)).norm(), 1e-9);
+    EXPECT_FALSE(g.sees(2.0 * cam.position_mm - cam.look_at_mm)) << c;
+    const double z = g.to_camera(cam.look_at_mm).z();
+    const auto at_u = [&](double u) -> Eigen::Vector3d {
+      return g.p_WC_mm + g.R_CW.transpose() * Eigen::Vector3d((u - g.cx_px) / g.fx_px * z, 0.0, z);
+    };
+    EXPECT_TRUE(g.sees(at_u(-0.49))) << c;
+    EXPECT_FALSE(g.sees(at_u(-0.51))) << c;
+  }
+}
+
 }  // namespace
 }  // namespace sm7::sim
