@@ -62,8 +62,7 @@ void check_camera_motion(const sim::CameraSpec& spec, const sim::CameraMotion& m
     const Eigen::Vector3d p_mm = controller::forward_kinematics(trajectory[k]);
     if (!moved.sees(p_mm)) {
       s << "a bump that leaves the tool in the camera's image at every step from at_step on "
-           "(moved, "
-           "the camera has the tool point of step "
+           "(moved, the camera has the tool point of step "
         << k << " at (" << p_mm.transpose() << ") mm outside its image or behind it)";
       bump.fail(s.str());
     }
