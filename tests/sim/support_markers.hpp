@@ -27,8 +27,8 @@ Eigen::Vector2d bright_centroid(const sm7::GrayImage& img, const Eigen::Vector2d
 
 // Where a marker is in `with` against `without`, the same view rendered without it: the centroid of
 // the marker's coverage of each pixel over the (2 half + 1)² window around `around`. A marker is
-// full white (an emissive white sphere saturates), and the renderer's supersampling, box filter and
-// remap are linear in the scene's light, so a pixel of background level b is covered by the fraction
+// full white (an emissive white sphere saturates), and a lens camera's bilinear remap is linear in
+// the ideal image's grey levels, so a pixel of background level b is covered by the fraction
 // (with − b) / (255 − b) — whatever the background behind the marker (the floor's far edge crosses
 // some). No threshold, so no dependence on a marker's sub-pixel phase. A test failure when the
 // window's brightest pixel is not full white.
