@@ -45,6 +45,11 @@ std::vector<std::vector<std::string>> records(const std::string& text) {
 std::vector<CsvRow> read_csv(const std::filesystem::path& path) {
   const auto all = records(read_text(path));
   if (all.empty()) throw std::runtime_error(path.string() + ": no header");
+  for (std::size_t c = 0; c < all[0].size(); ++c)
+    for (std::size_t d = c + 1; d < all[0].size(); ++d)
+      if (all[0][c] == all[0][d])
+        throw std::runtime_error(path.string() + ": column '" + all[0][c] +
+                                 "' twice in the header");
   std::vector<CsvRow> rows;
   for (std::size_t r = 1; r < all.size(); ++r) {
     if (all[r].size() != all[0].size())

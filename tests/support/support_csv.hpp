@@ -10,7 +10,8 @@ namespace sm7::app::testing {
 
 using CsvRow = std::map<std::string, std::string>;
 
-// Every row after the header; throws std::runtime_error for a row with another number of fields.
+// Every row after the header; throws std::runtime_error for a column name the header has twice
+// and for a row with another number of fields.
 std::vector<CsvRow> read_csv(const std::filesystem::path& path);
 
 // The field as a double (strtod, which reads back to_chars' text exactly); NaN for an empty field;

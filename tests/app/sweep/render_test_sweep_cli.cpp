@@ -4,13 +4,13 @@
 // and run again is the folder of a clean run; another spec in the folder is refused.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "support_cli.hpp"
+#include "support_csv.hpp"
 
 namespace sm7::app {
 namespace {
@@ -116,14 +116,6 @@ parameters:
   EXPECT_DOUBLE_EQ(std::stod(f[9]), t0["placement_error_rms_mm"].get<double>());
 }
 
-// The fields of a CSV line without quoted commas.
-std::vector<std::string> fields_of(const std::string& line) {
-  std::stringstream in(line);
-  std::vector<std::string> f;
-  for (std::string x; std::getline(in, x, ',');) f.push_back(x);
-  return f;
-}
-
 TEST(SweepCli, AVariedMethodIsTheMethodColumnOnce) {
   const ScratchDir dir("sweep_method");
   const auto r = sweep_small(dir, R"(trials: 1
@@ -133,15 +125,12 @@ parameters:
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const char* file : {"sweep.csv", "summary.csv"}) {
     SCOPED_TRACE(file);
-    std::stringstream csv(read_text(dir / "out" / file));
-    std::string line;
-    std::getline(csv, line);
-    const std::vector<std::string> header = fields_of(line);
-    ASSERT_EQ(std::count(header.begin(), header.end(), "method"), 1) << line;
-    const auto column = std::find(header.begin(), header.end(), "method") - header.begin();
+    // read_csv refuses a header with a column name twice.
+    std::vector<CsvRow> rows;
+    ASSERT_NO_THROW(rows = read_csv(dir / "out" / file));
     // Each point's method, the refused one's (no scenario) from its varied value.
     std::vector<std::string> methods;
-    while (std::getline(csv, line)) methods.push_back(fields_of(line).at(column));
+    for (const CsvRow& row : rows) methods.push_back(row.at("method"));
     EXPECT_EQ(methods, (std::vector<std::string>{"paper", "refine", "no_such_method"}));
   }
 }
