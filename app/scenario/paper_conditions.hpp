@@ -1,5 +1,6 @@
 #pragma once
-// The paper's experimental conditions (its Table II and Figs 8-9) and reference values (docs/paper.md).
+// The paper's experimental conditions (the obstacle types of its Table II) and reference values (its
+// results table), as docs/paper.md ("The experiment") gives them.
 #include <limits>
 #include <string>
 #include <vector>
