@@ -87,7 +87,7 @@ CameraChangeCheck check_camera_change(const std::vector<MethodSample>& samples,
   const double bound = chi_square_bound_px2(2 * n - 12, sigma_px, rule.false_alarm);
   if (best > bound) return check;
   check.verdict = CameraChange::kChanged;
-  check.change_step = samples[static_cast<size_t>(best_split)].step;
+  check.change_step = samples[static_cast<size_t>(best_split)].look.index;  // a trajectory step
   check.before = *best_before;  // check.fit stays flagged: docs/methods.md says why
   check.cost_px2 = best;
   check.bound_px2 = bound;

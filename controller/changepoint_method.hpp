@@ -5,9 +5,9 @@
 // (a chi-square bound), and if not, finds the step K that best splits the samples into two segments
 // each explained by its own C. Such a camera is flagged (vision::FitStatus::kInconsistentSamples)
 // and the estimate (6)-(7) uses the others: its pose from K on has no target pixel (the loop's target
-// look is made before the trajectory, as step 0), and its model before K rests on the samples
-// farthest from the target (docs/methods.md has the measurements). When every camera's samples pass
-// the test the estimate is the paper's, bit for bit.
+// look is made before the trajectory: controller/vision_control_loop.hpp), and its model before K
+// rests on the samples farthest from the target (docs/methods.md has the measurements). When every
+// camera's samples pass the test the estimate is the paper's, bit for bit.
 #include <optional>
 #include <vector>
 
@@ -39,9 +39,9 @@ struct CameraChangeCheck {
   CameraChange verdict = CameraChange::kConsistent;
   std::optional<int> change_step;  // kChanged: K, the step of the first sample after the change
   std::optional<vision::FitResult> before;  // kChanged: the fit of the samples before K
-  vision::FitResult fit;  // the fit the estimate (6)-(7) is to use: the paper's, or flagged
-  double cost_px2 = 0.0;           // J of (4) of the chosen explanation (one C, or both segments)
-  double bound_px2 = 0.0;          // the chi-square bound it was held against, σ² χ²_{1−α}(dof)
+  vision::FitResult fit;   // the fit the estimate (6)-(7) is to use: the paper's, or flagged
+  double cost_px2 = 0.0;   // J of (4) of the chosen explanation (one C, or both segments)
+  double bound_px2 = 0.0;  // the chi-square bound it was held against, σ² χ²_{1−α}(dof)
 };
 
 // The upper 1 − false_alarm quantile of χ² with `dof` degrees of freedom times σ²: the largest

@@ -1,8 +1,9 @@
 #pragma once
 // The estimation method the vision control loop drives (docs/methods.md): given every sample so far
-// (per camera: F, pixel, step) and the target's pixels, a method decides the samples' weights (the
-// diagonal of W in (4)-(5)), fits the cameras, estimates the target joints (6)-(7), and says whether
-// it wants another look (a refinement move) before the final placement. The loop
+// (per camera: F, pixel, the look it came from) and the target's pixels, a method decides the
+// samples' weights (the diagonal of W in (4)-(5)), fits the cameras, estimates the target joints
+// (6)-(7), and says whether it wants another look (a refinement move) before the final placement;
+// a calibrated method also names its calibration moves, made before the target look. The loop
 // (controller/vision_control_loop.hpp) drives every method the same way; methods are chosen by name
 // through controller/method_registry.hpp. No MuJoCo, no OpenGL.
 #include <Eigen/Core>
@@ -18,8 +19,7 @@ namespace sm7::controller {
 
 // One observation of the tool marker by one camera, as the loop collected it.
 struct MethodSample {
-  int step = 0;             // trajectory step; trajectory size + round for a refinement look
-  bool refinement = false;  // taken at an extra look (a refinement or calibration move)
+  Look look;                                       // the look it was taken at (controller/look.hpp)
   Eigen::Vector3d F_mm = Eigen::Vector3d::Zero();  // (1) of the encoders
   Eigen::Vector2d pixel_px = Eigen::Vector2d::Zero();
 };
@@ -57,7 +57,17 @@ struct MethodEstimate {
 class EstimationMethod {
  public:
   virtual ~EstimationMethod() = default;
-  // The estimate from the samples so far; called after every trajectory step and every look.
+  // Before anything else of the trial (before the target look): the joint sets of the method's
+  // calibration looks, in order, or none. `plan` is the trajectory the user commands (legitimately
+  // known: it is the user's plan), for the workspace they are to span. Asked once per trial; no
+  // obstacle of the task hides these looks, and they see the cameras as they stand before the task.
+  virtual std::vector<JointSet> calibration_moves(const std::vector<JointSet>& plan,
+                                                  const EstimationContext& context) {
+    (void)plan, (void)context;
+    return {};
+  }
+  // The estimate from the samples so far (the calibration looks' first, when there are any); called
+  // after every trajectory step and every refinement look.
   virtual MethodEstimate estimate(const MethodInput& input, const EstimationContext& context) = 0;
   // After the trajectory (round 0, 1, ...): the joint set of another look, or nullopt to place.
   // `estimate` is the latest; `last_command` the last commanded joint set (its θ4 is held).
@@ -67,10 +77,6 @@ class EstimationMethod {
     (void)estimate, (void)last_command, (void)round, (void)context;
     return std::nullopt;
   }
-  // True when the extra looks calibrate the cameras before the placement (the calibrated baseline): no
-  // obstacle of the placement hides them. False: refinement looks at the target, which an obstacle
-  // with hides_refinement hides.
-  virtual bool calibration_looks() const { return false; }
 };
 
 }  // namespace sm7::controller

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/look.hpp"
 #include "controller/sm7_kinematics.hpp"
 
 namespace sm7::controller {
@@ -19,9 +20,6 @@ class Robot {
   virtual JointSet move_to(const JointSet& command) = 0;
 };
 
-// The step number of a method's first calibration look (controller/estimation_method.hpp).
-inline constexpr int kCalibrationLookStep = 1 << 20;
-
 // What one camera saw of a marker in one exposure; nullopt when nothing was detected.
 using Observation = std::optional<Eigen::Vector2d>;
 
@@ -30,12 +28,10 @@ class CameraRig {
   virtual ~CameraRig() = default;
   virtual int camera_count() const = 0;
   virtual std::string camera_name(int camera) const = 0;
-  // Look at the tool marker now (the robot has settled): one observation per camera, pixels.
-  // step < the trajectory's size: a trajectory step; from the trajectory's size on: the method's
-  // refinement looks in order; from kCalibrationLookStep on: its calibration looks.
-  virtual std::vector<Observation> observe_tool(int step) = 0;
-  // Look at the target marker before any motion: one observation per camera, pixels.
-  virtual std::vector<Observation> observe_target() = 0;
+  // Every camera takes its frame of `look` (controller/look.hpp) now, the robot settled: one
+  // observation per camera, pixels. The target look sees the target marker, every other look the
+  // tool marker. The cameras stand as they are at the look's moment of the timeline.
+  virtual std::vector<Observation> look(const Look& look) = 0;
 };
 
 }  // namespace sm7::controller

@@ -11,7 +11,7 @@ std::vector<double> sample_weights(const std::vector<MethodSample>& samples,
                                    const RefinementRule& refinement) {
   std::vector<double> w(samples.size(), 1.0);
   for (size_t i = 0; i < samples.size(); ++i) {
-    if (samples[i].refinement) {
+    if (samples[i].look.kind == LookKind::kRefinement) {
       w[i] = refinement.weight;
     } else if (skewing.peak != 1.0 && target_px) {
       const double d = (samples[i].pixel_px - *target_px).norm();

@@ -1,8 +1,7 @@
 #include "controller/pinhole_method.hpp"
 
 #include <cmath>
-
-#include "controller/orthographic_method.hpp"
+#include <stdexcept>
 
 namespace sm7::controller {
 
@@ -21,27 +20,46 @@ std::vector<Eigen::Vector3d> calibration_grid(const Eigen::Vector3d& lo_mm,
   return points;
 }
 
+PinholeMethod::PinholeMethod(PinholeOptions options) : options_(options), paper_({}, {}) {}
+
+std::vector<JointSet> PinholeMethod::calibration_moves(const std::vector<JointSet>& plan,
+                                                       const EstimationContext& context) {
+  if (plan.empty()) return {};
+  yaw_from_ = plan.back();
+  Eigen::Vector3d lo = forward_kinematics(plan.front(), context.geometry), hi = lo;
+  for (const JointSet& q : plan) {
+    const Eigen::Vector3d F = forward_kinematics(q, context.geometry);  // (1) of the command
+    lo = lo.cwiseMin(F);
+    hi = hi.cwiseMax(F);
+  }
+  std::vector<JointSet> poses;
+  for (const Eigen::Vector3d& p : calibration_grid(lo, hi, options_.grid, options_.margin_mm)) {
+    if (const auto q = inverse_kinematics(p, tool_yaw_of(*yaw_from_), elbow_of(*yaw_from_),
+                                          context.geometry, context.limits)) {
+      poses.push_back(*q);
+    }
+  }
+  return poses;
+}
+
 MethodEstimate PinholeMethod::estimate(const MethodInput& input, const EstimationContext& context) {
-  // The paper's estimate, for the records along the trajectory and the cameras' model (3).
+  if (!yaw_from_) throw std::logic_error("PinholeMethod::estimate before calibration_moves");
+  // The paper's estimate of the trajectory's samples: the cameras' models (3) of the records.
   std::vector<std::vector<MethodSample>> trajectory(input.samples.size());
   std::vector<std::vector<vision::PointPixel>> grid(input.samples.size());
   for (size_t q = 0; q < input.samples.size(); ++q) {
     for (const MethodSample& s : input.samples[q]) {
-      if (s.refinement) {
+      if (s.look.kind == LookKind::kCalibration) {
         grid[q].push_back({s.F_mm, s.pixel_px});
-      } else {
+      } else if (s.look.kind == LookKind::kTrajectory) {
         trajectory[q].push_back(s);
-        lo_mm_ = lo_mm_.cwiseMin(s.F_mm);
-        hi_mm_ = hi_mm_.cwiseMax(s.F_mm);
       }
     }
   }
-  OrthographicMethod paper({}, {});
-  MethodEstimate e = paper.estimate({trajectory, input.target_px, input.initial}, context);
-  // Calibrated once the grid's last look has been taken (this estimate follows it).
-  if (!poses_made_ || poses_.empty() || looks_requested_ < poses_.size()) return e;
+  MethodEstimate e = paper_.estimate({trajectory, input.target_px, input.initial}, context);
 
-  // Calibrated: triangulate the target in every camera with a pinhole and a target pixel.
+  // Calibrated before the task: triangulate the target in every camera with a pinhole and a
+  // target pixel.
   JointEstimate j;
   j.joints = input.initial;
   j.residual_px.assign(input.samples.size(), std::nullopt);
@@ -74,7 +92,7 @@ MethodEstimate PinholeMethod::estimate(const MethodInput& input, const Estimatio
     sum += t.residual_px[k] * t.residual_px[k];
   }
   j.residual_rms_px = std::sqrt(sum / static_cast<double>(cams.size()));
-  const auto ik = inverse_kinematics(t.F_mm, tool_yaw_of(yaw_from_), elbow_of(yaw_from_),
+  const auto ik = inverse_kinematics(t.F_mm, tool_yaw_of(*yaw_from_), elbow_of(*yaw_from_),
                                      context.geometry, context.limits);
   if (!ik) {
     j.status = JointEstimateStatus::kUnreachable;
@@ -84,27 +102,6 @@ MethodEstimate PinholeMethod::estimate(const MethodInput& input, const Estimatio
   }
   e.target = j;
   return e;
-}
-
-std::optional<JointSet> PinholeMethod::refinement_move(const MethodEstimate& estimate,
-                                                       const JointSet& last_command, int round,
-                                                       const EstimationContext& context) {
-  (void)estimate;
-  if (round == 0) {
-    yaw_from_ = last_command;
-    poses_.clear();
-    for (const Eigen::Vector3d& p :
-         calibration_grid(lo_mm_, hi_mm_, options_.grid, options_.margin_mm)) {
-      if (const auto q = inverse_kinematics(p, tool_yaw_of(last_command), elbow_of(last_command),
-                                            context.geometry, context.limits)) {
-        poses_.push_back(*q);
-      }
-    }
-    poses_made_ = true;
-  }
-  if (round >= static_cast<int>(poses_.size())) return std::nullopt;
-  looks_requested_ = static_cast<size_t>(round) + 1;
-  return poses_[static_cast<size_t>(round)];
 }
 
 }  // namespace sm7::controller

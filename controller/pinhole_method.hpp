@@ -1,15 +1,19 @@
 #pragma once
 // The calibrated baseline `pinhole` (docs/methods.md#pinhole), done as a calibrated cell does it:
-// each camera is calibrated once from a 3-D grid of tool poses spanning the placement's workspace (the
-// box of the trajectory's tool points, widened by margin_mm), each pose a real move and a real look
-// by every camera; each camera's full pinhole projection is fitted to them (normalised DLT and
+// before the task each camera is calibrated once from a 3-D grid of tool poses spanning the
+// placement's workspace (the box of the planned trajectory's tool points, widened by margin_mm),
+// each pose a real move and a real look by every camera, made before the target look
+// (calibration_moves); each camera's full pinhole projection is fitted to them (normalised DLT and
 // Gauss-Newton, vision/pinhole_calibration.hpp); the target is triangulated from its pixels in
-// every calibrated camera and reached by the SM7's inverse kinematics (controller/sm7_kinematics.hpp).
-// The trajectory's samples are not used for the placement (they lie on one curve, which does not
-// determine a pinhole); until the grid is seen the per-step estimates are the paper's.
+// every calibrated camera and reached by the SM7's inverse kinematics
+// (controller/sm7_kinematics.hpp). The trajectory's samples are not used for the placement (they
+// lie on one curve, which does not determine a pinhole); the cameras' models (3) it reports are the
+// paper's fits of them, for the records.
+#include <optional>
 #include <vector>
 
 #include "controller/estimation_method.hpp"
+#include "controller/orthographic_method.hpp"
 #include "vision/pinhole_calibration.hpp"
 
 namespace sm7::controller {
@@ -26,21 +30,18 @@ std::vector<Eigen::Vector3d> calibration_grid(const Eigen::Vector3d& lo_mm,
 
 class PinholeMethod : public EstimationMethod {
  public:
-  explicit PinholeMethod(PinholeOptions options) : options_(options) {}
-  MethodEstimate estimate(const MethodInput& input, const EstimationContext& context) override;
-  std::optional<JointSet> refinement_move(const MethodEstimate& estimate,
-                                          const JointSet& last_command, int round,
+  explicit PinholeMethod(PinholeOptions options);
+  // The grid's in-limit joint sets, at the tool yaw and elbow of the plan's last command.
+  std::vector<JointSet> calibration_moves(const std::vector<JointSet>& plan,
                                           const EstimationContext& context) override;
-  bool calibration_looks() const override { return true; }
+  // The triangulation from the calibration looks' samples (every camera with at least the DLT's
+  // six); throws std::logic_error before calibration_moves (it fixes the placement's tool yaw).
+  MethodEstimate estimate(const MethodInput& input, const EstimationContext& context) override;
 
  private:
   PinholeOptions options_;
-  Eigen::Vector3d lo_mm_ = Eigen::Vector3d::Constant(1e300);
-  Eigen::Vector3d hi_mm_ = Eigen::Vector3d::Constant(-1e300);
-  std::vector<JointSet> poses_;  // the grid's in-limit joint sets, made at round 0
-  bool poses_made_ = false;
-  size_t looks_requested_ = 0;
-  JointSet yaw_from_;  // the trajectory's last command: tool yaw and elbow of the grid
+  OrthographicMethod paper_;          // the cameras' models (3) of the records
+  std::optional<JointSet> yaw_from_;  // the plan's last command: tool yaw and elbow
 };
 
 }  // namespace sm7::controller

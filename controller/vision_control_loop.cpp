@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "controller/orthographic_method.hpp"
 
@@ -44,6 +45,27 @@ bool finite(const JointSet& q) {
          std::isfinite(q.theta4_rad);
 }
 
+// Why a planned trajectory moves nothing, or nullopt: every step finite and inside the limits.
+std::optional<std::pair<LoopStatus, std::string>> plan_problem(const std::vector<JointSet>& plan,
+                                                               const JointLimits& limits) {
+  if (plan.empty()) return std::pair{LoopStatus::kEmptyTrajectory, "the trajectory has no steps"};
+  for (size_t i = 0; i < plan.size(); ++i) {
+    if (!finite(plan[i]) || !limits.contains(plan[i])) {
+      return std::pair{LoopStatus::kTrajectoryOutsideLimits,
+                       "trajectory step " + std::to_string(i) +
+                           " is not finite or outside the joint limits; nothing was commanded"};
+    }
+  }
+  return std::nullopt;
+}
+
+// The samples a look gave, one per camera that saw the tool.
+void add_samples(const StepRecord& rec, std::vector<std::vector<MethodSample>>& samples) {
+  for (size_t q = 0; q < rec.cameras.size(); ++q) {
+    if (rec.cameras[q].pixel) samples[q].push_back({rec.look, rec.F_mm, *rec.cameras[q].pixel});
+  }
+}
+
 EstimationContext context_of(const LoopOptions& o) {
   return {o.geometry, o.limits, o.fit, o.estimator, std::max(2, o.min_cameras)};  // (6), (7): two
 }
@@ -70,15 +92,96 @@ void record(const MethodEstimate& e, StepRecord& rec, std::vector<CameraResult>&
 }  // namespace
 
 VisionControlLoop::VisionControlLoop(Robot& robot, CameraRig& rig, LoopOptions options)
-    : robot_(robot), rig_(rig), options_(std::move(options)) {}
+    : robot_(robot), rig_(rig), options_(std::move(options)) {
+  if (!options_.method)
+    paper_ = std::make_unique<OrthographicMethod>(OrthographicMethodOptions{},
+                                                  std::vector<CameraKnowledge>{});
+  method_ = options_.method ? options_.method : paper_.get();
+}
 
 LoopResult VisionControlLoop::run(const std::vector<JointSet>& trajectory) {
-  return run(trajectory, rig_.observe_target());
+  const CalibrationObservations calibration = calibrate(trajectory);
+  if (calibration.stopped) return finish(calibration, {});
+  return finish(calibration, observe(trajectory));
 }
 
 LoopResult VisionControlLoop::run(const std::vector<JointSet>& trajectory,
                                   const std::vector<Observation>& target_px) {
-  return finish(observe(trajectory, target_px));
+  const CalibrationObservations calibration = calibrate(trajectory);
+  if (calibration.stopped) return finish(calibration, {});
+  return finish(calibration, observe(trajectory, target_px));
+}
+
+std::vector<Observation> VisionControlLoop::frames(const Look& look) {
+  std::vector<Observation> obs = rig_.look(look);
+  if (static_cast<int>(obs.size()) != rig_.camera_count()) {
+    throw std::runtime_error("CameraRig::look returned " + std::to_string(obs.size()) +
+                             " observations for " + std::to_string(rig_.camera_count()) +
+                             " cameras");
+  }
+  return obs;
+}
+
+bool VisionControlLoop::look(const Look& look, const JointSet& command, StepRecord& rec) {
+  rec.look = look;
+  rec.commanded = command;
+  rec.encoders = robot_.move_to(rec.commanded);
+  if (!finite(rec.encoders)) return false;
+  rec.F_mm = forward_kinematics(rec.encoders, options_.geometry);  // (1)
+  const std::vector<Observation> obs = frames(look);
+  rec.cameras.resize(obs.size());
+  for (size_t q = 0; q < obs.size(); ++q) {
+    if (obs[q] && obs[q]->allFinite()) rec.cameras[q].pixel = obs[q];
+  }
+  return true;
+}
+
+std::vector<CameraResult> VisionControlLoop::cameras(
+    const std::vector<Observation>& target_px) const {
+  std::vector<CameraResult> out(static_cast<size_t>(rig_.camera_count()));
+  for (size_t q = 0; q < out.size(); ++q) {
+    out[q].name = rig_.camera_name(static_cast<int>(q));
+    // A non-finite target pixel counts as not seen.
+    if (q < target_px.size() && target_px[q] && target_px[q]->allFinite()) {
+      out[q].target_px = target_px[q];
+    }
+  }
+  return out;
+}
+
+CalibrationObservations VisionControlLoop::calibrate(const std::vector<JointSet>& plan) {
+  CalibrationObservations calibration;
+  calibration.samples.resize(static_cast<size_t>(rig_.camera_count()));
+  // A plan that moves nothing moves nothing for the calibration either (observe() says why).
+  if (plan_problem(plan, options_.limits)) return calibration;
+  const std::vector<JointSet> poses = method_->calibration_moves(plan, context_of(options_));
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const int index = static_cast<int>(i);
+    if (!finite(poses[i]) || !options_.limits.contains(poses[i])) {
+      calibration.stopped = LoopStatus::kTrajectoryOutsideLimits;
+      calibration.message = "calibration pose " + std::to_string(i) +
+                            " is not finite or outside the joint limits; the task was not started";
+      return calibration;
+    }
+    StepRecord rec;
+    const bool moved = look(Look::calibration(index), poses[i], rec);
+    calibration.looks.push_back(rec);
+    if (!moved) {
+      calibration.stopped = LoopStatus::kNonFiniteEncoders;
+      calibration.message = "the encoders read NaN/inf at calibration look " + std::to_string(i);
+      return calibration;
+    }
+    add_samples(rec, calibration.samples);
+    for (size_t q = 0; q < rec.cameras.size(); ++q) {
+      calibration.looks.back().cameras[q].samples = static_cast<int>(calibration.samples[q].size());
+    }
+  }
+  return calibration;
+}
+
+TrajectoryObservations VisionControlLoop::observe(const std::vector<JointSet>& trajectory) {
+  // The target look: at the task's start, before its first move.
+  return observe(trajectory, frames(Look::target()));
 }
 
 TrajectoryObservations VisionControlLoop::observe(const std::vector<JointSet>& trajectory,
@@ -90,60 +193,30 @@ TrajectoryObservations VisionControlLoop::observe(const std::vector<JointSet>& t
   }
   TrajectoryObservations observed;
   LoopResult& result = observed.result;
-  result.cameras.resize(static_cast<size_t>(n_cams));
-  for (int q = 0; q < n_cams; ++q) {
-    CameraResult& cam = result.cameras[static_cast<size_t>(q)];
-    cam.name = rig_.camera_name(q);
-    // A non-finite target pixel counts as not seen.
-    const Observation& t = target_px[static_cast<size_t>(q)];
-    if (t && t->allFinite()) cam.target_px = t;
-  }
+  result.cameras = cameras(target_px);
   observed.stopped = true;
   // Nothing moves unless every step is finite and inside the limits.
-  if (trajectory.empty()) {
-    result.status = LoopStatus::kEmptyTrajectory;
-    result.message = "the trajectory has no steps";
+  if (const auto problem = plan_problem(trajectory, options_.limits)) {
+    result.status = problem->first;
+    result.message = problem->second;
     return observed;
-  }
-  for (size_t i = 0; i < trajectory.size(); ++i) {
-    if (!finite(trajectory[i]) || !options_.limits.contains(trajectory[i])) {
-      result.status = LoopStatus::kTrajectoryOutsideLimits;
-      result.message = "trajectory step " + std::to_string(i) +
-                       " is not finite or outside the joint limits; nothing was commanded";
-      return observed;
-    }
   }
 
   observed.samples.resize(static_cast<size_t>(n_cams));
   for (size_t i = 0; i < trajectory.size(); ++i) {
     StepRecord rec;
-    rec.step = static_cast<int>(i);
-    rec.commanded = trajectory[i];
-    rec.encoders = robot_.move_to(rec.commanded);
-    if (!finite(rec.encoders)) {
+    if (!look(Look::trajectory(static_cast<int>(i)), trajectory[i], rec)) {
       result.steps.push_back(rec);
       result.status = LoopStatus::kNonFiniteEncoders;
       result.message = "the encoders read NaN/inf at step " + std::to_string(i);
       return observed;
     }
-    rec.F_mm = forward_kinematics(rec.encoders, options_.geometry);  // (1)
-    const std::vector<Observation> obs = rig_.observe_tool(rec.step);
-    if (static_cast<int>(obs.size()) != n_cams) {
-      throw std::runtime_error("CameraRig::observe_tool returned " + std::to_string(obs.size()) +
-                               " observations for " + std::to_string(n_cams) + " cameras");
-    }
-    rec.cameras.resize(static_cast<size_t>(n_cams));
+    add_samples(rec, observed.samples);
     for (size_t q = 0; q < static_cast<size_t>(n_cams); ++q) {
-      CameraStep& cs = rec.cameras[q];
       CameraResult& cam = result.cameras[q];
-      if (obs[q] && obs[q]->allFinite()) {
-        cs.pixel = obs[q];
-        observed.samples[q].push_back({rec.step, false, rec.F_mm, *obs[q]});
-      } else {
-        cam.missing_steps.push_back(rec.step);
-      }
+      if (!rec.cameras[q].pixel) cam.missing_steps.push_back(rec.look.index);
       cam.samples_used = static_cast<int>(observed.samples[q].size());
-      cs.samples = cam.samples_used;
+      rec.cameras[q].samples = cam.samples_used;
     }
     result.steps.push_back(std::move(rec));
   }
@@ -151,104 +224,113 @@ TrajectoryObservations VisionControlLoop::observe(const std::vector<JointSet>& t
   return observed;
 }
 
-LoopResult VisionControlLoop::finish(const TrajectoryObservations& observed) {
-  LoopResult result = observed.result;
+void VisionControlLoop::replay(LoopResult& result, const TrajectoryObservations& observed,
+                               std::vector<std::vector<MethodSample>>& samples) {
   const EstimationContext context = context_of(options_);
-  OrthographicMethod paper({}, {});
-  EstimationMethod& method = options_.method ? *options_.method : paper;
-  const size_t n_cams = result.cameras.size();
-  std::vector<Observation> target(n_cams);
-  for (size_t q = 0; q < n_cams; ++q) target[q] = result.cameras[q].target_px;
-
+  std::vector<Observation> target(result.cameras.size());
+  for (size_t q = 0; q < target.size(); ++q) target[q] = result.cameras[q].target_px;
   // (4)-(7) after every step: the samples so far, from the step's pose with θ4 commanded.
-  std::vector<std::vector<MethodSample>> samples(n_cams);
-  std::vector<size_t> taken(n_cams, 0);
+  std::vector<size_t> taken(samples.size(), 0);
   for (StepRecord& rec : result.steps) {
     if (rec.cameras.empty()) break;  // the step whose encoders were not finite
-    for (size_t q = 0; q < n_cams && !observed.samples.empty(); ++q) {
+    for (size_t q = 0; q < samples.size() && q < observed.samples.size(); ++q) {
       const auto& all = observed.samples[q];
-      while (taken[q] < all.size() && all[taken[q]].step <= rec.step) {
+      while (taken[q] < all.size() && all[taken[q]].look <= rec.look) {
         samples[q].push_back(all[taken[q]++]);
       }
     }
     JointSet initial = rec.encoders;
     initial.theta4_rad = rec.commanded.theta4_rad;
-    record(method.estimate({samples, target, initial}, context), rec, result.cameras,
+    record(method_->estimate({samples, target, initial}, context), rec, result.cameras,
            options_.geometry);
   }
-  if (observed.stopped) return result;
+}
 
-  const int n_steps = static_cast<int>(result.steps.size());
-  const StepRecord& last = result.steps.back();
-  std::optional<JointEstimate> estimate = last.target_estimate;
-  // The method's refinement looks: each a move through the robot and a look by every camera.
+bool VisionControlLoop::refine(LoopResult& result, std::vector<std::vector<MethodSample>>& samples,
+                               std::optional<JointEstimate>& estimate) {
+  const EstimationContext context = context_of(options_);
+  const size_t n_cams = result.cameras.size();
+  std::vector<Observation> target(n_cams);
+  for (size_t q = 0; q < n_cams; ++q) target[q] = result.cameras[q].target_px;
   MethodEstimate latest;
   latest.target = estimate;
   for (size_t q = 0; q < n_cams; ++q) latest.fits.push_back(result.cameras[q].fit);
-  JointSet last_command = last.commanded;
+  JointSet last_command = result.steps.back().commanded;
   for (int round = 0;; ++round) {
-    const std::optional<JointSet> look = method.refinement_move(latest, last_command, round, context);
-    if (!look) break;
+    const std::optional<JointSet> move =
+        method_->refinement_move(latest, last_command, round, context);
+    if (!move) return true;
     StepRecord rec;
-    rec.step = (method.calibration_looks() ? kCalibrationLookStep : n_steps) + round;
-    rec.commanded = *look;
-    rec.encoders = robot_.move_to(rec.commanded);
-    last_command = rec.commanded;
-    if (!finite(rec.encoders)) {
+    last_command = *move;
+    if (!look(Look::refinement(round), *move, rec)) {
       result.refinements.push_back(rec);
       result.status = LoopStatus::kNonFiniteEncoders;
       result.message = "the encoders read NaN/inf at refinement look " + std::to_string(round);
-      return result;
+      return false;
     }
-    rec.F_mm = forward_kinematics(rec.encoders, options_.geometry);  // (1)
-    const std::vector<Observation> obs = rig_.observe_tool(rec.step);
-    if (obs.size() != n_cams) {
-      throw std::runtime_error("CameraRig::observe_tool returned " + std::to_string(obs.size()) +
-                               " observations for " + std::to_string(n_cams) + " cameras");
-    }
-    rec.cameras.resize(n_cams);
-    for (size_t q = 0; q < n_cams; ++q) {
-      rec.cameras[q].pixel = obs[q] && obs[q]->allFinite() ? obs[q] : std::nullopt;
-      if (rec.cameras[q].pixel) samples[q].push_back({rec.step, true, rec.F_mm, *obs[q]});
+    add_samples(rec, samples);
+    for (size_t q = 0; q < n_cams; ++q)
       rec.cameras[q].samples = static_cast<int>(samples[q].size());
-    }
     JointSet initial = rec.encoders;
     initial.theta4_rad = rec.commanded.theta4_rad;
-    latest = method.estimate({samples, target, initial}, context);
+    latest = method_->estimate({samples, target, initial}, context);
     record(latest, rec, result.cameras, options_.geometry);
     estimate = latest.target;
     result.refinements.push_back(std::move(rec));
   }
+}
 
-  // The final estimate is the method's last (after the trajectory: the last step's).
+void VisionControlLoop::place(LoopResult& result, const std::optional<JointEstimate>& estimate) {
   if (!estimate) {
     int usable = 0;
-    for (size_t q = 0; q < n_cams; ++q) usable += result.cameras[q].valid() && target[q] ? 1 : 0;
+    for (const CameraResult& c : result.cameras) usable += c.valid() && c.target_px ? 1 : 0;
     std::ostringstream m;
     m << usable << " camera(s) with a valid model and a target observation, "
-      << context.min_cameras << " needed; no final command sent";
+      << context_of(options_).min_cameras << " needed; no final command sent";
     result.status = LoopStatus::kTooFewCameras;
     result.message = m.str();
-    return result;
+    return;
   }
   result.final_estimate = estimate;
   if (!result.final_estimate->ok()) {
     result.status = LoopStatus::kEstimatorFailed;
     result.message = std::string("joint estimator: ") + to_string(result.final_estimate->status) +
                      "; no final command sent";
-    return result;
+    return;
   }
   JointSet command = result.final_estimate->joints;
-  command.theta4_rad = last.commanded.theta4_rad;  // θ4 cannot move P: held
+  command.theta4_rad = result.steps.back().commanded.theta4_rad;  // θ4 cannot move P: held
   result.final_command = command;
   result.final_encoders = robot_.move_to(command);
   if (!finite(*result.final_encoders)) {
     result.status = LoopStatus::kNonFiniteEncoders;
     result.message = "the encoders read NaN/inf after the final command";
-    return result;
+    return;
   }
   result.final_mm = forward_kinematics(*result.final_encoders, options_.geometry);  // (1)
   result.status = LoopStatus::kPlaced;
+}
+
+LoopResult VisionControlLoop::finish(const CalibrationObservations& calibration,
+                                     const TrajectoryObservations& observed) {
+  LoopResult result = observed.result;
+  result.calibration = calibration.looks;
+  if (calibration.stopped) {
+    // The timeline stopped before the target look: nothing of the task happened.
+    result.steps.clear();
+    result.cameras = cameras({});
+    result.status = *calibration.stopped;
+    result.message = calibration.message;
+    return result;
+  }
+  std::vector<std::vector<MethodSample>> samples = calibration.samples;
+  samples.resize(result.cameras.size());
+  replay(result, observed, samples);
+  if (observed.stopped) return result;
+  // The final estimate is the method's last: the last step's, or its last refinement look's.
+  std::optional<JointEstimate> estimate = result.steps.back().target_estimate;
+  if (!refine(result, samples, estimate)) return result;
+  place(result, estimate);
   return result;
 }
 

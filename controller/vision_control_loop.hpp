@@ -4,9 +4,20 @@
 // re-fit each camera's six parameters C from its samples (4), (5); record the current estimate of
 // the target joints (6), (7). After the last step, command the robot to the estimated target joints
 // and read where it went. How samples are weighted, cameras fitted and the target estimated, and
-// whether refinement looks come before the final command, is the estimation method's
-// (controller/estimation_method.hpp); without one it is the paper's.
+// whether calibration looks come before the task or refinement looks before the final command, is
+// the estimation method's (controller/estimation_method.hpp); without one it is the paper's.
+//
+// One trial's timeline, defined here and nowhere else (docs/methods.md#one-trials-timeline):
+//   1. the method's calibration looks (calibrate(): its calibration_moves, each a move and a look);
+//   2. the target look (observe(): every camera sees the target marker, before the task moves);
+//   3. the trajectory (observe(): each step a move and a look);
+//   4. the method's estimate after each step (finish(): replayed from the samples so far), then its
+//      refinement looks (each a move, a look and an estimate);
+//   5. the placement (finish(): the final command).
+// Every look is a controller::Look (controller/look.hpp) handed to the rig, which poses the cameras
+// and the obstacles for that moment.
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +25,7 @@
 #include "controller/estimation_method.hpp"
 #include "controller/interfaces.hpp"
 #include "controller/joint_estimator.hpp"
+#include "controller/look.hpp"
 #include "controller/sm7_kinematics.hpp"
 #include "vision/parameter_estimator.hpp"
 
@@ -49,7 +61,7 @@ struct CameraStep {
 };
 
 struct StepRecord {
-  int step = 0;
+  Look look;  // a calibration look, a trajectory step or a refinement round
   JointSet commanded;
   JointSet encoders;
   Eigen::Vector3d F_mm = Eigen::Vector3d::Zero();  // equation (1) of the encoders
@@ -71,9 +83,12 @@ struct CameraResult {
 struct LoopResult {
   LoopStatus status = LoopStatus::kEmptyTrajectory;
   std::string message;
+  // The method's calibration looks before the target look, in order: each one extra move and one
+  // frame per camera.
+  std::vector<StepRecord> calibration;
   std::vector<StepRecord> steps;
-  // The method's refinement looks after the trajectory, in order (step = trajectory size + round):
-  // each one extra move and one frame per camera.
+  // The method's refinement looks after the trajectory, in order: each one extra move and one frame
+  // per camera.
   std::vector<StepRecord> refinements;
   std::vector<CameraResult> cameras;
   std::optional<JointEstimate> final_estimate;  // the estimate the final command came from
@@ -83,9 +98,20 @@ struct LoopResult {
   bool ok() const { return status == LoopStatus::kPlaced; }
 };
 
-// The trajectory's moves and looks, before any estimate: what every method starts from.
+// The method's calibration looks, before the target look: what finish() starts its samples with.
+struct CalibrationObservations {
+  std::vector<StepRecord> looks;                   // in order
+  std::vector<std::vector<MethodSample>> samples;  // per camera, in the order taken
+  // Set when the calibration could not be made (a pose outside the limits, encoders not finite):
+  // the trial stops there, `message` says why.
+  std::optional<LoopStatus> stopped;
+  std::string message;
+};
+
+// The target look and the trajectory's moves and looks, before any estimate: what every method
+// starts from.
 struct TrajectoryObservations {
-  LoopResult result;  // steps (moves, encoders, F, pixels) and cameras (names, target, missing)
+  LoopResult result;     // steps (moves, encoders, F, pixels) and cameras (names, target, missing)
   bool stopped = false;  // result.status says why (nothing to estimate from beyond result.steps)
   std::vector<std::vector<MethodSample>> samples;  // per camera
 };
@@ -94,23 +120,50 @@ class VisionControlLoop {
  public:
   VisionControlLoop(Robot& robot, CameraRig& rig, LoopOptions options = {});
 
-  // The two halves of run(): the trajectory's moves and looks, and then the method's estimates
-  // after each step, its refinement looks (through the robot and rig) and the final command. The
-  // robot must still be where observe() left it when finish() starts.
+  // The timeline's parts (above), for a caller that runs them apart (app/rig/trial.cpp shares one
+  // observe() between methods): calibrate() asks the method for its calibration moves, given the
+  // planned trajectory, and makes them (none when the plan would move nothing: observe() says why);
+  // observe() makes the target look (or takes target_px, one entry per camera) and the trajectory;
+  // finish() replays the method's estimates, makes its refinement looks and places. The robot must
+  // be where observe() left it when finish() starts.
+  CalibrationObservations calibrate(const std::vector<JointSet>& plan);
+  TrajectoryObservations observe(const std::vector<JointSet>& trajectory);
   TrajectoryObservations observe(const std::vector<JointSet>& trajectory,
                                  const std::vector<Observation>& target_px);
-  LoopResult finish(const TrajectoryObservations& observed);
+  LoopResult finish(const CalibrationObservations& calibration,
+                    const TrajectoryObservations& observed);
 
-  // Observes the target first through rig.observe_target(), then runs.
+  // The whole timeline: calibrate, observe (the target look made by the rig), finish.
   LoopResult run(const std::vector<JointSet>& trajectory);
-  // target_px: where each camera sees the target (one entry per camera).
+  // The same with the target's pixels given (one entry per camera) instead of the target look.
   LoopResult run(const std::vector<JointSet>& trajectory,
                  const std::vector<Observation>& target_px);
 
  private:
+  // Every camera's frame of `look`, one entry per camera (checked).
+  std::vector<Observation> frames(const Look& look);
+  // One look with a move: command the robot, read the encoders, F by (1), every camera's pixel of
+  // the tool marker (non-finite: not seen). False when the encoders read NaN/inf: then only the
+  // move is recorded.
+  bool look(const Look& look, const JointSet& command, StepRecord& rec);
+  // The method's estimate after every trajectory step, from the samples so far (the calibration's
+  // first); `samples` ends with every sample of the trajectory.
+  void replay(LoopResult& result, const TrajectoryObservations& observed,
+              std::vector<std::vector<MethodSample>>& samples);
+  // The method's refinement looks after the trajectory; false when the loop stopped (result says
+  // why). `estimate` becomes the method's last.
+  bool refine(LoopResult& result, std::vector<std::vector<MethodSample>>& samples,
+              std::optional<JointEstimate>& estimate);
+  // The final command from `estimate`, θ4 held at the trajectory's last.
+  void place(LoopResult& result, const std::optional<JointEstimate>& estimate);
+  // The cameras' results with their names and the target pixels (non-finite: not seen).
+  std::vector<CameraResult> cameras(const std::vector<Observation>& target_px) const;
+
   Robot& robot_;
   CameraRig& rig_;
   LoopOptions options_;
+  std::unique_ptr<EstimationMethod> paper_;  // the method when options_.method is null
+  EstimationMethod* method_;                 // options_.method, else paper_
 };
 
 // Equation (9): sqrt((ex² + ey² + ez²) / 3), mm, of final − target.

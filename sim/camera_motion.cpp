@@ -31,10 +31,10 @@ PoseOffset draw_jitter(const CameraJitter& jitter, std::uint64_t seed) {
   return o;
 }
 
-CameraPose camera_pose_at(const CameraPose& nominal, const CameraMotion& motion, int step,
+CameraPose camera_pose_at(const CameraPose& nominal, const CameraMotion& motion, bool bumped,
                           std::uint64_t jitter_seed) {
   CameraPose pose = nominal;
-  if (motion.bump && step >= motion.bump->at_step) pose = offset_pose(pose, motion.bump->offset);
+  if (motion.bump && bumped) pose = offset_pose(pose, motion.bump->offset);
   if (motion.jitter.any()) pose = offset_pose(pose, draw_jitter(motion.jitter, jitter_seed));
   return pose;
 }

@@ -30,7 +30,7 @@ struct PoseOffset {
 };
 
 struct CameraBump {
-  int at_step = 0;  // the first trajectory step (and every later look) with the camera moved
+  int at_step = 0;  // the first trajectory step with the camera moved (controller::Look::from_step)
   PoseOffset offset;
 };
 
@@ -58,10 +58,10 @@ CameraPose offset_pose(const CameraPose& pose, const PoseOffset& offset);
 // rx, ry, rz, times the standard deviations.
 PoseOffset draw_jitter(const CameraJitter& jitter, std::uint64_t seed);
 
-// The camera's pose in a frame made at trajectory step `step` (a look past the trajectory counts
-// as a step past it): the nominal pose, bumped when step >= bump.at_step, then jittered with
-// `jitter_seed` when the motion has a jitter.
-CameraPose camera_pose_at(const CameraPose& nominal, const CameraMotion& motion, int step,
+// The camera's pose in one frame: the nominal pose, moved by the bump when `bumped` (whether a
+// frame comes after the knock is the trial's timeline's to say: app/rig/camera_poses.hpp), then
+// jittered with `jitter_seed` when the motion has a jitter.
+CameraPose camera_pose_at(const CameraPose& nominal, const CameraMotion& motion, bool bumped,
                           std::uint64_t jitter_seed);
 
 }  // namespace sm7::sim

@@ -22,8 +22,7 @@
 #include "sim/world.hpp"
 
 namespace sm7::app {
-int run_render(const std::string& scenario_path, int step, const std::string& out_dir,
-               bool force) {
+int run_render(const std::string& scenario_path, int step, const std::string& out_dir, bool force) {
   claim_output_dir(out_dir, "render", force);
   const Scenario scenario = load_scenario(scenario_path);
   const int n = static_cast<int>(scenario.trajectory.size());
@@ -35,7 +34,7 @@ int run_render(const std::string& scenario_path, int step, const std::string& ou
   sim::SimRobot robot(world);
   const sim::MoveResult move = robot.move_to(to_sim(scenario.trajectory[step]));
   // Moving cameras stand where trial 0 has them at this step (app/rig/camera_poses.hpp).
-  apply_camera_poses(world, scenario, trial_seed(scenario, 0), Look::kTool, step);
+  apply_camera_poses(world, scenario, trial_seed(scenario, 0), controller::Look::trajectory(step));
   world.forward();
   sim::Renderer renderer(world);
   const controller::JointSet encoders = from_sim(move.encoders);

@@ -13,7 +13,7 @@ struct StageTimes {
   double render_s = 0.0;   // Renderer::render
   double sensor_s = 0.0;   // SensorModel::apply_in_place
   double detect_s = 0.0;   // TagDetector::detect, ROI and full-frame searches
-  double observe_s = 0.0;  // whole observe_tool/observe_target calls (the above plus ground truth)
+  double observe_s = 0.0;  // whole SimRig::look calls (the above plus ground truth, obstacles)
   double loop_s = 0.0;     // whole VisionControlLoop::run
   double trial_s = 0.0;    // whole run_trial (reset, loop, JSON)
   int frames = 0;          // looks (a region and then the whole image, where the region failed: one)

@@ -12,7 +12,6 @@
 namespace sm7::app {
 namespace {
 
-
 // OpenCV draws at integer pixels (the centre of pixel (0, 0) is (0, 0), as core/gray_image.hpp);
 // sub-pixel positions are rounded with cv::Point's own rounding.
 cv::Point at(const Eigen::Vector2d& px) {
@@ -33,10 +32,12 @@ int digits(int steps) {
 
 }  // namespace
 
-void FrameRecorder::frame(Look look, int step, int camera, const GrayImage& image,
+void FrameRecorder::frame(const controller::Look& look, int camera, const GrayImage& image,
                           const std::optional<vision::Detection>& found) {
-  if (look == Look::kTool && step >= steps_) return;  // a method's extra look
-  frames_[{look, step, camera}] = Frame{image, found};
+  using controller::LookKind;
+  // Not a method's calibration or refinement looks.
+  if (look.kind != LookKind::kTarget && look.kind != LookKind::kTrajectory) return;
+  frames_[{look, camera}] = Frame{image, found};
 }
 
 std::string frame_file(const std::string& camera, int step, int steps) {
@@ -50,7 +51,7 @@ std::string frame_video_file(const std::string& camera) {
 }
 
 cv::Mat draw_frame(const FrameRecorder::Frame& frame, const Scenario& s, const TrialResult& trial,
-                   Look look, int step, int camera) {
+                   const controller::Look& look, int camera) {
   const GrayImage& g = frame.image;
   const cv::Mat grey(g.height, g.width, CV_8UC1, const_cast<std::uint8_t*>(g.pixels.data()));
   cv::Mat image;
@@ -60,12 +61,14 @@ cv::Mat draw_frame(const FrameRecorder::Frame& frame, const Scenario& s, const T
 
   // Where the camera saw the target: a ring.
   if (cam.target_px) cv::circle(image, at(*cam.target_px), 8, kFrameTargetColour, 1, cv::LINE_AA);
-  std::string title = cam.name + (look == Look::kTarget ? "  target look"
-                                                        : "  step " + std::to_string(step) + "/" +
-                                                              std::to_string(n - 1));
+  const bool target = look.kind == controller::LookKind::kTarget;
+  const int step = look.index;
+  std::string title =
+      cam.name +
+      (target ? "  target look" : "  step " + std::to_string(step) + "/" + std::to_string(n - 1));
   label(image, title, {8, 18}, cv::Scalar(255, 255, 255));
 
-  if (look == Look::kTool) {
+  if (!target) {
     const StepCamera& sc = trial.steps.at(step).cameras.at(camera);
     // The final model's pixel (3) for this step's F: a ring with a gap at its centre.
     if (sc.model_px) cv::circle(image, at(*sc.model_px), 5, kFrameModelColour, 1, cv::LINE_AA);
@@ -94,10 +97,11 @@ std::vector<std::string> write_run_frames(StagedOutput& out, const Scenario& s,
   const int n = static_cast<int>(s.trajectory.size());
   for (int c = 0; c < static_cast<int>(s.cameras.size()); ++c) {
     const std::string& name = s.cameras[c].name;
-    const auto target = frames.frames().find({Look::kTarget, 0, c});
+    const auto target = frames.frames().find({controller::Look::target(), c});
     if (target != frames.frames().end()) {
       const std::string file = "frames/" + name + "/target.png";
-      out.write_bytes(file, encode_png(draw_frame(target->second, s, trial, Look::kTarget, 0, c)));
+      out.write_bytes(
+          file, encode_png(draw_frame(target->second, s, trial, controller::Look::target(), c)));
       written.push_back(file);
     }
     const std::string video = frame_video_file(name);
@@ -111,11 +115,11 @@ std::vector<std::string> write_run_frames(StagedOutput& out, const Scenario& s,
     if (!writer.isOpened()) throw std::runtime_error("cannot write the video " + video);
     // The steps trial 0 made (all n unless its loop stopped early).
     for (int k = 0; k < static_cast<int>(trial.steps.size()); ++k) {
-      const auto f = frames.frames().find({Look::kTool, k, c});
+      const auto f = frames.frames().find({controller::Look::trajectory(k), c});
       if (f == frames.frames().end()) {
         throw std::logic_error("no image of camera " + name + " at step " + std::to_string(k));
       }
-      const cv::Mat image = draw_frame(f->second, s, trial, Look::kTool, k, c);
+      const cv::Mat image = draw_frame(f->second, s, trial, controller::Look::trajectory(k), c);
       const std::string file = frame_file(name, k, n);
       out.write_bytes(file, encode_png(image));
       written.push_back(file);
@@ -129,7 +133,7 @@ std::vector<std::string> write_run_frames(StagedOutput& out, const Scenario& s,
 
 std::vector<std::string> write_trial0_frames(StagedOutput& out, const Scenario& scenario,
                                              const TrialResult& trial0) {
-  FrameRecorder recorder(static_cast<int>(scenario.trajectory.size()));
+  FrameRecorder recorder;
   Cell cell(scenario);
   const TrialResult again = run_trial(cell, 0, nullptr, &recorder);
   for (std::size_t k = 0; k < trial0.steps.size(); ++k) {

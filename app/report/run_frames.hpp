@@ -8,7 +8,7 @@
 // (or "no detection" where the detector found nothing at a step that is not hidden).
 #include <map>
 #include <string>
-#include <tuple>
+#include <utility>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -29,24 +29,22 @@ inline const cv::Scalar kFrameHiddenColour(0, 0, 255);
 inline constexpr int kFrameCentreRadiusPx = 2;
 inline constexpr double kFrameVideoFps = 2.0;
 
-// Keeps every image of the trajectory's steps and of the target look (a method's looks past the
-// trajectory are not kept).
+// Keeps every image of the trajectory's steps and of the target look (a method's calibration and
+// refinement looks are not kept).
 class FrameRecorder : public FrameSink {
  public:
-  explicit FrameRecorder(int trajectory_steps) : steps_(trajectory_steps) {}
-  void frame(Look look, int step, int camera, const GrayImage& image,
+  void frame(const controller::Look& look, int camera, const GrayImage& image,
              const std::optional<vision::Detection>& found) override;
 
   struct Frame {
     GrayImage image;
     std::optional<vision::Detection> found;
   };
-  // (look, step, camera) -> frame
-  const std::map<std::tuple<Look, int, int>, Frame>& frames() const { return frames_; }
+  // (look, camera) -> frame
+  const std::map<std::pair<controller::Look, int>, Frame>& frames() const { return frames_; }
 
  private:
-  int steps_;
-  std::map<std::tuple<Look, int, int>, Frame> frames_;
+  std::map<std::pair<controller::Look, int>, Frame> frames_;
 };
 
 // The file names of camera `camera`'s frame of step `step` ("frames/cam_left/step_07.png": as many
@@ -56,7 +54,7 @@ std::string frame_video_file(const std::string& camera);
 
 // The frame of one look with its overlays (8-bit BGR).
 cv::Mat draw_frame(const FrameRecorder::Frame& frame, const Scenario& s, const TrialResult& trial,
-                   Look look, int step, int camera);
+                   const controller::Look& look, int camera);
 
 // Writes every frame and video of `trial` (the trial the recorder watched) into `out`, and returns
 // the files written.

@@ -5,34 +5,36 @@
 
 namespace sm7::app {
 
-std::uint64_t jitter_seed(std::uint64_t trial_seed, Look look, int step, int camera) {
+std::uint64_t jitter_seed(std::uint64_t trial_seed, const Scenario& s, const controller::Look& look,
+                          int camera) {
+  const LookSeeds k = look_seeds(look, static_cast<int>(s.trajectory.size()));
   return derive_seed(trial_seed, {static_cast<std::uint64_t>(SeedStream::kCameraJitter),
-                                  static_cast<std::uint64_t>(look), static_cast<std::uint64_t>(step),
-                                  static_cast<std::uint64_t>(camera)});
+                                  k.jitter_look, k.index, static_cast<std::uint64_t>(camera)});
 }
 
 namespace {
-int look_step(Look look, int step) {
-  return look == Look::kTarget ? 0 : step;
+bool bumped(const sim::CameraMotion& m, const controller::Look& look) {
+  return m.bump && look.from_step(m.bump->at_step);
 }
 }  // namespace
 
 sim::CameraPose look_camera_pose(const sim::World& world, const Scenario& s,
-                                 std::uint64_t trial_seed, Look look, int step, int camera) {
-  return sim::camera_pose_at(world.nominal_camera_pose(camera), camera_motion(s, camera),
-                             look_step(look, step), jitter_seed(trial_seed, look, step, camera));
+                                 std::uint64_t trial_seed, const controller::Look& look,
+                                 int camera) {
+  const sim::CameraMotion m = camera_motion(s, camera);
+  return sim::camera_pose_at(world.nominal_camera_pose(camera), m, bumped(m, look),
+                             jitter_seed(trial_seed, s, look, camera));
 }
 
-void apply_camera_poses(sim::World& world, const Scenario& s, std::uint64_t trial_seed, Look look,
-                        int step) {
+void apply_camera_poses(sim::World& world, const Scenario& s, std::uint64_t trial_seed,
+                        const controller::Look& look) {
   for (int c = 0; c < world.camera_count(); ++c) {
     const sim::CameraMotion m = camera_motion(s, c);
     if (!m.moves()) continue;
-    const bool bumped = m.bump && look_step(look, step) >= m.bump->at_step;
-    if (!bumped && !m.jitter.any()) {
+    if (!bumped(m, look) && !m.jitter.any()) {
       world.restore_camera_pose(c);
     } else {
-      world.set_camera_pose(c, look_camera_pose(world, s, trial_seed, look, step, c));
+      world.set_camera_pose(c, look_camera_pose(world, s, trial_seed, look, c));
     }
   }
 }

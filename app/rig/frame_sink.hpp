@@ -4,7 +4,7 @@
 // model, with the tag it found in it; a trial without a sink keeps nothing.
 #include <optional>
 
-#include "app/rig/camera_poses.hpp"
+#include "controller/look.hpp"
 #include "core/gray_image.hpp"
 #include "vision/tag_detector.hpp"
 
@@ -13,9 +13,9 @@ namespace sm7::app {
 class FrameSink {
  public:
   virtual ~FrameSink() = default;
-  // One camera's image of a look (Look::kTool at trajectory step `step`, or a method's look past
-  // the trajectory; Look::kTarget with step 0) and the detection of the tag it looked for.
-  virtual void frame(Look look, int step, int camera, const GrayImage& image,
+  // One camera's image of a look (controller/look.hpp: the target's, a trajectory step's, a
+  // method's calibration or refinement look) and the detection of the tag it looked for.
+  virtual void frame(const controller::Look& look, int camera, const GrayImage& image,
                      const std::optional<vision::Detection>& found) = 0;
 };
 

@@ -41,7 +41,8 @@ SceneKeyframes trajectory_keyframes(const Scenario& scenario) {
     out.unsettled += move.settled ? 0 : 1;
     world.forward();
     const sim::TagPose tag = sim::tag_pose(world, sim::kToolTagGeom);
-    place_scenario_obstacles(world, scenario, static_cast<int>(k), tag.centre_mm);
+    place_scenario_obstacles(world, scenario, controller::Look::trajectory(static_cast<int>(k)),
+                             tag.centre_mm);
     world.forward();
     const mjData* d = world.data();
     char name[32];

@@ -60,11 +60,10 @@ bool SimRig::frames_recur(int camera) const {
   return renderer_.frame_memo() && !camera_motion(scenario_, camera).jitter.any();
 }
 
-sm7::GrayImage SimRig::expose(int camera, SeedStream stream, int step,
+sm7::GrayImage SimRig::expose(int camera, const controller::Look& look,
                               const std::optional<PixelRect>& region) {
   const std::uint64_t seed =
-      derive_seed(trial_seed_, {static_cast<std::uint64_t>(stream), static_cast<std::uint64_t>(step),
-                                static_cast<std::uint64_t>(camera)});
+      image_seed(trial_seed_, look, static_cast<int>(scenario_.trajectory.size()), camera);
   // The whole frame where it comes back in later trials (the renderer keeps it) or the camera is
   // not rendered by regions; else only the region. Either way only `region` is exposed.
   if (!region || frames_recur(camera) || !renderer_.may_crop(camera)) {
@@ -115,17 +114,22 @@ std::optional<vision::Roi> SimRig::predicted_roi(int camera) const {
                      static_cast<int>(std::floor(centre.y())) - half, 2 * half + 1, 2 * half + 1};
 }
 
-void place_scenario_obstacles(sim::World& world, const Scenario& scenario, int step,
-                              const Eigen::Vector3d& tag_mm) {
+void place_scenario_obstacles(sim::World& world, const Scenario& scenario,
+                              const controller::Look& look, const Eigen::Vector3d& tag_mm) {
   for (int r = 0; r < static_cast<int>(scenario.obstacles.size()); ++r) {
     const ObstacleRule& rule = scenario.obstacles[r];
-    // Steps past the trajectory are refinement looks: hidden only by a rule that says so;
-    // calibration looks (before the placement) by none.
-    const bool refinement = step >= static_cast<int>(scenario.trajectory.size());
-    const bool active =
-        step >= controller::kCalibrationLookStep ? false
-        : refinement ? rule.hides_refinement
-                     : std::binary_search(rule.steps.begin(), rule.steps.end(), step);
+    bool active = false;
+    switch (look.kind) {
+      case controller::LookKind::kTrajectory:
+        active = std::binary_search(rule.steps.begin(), rule.steps.end(), look.index);
+        break;
+      case controller::LookKind::kRefinement:
+        active = rule.hides_refinement;
+        break;
+      case controller::LookKind::kCalibration:  // before the task: its obstacles are not there
+      case controller::LookKind::kTarget:
+        break;
+    }
     for (int c = 0; c < world.camera_count(); ++c) {
       const std::string& name = scenario.cameras[c].name;
       if (!rule.hides_from(name)) continue;
@@ -139,8 +143,8 @@ void place_scenario_obstacles(sim::World& world, const Scenario& scenario, int s
   }
 }
 
-void SimRig::place_obstacles(int step, const Eigen::Vector3d& tag_mm) {
-  place_scenario_obstacles(world_, scenario_, step, tag_mm);
+void SimRig::place_obstacles(const controller::Look& look, const Eigen::Vector3d& tag_mm) {
+  place_scenario_obstacles(world_, scenario_, look, tag_mm);
 }
 
 void SimRig::park_obstacles() {
@@ -157,53 +161,65 @@ Exposure SimRig::ground_truth(int camera, const sim::TagPose& tag) const {
   return e;
 }
 
-std::vector<controller::Observation> SimRig::observe_tool(int step) {
+std::vector<controller::Observation> SimRig::look(const controller::Look& look) {
   const ScopedTimer timer(field(times_, &StageTimes::observe_s));
-  apply_camera_poses(world_, scenario_, trial_seed_, Look::kTool, step);
+  return look.kind == controller::LookKind::kTarget ? look_at_target() : look_at_tool(look);
+}
+
+std::optional<vision::Detection> SimRig::find_tool(int camera, const controller::Look& look) {
+  // The tag where the track predicts it, else anywhere in the image: a prediction only saves time.
+  // With a prediction only the pixels its search reads are rendered and exposed (the same pixels
+  // as in the whole image); when it finds nothing, the whole image is. A method's look (calibration,
+  // refinement) searches the whole image and leaves the track alone, so what it sees does not
+  // depend on the looks before it.
+  const bool tracked = look.kind == controller::LookKind::kTrajectory;
+  const std::optional<vision::Roi> roi = tracked ? predicted_roi(camera) : std::nullopt;
+  if (times_) ++times_->frames;  // one a look, however many renders it takes
+  const std::optional<PixelRect> region = roi ? crop_region(camera, *roi) : std::nullopt;
+  sm7::GrayImage image = expose(camera, look, region);
+  std::optional<vision::Detection> found =
+      roi ? detect(image, world_.spec().tool_tag_id, roi) : std::nullopt;
+  if (!found) {
+    if (region) image = expose(camera, look);  // the region held no tag
+    found = detect(image, world_.spec().tool_tag_id);
+  }
+  if (frames_) frames_->frame(look, camera, image, found);  // a whole image (crop_region)
+  if (found && tracked) track_.resize(camera_count()), track_[camera].push_back(found->centre);
+  return found;
+}
+
+std::vector<controller::Observation> SimRig::look_at_tool(const controller::Look& look) {
+  apply_camera_poses(world_, scenario_, trial_seed_, look);
   world_.forward();
   const sim::TagPose tag = sim::tag_pose(world_, sim::kToolTagGeom);
-  place_obstacles(step, tag.centre_mm);
+  place_obstacles(look, tag.centre_mm);
   world_.forward();
+  // The ground truth of trajectory steps only: nothing else records it.
+  const bool recorded = look.kind == controller::LookKind::kTrajectory;
   std::vector<controller::Observation> observations;
   std::vector<Exposure> record;
-  // A method's extra look (a refinement or calibration move) past the trajectory's steps.
-  const bool extra_look = step >= static_cast<int>(scenario_.trajectory.size());
   for (int c = 0; c < camera_count(); ++c) {
-    Exposure e = ground_truth(c, tag);
-    // The tag where the track predicts it, else anywhere in the image: a prediction only saves time.
-    // With a prediction only the pixels its search reads are rendered and exposed (the same pixels
-    // as in the whole image); when it finds nothing, the whole image is. An extra look searches the
-    // whole image and leaves the track alone, so what it sees does not depend on the looks before
-    // it.
-    const std::optional<vision::Roi> roi = extra_look ? std::nullopt : predicted_roi(c);
-    if (times_) ++times_->frames;  // one a look, however many renders it takes
-    const std::optional<PixelRect> region = roi ? crop_region(c, *roi) : std::nullopt;
-    sm7::GrayImage image = expose(c, SeedStream::kToolImage, step, region);
-    std::optional<vision::Detection> found =
-        roi ? detect(image, world_.spec().tool_tag_id, roi) : std::nullopt;
-    if (!found) {
-      if (region) image = expose(c, SeedStream::kToolImage, step);  // the region held no tag
-      found = detect(image, world_.spec().tool_tag_id);
+    const std::optional<vision::Detection> found = find_tool(c, look);
+    observations.push_back(found ? std::optional(found->centre) : std::nullopt);
+    if (recorded) {
+      Exposure e = ground_truth(c, tag);  // with the look's obstacles in place
+      e.detected_px = observations.back();
+      record.push_back(e);
     }
-    if (found) e.detected_px = found->centre;
-    if (frames_) frames_->frame(Look::kTool, step, c, image, found);  // a whole image (crop_region)
-    if (e.detected_px && !extra_look) {
-      track_.resize(camera_count()), track_[c].push_back(*e.detected_px);
-    }
-    observations.push_back(e.detected_px);
-    record.push_back(e);
   }
   park_obstacles();
   world_.forward();
-  if (extra_look) return observations;  // the ground truth is recorded for trajectory steps only
-  if (static_cast<int>(exposures_.size()) <= step) exposures_.resize(step + 1);
-  exposures_[step] = std::move(record);
+  if (recorded) {
+    const auto step = static_cast<size_t>(look.index);
+    if (exposures_.size() <= step) exposures_.resize(step + 1);
+    exposures_[step] = std::move(record);
+  }
   return observations;
 }
 
-std::vector<controller::Observation> SimRig::observe_target() {
-  const ScopedTimer timer(field(times_, &StageTimes::observe_s));
-  apply_camera_poses(world_, scenario_, trial_seed_, Look::kTarget, 0);
+std::vector<controller::Observation> SimRig::look_at_target() {
+  const controller::Look look = controller::Look::target();
+  apply_camera_poses(world_, scenario_, trial_seed_, look);
   world_.place_mocap("target_marker", scenario_.target_mm);
   world_.forward();
   std::vector<controller::Observation> observations;
@@ -217,10 +233,10 @@ std::vector<controller::Observation> SimRig::observe_target() {
     Exposure e = ground_truth(c, marker);
     if (scenario_.target_pixels == TargetPixels::kObserved) {
       if (times_) ++times_->frames;
-      const sm7::GrayImage image = expose(c, SeedStream::kTargetImage, 0);
+      const sm7::GrayImage image = expose(c, look);
       const std::optional<vision::Detection> found = detect(image, world_.spec().target_tag_id);
       if (found) e.detected_px = found->centre;
-      if (frames_) frames_->frame(Look::kTarget, 0, c, image, found);
+      if (frames_) frames_->frame(look, c, image, found);
     } else if (e.truth_px) {
       const double dx = sigma_px * rng.normal();
       const double dy = sigma_px * rng.normal();

@@ -4,8 +4,8 @@
 // tag detector. Obstacles are real bodies placed across lines of sight at the scenario's occluded
 // steps; a step has no data for a camera exactly when the detector finds nothing in its image.
 //
-// Besides the observations it returns, the rig records the ground truth of every exposure (for
-// reports and tests; the controller never sees it).
+// Besides the observations it returns, the rig records the ground truth of every trajectory step's
+// exposure and of the target look (for reports and tests; the controller never sees it).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -33,13 +33,13 @@ inline constexpr double kScreenDistanceMm = 400.0;
 // last step's image motion. The paper's tag is ~45 px wide in its cameras.
 inline constexpr int kRoiHalfPx = 60;
 
-// Puts the scenario's obstacles where a run has them at `step` with the tool tag's centre at tag_mm:
-// each rule active at that step across the line of sight of every camera it hides the tag from,
-// kScreenDistanceMm in front of the tag; every other obstacle body parked. A step past the
-// trajectory is a refinement look, hidden only by a rule with hides_refinement; a calibration look
-// (step >= controller::kCalibrationLookStep) by none.
-void place_scenario_obstacles(sim::World& world, const Scenario& scenario, int step,
-                              const Eigen::Vector3d& tag_mm);
+// Puts the scenario's obstacles where a run has them at `look` with the tool tag's centre at tag_mm:
+// each rule active at the look across the line of sight of every camera it hides the tag from,
+// kScreenDistanceMm in front of the tag; every other obstacle body parked. A rule is active at the
+// trajectory steps it lists, at the refinement looks when it has hides_refinement, and never at a
+// calibration look (made before the task) or the target look.
+void place_scenario_obstacles(sim::World& world, const Scenario& scenario,
+                              const controller::Look& look, const Eigen::Vector3d& tag_mm);
 
 class SimArm : public controller::Robot {
  public:
@@ -70,10 +70,11 @@ class SimRig : public controller::CameraRig {
 
   int camera_count() const override;
   std::string camera_name(int camera) const override;
-  std::vector<controller::Observation> observe_tool(int step) override;
-  std::vector<controller::Observation> observe_target() override;
+  // The target look sees the target marker, every other the tool's (look_at_target, look_at_tool).
+  std::vector<controller::Observation> look(const controller::Look& look) override;
 
-  // exposures()[step][camera], for every trajectory step observed so far.
+  // exposures()[step][camera], for every trajectory step observed so far (the only tool looks whose
+  // ground truth is recorded).
   const std::vector<std::vector<Exposure>>& exposures() const { return exposures_; }
   const std::vector<Exposure>& target_exposure() const { return target_; }
   void set_stage_times(StageTimes* times) { times_ = times; }  // null: no timing
@@ -88,20 +89,33 @@ class SimRig : public controller::CameraRig {
   // Whether camera's frames come back in later trials of the cell: the renderer keeps them
   // (sim/frame_memo.hpp) and the camera does not jitter (its pose is drawn anew every frame).
   bool frames_recur(int camera) const;
-  // The camera's exposure at `step`: the whole image, or only `region`'s pixels exposed (crop_region;
-  // nothing may read the rest). The region alone is rendered where the frame does not recur and
-  // the renderer may crop the camera (Renderer::may_crop); else the whole frame (kept or drawn).
-  sm7::GrayImage expose(int camera, SeedStream stream, int step,
+  // The camera's exposure in `look` (its noise seeded by the look, image_seed): the whole image, or
+  // only `region`'s pixels exposed (crop_region; nothing may read the rest). The region alone is
+  // rendered where the frame does not recur and the renderer may crop the camera
+  // (Renderer::may_crop); else the whole frame (kept or drawn).
+  sm7::GrayImage expose(int camera, const controller::Look& look,
                         const std::optional<PixelRect>& region = {});
   int image_width(int camera) const;
   int image_height(int camera) const;
   Exposure ground_truth(int camera, const sim::TagPose& tag) const;
+  // The named steps of a look. The tool's: the cameras posed for the look's moment, the obstacles
+  // active at it placed, every camera's search for the tool tag, the obstacles parked; the ground
+  // truth is computed (while the obstacles stand) and recorded for trajectory steps only.
+  std::vector<controller::Observation> look_at_tool(const controller::Look& look);
+  // The target's: the cameras posed for the target look, the target marker placed, every camera's
+  // pixel of it (detected, or its projection with noise: Scenario::target_pixels), recorded with
+  // its ground truth, the marker parked.
+  std::vector<controller::Observation> look_at_target();
+  // One camera's search for the tool tag in the look: around the track's prediction at a trajectory
+  // step (only the pixels the search reads rendered and exposed, the whole image when that finds
+  // nothing), the whole image at any other look; the image goes to the frame sink.
+  std::optional<vision::Detection> find_tool(int camera, const controller::Look& look);
   std::optional<vision::Detection> detect(const sm7::GrayImage& image, int id,
                                           const std::optional<vision::Roi>& roi = {});
   // Where to look for the tool tag in camera's next image: around the constant-velocity prediction
   // from its last two detections (nullopt: the whole image).
   std::optional<vision::Roi> predicted_roi(int camera) const;
-  void place_obstacles(int step, const Eigen::Vector3d& tag_mm);
+  void place_obstacles(const controller::Look& look, const Eigen::Vector3d& tag_mm);
   void park_obstacles();
 
   sim::World& world_;

@@ -63,9 +63,11 @@ TrialResult measured(const controller::LoopResult& r, const SimRig& rig, const S
   }
   t.unsettled_moves = unsettled_moves;
   t.simulated_time_s = sim_time_s;
-  t.extra_moves = static_cast<int>(r.refinements.size());
-  for (const controller::StepRecord& look : r.refinements) {
-    t.extra_frames += static_cast<int>(look.cameras.size());
+  t.extra_moves = static_cast<int>(r.calibration.size() + r.refinements.size());
+  for (const auto* looks : {&r.calibration, &r.refinements}) {
+    for (const controller::StepRecord& look : *looks) {
+      t.extra_frames += static_cast<int>(look.cameras.size());
+    }
   }
 
   for (int c = 0; c < static_cast<int>(r.cameras.size()); ++c) {
@@ -84,12 +86,12 @@ TrialResult measured(const controller::LoopResult& r, const SimRig& rig, const S
 
   for (const controller::StepRecord& step : r.steps) {
     TrialStep ts;
-    ts.step = step.step;
+    ts.step = step.look.index;
     ts.joints = step.encoders;
     ts.F_mm = step.F_mm;
     ts.target_estimate_mm = step.target_estimate_mm;
     for (int c = 0; c < static_cast<int>(step.cameras.size()); ++c) {
-      const Exposure& e = rig.exposures().at(step.step).at(c);
+      const Exposure& e = rig.exposures().at(static_cast<size_t>(step.look.index)).at(c);
       const controller::CameraResult& cam = r.cameras[c];
       StepCamera sc;
       sc.detected_px = step.cameras[c].pixel;
@@ -138,36 +140,59 @@ std::vector<TrialResult> run_trial_methods(Cell& cell, int trial,
   arm.set_stage_times(times);
   rig.set_stage_times(times);
   rig.set_frame_sink(frames);
-  // The trajectory's moves and looks once; then each method from the state they left.
+  // Every method's timeline is its calibration looks (if it asks for any), the target look, the
+  // trajectory, its refinement looks and its placement (controller/vision_control_loop.hpp). The
+  // middle part is the same for every method and is made once: the target look and the
+  // trajectory's moves and looks from the trial's start. A method's calibration looks are made
+  // first on its own copy of the cell: from the trial's start (the MuJoCo data and the servo saved
+  // here), with the cameras as they stand before the task (camera_poses.hpp) and seeds of their
+  // own (seed_streams.hpp); the cell is then put back to that start, as if the robot were homed
+  // exactly after calibrating, which is where the shared trajectory began. Then the method
+  // estimates, refines and places from the state the trajectory left. Nothing a method does reaches
+  // another's timeline, so its result does not depend on which methods run beside it.
+  const sim::World::State start = cell.world().save_state();
+  const sim::SimRobot robot_at_start = robot;
   const controller::TrajectoryObservations observed = [&] {
     const ScopedTimer timer(field(times, &StageTimes::loop_s));
     controller::VisionControlLoop loop(arm, rig, loop_options(s));
-    return loop.observe(s.trajectory, rig.observe_target());
+    return loop.observe(s.trajectory);  // the target look, then the trajectory
   }();
   const sim::World::State after_trajectory = cell.world().save_state();
 
   std::vector<TrialResult> results;
   for (const controller::MethodChoice& choice : methods) {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start_time = std::chrono::steady_clock::now();
+    const std::unique_ptr<controller::EstimationMethod> method =
+        controller::make_method(choice, cameras);
+    controller::LoopOptions options = loop_options(s);
+    options.method = method.get();
+    // Its calibration: the same in every trial (from the same start, to the same poses), so its
+    // moves are kept like the trajectory's.
+    cell.world().restore_state(start);
+    sim::SimRobot calibration_robot = robot_at_start;
+    calibration_robot.keep_moves(&cell.moves());
+    SimArm calibration_arm(calibration_robot);
+    calibration_arm.set_stage_times(times);
+    const controller::CalibrationObservations calibration = [&] {
+      const ScopedTimer timer(field(times, &StageTimes::loop_s));
+      return controller::VisionControlLoop(calibration_arm, rig, options).calibrate(s.trajectory);
+    }();
     cell.world().restore_state(after_trajectory);
     sim::SimRobot method_robot = robot;  // the servo's state after the trajectory
     method_robot.keep_moves(nullptr);
     SimArm method_arm(method_robot);
     method_arm.set_stage_times(times);
-    const std::unique_ptr<controller::EstimationMethod> method =
-        controller::make_method(choice, cameras);
-    controller::LoopOptions options = loop_options(s);
-    options.method = method.get();
     controller::VisionControlLoop loop(method_arm, rig, options);
     const controller::LoopResult r = [&] {
       const ScopedTimer timer(field(times, &StageTimes::loop_s));
-      return loop.finish(observed);
+      return loop.finish(calibration, observed);
     }();
-    TrialResult t = measured(r, rig, s, trial, seed,
-                             arm.unsettled_moves() + method_arm.unsettled_moves(),
-                             arm.sim_time_s() + method_arm.sim_time_s());
+    TrialResult t = measured(
+        r, rig, s, trial, seed,
+        arm.unsettled_moves() + calibration_arm.unsettled_moves() + method_arm.unsettled_moves(),
+        arm.sim_time_s() + calibration_arm.sim_time_s() + method_arm.sim_time_s());
     t.method = choice.text();
-    t.method_wall_s = seconds_since(start);
+    t.method_wall_s = seconds_since(start_time);
     results.push_back(std::move(t));
   }
   return results;

@@ -71,8 +71,8 @@ struct TrialResult {
   std::optional<TargetEstimate> final_estimate;  // the estimate the final command came from
   int unsettled_moves = 0;
   double simulated_time_s = 0.0;
-  int extra_moves = 0;   // the method's refinement moves (physics)
-  int extra_frames = 0;  // its refinement frames (renders and detections), every camera
+  int extra_moves = 0;   // the method's calibration and refinement moves (physics)
+  int extra_frames = 0;  // their frames (renders and detections), every camera
   // Wall time of the method's own work (its estimates, refinement moves and looks, the final
   // move), s. A timing: never in a result file other than timing.json.
   double method_wall_s = 0.0;

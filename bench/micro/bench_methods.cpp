@@ -29,13 +29,14 @@ MethodWork method_work(const std::string& name) {
   std::vector<Eigen::Vector3d> points;
   for (const auto& q : traj) points.push_back(controller::forward_kinematics(q));
   const int n = static_cast<int>(points.size());
-  std::vector<Eigen::Vector3d> extra;
+  std::vector<Eigen::Vector3d> extra, calibration;
   if (name == "refine" || name == "flattened") {
-    for (int k = 0; k < 3; ++k) extra.push_back(b.scenario.target_mm + Eigen::Vector3d(0, 0, 0.1 * k));
+    for (int k = 0; k < 3; ++k)
+      extra.push_back(b.scenario.target_mm + Eigen::Vector3d(0, 0, 0.1 * k));
   } else if (name == "pinhole") {
     Eigen::Vector3d lo = points[0], hi = points[0];
     for (const auto& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    extra = controller::calibration_grid(lo, hi, 3, 20.0);
+    calibration = controller::calibration_grid(lo, hi, 3, 20.0);
   }
   MethodWork w;
   const int cams = b.cell->world().camera_count();
@@ -47,9 +48,17 @@ MethodWork method_work(const std::string& name) {
       if (!px) throw std::logic_error("bench_methods: a sample point behind a camera");
       return Eigen::Vector2d(*px + 0.1 * Eigen::Vector2d(rng.normal(), rng.normal()));
     };
-    for (int i = 0; i < n; ++i) w.samples[c].push_back({i, false, points[i], seen(points[i])});
+    // In the timeline's order: calibration looks, trajectory, refinement looks.
+    for (size_t k = 0; k < calibration.size(); ++k) {
+      w.samples[c].push_back({controller::Look::calibration(static_cast<int>(k)), calibration[k],
+                              seen(calibration[k])});
+    }
+    for (int i = 0; i < n; ++i) {
+      w.samples[c].push_back({controller::Look::trajectory(i), points[i], seen(points[i])});
+    }
     for (size_t k = 0; k < extra.size(); ++k) {
-      w.samples[c].push_back({n + static_cast<int>(k), true, extra[k], seen(extra[k])});
+      w.samples[c].push_back(
+          {controller::Look::refinement(static_cast<int>(k)), extra[k], seen(extra[k])});
     }
     w.target.push_back(seen(b.scenario.target_mm));
   }
@@ -62,12 +71,11 @@ void BM_MethodEstimate(benchmark::State& state, const std::string& name) {
   const controller::EstimationContext context;
   const auto method =
       controller::make_method({name, {}}, app::camera_knowledge(default_cell().scenario));
-  // pinhole estimates with its grid only once it has planned the grid (its first extra move).
-  controller::MethodEstimate e = method->estimate({w.samples, w.target, w.initial}, context);
-  for (int round = 0; method->refinement_move(e, w.initial, round, context); ++round) {
-  }
+  // As the loop asks: the calibration moves first (pinhole takes its tool yaw from the plan).
+  method->calibration_moves(default_cell().scenario.trajectory, context);
   for (auto _ : state) {
-    e = method->estimate({w.samples, w.target, w.initial}, context);
+    const controller::MethodEstimate e =
+        method->estimate({w.samples, w.target, w.initial}, context);
     if (!e.target || !e.target->ok()) state.SkipWithError("the estimate did not converge");
     benchmark::DoNotOptimize(e.target);
   }
@@ -75,8 +83,7 @@ void BM_MethodEstimate(benchmark::State& state, const std::string& name) {
 
 const bool registered = [] {
   for (const auto& m : controller::method_registry()) {
-    benchmark::RegisterBenchmark(("BM_MethodEstimate/" + m.name).c_str(), BM_MethodEstimate,
-                                 m.name)
+    benchmark::RegisterBenchmark(("BM_MethodEstimate/" + m.name).c_str(), BM_MethodEstimate, m.name)
         ->Unit(benchmark::kMicrosecond);
   }
   return true;

@@ -102,31 +102,39 @@ Eigen::Vector2d SyntheticRig::exact_pixel(int camera, const Eigen::Vector3d& p_m
   return pinhole_[static_cast<size_t>(camera)].project(p_mm);
 }
 
-Observation SyntheticRig::observe(int camera, const Eigen::Vector3d& p_mm, int step) {
-  const auto moved = moved_.find(camera);
-  Eigen::Vector2d px = moved != moved_.end() && step >= moved->second.first
-                           ? orthographic_project(moved->second.second, p_mm)
-                           : exact_pixel(camera, p_mm);
+Observation SyntheticRig::observe(int camera, const Eigen::Vector3d& p_mm) {
+  // The look being taken is looks_.back(): it was knocked when more looks came before it.
+  const int before = static_cast<int>(looks_.size()) - 1;
+  const auto ortho = knocked_ortho_.find(camera);
+  const auto pin = knocked_pinhole_.find(camera);
+  Eigen::Vector2d px = exact_pixel(camera, p_mm);
+  PinholeCamera cam = pinhole_.empty() ? PinholeCamera{} : pinhole_[static_cast<size_t>(camera)];
+  if (ortho != knocked_ortho_.end() && before >= ortho->second.first) {
+    px = orthographic_project(ortho->second.second, p_mm);
+  } else if (pin != knocked_pinhole_.end() && before >= pin->second.first) {
+    cam = pin->second.second;
+    px = cam.project(p_mm);
+  }
   if (sigma_px_ > 0.0) {
     std::normal_distribution<double> n(0.0, sigma_px_);
     px += Eigen::Vector2d(n(rng_), n(rng_));
   }
-  if (ortho_.empty() && !pinhole_[static_cast<size_t>(camera)].in_image(px)) return std::nullopt;
+  if (ortho_.empty() && !cam.in_image(px)) return std::nullopt;
   return px;
 }
 
-std::vector<Observation> SyntheticRig::observe_tool(int step) {
+std::vector<Observation> SyntheticRig::look(const Look& look) {
+  looks_.push_back(look);
   std::vector<Observation> out;
   for (int q = 0; q < camera_count(); ++q) {
-    const Observation o = observe(q, robot_.tool_mm(), step);  // draw noise even when occluded
-    out.push_back(occluded_.count({q, step}) ? std::nullopt : o);
+    if (look.kind == LookKind::kTarget) {
+      out.push_back(observe(q, target_mm_));
+      continue;
+    }
+    const Observation o = observe(q, robot_.tool_mm());  // draw noise even when occluded
+    const bool hidden = look.kind == LookKind::kTrajectory && occluded_.count({q, look.index}) > 0;
+    out.push_back(hidden ? std::nullopt : o);
   }
-  return out;
-}
-
-std::vector<Observation> SyntheticRig::observe_target() {
-  std::vector<Observation> out;
-  for (int q = 0; q < camera_count(); ++q) out.push_back(observe(q, target_mm_));
   return out;
 }
 

@@ -3,7 +3,8 @@
 //   SyntheticRobot: the encoders read exactly the command (optionally quantised).
 //   SyntheticRig: exact orthographic cameras (pixels = equation (3) of a known C, written out here
 //   independently of vision/) or pinhole perspective cameras, optional seeded Gaussian pixel noise
-//   and occlusions at chosen steps.
+//   occlusions at chosen steps, and a camera knocked after a chosen number of looks (a clock of its
+//   own, so a test can check that the loop takes its looks in the timeline's order).
 #include <Eigen/Core>
 #include <map>
 #include <random>
@@ -80,23 +81,30 @@ class SyntheticRig : public CameraRig {
     sigma_px_ = sigma_px;
     rng_.seed(seed);
   }
+  // Hidden from `camera` at trajectory step `step`.
   void occlude(int camera, int step) { occluded_.insert({camera, step}); }
-  // A knocked tripod: from trajectory step `from_step` on, orthographic camera q is `after` (the
-  // target look, made before the trajectory, sees it as it was).
-  void move_camera(int camera, int from_step, const vision::CameraParams& after) {
-    moved_[camera] = {from_step, after};
+  // A knocked tripod, in the rig's own time: after it has taken `looks` looks (whatever the loop
+  // calls them), camera q is `after` for every later look. An orthographic rig takes a C, a pinhole
+  // rig a PinholeCamera.
+  void knock(int camera, int looks, const vision::CameraParams& after) {
+    knocked_ortho_[camera] = {looks, after};
+  }
+  void knock(int camera, int looks, const PinholeCamera& after) {
+    knocked_pinhole_[camera] = {looks, after};
   }
 
   int camera_count() const override;
   std::string camera_name(int camera) const override { return "cam" + std::to_string(camera); }
-  std::vector<Observation> observe_tool(int step) override;
-  std::vector<Observation> observe_target() override;
+  std::vector<Observation> look(const Look& look) override;
 
-  // The exact (noise-free) pixel of a point in camera q.
+  // Every look asked for so far, in the order asked.
+  const std::vector<Look>& looks() const { return looks_; }
+  // The exact (noise-free) pixel of a point in camera q as it stands unknocked.
   Eigen::Vector2d exact_pixel(int camera, const Eigen::Vector3d& p_mm) const;
 
  private:
-  Observation observe(int camera, const Eigen::Vector3d& p_mm, int step = -1);
+  // Camera q's pixel of p_mm as it stands at the look being taken (knocked or not).
+  Observation observe(int camera, const Eigen::Vector3d& p_mm);
 
   const SyntheticRobot& robot_;
   std::vector<vision::CameraParams> ortho_;
@@ -104,8 +112,10 @@ class SyntheticRig : public CameraRig {
   Eigen::Vector3d target_mm_;
   double sigma_px_ = 0.0;
   std::mt19937 rng_{0};
-  std::set<std::pair<int, int>> occluded_;  // (camera, step)
-  std::map<int, std::pair<int, vision::CameraParams>> moved_;  // camera -> (from step, C)
+  std::set<std::pair<int, int>> occluded_;                             // (camera, trajectory step)
+  std::map<int, std::pair<int, vision::CameraParams>> knocked_ortho_;  // camera -> (looks, C)
+  std::map<int, std::pair<int, PinholeCamera>> knocked_pinhole_;       // camera -> (looks, camera)
+  std::vector<Look> looks_;
 };
 
 // A joint set that puts P at p_mm (throws std::runtime_error when IK has no in-limit solution).

@@ -131,7 +131,7 @@ TEST(Weights, SkewingRuleAndRefinementWeight) {
   s[1].pixel_px = {130, 100};  // 30 px away
   s[2].pixel_px = {400, 100};  // 300 px away
   s[3].pixel_px = {100, 100};
-  s[3].refinement = true;
+  s[3].look = Look::refinement(0);
   const Eigen::Vector2d target(100, 100);
   const auto w = sample_weights(s, target, {10.0, 30.0}, {3, 7.0, 0.0, 0.0});
   EXPECT_DOUBLE_EQ(w[0], 10.0);
@@ -192,8 +192,9 @@ TEST(Methods, RefinementLooksAreMovesAndLooksThatCutThePerspectiveError) {
   EXPECT_GE(looks, 1);
   EXPECT_LE(looks, 3);
   EXPECT_EQ(refine.moves, 21 + looks + 1);
-  for (const StepRecord& look : refine.loop.refinements) {
-    EXPECT_GE(look.step, 21);
+  for (size_t r = 0; r < refine.loop.refinements.size(); ++r) {
+    const StepRecord& look = refine.loop.refinements[r];
+    EXPECT_EQ(look.look, Look::refinement(static_cast<int>(r)));
     for (const CameraStep& c : look.cameras) EXPECT_TRUE(c.pixel.has_value());
   }
   // Noise-free perspective cameras: the paper's model error at the target (measured ~1.3 mm)
@@ -325,10 +326,8 @@ TEST(Methods, AnEstimateThatFailsIsReportedAndNotPlaced) {
     ASSERT_TRUE(r.final_estimate) << name;
     EXPECT_FALSE(r.final_estimate->ok()) << name;
     EXPECT_FALSE(r.final_command) << name;
-    // No refinement look at an estimate that failed (the calibration looks come regardless).
-    if (std::string(name) != "pinhole") {
-      EXPECT_TRUE(r.refinements.empty()) << name;
-    }
+    // No refinement look at an estimate that failed (pinhole's calibration looks come before it).
+    EXPECT_TRUE(r.refinements.empty()) << name;
   }
 }
 
@@ -337,9 +336,12 @@ TEST(Methods, PinholeCalibratesOnAGridAndTriangulates) {
   // is triangulated and reached by inverse kinematics, to rounding.
   const Outcome exact = run({"pinhole", {}});
   ASSERT_TRUE(exact.loop.ok()) << exact.loop.message;
-  EXPECT_EQ(exact.loop.refinements.size(), 27u);
-  EXPECT_EQ(exact.moves, 21 + 27 + 1);
-  for (const StepRecord& look : exact.loop.refinements) EXPECT_GE(look.step, kCalibrationLookStep);
+  EXPECT_EQ(exact.loop.calibration.size(), 27u);
+  EXPECT_TRUE(exact.loop.refinements.empty());
+  EXPECT_EQ(exact.moves, 27 + 21 + 1);
+  for (size_t i = 0; i < exact.loop.calibration.size(); ++i) {
+    EXPECT_EQ(exact.loop.calibration[i].look, Look::calibration(static_cast<int>(i)));
+  }
   EXPECT_LT(exact.error_mm, 1e-6);
   // 0.1 px noise: the grid averages it; measured a few hundredths to tenths of a mm.
   double mean = 0.0;
@@ -348,10 +350,10 @@ TEST(Methods, PinholeCalibratesOnAGridAndTriangulates) {
 }
 
 TEST(Methods, PinholeIgnoresTheTrajectorysObstacles) {
-  // Calibration looks are before the task: hiding the last steps from two cameras changes nothing
-  // of the placement (the third still sees them, so the workspace box is the same).
+  // Calibration looks are before the task and the workspace box is the plan's: hiding the last
+  // steps from every camera changes nothing of the placement.
   const Outcome free = run({"pinhole", {}}, 0.1, 2);
-  const Outcome hidden = run({"pinhole", {}}, 0.1, 2, {18, 19, 20}, {0, 1});
+  const Outcome hidden = run({"pinhole", {}}, 0.1, 2, {18, 19, 20});
   ASSERT_TRUE(free.loop.ok() && hidden.loop.ok());
   EXPECT_EQ(*free.loop.final_mm, *hidden.loop.final_mm);
 }
@@ -385,9 +387,9 @@ std::vector<MethodSample> knocked_samples(int K, double sigma_px, unsigned seed)
   const std::vector<JointSet> steps = trajectory();
   for (size_t i = 0; i < steps.size(); ++i) {
     MethodSample m;
-    m.step = static_cast<int>(i);
+    m.look = Look::trajectory(static_cast<int>(i));
     m.F_mm = forward_kinematics(steps[i], {});
-    m.pixel_px = testing::orthographic_project(m.step < K ? before : after, m.F_mm);
+    m.pixel_px = testing::orthographic_project(m.look.index < K ? before : after, m.F_mm);
     m.pixel_px += Eigen::Vector2d(noise(rng), noise(rng));
     out.push_back(m);
   }
@@ -458,7 +460,8 @@ Outcome run_knocked(const char* method, int K, double noise_px, unsigned seed) {
   testing::SyntheticRobot robot;
   testing::SyntheticRig rig(robot, exact_orthographic_cameras());
   rig.set_noise(noise_px, seed);
-  if (K >= 0) rig.move_camera(1, K, knocked_camera_1());
+  // Knocked at trajectory step K: after the target look and steps 0 .. K - 1.
+  if (K >= 0) rig.knock(1, 1 + K, knocked_camera_1());
   const auto m = make_method({method, {}}, {});
   LoopOptions options;
   options.method = m.get();

@@ -178,7 +178,7 @@ TEST(VisionControlLoop, OccludedStepsAreReported) {
 TEST(VisionControlLoop, TooFewCamerasSendsNoFinalCommand) {
   testing::SyntheticRobot robot;
   testing::SyntheticRig rig(robot, exact_cameras());
-  auto target = rig.observe_target();
+  auto target = rig.look(Look::target());
   target[0].reset();  // two cameras do not see the target
   target[1].reset();
   VisionControlLoop loop(robot, rig);

@@ -110,11 +110,14 @@ TEST(CameraMotion, JitterIsTheTrialSeeds) {
   // 0.05° of rotation is ~1.3 px at f = 1515 px: the jittered truth is off the still projection.
   EXPECT_GE(moved_px / static_cast<double>(r1.steps.size()), 0.3);
   // Each frame's pose is the one look_camera_pose gives for its seed.
-  const sim::CameraPose p = look_camera_pose(a.world(), s, trial_seed(s, 0), Look::kTool, 3, 0);
-  const sim::CameraPose q = look_camera_pose(b.world(), s, trial_seed(s, 0), Look::kTool, 3, 0);
+  const sim::CameraPose p =
+      look_camera_pose(a.world(), s, trial_seed(s, 0), controller::Look::trajectory(3), 0);
+  const sim::CameraPose q =
+      look_camera_pose(b.world(), s, trial_seed(s, 0), controller::Look::trajectory(3), 0);
   EXPECT_EQ(p.R_CW, q.R_CW);
   EXPECT_EQ(p.p_WC_mm, q.p_WC_mm);
-  const sim::CameraPose t = look_camera_pose(a.world(), s, trial_seed(s, 1), Look::kTool, 3, 0);
+  const sim::CameraPose t =
+      look_camera_pose(a.world(), s, trial_seed(s, 1), controller::Look::trajectory(3), 0);
   EXPECT_NE(p.p_WC_mm, t.p_WC_mm);
 }
 

@@ -88,21 +88,19 @@ TEST(CameraMotion, RotationTurnsTheCameraAboutItsCentre) {
   EXPECT_NEAR(q_C.z(), 1500.0 * std::cos(rad(3.0)), 1e-9);
 }
 
-TEST(CameraMotion, BumpAppliesFromItsStepOn) {
+TEST(CameraMotion, BumpAppliesToTheFramesAfterIt) {
+  // Which frames come after the knock is the timeline's (controller::Look::from_step, tested in
+  // tests/controller); here: a frame after it has the offset pose, one before it the nominal.
   const CameraPose nominal = looking_along_y();
   CameraMotion m;
   m.bump = CameraBump{10, PoseOffset{{5.0, 0.0, -3.0}, {0.5, -1.0, 0.25}}};
   const CameraPose bumped = offset_pose(nominal, m.bump->offset);
-  for (int step : {0, 9}) {
-    const CameraPose p = camera_pose_at(nominal, m, step, 1);
-    EXPECT_EQ(p.R_CW, nominal.R_CW) << "step " << step;
-    EXPECT_EQ(p.p_WC_mm, nominal.p_WC_mm) << "step " << step;
-  }
-  for (int step : {10, 20, 1000}) {
-    const CameraPose p = camera_pose_at(nominal, m, step, 1);
-    EXPECT_EQ(p.R_CW, bumped.R_CW) << "step " << step;
-    EXPECT_EQ(p.p_WC_mm, bumped.p_WC_mm) << "step " << step;
-  }
+  const CameraPose before = camera_pose_at(nominal, m, false, 1);
+  EXPECT_EQ(before.R_CW, nominal.R_CW);
+  EXPECT_EQ(before.p_WC_mm, nominal.p_WC_mm);
+  const CameraPose after = camera_pose_at(nominal, m, true, 1);
+  EXPECT_EQ(after.R_CW, bumped.R_CW);
+  EXPECT_EQ(after.p_WC_mm, bumped.p_WC_mm);
   // The bumped rotation is R_WC · Rx Ry Rz, written out.
   const Eigen::Matrix3d R_WC = nominal.R_CW.transpose() * rot_x(0.5) * rot_y(-1.0) * rot_z(0.25);
   EXPECT_LE((bumped.R_CW - R_WC.transpose()).norm(), kExact);
@@ -134,7 +132,7 @@ TEST(CameraMotion, JitterIsTheSeedsAndHasTheStatedSpread) {
   }
   // A jitter of zero draws nothing: the pose stays exactly.
   const CameraPose nominal = looking_along_y();
-  const CameraPose still = camera_pose_at(nominal, CameraMotion{}, 5, 77);
+  const CameraPose still = camera_pose_at(nominal, CameraMotion{}, true, 77);
   EXPECT_EQ(still.R_CW, nominal.R_CW);
   EXPECT_EQ(still.p_WC_mm, nominal.p_WC_mm);
 }
