@@ -62,10 +62,12 @@ std::uint64_t trial_seed(const Scenario& scenario, int trial);
 TrialResult run_trial(Cell& cell, int trial, StageTimes* times = nullptr,
                       FrameSink* frames = nullptr);
 
-// Trial `trial` for every method on the same observations: the trajectory's moves, renders and
-// detections are made once; each method then starts from the state they left (the MuJoCo data and
-// the servo restored), so its refinement moves and looks, and its result, do not depend on the
-// other methods. One result per method, in order.
+// Trial `trial` for every method on the same observations: the target look and the trajectory's
+// moves, renders and detections are made once; a method's calibration looks (before the target look
+// on its timeline) are made from the trial's start, which the cell then returns to, and its
+// refinement looks and placement from the state the trajectory left (the MuJoCo data and the servo
+// restored each time), so its result does not depend on the other methods. One result per method,
+// in order.
 std::vector<TrialResult> run_trial_methods(Cell& cell, int trial,
                                            const std::vector<controller::MethodChoice>& methods,
                                            StageTimes* times = nullptr,
