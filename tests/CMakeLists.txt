@@ -110,3 +110,16 @@ add_test(NAME python.dataset_formats
                  ${CMAKE_CURRENT_SOURCE_DIR}/dataset_formats)
 set_tests_properties(python.dataset_formats PROPERTIES LABELS render
   ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;SM7_CLI=${PROJECT_BINARY_DIR}/sm7sim")
+
+# The results tables of README.md and docs/ (scripts/docs_tables.py): each equals its rendering of the
+# command output kept in docs/data/, and the check fails when a table or its data is edited by hand.
+add_test(NAME docs.TablesEqualTheirData
+         COMMAND ${SM7_TEST_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/docs)
+set_tests_properties(docs.TablesEqualTheirData PROPERTIES LABELS unit
+  ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+# The paper's data in docs/data/paper/ equal a new run of `sm7sim paper` byte for byte (about a
+# minute on two cores), so a change of the paper method's numbers fails until the tables say them.
+add_test(NAME docs.PaperDataEqualANewRun
+         COMMAND ${SM7_TEST_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py rerun paper
+                 --sm7sim $<TARGET_FILE:sm7sim>)
+set_tests_properties(docs.PaperDataEqualANewRun PROPERTIES LABELS slow TIMEOUT 900)

@@ -1,0 +1,447 @@
+#!/usr/bin/env python3
+"""The results tables of README.md and docs/*.md, made from the files the commands write.
+
+A generated table sits in a Markdown file between two comments:
+
+    <!-- generated table: NAME -->
+    | ... |
+    <!-- end of generated table -->
+
+and is never edited by hand. Each NAME below says which command's output (a "source") it is drawn
+from and how. A source's output files are kept in docs/data/SOURCE/ (small CSV and JSON files, copied
+as the command wrote them), so the tables can be checked without running anything:
+
+    python3 scripts/docs_tables.py check           # every table equals its rendering of docs/data/
+    python3 scripts/docs_tables.py update [SOURCE…] # run the sources' commands, copy their files to
+                                                   # docs/data/, rewrite the tables
+    python3 scripts/docs_tables.py rerun SOURCE…   # run the commands again and fail when a file
+                                                   # differs from docs/data/ (a stale snapshot)
+    python3 scripts/docs_tables.py list            # the sources, their commands and tables
+
+`check` runs in the test suite (tests/docs/), and `rerun paper` too, so a change of the paper method's
+numbers fails until the tables say the new ones. Kept as a small script of its own (standard library
+only): no Debian package renders Markdown tables from these files.
+"""
+import argparse
+import csv
+import difflib
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+ROOT = DATA = None
+DOCUMENTS = []
+
+
+def set_root(root):
+    """The repository whose documents and docs/data/ are read (default: this script's)."""
+    global ROOT, DATA, DOCUMENTS
+    ROOT = os.path.abspath(root)
+    DATA = os.path.join(ROOT, "docs", "data")
+    DOCUMENTS = ["README.md"] + sorted(
+        os.path.join("docs", f) for f in os.listdir(os.path.join(ROOT, "docs")) if f.endswith(".md"))
+
+
+set_root(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+BEGIN = "<!-- generated table: "
+END = "<!-- end of generated table -->"
+# A method's placement error is written to three decimals (0.001 mm), as the commands print it.
+DECIMALS = 3
+
+
+class Source:
+    """One command of sm7sim and the files of its -o folder that tables read."""
+
+    def __init__(self, name, command, files):
+        self.name, self.command, self.files = name, command, files
+
+    def path(self, file):
+        return os.path.join(DATA, self.name, file)
+
+    def read_csv(self, file):
+        with open(self.path(file), newline="") as f:
+            return list(csv.DictReader(f))
+
+    def read_json(self, file):
+        with open(self.path(file)) as f:
+            return json.load(f)
+
+
+SWEEP = ["--jobs", "2", "--figures", "none"]
+SOURCES = {s.name: s for s in [
+    Source("paper", ["paper", "--jobs", "2", "--figures", "none"], ["summary.json"]),
+    Source("compare-paper",
+           ["compare", "--paper", "--methods", "paper,weighted,refine,flattened,pinhole,changepoint",
+            "--trials", "10", "--jobs", "2", "--figures", "none"], ["compare.csv"]),
+    Source("study-approach", ["sweep", "scenes/studies/approach.yaml"] + SWEEP, ["summary.csv"]),
+    Source("study-cameras", ["sweep", "scenes/studies/cameras.yaml"] + SWEEP, ["summary.csv"]),
+    Source("study-distortion", ["sweep", "scenes/studies/distortion.yaml"] + SWEEP,
+           ["summary.csv"]),
+    Source("study-bump", ["sweep", "scenes/studies/bump.yaml"] + SWEEP, ["summary.csv"]),
+]}
+
+
+def fmt(x, decimals=DECIMALS):
+    return f"{float(x):.{decimals}f}"
+
+
+def dash(lo, hi, decimals=DECIMALS):
+    return f"{fmt(lo, decimals)}–{fmt(hi, decimals)}"
+
+
+def en_dash(text):
+    """A range as the tables write it: 0.504–0.577, not 0.504-0.577."""
+    return re.sub(r"(?<=\d)-(?=\d)", "–", text)
+
+
+def table(header, rows):
+    def line(cells):
+        return "|" + "|".join(f" {c} " if c else " " for c in cells) + "|"
+    return "\n".join([line(header), "|" + "---|" * len(header)] + [line(r) for r in rows])
+
+
+# --- the paper's conditions (`sm7sim paper`) --------------------------------------------------------
+
+def paper_groups(conditions):
+    """The rows of the paper table: no obstacle, region A in four groups of types, region B by type."""
+    by = {(c["region"], c["type"]): c for c in conditions}
+    groups = [("no obstacle", [by[("-", 0)]])]
+    steps = 21  # the paper's trajectory; region A type 11 hides 11 of its steps
+    for label, types in [("types 1–4", range(1, 5)), ("types 5–8", range(5, 9)),
+                         ("type 9, 10", range(9, 11)),
+                         (f"type 11 ({round(100 * 11 / steps)} %)", [11])]:
+        groups.append(("region A, " + label, [by[("A", t)] for t in types]))
+    for t in (1, 2, 3):
+        groups.append((f"region B, type {t}", [by[("B", t)]]))
+    return groups
+
+
+def placement_cell(members):
+    stats = [m["summary"]["placement_error_rms_mm"] for m in members]
+    std = max(s["std"] for s in stats)
+    if len(stats) == 1:
+        s = stats[0]
+        return f"{fmt(s['mean'])} ± {fmt(std)} ({dash(s['min'], s['max'])})"
+    means = [s["mean"] for s in stats]
+    if len(stats) == 2:
+        return f"{fmt(means[0])}, {fmt(means[1])} ± {fmt(std)}"
+    return f"{dash(min(means), max(means))} ± {fmt(std)}"
+
+
+def render_paper_conditions():
+    doc = SOURCES["paper"].read_json("summary.json")
+    rows, seen_region = [], set()
+    for label, members in paper_groups(doc["conditions"]):
+        fits = [m["summary"]["fit_rms_px"] for m in members]
+        first = members[0]
+        region = first["region"]
+        # The paper gives one range for all of region A, and one fit range for all of region B: the
+        # reference values are written once, on the region's first row.
+        paper_e9 = en_dash(first["paper_placement_error_rms_text"])
+        paper_fit = en_dash(first["paper_fit_error_px"])
+        if region in seen_region:
+            paper_fit = ""
+            if region == "A":
+                paper_e9 = ""
+        seen_region.add(region)
+        rows.append([label, placement_cell(members), paper_e9,
+                     dash(min(f["min"] for f in fits), max(f["max"] for f in fits)), paper_fit])
+    return table(["condition", "placement error (9), mm: mean ± std (min–max)", "paper",
+                  "fit error (8), px", "paper"], rows)
+
+
+# --- every method on the paper's conditions (`sm7sim compare --paper`) -------------------------------
+
+def compare_rows():
+    rows = SOURCES["compare-paper"].read_csv("compare.csv")
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    conditions = list(dict.fromkeys(r["condition"] for r in rows))
+    return rows, methods, conditions
+
+
+def placed_cell(r):
+    if int(r["trials_placed"]) == 0:
+        return f"0/{r['trials']} placed"
+    cell = (f"{fmt(r['placement_error_rms_mean_mm'])} ± {fmt(r['placement_error_rms_std_mm'])} "
+            f"({dash(r['placement_error_rms_min_mm'], r['placement_error_rms_max_mm'])})")
+    if r["trials_placed"] != r["trials"]:
+        cell += f", {r['trials_placed']}/{r['trials']} placed"
+    return cell
+
+
+def render_compare_placement():
+    rows, methods, conditions = compare_rows()
+    at = {(r["condition"], r["method"]): r for r in rows}
+    return table(["condition"] + methods,
+                 [[c] + [placed_cell(at[(c, m)]) for m in methods] for c in conditions])
+
+
+def render_compare_costs():
+    rows, methods, _ = compare_rows()
+    out = []
+    for m in methods:
+        mine = [r for r in rows if r["method"] == m]
+        moves = [float(r["extra_moves_mean"]) for r in mine]
+        frames = [float(r["extra_frames_mean"]) for r in mine]
+        fits = [float(r["fit_rms_mean_px"]) for r in mine if r["fit_rms_mean_px"]]
+        out.append([m, dash(min(moves), max(moves), 1), dash(min(frames), max(frames), 1),
+                    fmt(sum(fits) / len(fits)) if fits else "–"])
+    return table(["method", "extra moves / trial", "extra frames / trial",
+                  "fit error (8), px, mean over conditions"], out)
+
+
+# --- the studies (`sm7sim sweep scenes/studies/NAME.yaml`) -------------------------------------------
+
+def sweep_mean(r):
+    """A point's mean placement error, or – when no trial placed."""
+    if int(r["trials_placed"]) == 0:
+        return "–"
+    cell = fmt(r["placement_error_rms_mm_mean"])
+    if r["trials_placed"] != r["trials"]:
+        cell += f" ({r['trials_placed']}/{r['trials']} placed)"
+    return cell
+
+
+def signed(x):
+    """An offset as the tables write it: −20, 0, +10 (a real minus sign)."""
+    v = round(float(x), 6)
+    v = int(v) if v == int(v) else v
+    return "0" if v == 0 else (f"+{v}" if v > 0 else f"−{-v}")
+
+
+def render_study_approach():
+    rows = SOURCES["study-approach"].read_csv("summary.csv")
+    target_x, target_z = 512.949, 132.3  # scenes/paper/no_obstacle.yaml's target, mm
+    default_z = 10.0  # the scene's own approach point: 10 mm above the target
+    xs = sorted({float(r["trajectory.approach_mm[0]"]) for r in rows})
+    zs = sorted({float(r["trajectory.approach_mm[2]"]) for r in rows})
+    at = {(float(r["trajectory.approach_mm[0]"]), float(r["trajectory.approach_mm[2]"])): r
+          for r in rows}
+    out = []
+    for z in zs:
+        dz = round(z - target_z, 6)
+        line = [signed(dz).lstrip("+")]
+        for x in xs:
+            cell = sweep_mean(at[(x, z)])
+            if round(x - target_x, 6) == 0 and dz in (0, default_z):
+                cell = f"**{cell}**" + (" (the default)" if dz == default_z else "")
+            line.append(cell)
+        out.append(line)
+    return table(["approach − target: x → / z ↓"] + [signed(x - target_x) for x in xs], out)
+
+
+def render_study_cameras():
+    rows = SOURCES["study-cameras"].read_csv("summary.csv")
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    distances = sorted({float(r["cameras.distance_mm"]) for r in rows})
+    out = []
+    for m in methods:
+        line = [m]
+        for d in distances:
+            cells = sorted((int(float(r["cameras.count"])), sweep_mean(r)) for r in rows
+                           if r["method"] == m and float(r["cameras.distance_mm"]) == d)
+            line.append(", ".join(c for _, c in cells))
+        out.append(line)
+    return table(["method"] + [f"{d / 1000:g} m" for d in distances], out)
+
+
+def render_study_distortion():
+    rows = SOURCES["study-distortion"].read_csv("summary.csv")
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    k1s = sorted({float(r["k1"]) for r in rows}, reverse=True)
+    at = {(r["method"], float(r["k1"])): r for r in rows}
+    out = [[m] + [sweep_mean(at[(m, k)]) for k in k1s] for m in methods]
+    out.append(["fit error (8), px, paper: mean / max"] +
+               [f"{fmt(at[('paper', k)]['fit_rms_px_mean'])} / {fmt(at[('paper', k)]['fit_rms_px_max'])}"
+                for k in k1s])
+    return table(["k1"] + [signed(k) for k in k1s], out)
+
+
+def render_study_bump():
+    rows = SOURCES["study-bump"].read_csv("summary.csv")
+    methods = list(dict.fromkeys(r["method"] for r in rows))
+    t_key, r_key = "cameras[1].bump.translate_mm[1]", "cameras[1].bump.rotate_deg[2]"
+    combos = sorted({(float(r[t_key]), float(r[r_key])) for r in rows})
+    at = {(r["method"], float(r[t_key]), float(r[r_key])): r for r in rows}
+    out = []
+    for t, rot in combos:
+        label = f"{t:g} mm, {rot:g}°" + (" (no bump)" if t == 0 and rot == 0 else "")
+        out.append([label] + [sweep_mean(at[(m, t, rot)]) for m in methods])
+    return table(["translate / roll"] + methods, out)
+
+
+TABLES = {
+    "paper-conditions": ("paper", render_paper_conditions),
+    "compare-placement": ("compare-paper", render_compare_placement),
+    "compare-costs": ("compare-paper", render_compare_costs),
+    "study-approach": ("study-approach", render_study_approach),
+    "study-cameras": ("study-cameras", render_study_cameras),
+    "study-distortion": ("study-distortion", render_study_distortion),
+    "study-bump": ("study-bump", render_study_bump),
+}
+
+
+# --- the blocks in the Markdown files --------------------------------------------------------------
+
+class Block:
+    def __init__(self, document, name, first, last):
+        self.document, self.name, self.first, self.last = document, name, first, last
+
+
+def blocks(document, lines):
+    """The generated tables of one document: (name, first and last line of its body)."""
+    found, open_block = [], None
+    for i, line in enumerate(lines):
+        if line.startswith(BEGIN):
+            if open_block:
+                raise SystemExit(f"{document}:{i + 1}: a generated table opens inside another")
+            name = line[len(BEGIN):].strip()
+            if not name.endswith("-->"):
+                raise SystemExit(f"{document}:{i + 1}: expected '{BEGIN}NAME -->'")
+            name = name[:-3].strip()
+            if name not in TABLES:
+                raise SystemExit(f"{document}:{i + 1}: no table named '{name}'; known: "
+                                 + ", ".join(TABLES))
+            open_block = (name, i + 1)
+        elif line.strip() == END:
+            if not open_block:
+                raise SystemExit(f"{document}:{i + 1}: '{END}' without its opening comment")
+            found.append(Block(document, open_block[0], open_block[1], i))
+            open_block = None
+    if open_block:
+        raise SystemExit(f"{document}: the table '{open_block[0]}' is not closed by '{END}'")
+    return found
+
+
+def read_lines(document):
+    with open(os.path.join(ROOT, document)) as f:
+        return f.read().split("\n")
+
+
+def rendered(name):
+    source, render = TABLES[name]
+    try:
+        return render().split("\n")
+    except FileNotFoundError as e:
+        raise SystemExit(f"table '{name}': {e.filename} is missing; run "
+                         f"`python3 scripts/docs_tables.py update {source}`")
+
+
+def check():
+    problems, used = [], set()
+    for document in DOCUMENTS:
+        lines = read_lines(document)
+        for b in blocks(document, lines):
+            used.add(b.name)
+            want, have = rendered(b.name), lines[b.first:b.last]
+            if want != have:
+                diff = "\n".join(difflib.unified_diff(have, want, f"{document} (committed)",
+                                                      f"{b.name} (from docs/data)", lineterm=""))
+                problems.append(f"{document}:{b.first}: table '{b.name}' differs from its "
+                                f"rendering of docs/data/{TABLES[b.name][0]}/:\n{diff}")
+    for name in TABLES:
+        if name not in used:
+            problems.append(f"table '{name}' appears in no document")
+    for p in problems:
+        print(p, file=sys.stderr)
+    if problems:
+        print(f"docs_tables: {len(problems)} problem(s); `python3 scripts/docs_tables.py update` "
+              "rewrites the tables from docs/data", file=sys.stderr)
+        return 1
+    print(f"docs_tables: {len(used)} tables in {len(DOCUMENTS)} documents equal their data")
+    return 0
+
+
+def rewrite_tables():
+    for document in DOCUMENTS:
+        lines = read_lines(document)
+        for b in reversed(blocks(document, lines)):
+            lines[b.first:b.last] = rendered(b.name)
+        with open(os.path.join(ROOT, document), "w") as f:
+            f.write("\n".join(lines))
+
+
+def run_source(source, sm7sim, out):
+    command = [sm7sim] + source.command + ["-o", out]
+    print("docs_tables: " + " ".join(command[1:]), file=sys.stderr, flush=True)
+    p = subprocess.run(command, cwd=ROOT, stdout=subprocess.DEVNULL)
+    if p.returncode != 0:
+        raise SystemExit(f"docs_tables: `{' '.join(command)}` exited {p.returncode}")
+
+
+def chosen(names):
+    for n in names:
+        if n not in SOURCES:
+            raise SystemExit(f"no source named '{n}'; known: " + ", ".join(SOURCES))
+    return [SOURCES[n] for n in (names or SOURCES)]
+
+
+def kept(out, file):
+    """A file as docs/data/ keeps it: the command's bytes with this checkout's folder taken out of
+    the paths it names (summary.json names its scenario by its full path), so that a snapshot
+    does not depend on where the repository was cloned."""
+    with open(os.path.join(out, file), "rb") as f:
+        return f.read().replace((ROOT + os.sep).encode(), b"")
+
+
+def update(names, sm7sim):
+    for source in chosen(names):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "out")
+            run_source(source, sm7sim, out)
+            os.makedirs(os.path.join(DATA, source.name), exist_ok=True)
+            for f in source.files:
+                with open(source.path(f) + ".new", "wb") as new:
+                    new.write(kept(out, f))
+                os.replace(source.path(f) + ".new", source.path(f))
+    rewrite_tables()
+    return check()
+
+
+def rerun(names, sm7sim):
+    stale = []
+    for source in chosen(names):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "out")
+            run_source(source, sm7sim, out)
+            for f in source.files:
+                with open(source.path(f), "rb") as b:
+                    if kept(out, f) != b.read():
+                        stale.append(f"docs/data/{source.name}/{f}")
+    for s in stale:
+        print(f"docs_tables: {s} differs from what `sm7sim {' '.join(SOURCES[s.split('/')[2]].command)}` "
+              "writes now; run `python3 scripts/docs_tables.py update "
+              f"{s.split('/')[2]}` and read what moved", file=sys.stderr)
+    if not stale:
+        print("docs_tables: the data of " + ", ".join(s.name for s in chosen(names))
+              + " equal a new run's")
+    return 1 if stale else 0
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("action", choices=["check", "update", "rerun", "list"], nargs="?",
+                   default="check")
+    p.add_argument("sources", nargs="*", help="sources for update and rerun (default: all)")
+    p.add_argument("--sm7sim", help="the program to run (default: build/sm7sim)")
+    p.add_argument("--root", help="the repository to read and write (default: this script's)")
+    a = p.parse_args()
+    if a.root:
+        set_root(a.root)
+    if a.action == "check":
+        return check()
+    if a.action == "list":
+        for s in SOURCES.values():
+            tables = [n for n, (src, _) in TABLES.items() if src == s.name]
+            print(f"{s.name}: sm7sim {' '.join(s.command)} -> {', '.join(s.files)}; tables: "
+                  + ", ".join(tables))
+        return 0
+    sm7sim = os.path.abspath(a.sm7sim or os.path.join(ROOT, "build", "sm7sim"))
+    return update(a.sources, sm7sim) if a.action == "update" else rerun(a.sources, sm7sim)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
