@@ -50,8 +50,7 @@ CameraGeometry camera_geometry(const World& world, int camera) {
     g.cx_px = spec.intrinsics->cx_px, g.cy_px = spec.intrinsics->cy_px;
   } else {
     // MuJoCo's perspective frustum spans fovy vertically with square pixels.
-    const double fovy_rad = deg_times_pi_over_180(m->cam_fovy[camera]);
-    g.fy_px = 0.5 * g.height_px / std::tan(0.5 * fovy_rad);
+    g.fy_px = focal_px_of_fovy(m->cam_fovy[camera], g.height_px);
     g.fx_px = g.fy_px;
     g.cx_px = 0.5 * (g.width_px - 1);
     g.cy_px = 0.5 * (g.height_px - 1);

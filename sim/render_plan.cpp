@@ -6,9 +6,17 @@
 
 namespace sm7::sim {
 
+double focal_px_of_fovy(double fovy_deg, int height_px) {
+  return 0.5 * height_px / std::tan(0.5 * deg_times_pi_over_180(fovy_deg));
+}
+
+double fovy_deg_of_focal(double fy_px, int height_px) {
+  return 2.0 * std::atan(0.5 * height_px / fy_px) * kDegPerRad;
+}
+
 Intrinsics intrinsics_of(const CameraSpec& c) {
   if (c.intrinsics) return *c.intrinsics;
-  const double f = 0.5 * c.height_px / std::tan(0.5 * deg_times_pi_over_180(c.fovy_deg));
+  const double f = focal_px_of_fovy(c.fovy_deg, c.height_px);
   return {f, f, 0.5 * (c.width_px - 1), 0.5 * (c.height_px - 1)};
 }
 

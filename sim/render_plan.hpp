@@ -22,6 +22,13 @@ struct RenderPlan {
   std::optional<LensRemap> remap;    // nullopt: the viewport is the image
 };
 
+// A fovy_deg camera's focal length: MuJoCo's perspective frustum spans fovy vertically over the
+// image's height with square pixels, f = (h / 2) / tan(fovy / 2) px. The one home of the rule (the
+// renderer's intrinsics, the ground truth's, a calibrated camera's MJCF fovy); fovy_deg_of_focal is
+// its inverse.
+double focal_px_of_fovy(double fovy_deg, int height_px);
+double fovy_deg_of_focal(double fy_px, int height_px);
+
 // The camera's intrinsics: its calibrated ones, or those of fovy_deg (square pixels, the principal
 // point at the image's centre ((w − 1) / 2, (h − 1) / 2)).
 Intrinsics intrinsics_of(const CameraSpec& camera);

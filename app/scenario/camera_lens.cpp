@@ -63,8 +63,8 @@ void read_camera_lens(const YamlValue& v, sim::CameraSpec& c) {
     c.fovy_deg = fovy->number_in(0.0, 180.0, true, true, "degrees");
   } else {
     c.intrinsics = read_intrinsics(*intrinsics, c);
-    // The vertical field of view of fy: the MJCF camera's fovy, and the lens's nominal focal length.
-    c.fovy_deg = 2.0 * std::atan(0.5 * c.height_px / c.intrinsics->fy_px) * kDegPerRad;
+    // The vertical field of view of fy: the MJCF camera's fovy (the methods never read it).
+    c.fovy_deg = sim::fovy_deg_of_focal(c.intrinsics->fy_px, c.height_px);
   }
   if (const auto d = v.find("distortion")) {
     c.distortion = read_distortion(*d);
