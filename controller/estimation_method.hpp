@@ -7,6 +7,7 @@
 // through controller/method_registry.hpp. No MuJoCo, no OpenGL.
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "controller/interfaces.hpp"
@@ -24,11 +25,14 @@ struct MethodSample {
   Eigen::Vector2d pixel_px = Eigen::Vector2d::Zero();
 };
 
-// What a user knows of a camera without calibrating it: where the image centre is (the principal
-// point taken there) and, when the lens is known, its nominal focal length.
+// What the user states of a camera without calibrating it (a scenario's cameras[i].known,
+// docs/scenarios.md): each value only when stated, none derived from the simulated camera. A
+// method that needs one nobody stated is refused (controller/method_registry.hpp, `missing`).
 struct CameraKnowledge {
-  Eigen::Vector2d image_centre_px = Eigen::Vector2d::Zero();
-  std::optional<double> nominal_focal_px;
+  std::string name;                             // the camera's, for messages
+  std::optional<double> focal_px;               // the lens's focal length in pixels (a datasheet's)
+  std::optional<Eigen::Vector2d> principal_px;  // where the optical axis meets the image
+  std::optional<double> distance_mm;            // from the camera to the target, as measured
 };
 
 // The loop's fixed settings a method works with.

@@ -70,22 +70,16 @@ std::vector<MethodSpec> build_registry() {
                  return orthographic(o, c);
                }});
   std::vector<MethodParameter> flat = refinement_parameters();
-  flat.insert(flat.begin(),
-              {"distance_mm", 100, 100000, false, std::nullopt,
-               "camera to target, every camera, good to +-20 % (default: the nominal focal length "
-               "over the fitted scale)"});
-  flat[1].min = 0;  // rounds: 0 is flattening alone
+  flat[0].min = 0;  // rounds: 0 is flattening alone
   r.push_back({"flattened",
-               "flattening: pixels rescaled about the image centre by depth, so the orthographic "
-               "model fits a perspective camera; with refinement looks",
+               "flattening: pixels rescaled about each camera's stated principal point by depth "
+               "(its stated distance, or its stated focal length over the fitted scale), so the "
+               "orthographic model fits a perspective camera; with refinement looks",
                flat,
-               [](const MethodValues& v, const std::vector<CameraKnowledge>& cameras)
-                   -> std::optional<std::string> {
-                 if (v.count("distance_mm")) return std::nullopt;
-                 for (const auto& c : cameras) {
-                   if (!c.nominal_focal_px) {
-                     return "distance_mm: needed (a camera's focal length is not known)";
-                   }
+               [](const MethodValues&,
+                  const std::vector<CameraKnowledge>& cameras) -> std::optional<std::string> {
+                 for (std::size_t i = 0; i < cameras.size(); ++i) {
+                   if (auto m = flattening_missing(cameras[i], i)) return m;
                  }
                  return std::nullopt;
                },
@@ -93,7 +87,6 @@ std::vector<MethodSpec> build_registry() {
                  OrthographicMethodOptions o;
                  o.refinement = refinement_rule(v);
                  o.flattening.enabled = true;
-                 if (v.count("distance_mm")) o.flattening.distance_mm = v.at("distance_mm");
                  return orthographic(o, c);
                }});
   r.push_back({"pinhole",

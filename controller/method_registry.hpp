@@ -28,8 +28,8 @@ struct MethodSpec {
   std::string name;
   std::string summary;
   std::vector<MethodParameter> parameters;
-  // What the method needs that neither the parameters nor the cameras give: a message naming the
-  // missing parameter, or nullopt.
+  // What the method needs that neither the parameters nor what the user states of the cameras
+  // give: a message naming the camera or the parameter and the missing key, or nullopt.
   std::function<std::optional<std::string>(const MethodValues&,
                                            const std::vector<CameraKnowledge>&)>
       missing;

@@ -50,6 +50,27 @@ MethodEstimate estimate_from_fits(std::vector<vision::FitResult> fits, const Met
   return e;
 }
 
+std::optional<std::string> flattening_missing(const CameraKnowledge& camera, std::size_t index) {
+  const std::string who = "cameras[" + std::to_string(index) + "] ('" + camera.name + "')";
+  if (!camera.principal_px) {
+    return who +
+           " states no known.principal_px (flattening rescales its pixels about the principal "
+           "point; `centre` states the image's centre)";
+  }
+  if (!camera.distance_mm && !camera.focal_px) {
+    return who +
+           " states neither known.distance_mm nor a focal length (known.focal_px, or "
+           "known.focal_mm with known.pixel_pitch_um): flattening needs the target's depth";
+  }
+  return std::nullopt;
+}
+
+std::optional<double> flattening_depth_mm(const CameraKnowledge& camera, double scale_px_per_mm) {
+  if (camera.distance_mm) return camera.distance_mm;
+  if (camera.focal_px) return *camera.focal_px / scale_px_per_mm;
+  return std::nullopt;
+}
+
 namespace {
 
 // Weights, fits (4)-(5) and the joint estimate (6)-(7) from the given pixels.
@@ -94,12 +115,10 @@ MethodEstimate OrthographicMethod::estimate(const MethodInput& input,
       if (!e.fits[q].ok() || q >= cameras_.size()) continue;
       const vision::CameraParams& C = e.fits[q].C;
       const double scale = vision::model_matrix(C).row(0).norm();  // px per mm
-      const double Z_t = flat.distance_mm ? *flat.distance_mm
-                                          : cameras_[q].nominal_focal_px.value_or(0.0) / scale;
-      if (!(Z_t > 0.0)) continue;
-      for (auto& s : flattened[q]) {
-        s.pixel_px = flatten_pixel(C, s.pixel_px, s.F_mm, F_t, Z_t, cameras_[q].image_centre_px);
-      }
+      const std::optional<double> Z_t = flattening_depth_mm(cameras_[q], scale);
+      const std::optional<Eigen::Vector2d>& c = cameras_[q].principal_px;
+      if (!Z_t || !(*Z_t > 0.0) || !c) continue;  // refused before (flattening_missing)
+      for (auto& s : flattened[q]) s.pixel_px = flatten_pixel(C, s.pixel_px, s.F_mm, F_t, *Z_t, *c);
     }
     MethodInput next{input.samples, input.target_px, e.target->joints};
     next.initial.theta4_rad = input.initial.theta4_rad;

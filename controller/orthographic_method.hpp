@@ -5,6 +5,7 @@
 // "flattening", with refinement looks). One class, three rules, each off by default: with every
 // rule off it is the paper's method exactly.
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "controller/estimation_method.hpp"
@@ -28,13 +29,12 @@ struct RefinementRule {
   double tolerance_mm = 0.001;
 };
 
-// Flattening: a perspective camera's pixels rescaled about the principal point (the image
-// centre) by Z / Z_t, Z the sample's depth and Z_t the target's (distance_mm, or the nominal focal
+// Flattening: a perspective camera's pixels rescaled about its stated principal point by Z / Z_t,
+// Z the sample's depth and Z_t the target's (the camera's stated distance, else its stated focal
 // length over the model's scale), so the orthographic model fits them exactly at the target's
 // depth; refit and re-estimate until the estimate moves less than tolerance_mm.
 struct FlatteningRule {
   bool enabled = false;
-  std::optional<double> distance_mm;  // camera to target, every camera; nullopt: f / scale
   int max_iterations = 50;
   double tolerance_mm = 1e-6;
 };
@@ -62,10 +62,19 @@ Eigen::Vector2d flatten_pixel(const vision::CameraParams& C, const Eigen::Vector
 MethodEstimate estimate_from_fits(std::vector<vision::FitResult> fits, const MethodInput& input,
                                   const EstimationContext& context);
 
+// What flattening needs that camera `index` does not state ("cameras[1] ('cam_centre'): ..."), or
+// nullopt: the principal point, and the distance to the target or the focal length.
+std::optional<std::string> flattening_missing(const CameraKnowledge& camera, std::size_t index);
+
+// Z_t of a camera whose model has scale `scale_px_per_mm`: its stated distance, else its stated
+// focal length over the scale (the depth at which the model's scale is the lens's); nullopt when
+// it states neither.
+std::optional<double> flattening_depth_mm(const CameraKnowledge& camera, double scale_px_per_mm);
+
 class OrthographicMethod : public EstimationMethod {
  public:
-  // cameras: what is known of each camera (flattening needs the image centre, and the nominal
-  // focal length when distance_mm is not given).
+  // cameras: what the user states of each camera (flattening needs the principal point, and the
+  // distance or the focal length: flattening_missing).
   OrthographicMethod(OrthographicMethodOptions options, std::vector<CameraKnowledge> cameras);
   MethodEstimate estimate(const MethodInput& input, const EstimationContext& context) override;
   std::optional<JointSet> refinement_move(const MethodEstimate& estimate,

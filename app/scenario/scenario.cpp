@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/infra/errors.hpp"
+#include "app/scenario/camera_knowledge.hpp"
 #include "app/scenario/camera_lens.hpp"
 #include "app/scenario/camera_motion_keys.hpp"
 #include "app/scenario/joint_fields.hpp"
@@ -21,7 +22,8 @@ namespace {
 
 constexpr int kMinCameras = 2;
 
-sim::CameraSpec read_camera(const YamlValue& v, sim::CameraMotion& motion) {
+sim::CameraSpec read_camera(const YamlValue& v, sim::CameraMotion& motion,
+                            controller::CameraKnowledge& known) {
   sim::CameraSpec c;
   c.name = v.at("name").string();
   static const std::regex kName("[A-Za-z0-9_-]{1,64}");
@@ -42,6 +44,7 @@ sim::CameraSpec read_camera(const YamlValue& v, sim::CameraMotion& motion) {
   check_pixel_budget(c.width_px, c.height_px, res);
   motion = read_camera_motion(v);
   read_camera_lens(v, c);  // fovy_deg or intrinsics, distortion
+  known = read_camera_knowledge(v, c);
   v.expect_no_other_keys();
   return c;
 }
@@ -202,12 +205,11 @@ controller::MethodChoice read_method(const YamlValue& v,
 
 std::vector<controller::CameraKnowledge> camera_knowledge(const Scenario& s) {
   std::vector<controller::CameraKnowledge> k;
-  for (const auto& c : s.cameras) {
-    controller::CameraKnowledge ck;
-    // The pixel convention (core/gray_image.hpp): the image centre is ((w - 1) / 2, (h - 1) / 2).
-    ck.image_centre_px = {0.5 * (c.width_px - 1), 0.5 * (c.height_px - 1)};
-    ck.nominal_focal_px = 0.5 * c.height_px / std::tan(0.5 * c.fovy_deg / kDegPerRad);
-    k.push_back(ck);
+  for (std::size_t i = 0; i < s.cameras.size(); ++i) {
+    controller::CameraKnowledge ck =
+        i < s.known.size() ? s.known[i] : controller::CameraKnowledge{};
+    ck.name = s.cameras[i].name;
+    k.push_back(std::move(ck));
   }
   return k;
 }
@@ -241,7 +243,11 @@ controller::MethodChoice parse_method_option(const std::string& option, const st
       m.parameters[key] = x;
     }
   }
-  if (const auto problem = controller::check_method(m, camera_knowledge(s))) fail(problem->message);
+  if (const auto problem = controller::check_method(m, camera_knowledge(s))) {
+    // What the cameras lack is stated in the scenario's file: name it.
+    const bool knowledge = problem->parameter.empty() && controller::find_method(m.name);
+    fail(problem->message + (knowledge ? " (state it in " + s.file + ")" : ""));
+  }
   return m;
 }
 
@@ -300,7 +306,8 @@ Scenario load_scenario(const YamlValue& root, const std::string& path) {
   std::set<std::string> names;
   for (const auto& item : cams.sequence()) {
     s.camera_motions.emplace_back();
-    s.cameras.push_back(read_camera(item, s.camera_motions.back()));
+    s.known.emplace_back();
+    s.cameras.push_back(read_camera(item, s.camera_motions.back(), s.known.back()));
     if (!names.insert(s.cameras.back().name).second)
       item.at("name").fail("a name no other camera has");
   }

@@ -45,6 +45,10 @@ struct Scenario {
   // cameras[i].bump / .jitter (app/scenario/camera_motion_keys.hpp); one per camera as loaded, may
   // be empty (or shorter) in a scenario built in code: camera_motion() reads it.
   std::vector<sim::CameraMotion> camera_motions;
+  // cameras[i].known (app/scenario/camera_knowledge.hpp): what the user states of each camera, apart
+  // from the simulated camera in `cameras`; one per camera as loaded, may be empty (or shorter) in
+  // a scenario built in code: camera_knowledge() reads it.
+  std::vector<controller::CameraKnowledge> known;
   Eigen::Vector3d target_mm = Eigen::Vector3d::Zero();
   TargetPixels target_pixels = TargetPixels::kObserved;
   double target_projection_noise_px = vision::kDetectorCentreNoisePx;  // σ per axis, kProjection
@@ -67,8 +71,9 @@ inline sim::CameraMotion camera_motion(const Scenario& s, int camera) {
                                                             : sim::CameraMotion{};
 }
 
-// What a user knows of the scenario's cameras without calibrating them: the image centre and the
-// lens's nominal focal length (from fovy_deg and the image height).
+// What the user states of each of the scenario's cameras (cameras[i].known), named; a camera
+// without a `known` block (or beyond `known` in a scenario built in code) states nothing. The only
+// knowledge of the cameras a method gets: nothing is derived from the simulated camera.
 std::vector<controller::CameraKnowledge> camera_knowledge(const Scenario& s);
 
 // `--method NAME[:key=value,...]`: the choice, checked against the registry and the scenario's

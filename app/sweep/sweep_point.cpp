@@ -17,6 +17,20 @@ YAML::Node flow_vector(const Eigen::Vector3d& v) {
   return n;
 }
 
+// What the user states of an arranged camera (its `known` block, the reference camera's): the
+// distance scales with the arrangement's, and so does the focal length, as the zoom that keeps the
+// field (camera_arrangement.hpp) sets it: f ∝ 1 / tan(fovy / 2) ∝ distance. A statement's error
+// stays the same fraction; nothing is taken from the simulated camera.
+void scale_stated_lengths(YAML::Node camera, double factor) {
+  const YAML::Node& read = camera;  // const: a lookup that adds no key
+  if (!read["known"] || !read["known"].IsMap()) return;
+  YAML::Node known = camera["known"];
+  for (const char* key : {"distance_mm", "focal_px", "focal_mm"}) {
+    const YAML::Node value = read["known"][key];
+    if (value && value.IsScalar()) known[key] = exact(value.as<double>() * factor);
+  }
+}
+
 // The camera list of cameras.count and cameras.distance_mm, from the base's first camera.
 YAML::Node arranged_cameras(const SweepBase& base, int count, double distance_mm) {
   const sim::CameraSpec& ref = base.scenario.cameras.front();
@@ -29,6 +43,7 @@ YAML::Node arranged_cameras(const SweepBase& base, int count, double distance_mm
     c["name"] = "cam_" + std::to_string(i);
     c["position_mm"] = flow_vector(cams[i].position_mm);
     c["fovy_deg"] = exact(cams[i].fovy_deg);
+    scale_stated_lengths(c, distance_mm / ref_distance);
     list.push_back(c);
   }
   return list;

@@ -41,10 +41,27 @@ std::vector<JointSet> zigzag_trajectory() {
   return steps;
 }
 
-// What a user of the synthetic pinhole cameras knows: image centre and nominal focal length.
-std::vector<CameraKnowledge> knowledge(const std::vector<testing::PinholeCamera>& cams) {
+// What a user states of the synthetic pinholes, never their exact values. By default: the focal
+// length 3 % long (a datasheet's nominal value), the principal point 4 px right of and 3 px above
+// the true one (the image's centre stated for a lens a little off-axis), no distance (flattening
+// then takes the focal length over the fitted scale).
+struct Stated {
+  std::optional<double> focal_factor = 1.03;  // stated f / true f; nullopt: not stated
+  Eigen::Vector2d principal_offset_px{4.0, -3.0};
+  std::optional<double> distance_mm = std::nullopt;  // every camera's, when stated
+};
+
+std::vector<CameraKnowledge> knowledge(const std::vector<testing::PinholeCamera>& cams,
+                                       const Stated& stated = {}) {
   std::vector<CameraKnowledge> k;
-  for (const auto& c : cams) k.push_back({{c.cx_px, c.cy_px}, c.f_px});
+  for (size_t i = 0; i < cams.size(); ++i) {
+    CameraKnowledge c;
+    c.name = "cam" + std::to_string(i);
+    if (stated.focal_factor) c.focal_px = *stated.focal_factor * cams[i].f_px;
+    c.principal_px = Eigen::Vector2d(cams[i].cx_px, cams[i].cy_px) + stated.principal_offset_px;
+    c.distance_mm = stated.distance_mm;
+    k.push_back(c);
+  }
   return k;
 }
 
@@ -57,14 +74,15 @@ struct Outcome {
 // One run of the loop with the chosen method on the default pinhole cameras.
 Outcome run(const MethodChoice& choice, double noise_px = 0.0, unsigned seed = 1,
             const std::vector<int>& hidden_steps = {},
-            const std::vector<int>& hidden_from = {0, 1, 2}, bool zigzag = false) {
+            const std::vector<int>& hidden_from = {0, 1, 2}, bool zigzag = false,
+            const Stated& stated = {}) {
   const auto cams = testing::default_pinhole_cameras();
   testing::SyntheticRobot robot;
   testing::SyntheticRig rig(robot, cams);
   if (noise_px > 0.0) rig.set_noise(noise_px, seed);
   for (int s : hidden_steps)
     for (int q : hidden_from) rig.occlude(q, s);
-  const auto method = make_method(choice, knowledge(cams));
+  const auto method = make_method(choice, knowledge(cams, stated));
   LoopOptions options;
   options.method = method.get();
   VisionControlLoop loop(robot, rig, options);
@@ -95,7 +113,8 @@ TEST(MethodRegistry, NamesEveryMethodOnceWithItsSchema) {
 }
 
 TEST(MethodRegistry, RefusesUnknownNamesParametersAndValuesNamingThem) {
-  const std::vector<CameraKnowledge> cams(3, CameraKnowledge{{319.5, 239.5}, 1800.0});
+  const std::vector<CameraKnowledge> cams =
+      knowledge(testing::default_pinhole_cameras(), {.distance_mm = 2200.0});
   auto problem = check_method({"nope", {}}, cams);
   ASSERT_TRUE(problem);
   EXPECT_EQ(problem->parameter, "");
@@ -113,14 +132,38 @@ TEST(MethodRegistry, RefusesUnknownNamesParametersAndValuesNamingThem) {
     EXPECT_EQ(problem->parameter, "rounds");
   }
   EXPECT_FALSE(check_method({"refine", {{"rounds", 10}, {"weight", 0.5}}}, cams));
-  // flattened needs a distance when a camera's focal length is unknown.
-  std::vector<CameraKnowledge> unknown_lens = cams;
-  unknown_lens[1].nominal_focal_px.reset();
-  problem = check_method({"flattened", {}}, unknown_lens);
+  // flattened needs each camera's principal point, and its distance or its focal length: either
+  // alone is enough; a camera that states neither, or no principal point, is named with the key.
+  EXPECT_FALSE(check_method({"flattened", {}}, cams));
+  std::vector<CameraKnowledge> some = cams;
+  some[0].focal_px.reset();     // the distance alone
+  some[2].distance_mm.reset();  // the focal length alone
+  EXPECT_FALSE(check_method({"flattened", {}}, some));
+  some[1].focal_px.reset();
+  some[1].distance_mm.reset();
+  problem = check_method({"flattened", {}}, some);
   ASSERT_TRUE(problem);
-  EXPECT_NE(problem->message.find("distance_mm: needed"), std::string::npos) << problem->message;
-  EXPECT_FALSE(check_method({"flattened", {{"distance_mm", 2200}}}, unknown_lens));
-  EXPECT_THROW(make_method({"flattened", {}}, unknown_lens), std::invalid_argument);
+  EXPECT_EQ(problem->parameter, "");
+  EXPECT_NE(problem->message.find("method 'flattened': cameras[1] ('cam1') states neither "
+                                  "known.distance_mm nor a focal length"),
+            std::string::npos)
+      << problem->message;
+  EXPECT_THROW(make_method({"flattened", {}}, some), std::invalid_argument);
+  some = cams;
+  some[2].principal_px.reset();
+  problem = check_method({"flattened", {}}, some);
+  ASSERT_TRUE(problem);
+  EXPECT_NE(problem->message.find("cameras[2] ('cam2') states no known.principal_px"),
+            std::string::npos)
+      << problem->message;
+  // The other methods need nothing stated.
+  for (const char* name : {"paper", "weighted", "refine", "pinhole", "changepoint"}) {
+    EXPECT_FALSE(check_method({name, {}}, std::vector<CameraKnowledge>(3))) << name;
+  }
+  // distance_mm is a camera's (cameras[i].known), not the method's.
+  problem = check_method({"flattened", {{"distance_mm", 2200}}}, cams);
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->parameter, "distance_mm");
   EXPECT_EQ((MethodChoice{"refine", {{"weight", 0.5}, {"rounds", 2}}}).text(),
             "refine:rounds=2,weight=0.5");
 }
@@ -242,16 +285,20 @@ TEST(Methods, StandoffLooksFromAbove) {
   EXPECT_NEAR((look.F_mm - estimate).head<2>().norm(), 0.0, 1e-9);
 }
 
-TEST(Methods, FlatteningMakesThePerspectiveCamerasExact) {
-  // Tool points spanning 3-D, noise-free pinholes, the distance from the nominal focal length:
-  // the flattened samples are exactly orthographic at the fixed point, so only rounding is left
-  // of the paper's model error.
+TEST(Methods, FlatteningWithStatedValuesCutsThePerspectiveError) {
+  // Tool points spanning 3-D, noise-free pinholes, the default statements (focal length 3 % long,
+  // principal point 5 px off, no distance): with the true values the flattened samples would be
+  // exactly orthographic at the fixed point (Flattening.PixelOfAPinhole... checks the rule); what
+  // is left is the statements' error. Measured: paper 2.338 mm, flattening alone 0.068 mm, with the
+  // looks 0.0078 mm; bounds 25 % above those (the runs are noise-free, so only rounding moves them).
   const Outcome paper = run({"paper", {}}, 0.0, 1, {}, {}, true);
-  const Outcome flat = run({"flattened", {{"rounds", 0}}}, 0.0, 1, {}, {}, true);
-  ASSERT_TRUE(flat.loop.ok()) << flat.loop.message;
-  EXPECT_TRUE(flat.loop.refinements.empty());
-  EXPECT_LT(flat.error_mm, 1e-6);
-  EXPECT_GT(paper.error_mm, 0.1);
+  const Outcome alone = run({"flattened", {{"rounds", 0}}}, 0.0, 1, {}, {}, true);
+  const Outcome looks = run({"flattened", {}}, 0.0, 1, {}, {}, true);
+  ASSERT_TRUE(alone.loop.ok() && looks.loop.ok()) << alone.loop.message << looks.loop.message;
+  EXPECT_TRUE(alone.loop.refinements.empty());
+  EXPECT_GT(paper.error_mm, 2.0);
+  EXPECT_LT(alone.error_mm, 0.085);
+  EXPECT_LT(looks.error_mm, 0.01);
 }
 
 TEST(Methods, FlatteningAloneOnNearlyCoplanarSamplesGainsLittle) {
@@ -266,23 +313,35 @@ TEST(Methods, FlatteningAloneOnNearlyCoplanarSamplesGainsLittle) {
   EXPECT_LT(looks.error_mm, paper.error_mm / 10.0);
 }
 
-TEST(Methods, FlatteningCostsLittleWithADistanceTwentyPercentOff) {
-  // The cameras stand 2.0-2.5 m from the workspace centre; one distance for all, 20 % short and
-  // 20 % long of 2.25 m (so up to 30 % off for a single camera). Flattening alone keeps less than a
-  // third of the paper's model error (measured 0.35 and 0.61 mm against 2.34 mm); with the
-  // refinement looks (the default 3 rounds) the wrong distance costs under 0.1 mm (measured 0.034
-  // and 0.075 mm over the exact 0.000 mm): the looks' samples sit near the target's depth, where
-  // the rescaling is exact whatever the distance, and they weigh 10 each.
+TEST(Methods, FlatteningCostsLittleWithEachStatedValueTwentyPercentOff) {
+  // The cameras stand 2.0-2.5 m from the workspace centre, f = 1800 px. Each statement off in turn
+  // (the others the defaults of `Stated`): the focal length 20 % short and long with no distance;
+  // one distance for every camera, 20 % short and long of 2.25 m (up to 30 % off for a single
+  // camera), which then takes the place of the focal length; the principal point 20 px off on each
+  // axis. Measured, flattening alone / with the default three looks, mm (paper: 2.338 mm):
+  //   focal -20 %  0.635 / 0.073    distance -20 %  0.354 / 0.035    principal +20 px  0.079 / 0.009
+  //   focal +20 %  0.408 / 0.048    distance +20 %  0.604 / 0.075    principal -20 px  0.073 / 0.009
+  // Bounds: alone below a third of the paper's (0.78 mm, 23 % above the worst), with the looks
+  // below 0.1 mm (34 % above the worst) and a fifth of the error alone (each case 8.2-8.8x).
   const Outcome paper = run({"paper", {}}, 0.0, 1, {}, {}, true);
-  const Outcome exact = run({"flattened", {}}, 0.0, 1, {}, {}, true);
-  ASSERT_TRUE(exact.loop.ok());
-  for (double d : {0.8 * 2250.0, 1.2 * 2250.0}) {
-    const Outcome alone =
-        run({"flattened", {{"rounds", 0}, {"distance_mm", d}}}, 0.0, 1, {}, {}, true);
-    const Outcome looks = run({"flattened", {{"distance_mm", d}}}, 0.0, 1, {}, {}, true);
-    ASSERT_TRUE(alone.loop.ok() && looks.loop.ok()) << d;
-    EXPECT_LT(alone.error_mm, paper.error_mm / 3.0) << d;
-    EXPECT_LT(std::abs(looks.error_mm - exact.error_mm), 0.1) << d;
+  struct Off {
+    const char* what;
+    Stated stated;
+  };
+  for (const Off& off :
+       {Off{"focal -20 %", {.focal_factor = 0.8}}, Off{"focal +20 %", {.focal_factor = 1.2}},
+        Off{"distance -20 %", {.distance_mm = 0.8 * 2250.0}},
+        Off{"distance +20 %", {.distance_mm = 1.2 * 2250.0}},
+        Off{"principal +20 px", {.principal_offset_px = {20.0, 20.0}}},
+        Off{"principal -20 px", {.principal_offset_px = {-20.0, -20.0}}}}) {
+    const Outcome alone = run({"flattened", {{"rounds", 0}}}, 0.0, 1, {}, {}, true, off.stated);
+    const Outcome looks = run({"flattened", {}}, 0.0, 1, {}, {}, true, off.stated);
+    ASSERT_TRUE(alone.loop.ok() && looks.loop.ok()) << off.what;
+    std::printf("%s: alone %.4f mm, looks %.4f mm (paper %.4f mm)\n", off.what, alone.error_mm,
+                looks.error_mm, paper.error_mm);
+    EXPECT_LT(alone.error_mm, paper.error_mm / 3.0) << off.what;
+    EXPECT_LT(looks.error_mm, 0.1) << off.what;
+    EXPECT_LT(looks.error_mm, alone.error_mm / 5.0) << off.what;
   }
 }
 
