@@ -1,7 +1,8 @@
 #pragma once
 // Ground truth about a camera, read back from MuJoCo's compiled model and data (not from the
 // scenario): the pinhole intrinsics the renderer uses and the camera's pose. For tests, labels and
-// reports; never an input to the controller. A camera with calibrated intrinsics or lens distortion
+// reports; never an input to the controller but for a scenario's `target.pixels: projection`, whose
+// ideal target pixels every report marks (app/scenario/scenario.hpp, TargetPixels). A camera with calibrated intrinsics or lens distortion
 // takes them from the scene's spec, as the renderer does (sim/render_plan.hpp), and projects through
 // the distortion with cv::projectPoints (sim/lens_distortion.hpp).
 //

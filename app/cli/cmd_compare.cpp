@@ -73,6 +73,7 @@ int run_compare(const std::string& out_dir, const CompareOptions& options) {
   CompareInput in;
   in.scenario = base.file;
   in.seed = base.seed;
+  in.target_pixels = base.target_pixels;
   in.trials = options.trials;
   for (const auto& m : methods) in.methods.push_back(m.text());
   std::vector<Scenario> scenarios;

@@ -7,6 +7,7 @@
 #include "app/infra/json_util.hpp"
 #include "app/infra/stats.hpp"
 #include "app/report/figures.hpp"
+#include "app/report/report.hpp"
 
 namespace sm7::app {
 namespace {
@@ -64,6 +65,7 @@ CompareReport write_compare_outputs(StagedOutput& out, const CompareInput& in) {
   Json doc;
   doc["scenario"] = in.scenario;
   doc["seed"] = in.seed;
+  doc.update(target_pixels_json(in.target_pixels));
   doc["trials"] = in.trials;
   doc["methods"] = in.methods;
   doc["conditions"] = Json::array();

@@ -8,6 +8,7 @@
 
 #include "app/infra/staged_output.hpp"
 #include "app/rig/trial_result.hpp"
+#include "app/scenario/scenario.hpp"
 
 namespace sm7::app {
 
@@ -21,6 +22,7 @@ struct CompareCondition {
 struct CompareInput {
   std::string scenario;  // the scenario file (the base scenario with --paper)
   std::uint64_t seed = 0;
+  TargetPixels target_pixels = TargetPixels::kObserved;  // the base scenario's (every condition's)
   int trials = 0;
   std::vector<std::string> methods;  // NAME[:key=value,...]
   std::vector<CompareCondition> conditions;

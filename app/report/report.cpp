@@ -109,6 +109,10 @@ Json trial_json(const TrialResult& t) {
   return j;
 }
 
+Json target_pixels_json(TargetPixels p) {
+  return {{"target_pixels", to_string(p)}, {"target_pixels_ideal", p == TargetPixels::kProjection}};
+}
+
 Json result_document(const Scenario& scenario, const std::vector<TrialResult>& trials) {
   Json doc;
   doc["scenario"] = scenario.file;
@@ -116,6 +120,7 @@ Json result_document(const Scenario& scenario, const std::vector<TrialResult>& t
   doc["seed"] = seed_json(scenario.seed);
   doc["steps"] = scenario.trajectory.size();
   doc["pixel_convention"] = kPixelConvention;
+  doc.update(target_pixels_json(scenario.target_pixels));
   if (scenario.method.name != "paper" || !scenario.method.parameters.empty()) {
     doc["method"] = scenario.method.text();
   }

@@ -20,6 +20,12 @@ struct TrialsSummary {
 TrialsSummary summarize_trials(const std::vector<TrialResult>& trials);
 Json to_json(const TrialsSummary& s);
 
+// How a run's target pixels were taken, for every file that reports a run (result.json,
+// compare.json, a sweep's points and summary): {"target_pixels": "observed" or "projection",
+// "target_pixels_ideal": false or true}; true: the simulator's projection of the target (ground
+// truth plus noise) was the controller's input instead of a detection.
+Json target_pixels_json(TargetPixels p);
+
 // One trial as result.json holds it (without its per-step records).
 Json trial_json(const TrialResult& t);
 

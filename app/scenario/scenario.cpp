@@ -203,6 +203,10 @@ controller::MethodChoice read_method(const YamlValue& v,
 
 }  // namespace
 
+const char* to_string(TargetPixels p) {
+  return p == TargetPixels::kProjection ? "projection" : "observed";
+}
+
 std::vector<controller::CameraKnowledge> camera_knowledge(const Scenario& s) {
   std::vector<controller::CameraKnowledge> k;
   for (std::size_t i = 0; i < s.cameras.size(); ++i) {

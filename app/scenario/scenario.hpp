@@ -18,7 +18,13 @@
 
 namespace sm7::app {
 
+// Where the controller's target pixels come from (target.pixels): kObserved, the target tag
+// detected in the rendered images; kProjection, the simulator's projection of the target plus
+// noise: ideal pixels, the one place ground truth is an input of the controller (every file that
+// reports a run says so: app/report/report.hpp, target_pixels_json).
 enum class TargetPixels { kObserved, kProjection };
+// "observed" or "projection", as the file spells it.
+const char* to_string(TargetPixels p);
 
 // Which steps an obstacle hides, as the scenario wrote it. Region A: `type` consecutive steps centred
 // on the middle of the trajectory; region B: `type` consecutive steps ending at the last step; or an

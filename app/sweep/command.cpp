@@ -88,6 +88,7 @@ Json point_json(const SweepSpec& spec, const SweepPoint& p, const std::vector<Tr
   j["status"] = p.scenario ? "run" : "invalid";
   j["message"] = p.message;
   j["method"] = p.scenario ? p.scenario->method.text() : "";
+  if (p.scenario) j.update(target_pixels_json(p.scenario->target_pixels));
   j["trials"] = Json::array();
   for (const auto& t : trials) j["trials"].push_back(trial_json(t));
   return j;

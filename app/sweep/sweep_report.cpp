@@ -115,6 +115,9 @@ SweepFiles sweep_files(const Json& sweep, const std::vector<Json>& points) {
     j["point"] = p.at("point");
     j["parameters"] = p.at("parameters");
     j["method"] = p.at("method");
+    for (const char* key : {"target_pixels", "target_pixels_ideal"}) {
+      if (p.contains(key)) j[key] = p.at(key);  // a valid point's (target_pixels_json)
+    }
     j["status"] = status;
     j["message"] = p.at("message");
     j["trials"] = s.trials;
