@@ -319,8 +319,8 @@ TEST(Methods, FlatteningCostsLittleWithEachStatedValueTwentyPercentOff) {
   // one distance for every camera, 20 % short and long of 2.25 m (up to 30 % off for a single
   // camera), which then takes the place of the focal length; the principal point 20 px off on each
   // axis. Measured, flattening alone / with the default three looks, mm (paper: 2.338 mm):
-  //   focal -20 %  0.635 / 0.073    distance -20 %  0.354 / 0.035    principal +20 px  0.079 / 0.009
-  //   focal +20 %  0.408 / 0.048    distance +20 %  0.604 / 0.075    principal -20 px  0.073 / 0.009
+  //   focal -20 %  0.635 / 0.073   distance -20 %  0.354 / 0.035   principal +20 px  0.079 / 0.009
+  //   focal +20 %  0.408 / 0.048   distance +20 %  0.604 / 0.075   principal -20 px  0.073 / 0.009
   // Bounds: alone below a third of the paper's (0.78 mm, 23 % above the worst), with the looks
   // below 0.1 mm (34 % above the worst) and a fifth of the error alone (each case 8.2-8.8x).
   const Outcome paper = run({"paper", {}}, 0.0, 1, {}, {}, true);
