@@ -56,13 +56,27 @@ void put_camera(KeyWriter& w, const mjvGLCamera& c) {
   w.put(c.frustum_near), w.put(c.frustum_far);
 }
 
+void put_plan(KeyWriter& w, const PlanInputs& p) {
+  w.put(p.width_px), w.put(p.height_px), w.put(p.fovy_deg);
+  const bool calibrated = p.intrinsics.has_value();
+  w.put(calibrated);
+  if (calibrated) {
+    const Intrinsics& K = *p.intrinsics;
+    w.put(K.fx_px), w.put(K.fy_px), w.put(K.cx_px), w.put(K.cy_px);
+  }
+  const Distortion& d = p.distortion;
+  w.put(d.k1), w.put(d.k2), w.put(d.p1), w.put(d.p2), w.put(d.k3);
+  w.put(static_cast<int>(p.image));
+}
+
 }  // namespace
 
-std::string FrameMemo::key(int camera, const mjvScene& s) {
+std::string FrameMemo::key(int camera, const PlanInputs& plan, const mjvScene& s) {
   std::string out;
-  out.reserve(64 + static_cast<std::size_t>(s.ngeom) * sizeof(mjvGeom));
+  out.reserve(128 + static_cast<std::size_t>(s.ngeom) * sizeof(mjvGeom));
   KeyWriter w(out);
   w.put(camera);
+  put_plan(w, plan);
   w.put(s.ngeom);
   for (int i = 0; i < s.ngeom; ++i) put_geom(w, s.geoms[i]);
   w.put(s.nskin);

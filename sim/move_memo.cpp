@@ -41,17 +41,19 @@ void MoveMemo::restore(const mjModel* m, mjData* d, const std::string& physics) 
   mj_forward(m, d);
 }
 
-std::string MoveMemo::key(const mjModel* m, const mjData* d, const JointVector& command,
+std::string MoveMemo::key(const World& world, const JointVector& command,
                           const JointVector& setpoint, const JointVector& integral,
                           const ServoOptions& o) {
   std::string out;
+  const std::uint64_t revision = world.revision();
+  append(out, &revision, sizeof revision);
   append(out, command), append(out, setpoint), append(out, integral);
   for (double v : {o.min_move_s, o.speed_rad_s, o.speed_mm_s, o.integral_gain_per_s,
                    o.position_tol_rad, o.position_tol_mm, o.velocity_tol_rad_s, o.velocity_tol_mm_s,
                    o.hold_s, o.max_settle_s, o.encoder_counts_per_rev, o.encoder_resolution_mm}) {
     append(out, &v, sizeof v);
   }
-  return out + physics_state(m, d);
+  return out + physics_state(world.model(), world.data());
 }
 
 }  // namespace sm7::sim

@@ -11,13 +11,16 @@
 // left, the drive's state and the move's result. A move ends with mj_forward (simulated or found),
 // so what it leaves in mjData is the same either way.
 //
-// An entry is of one model: the memo belongs to one World whose model does not change (a trial
-// cell's).
+// An entry is of one model: the key holds the world's revision (World::revision, new for every
+// World and after every World::update), and the memo keeps the moves of one revision only
+// (of_model: a move of another model forgets the rest), so a memo shared by the worlds a cell
+// becomes never gives a move of another model.
 //
 // Our own code: MuJoCo 2.2.2 has no state save and compare (mj_getState came later).
 #include <mujoco/mujoco.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "sim/bounded_memo.hpp"
@@ -44,16 +47,27 @@ class MoveMemo : public BoundedMemo<MoveAfter> {
   // Puts a physics state back into d and runs mj_forward.
   static void restore(const mjModel* m, mjData* d, const std::string& physics);
 
-  // The key of a move to command by the drive (setpoint, integral, options) from d's state.
-  static std::string key(const mjModel* m, const mjData* d, const JointVector& command,
+  // The key of a move to command by the drive (setpoint, integral, options) from the world's state,
+  // in its model's revision.
+  static std::string key(const World& world, const JointVector& command,
                          const JointVector& setpoint, const JointVector& integral,
                          const ServoOptions& options);
+
+  // Makes this the memo of the model of `revision`: what it kept of another is forgotten.
+  void of_model(std::uint64_t revision) {
+    if (revision == revision_) return;
+    clear();
+    revision_ = revision;
+  }
 
   // Keeps what the move from key left (find() gives it back).
   void insert(std::string key, After after) {
     const std::size_t bytes = key.size() + after.physics.size() + sizeof(After);
     BoundedMemo::insert(std::move(key), std::move(after), bytes);
   }
+
+ private:
+  std::uint64_t revision_ = 0;  // no World has revision 0
 };
 
 }  // namespace sm7::sim

@@ -5,33 +5,48 @@
 #include "core/units.hpp"
 
 namespace sm7::sim {
+namespace {
+
+Intrinsics intrinsics_of(const PlanInputs& in) {
+  if (in.intrinsics) return *in.intrinsics;
+  const double f = 0.5 * in.height_px / std::tan(0.5 * deg_times_pi_over_180(in.fovy_deg));
+  return {f, f, 0.5 * (in.width_px - 1), 0.5 * (in.height_px - 1)};
+}
+
+bool lens_remapped(const PlanInputs& in) {
+  const bool distorted = in.image == LensImage::kSensor && !in.distortion.is_zero();
+  return distorted || (in.intrinsics && in.intrinsics->fx_px != in.intrinsics->fy_px);
+}
+
+}  // namespace
+
+PlanInputs plan_inputs(const CameraSpec& c, LensImage image) {
+  return {c.width_px, c.height_px, c.fovy_deg, c.intrinsics, c.distortion, image};
+}
 
 Intrinsics intrinsics_of(const CameraSpec& c) {
-  if (c.intrinsics) return *c.intrinsics;
-  const double f = 0.5 * c.height_px / std::tan(0.5 * deg_times_pi_over_180(c.fovy_deg));
-  return {f, f, 0.5 * (c.width_px - 1), 0.5 * (c.height_px - 1)};
+  return intrinsics_of(plan_inputs(c));
 }
 
 bool lens_remapped(const CameraSpec& c, LensImage image) {
-  const bool distorted = image == LensImage::kSensor && !c.distortion.is_zero();
-  return distorted || (c.intrinsics && c.intrinsics->fx_px != c.intrinsics->fy_px);
+  return lens_remapped(plan_inputs(c, image));
 }
 
-RenderPlan render_plan(const CameraSpec& c, LensImage image) {
+RenderPlan render_plan(const PlanInputs& in) {
   RenderPlan plan;
-  plan.width_px = c.width_px;
-  plan.height_px = c.height_px;
-  if (lens_remapped(c, image)) {
+  plan.width_px = in.width_px;
+  plan.height_px = in.height_px;
+  if (lens_remapped(in)) {
     const Distortion none;
     plan.remap =
-        make_lens_remap(intrinsics_of(c), image == LensImage::kSensor ? c.distortion : none,
-                        c.width_px, c.height_px, image);
+        make_lens_remap(intrinsics_of(in), in.image == LensImage::kSensor ? in.distortion : none,
+                        in.width_px, in.height_px, in.image);
     plan.width_px = plan.remap->ideal_width_px;
     plan.height_px = plan.remap->ideal_height_px;
     plan.frustum = plan.remap->ideal_frustum;
-  } else if (c.intrinsics) {
-    const Intrinsics& K = *c.intrinsics;
-    plan.frustum = frustum_from_pixels(K.fx_px, K.cx_px, K.cy_px, c.width_px, c.height_px);
+  } else if (in.intrinsics) {
+    const Intrinsics& K = *in.intrinsics;
+    plan.frustum = frustum_from_pixels(K.fx_px, K.cx_px, K.cy_px, in.width_px, in.height_px);
   }
   return plan;
 }

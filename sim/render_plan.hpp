@@ -8,6 +8,9 @@
 //   image (sim/lens_distortion.hpp).
 // A camera with a remap is always rendered as a full frame: a rectangle of its image is no
 // rectangle of the ideal one (lens_remapped()).
+//
+// A plan is a function of its PlanInputs alone (render_plan reads nothing else), so whoever keeps a
+// plan keeps it with the inputs it was made from and makes it again when they differ (Renderer).
 #include <optional>
 
 #include "sim/gl_frustum.hpp"
@@ -22,6 +25,17 @@ struct RenderPlan {
   std::optional<LensRemap> remap;    // nullopt: the viewport is the image
 };
 
+// Every value of a camera, and the image asked for, that its render plan is made from.
+struct PlanInputs {
+  int width_px = 0, height_px = 0;
+  double fovy_deg = 0.0;
+  std::optional<Intrinsics> intrinsics;
+  Distortion distortion;
+  LensImage image = LensImage::kSensor;
+  bool operator==(const PlanInputs&) const = default;
+};
+PlanInputs plan_inputs(const CameraSpec& camera, LensImage image = LensImage::kSensor);
+
 // The camera's intrinsics: its calibrated ones, or those of fovy_deg (square pixels, the principal
 // point at the image's centre ((w − 1) / 2, (h − 1) / 2)).
 Intrinsics intrinsics_of(const CameraSpec& camera);
@@ -29,6 +43,9 @@ Intrinsics intrinsics_of(const CameraSpec& camera);
 // Whether the camera's image is a remap of an ideal render (then always a full frame).
 bool lens_remapped(const CameraSpec& camera, LensImage image = LensImage::kSensor);
 
-RenderPlan render_plan(const CameraSpec& camera, LensImage image = LensImage::kSensor);
+RenderPlan render_plan(const PlanInputs& inputs);
+inline RenderPlan render_plan(const CameraSpec& camera, LensImage image = LensImage::kSensor) {
+  return render_plan(plan_inputs(camera, image));
+}
 
 }  // namespace sm7::sim

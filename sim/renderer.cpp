@@ -62,6 +62,7 @@ Renderer::Renderer(const World& world) : world_(world), gl_(make_gl_context()) {
   scene_.flags[mjRND_REFLECTION] = 0;
   scene_.flags[mjRND_SKYBOX] = has_skybox(world.model()) ? 1 : 0;  // a drawn background
   camera_.type = mjCAMERA_FIXED;
+  texture_revision_ = world_.texture_revision();  // mjr_makeContext uploaded them
 }
 
 Renderer::~Renderer() {
@@ -79,6 +80,7 @@ Renderer::~Renderer() {
 void Renderer::upload_textures() {
   gl_->make_current(camera_width(world_, 0), camera_height(world_, 0));
   for (int i = 0; i < world_.model()->ntex; ++i) mjr_uploadTexture(world_.model(), &context_, i);
+  texture_revision_ = world_.texture_revision();
   if (memo_) memo_->clear();
 }
 
@@ -95,14 +97,17 @@ void Renderer::update_scene(int camera) {
                   mjCAT_ALL, &scene_);
 }
 
-const RenderPlan& Renderer::plan(int camera, LensImage image) {
+const RenderPlan& Renderer::ready(int camera, LensImage image) {
   if (camera < 0 || camera >= world_.camera_count()) {
     throw std::out_of_range("no camera " + std::to_string(camera));
   }
+  if (texture_revision_ != world_.texture_revision()) upload_textures();
   auto& plans = plans_[image == LensImage::kSensor ? 0 : 1];
   plans.resize(world_.camera_count());
-  if (!plans[camera]) plans[camera] = render_plan(world_.spec().cameras[camera], image);
-  return *plans[camera];
+  const PlanInputs inputs = plan_inputs(world_.spec().cameras[camera], image);
+  if (!plans[camera] || !(plans[camera]->inputs == inputs))
+    plans[camera] = KeptPlan{inputs, render_plan(inputs)};
+  return plans[camera]->plan;
 }
 
 void Renderer::prepare(int camera, const RenderPlan& p) {
@@ -142,7 +147,7 @@ const std::uint8_t* Renderer::frame_rgba(int width, int height) {
 }
 
 sm7::GrayImage Renderer::render(int camera, RenderPath path, LensImage lens_image) {
-  const RenderPlan& p = plan(camera, lens_image);
+  const RenderPlan& p = ready(camera, lens_image);
   const int width = p.width_px;
   const int height = p.height_px;
   const auto lens = [&](sm7::GrayImage& ideal) {
@@ -158,7 +163,7 @@ sm7::GrayImage Renderer::render(int camera, RenderPath path, LensImage lens_imag
     const bool keep = memo_ && lens_image == LensImage::kSensor;
     std::string key;
     if (keep) {
-      key = FrameMemo::key(camera, scene_);
+      key = FrameMemo::key(camera, plans_[0][camera]->inputs, scene_);
       if (const sm7::GrayImage* kept = memo_->find(key)) return *kept;
     }
     draw_prepared(p, false);
@@ -210,7 +215,7 @@ void Renderer::draw_crop(int camera, const PixelRect& rect) {
     throw std::invalid_argument("Renderer::render: camera " + std::to_string(camera) +
                                 " is not rendered by regions (Renderer::may_crop)");
   }
-  const RenderPlan& p = plan(camera, LensImage::kSensor);
+  const RenderPlan& p = ready(camera, LensImage::kSensor);
   const int width = p.width_px;
   const int height = p.height_px;
   if (rect.x < 0 || rect.y < 0 || rect.width <= 0 || rect.height <= 0 ||
@@ -235,13 +240,14 @@ sm7::GrayImage Renderer::render(int camera, const PixelRect& rect) {
   const std::size_t buffer_width = static_cast<std::size_t>(rect.x) + rect.width;
   for (int y = 0; y < rect.height; ++y) {
     const std::uint8_t* rgba = gl_->rgba() + 4 * ((rect.y + y) * buffer_width + rect.x);
-    for (int x = 0; x < rect.width; ++x, rgba += 4) image.at(x, y) = grey(rgba[0], rgba[1], rgba[2]);
+    for (int x = 0; x < rect.width; ++x, rgba += 4)
+      image.at(x, y) = grey(rgba[0], rgba[1], rgba[2]);
   }
   return image;
 }
 
 RgbImage Renderer::render_rgb(int camera, LensImage lens_image) {
-  const RenderPlan& p = plan(camera, lens_image);
+  const RenderPlan& p = ready(camera, lens_image);
   RgbImage image;
   image.width = p.width_px;
   image.height = p.height_px;
@@ -259,7 +265,7 @@ RgbImage Renderer::render_rgb(int camera, LensImage lens_image) {
 }
 
 std::vector<int> Renderer::render_geom_ids(int camera, LensImage lens_image) {
-  const RenderPlan& p = plan(camera, lens_image);
+  const RenderPlan& p = ready(camera, lens_image);
   const int width = p.width_px;
   const int height = p.height_px;
   const mjtByte skybox = scene_.flags[mjRND_SKYBOX];
@@ -289,7 +295,7 @@ std::vector<int> Renderer::render_geom_ids(int camera, LensImage lens_image) {
 }
 
 std::vector<double> Renderer::render_depth_mm(int camera, LensImage lens_image) {
-  const RenderPlan& p = plan(camera, lens_image);
+  const RenderPlan& p = ready(camera, lens_image);
   const int width = p.width_px;
   const int height = p.height_px;
   draw(camera, p, false);

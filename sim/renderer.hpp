@@ -50,13 +50,15 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Uploads the world's textures again, after World::update changed their pixels (and forgets the
-  // frames kept, which were drawn with the old ones).
-  void upload_textures();
+  // What a renderer derives from its world follows the world by itself (World::update says what a
+  // change invalidates): every draw first uploads the world's textures again when their pixels
+  // changed since the last upload (World::texture_revision), forgetting the kept frames drawn with
+  // the old ones, and uses each camera's render plan kept with the camera values it was made from
+  // (sim/render_plan.hpp: PlanInputs), made again when they differ.
 
-  // From now on render(camera) keeps its grey frames of the sensor's image, up to capacity_bytes, and gives a frame of a
-  // scene equal in every value to one already drawn without drawing it again: the same pixels
-  // (sim/frame_memo.hpp). Off by default.
+  // From now on render(camera) keeps its grey frames of the sensor's image, up to capacity_bytes,
+  // and gives a frame of a scene and a plan equal in every value to one already drawn without
+  // drawing it again: the same pixels (sim/frame_memo.hpp). Off by default.
   void keep_frames(std::size_t capacity_bytes);
   // The frames kept, or null when keep_frames was not called.
   const FrameMemo* frame_memo() const { return memo_.get(); }
@@ -102,8 +104,12 @@ class Renderer {
   void draw_prepared(const RenderPlan& plan, bool offscreen);
   // Draws the same viewport into a buffer of the frame's top-left corner up to rect's far corner.
   void draw_crop(int camera, const sm7::PixelRect& rect);
-  // The camera's plan for the image asked for, made once (its remap maps are cached).
-  const RenderPlan& plan(int camera, LensImage image);
+  // Every draw starts here: the world's textures uploaded when they changed (upload_textures), and
+  // the camera's plan for the image asked for, kept with its inputs (its remap maps are made again
+  // only when the camera's values change).
+  const RenderPlan& ready(int camera, LensImage image);
+  // Uploads the world's textures again and forgets the frames kept, drawn with the old ones.
+  void upload_textures();
   // The frame draw() made, RGBA with row 0 at the top: the back end's own buffer in host memory
   // (OSMesa), else MuJoCo's off-screen buffer read back into rgba_ (EGL).
   const std::uint8_t* frame_rgba(int width, int height);
@@ -116,8 +122,13 @@ class Renderer {
   mjrContext context_;
   std::vector<unsigned char> rgb_;  // scratch for the off-screen path
   std::vector<std::uint8_t> rgba_;  // scratch for frame_rgba
-  std::vector<std::optional<RenderPlan>> plans_[2];  // per LensImage, per camera
-  std::unique_ptr<FrameMemo> memo_;                  // keep_frames
+  struct KeptPlan {
+    PlanInputs inputs;  // what plan was made from
+    RenderPlan plan;
+  };
+  std::vector<std::optional<KeptPlan>> plans_[2];  // per LensImage, per camera
+  std::uint64_t texture_revision_ = 0;             // of the textures uploaded last
+  std::unique_ptr<FrameMemo> memo_;                // keep_frames
 };
 
 }  // namespace sm7::sim

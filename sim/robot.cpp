@@ -72,7 +72,8 @@ MoveResult SimRobot::move_to(const JointVector& command) {
   mjData* d = world_.data();
   std::string key;
   if (memo_) {
-    key = MoveMemo::key(m, d, command, setpoint_, integral_, options_);
+    memo_->of_model(world_.revision());
+    key = MoveMemo::key(world_, command, setpoint_, integral_, options_);
     if (const MoveMemo::After* kept = memo_->find(key)) {
       MoveMemo::restore(m, d, kept->physics);
       setpoint_ = kept->setpoint;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -11,6 +12,9 @@
 
 namespace sm7::sim {
 namespace {
+
+// Revisions (World::revision): one counter for every world of the process.
+std::atomic<std::uint64_t> g_revisions{0};
 
 std::mutex g_warnings_mutex;
 std::vector<std::string> g_warnings;
@@ -74,10 +78,15 @@ mjModel* load_scene_model(const SceneFiles& files, const std::string& models_dir
   return model;
 }
 
+std::uint64_t World::next_revision() {
+  return ++g_revisions;
+}
+
 World::World(const SceneSpec& spec) : spec_(spec), files_(build_scene_files(spec)) {
   model_ = load_scene_model(*files_, spec.models_dir);
   if (const int light = mj_name2id(model_, mjOBJ_LIGHT, "key"); light >= 0) {
-    model_appearance_.light_dir.assign(model_->light_dir + 3 * light, model_->light_dir + 3 * light + 3);
+    model_appearance_.light_dir.assign(model_->light_dir + 3 * light,
+                                       model_->light_dir + 3 * light + 3);
     model_appearance_.light_diffuse.assign(model_->light_diffuse + 3 * light,
                                            model_->light_diffuse + 3 * light + 3);
   }
@@ -90,6 +99,7 @@ World::World(const SceneSpec& spec) : spec_(spec), files_(build_scene_files(spec
   nominal_cam_quat_.assign(model_->cam_quat, model_->cam_quat + 4 * model_->ncam);
   data_ = mj_makeData(model_);
   mj_forward(model_, data_);
+  revision_ = texture_revision_ = next_revision();
 }
 
 // What MJCF cannot say from scene.xml about things models/sm7.xml defines: the floor's material,
@@ -115,11 +125,12 @@ void World::apply_appearance() {
   if (a.tag_scale != 1.0) {
     const int tag = mj_name2id(model_, mjOBJ_GEOM, "tool_tag");
     if (tag < 0) throw std::runtime_error("the robot model has no geom 'tool_tag'");
-    model_->geom_size[3 * tag] *= a.tag_scale;      // the face's half-sides; the thickness stays
+    model_->geom_size[3 * tag] *= a.tag_scale;  // the face's half-sides; the thickness stays
     model_->geom_size[3 * tag + 1] *= a.tag_scale;
-    model_->geom_rbound[tag] = std::sqrt(model_->geom_size[3 * tag] * model_->geom_size[3 * tag] +
-                                         model_->geom_size[3 * tag + 1] * model_->geom_size[3 * tag + 1] +
-                                         model_->geom_size[3 * tag + 2] * model_->geom_size[3 * tag + 2]);
+    model_->geom_rbound[tag] =
+        std::sqrt(model_->geom_size[3 * tag] * model_->geom_size[3 * tag] +
+                  model_->geom_size[3 * tag + 1] * model_->geom_size[3 * tag + 1] +
+                  model_->geom_size[3 * tag + 2] * model_->geom_size[3 * tag + 2]);
   }
 }
 

@@ -4,6 +4,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,14 +31,26 @@ class World {
   const SceneFiles& files() const;
 
   // Makes this world the one World(next) would build, in place, when next has the same structure
-  // (same_structure below): the cameras' poses and fields of view, the obstacles' shapes, sizes,
-  // greys and emission, the headlight, the floor and background textures' pixels, the key light and
-  // the tag's size. The new values come from MuJoCo's compiler, run on those parts alone
+  // (same_structure below): the cameras' poses, fields of view and lenses, the obstacles' shapes,
+  // sizes, greys and emission, the headlight, the floor and background textures' pixels, the key
+  // light and the tag's size. The new values come from MuJoCo's compiler, run on those parts alone
   // (build_scene_parts_files), and mj_setConst recomputes what the model derives from them, so the
   // model is exactly the one a rebuild compiles. The data are reset (reset()). Returns whether a
-  // texture's pixels changed: a Renderer of this world must then upload_textures(). Throws
-  // std::invalid_argument when the structures differ.
+  // texture's pixels changed. Throws std::invalid_argument when the structures differ.
+  //
+  // This is the one place that says what a scene change invalidates, through the revisions below;
+  // nobody else clears or uploads anything. What is derived from a world checks them itself before
+  // each use: a Renderer uploads its textures again, and forgets its kept frames, when
+  // texture_revision() moved, and keeps each camera's render plan with the camera values it was
+  // made from (sim/render_plan.hpp); kept moves are of one revision() (sim/move_memo.hpp).
   bool update(const SceneSpec& next);
+
+  // The model's values as a number no other model of this process has had: new for every World
+  // and after every update().
+  std::uint64_t revision() const { return revision_; }
+  // The same for the textures' pixels alone: new for every World and after an update() that
+  // changed them.
+  std::uint64_t texture_revision() const { return texture_revision_; }
 
   int camera_count() const { return model_->ncam; }
   int camera_id(const std::string& name) const;  // throws if there is no such camera
@@ -80,7 +93,8 @@ class World {
  private:
   int mocap_index(const std::string& body) const;
   void apply_appearance();
-  int world_camera(int camera) const;  // camera, checked to be a camera fixed in the world
+  int world_camera(int camera) const;    // camera, checked to be a camera fixed in the world
+  static std::uint64_t next_revision();  // a revision no model of the process has had yet
 
   // The compiled model's own key light and tool tag, before apply_appearance changed them.
   struct ModelAppearance {
@@ -95,6 +109,7 @@ class World {
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
   std::vector<mjtNum> nominal_cam_pos_, nominal_cam_quat_;  // the scene's camera poses
+  std::uint64_t revision_ = 0, texture_revision_ = 0;
 };
 
 // Compiles a scene's files (build_scene_files, or build_scene_parts_files) with MuJoCo; throws with
@@ -102,9 +117,11 @@ class World {
 mjModel* load_scene_model(const SceneFiles& files, const std::string& models_dir);
 
 // Whether World::update can turn a world of `built` into one of `next`: the same cameras (names and
-// image sizes), the same obstacles (names; shapes, sizes and greys may differ), the same target marker
-// and tag ids, the same models folder, and a floor texture and a background texture in both or in
-// neither. Anything else (another number of bodies, cameras or textures) needs a new World.
+// image sizes, which size the model's off-screen buffer; poses, fields of view, intrinsics and
+// distortion may differ), the same obstacles (names; shapes, sizes and greys may differ), the same
+// target marker and tag ids, the same models folder, and a floor texture and a background texture
+// in both or in neither. Anything else (another number of bodies, cameras or textures) needs a new
+// World.
 bool same_structure(const SceneSpec& built, const SceneSpec& next);
 
 // MuJoCo warnings and errors raised since the last call (MuJoCo reports them through global hooks,

@@ -12,14 +12,14 @@
 namespace sm7::sim {
 namespace {
 
+// The model holds a camera's name, and its image size as the off-screen buffer's; everything else
+// of a camera is a value update() sets (the pose, the field of view) or one the model does not hold
+// (intrinsics, distortion: a Renderer's plans are kept with the values they were made from).
 bool same_cameras(const std::vector<CameraSpec>& a, const std::vector<CameraSpec>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
-    // The lens too: a Renderer makes each camera's render plan (and its remap) once
-    // (sim/render_plan.hpp).
     if (a[i].name != b[i].name || a[i].width_px != b[i].width_px ||
-        a[i].height_px != b[i].height_px || a[i].intrinsics != b[i].intrinsics ||
-        !(a[i].distortion == b[i].distortion))
+        a[i].height_px != b[i].height_px)
       return false;
   return true;
 }
@@ -132,6 +132,8 @@ bool World::update(const SceneSpec& next) {
   nominal_cam_pos_.assign(m->cam_pos, m->cam_pos + 3 * m->ncam);
   nominal_cam_quat_.assign(m->cam_quat, m->cam_quat + 4 * m->ncam);
   reset();
+  revision_ = next_revision();
+  if (textures_changed) texture_revision_ = revision_;
   return textures_changed;
 }
 

@@ -11,8 +11,7 @@ SceneCache::Scene SceneCache::get(const sim::SceneSpec& scene) {
   if (same != entries_.end()) {
     Entry entry = std::move(*same);
     entries_.erase(same);
-    entry.world->update(scene);
-    entry.renderer->upload_textures();
+    entry.world->update(scene);  // the renderer follows by itself (sim/renderer.hpp)
     entries_.push_back(std::move(entry));
   } else {
     if (entries_.size() >= kMaxScenes) entries_.erase(entries_.begin());

@@ -2,9 +2,10 @@
 // The scenes a dataset worker has built, kept from one sample to the next: a sample whose scene has
 // the structure of one already built (sim::same_structure: the same cameras and image sizes, the
 // same obstacle bodies, textures in the same places) gets that World updated in place
-// (sim::World::update) and its Renderer's textures uploaded again, instead of a new World and a
-// new GL context; any other sample builds a new scene. The model is exactly the one a new World
-// compiles, so the dataset's files are byte for byte those of a scene built per sample.
+// (sim::World::update; its Renderer follows by itself: textures, plans and frames, sim/renderer.hpp)
+// instead of a new World and a new GL context; any other sample builds a new scene. The model is
+// exactly the one a new World compiles, so the dataset's files are byte for byte those of a scene
+// built per sample (tests/app/dataset/render_test_scene_cache_reuse.cpp).
 #include <memory>
 #include <vector>
 

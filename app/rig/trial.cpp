@@ -23,8 +23,7 @@ bool Cell::take(const Scenario& next) {
   if (next.full_frames != scenario_->full_frames || !sim::same_structure(world_->spec(), scene)) {
     return false;
   }
-  if (world_->update(scene)) renderer_->upload_textures();
-  moves_.clear();
+  world_->update(scene);  // the renderer and the kept moves follow by themselves
   scenario_ = &next;
   return true;
 }

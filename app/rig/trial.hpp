@@ -31,10 +31,11 @@ class Cell {
  public:
   explicit Cell(const Scenario& scenario);
   // Makes this the cell of `next` in place when its scene has the same structure
-  // (sim::same_structure; World::update) and the same --full-frames, and says whether it did. The
-  // frames kept stay (a frame is found only for a scene equal in every value drawn, and the memo is
-  // cleared when the textures change); the moves kept are forgotten (the model changed). next must
-  // outlive the cell's use of it, as the constructor's scenario.
+  // (sim::same_structure; World::update) and the same --full-frames, and says whether it did. What
+  // the cell keeps follows the world by itself (sim::World::update is the one place that says what
+  // a scene change invalidates): the renderer's plans, textures and frames (sim/renderer.hpp), the
+  // trajectory's moves (sim/move_memo.hpp, of one model revision). next must outlive the cell's
+  // use of it, as the constructor's scenario.
   bool take(const Scenario& next);
   const Scenario& scenario() const { return *scenario_; }
   sim::World& world() { return *world_; }

@@ -1,12 +1,14 @@
 // The renderer's kept frames (sim/frame_memo.hpp) against a renderer that keeps none: over robot
 // poses, obstacles and cameras, every frame a keeping renderer returns, drawn or found, equals the
 // other renderer's new render pixel for pixel; a state seen again is found (counted), a state that
-// differs in anything drawn is drawn; new textures forget the frames; a full memo stores no more.
+// differs in anything drawn is drawn; new textures in the world forget the frames; a full memo
+// stores no more.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
 #include <vector>
 
+#include "sim/procedural_texture.hpp"
 #include "sim/renderer.hpp"
 #include "sim/robot.hpp"
 #include "sim/world.hpp"
@@ -44,7 +46,8 @@ TEST_F(FrameMemoRender, KeptFramesAreNewRendersAndStatesSeenAgainAreFound) {
         const long long hits = keeping.frame_memo()->hits();
         const GrayImage kept = keeping.render(c);
         const GrayImage drawn = plain.render(c);
-        ASSERT_EQ(kept.pixels, drawn.pixels) << "round " << round << " pose " << k << " camera " << c;
+        ASSERT_EQ(kept.pixels, drawn.pixels)
+            << "round " << round << " pose " << k << " camera " << c;
         // The first round draws every frame; the second finds every one.
         EXPECT_EQ(keeping.frame_memo()->hits() - hits, round) << "pose " << k << " camera " << c;
         if (round == 0) first.push_back(kept.pixels);
@@ -81,7 +84,9 @@ TEST_F(FrameMemoRender, AnythingDrawnThatChangesIsDrawnAgain) {
 }
 
 TEST_F(FrameMemoRender, NewTexturesForgetAndAFullMemoStoresNoMore) {
-  World world(scene_with_obstacle());
+  SceneSpec spec = scene_with_obstacle();
+  spec.appearance.floor_texture_png = procedural_texture_png(TextureParams{});
+  World world(spec);
   Renderer keeping(world);
   const std::size_t frame_bytes = static_cast<std::size_t>(world.spec().cameras[0].width_px) *
                                   world.spec().cameras[0].height_px;
@@ -94,10 +99,14 @@ TEST_F(FrameMemoRender, NewTexturesForgetAndAFullMemoStoresNoMore) {
   EXPECT_EQ(keeping.frame_memo()->size_bytes(), one);  // full: camera 1's frame was not kept
   keeping.render(0);
   EXPECT_EQ(keeping.frame_memo()->hits(), 1);
-  keeping.upload_textures();
-  EXPECT_EQ(keeping.frame_memo()->size_bytes(), 0u);
+  // Another floor texture: the next draw uploads it and forgets the frames drawn with the old one.
+  TextureParams stripes;
+  stripes.kind = TextureKind::kStripes;
+  spec.appearance.floor_texture_png = procedural_texture_png(stripes);
+  ASSERT_TRUE(world.update(spec));
   keeping.render(0);
-  EXPECT_EQ(keeping.frame_memo()->hits(), 1);  // drawn again
+  EXPECT_EQ(keeping.frame_memo()->hits(), 1);          // drawn again
+  EXPECT_EQ(keeping.frame_memo()->size_bytes(), one);  // and only the new frame kept
 }
 
 }  // namespace

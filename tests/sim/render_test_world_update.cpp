@@ -1,10 +1,10 @@
 // World::update against a World built anew: for scenes of one structure that differ in every value
-// update changes (camera poses and fields of view, obstacle shapes, sizes, greys and emission, the
-// headlight, the floor and background textures, the key light, the tag's size), the updated model
-// equals the compiled one in every array and setting MuJoCo's model holds (mjxmacro.h lists them),
-// and a renderer of the updated world (textures uploaded again) draws the same pixels as a renderer
-// of the new world, also after another renderer was made and destroyed beside it. A scene of another
-// structure is refused.
+// update changes (camera poses, fields of view and lenses, obstacle shapes, sizes, greys and
+// emission, the headlight, the floor and background textures, the key light, the tag's size), the
+// updated model equals the compiled one in every array and setting MuJoCo's model holds (mjxmacro.h
+// lists them), and a renderer of the updated world, told nothing, draws the same pixels as a
+// renderer of the new world, also after another renderer was made and destroyed beside it. A
+// scene of another structure is refused.
 #include <gtest/gtest.h>
 
 #include <mujoco/mjxmacro.h>
@@ -63,6 +63,10 @@ SceneSpec variant(int k) {
     c.look_at_mm += Eigen::Vector3d(-3.3 * t, 2.1 * t, 4.4 * t);
     c.fovy_deg *= 1.0 + 0.0123456789 * (k + 1);
   }
+  // Lenses: camera 1 keeps one distortion while its field of view changes (its render plan is made
+  // from both, sim/render_plan.hpp); camera 0 has non-square intrinsics of its own in odd variants.
+  s.cameras[1].distortion = Distortion{-0.12, 0.03, 0.0, 0.0, 0.0};
+  if (k % 2 == 1) s.cameras[0].intrinsics = Intrinsics{1500.0 + 10 * k, 1480.0, 322.0, 236.0 + k};
   const ObstacleShape shapes[3] = {ObstacleShape::kCylinder, ObstacleShape::kBox,
                                    ObstacleShape::kSphere};
   s.obstacles[0].shape = shapes[k % 3];
@@ -97,7 +101,6 @@ TEST_F(WorldUpdate, GivesTheModelAndTheImagesOfANewWorld) {
   for (int k = 0; k < 4; ++k) {
     const SceneSpec next = variant(k);
     updated.update(next);
-    updated_renderer.upload_textures();
     World fresh(next);
     EXPECT_EQ(differing_fields(updated.model(), fresh.model()), "") << "variant " << k;
 
