@@ -16,7 +16,7 @@ namespace {
 
 struct RunArgs {
   std::string scenario, out_dir, figures = kDefaultFigures;
-  RunOptions options;
+  RunCommandOptions options;
   std::string seed;  // as typed: parsed by parse_seed, the one range of every seed
 };
 
@@ -90,9 +90,9 @@ void add_run_commands(CLI::App& cli, Action& action) {
                     "refinement looks hidden");
   compare->add_option("-o,--out", *out_dir, "Output folder")->required();
   compare
-      ->add_option("--methods", c->methods,
-                   "Methods NAME[:key=value,...], comma-separated; known: " +
-                       controller::known_methods())
+      ->add_option(
+          "--methods", c->methods,
+          "Methods NAME[:key=value,...], comma-separated; known: " + controller::known_methods())
       ->required();
   compare->add_option("--trials", c->trials, "Noise trials per condition")
       ->default_val(1)
@@ -102,7 +102,8 @@ void add_run_commands(CLI::App& cli, Action& action) {
       ->check(CLI::Range(1, 256));
   add_force_option(compare, c->force);
   add_full_frames_option(compare, c->full_frames);
-  compare->add_option("--seed", *seed, "Override the scenario's seed (a whole number in [0, 2^62])");
+  compare->add_option("--seed", *seed,
+                      "Override the scenario's seed (a whole number in [0, 2^62])");
   add_figures_option(compare, *figures);
   compare->callback([c, out_dir, seed, figures, compare, &action] {
     if (c->paper == !c->scenario.empty()) {

@@ -1,7 +1,7 @@
 #include "app/cli/cmd_compare.hpp"
 
-#include <filesystem>
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -67,7 +67,6 @@ int run_compare(const std::string& out_dir, const CompareOptions& options) {
   claim_output_dir(out_dir, "compare", options.force);
   Scenario base = load_scenario(options.paper ? default_paper_scenario() : options.scenario);
   if (options.seed) base.seed = *options.seed;
-  base.full_frames = options.full_frames;
   const std::vector<controller::MethodChoice> methods = parse_methods(options.methods, base);
 
   CompareInput in;
@@ -102,9 +101,11 @@ int run_compare(const std::string& out_dir, const CompareOptions& options) {
     for (int t = 0; t < options.trials; ++t) tasks.push_back({s, t});
   Progress progress("compare", static_cast<int>(tasks.size()));
   const auto results = run_method_tasks(
-      scenarios, tasks, methods, options.jobs, [&](int done, const TrialTask& t) {
+      scenarios, tasks, methods, options.jobs,
+      [&](int done, const TrialTask& t) {
         progress.update(done, in.conditions[t.scenario].name + " trial " + std::to_string(t.trial));
-      });
+      },
+      RunOptions{options.full_frames});
   progress.finish();
   in.results.assign(scenarios.size(), {});
   for (size_t i = 0; i < tasks.size(); ++i) in.results[tasks[i].scenario].push_back(results[i]);

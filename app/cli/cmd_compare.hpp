@@ -19,8 +19,8 @@ struct CompareOptions {
   int jobs = 1;
   std::optional<std::uint64_t> seed;
   std::vector<std::string> figure_formats;
-  bool force = false;  // replace an -o folder that is not compare's own
-  bool full_frames = false;  // --full-frames: every look renders the whole image (Scenario)
+  bool force = false;        // replace an -o folder that is not compare's own
+  bool full_frames = false;  // --full-frames: every look renders the whole image (app::RunOptions)
 };
 
 int run_compare(const std::string& out_dir, const CompareOptions& options);

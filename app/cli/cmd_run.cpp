@@ -41,20 +41,21 @@ std::vector<std::filesystem::path> in_folder(const std::string& dir,
 }  // namespace
 
 int run_run(const std::string& scenario_path, const std::string& out_dir,
-            const RunOptions& options) {
+            const RunCommandOptions& options) {
   claim_output_dir(out_dir, "run", options.force);
   Scenario scenario = load_scenario(scenario_path);
   if (options.seed) scenario.seed = *options.seed;
   if (!options.method.empty()) {
     scenario.method = parse_method_option("--method", options.method, scenario);
   }
-  scenario.full_frames = options.full_frames;
   const auto start = std::chrono::steady_clock::now();
   Progress progress("run " + scenario.name, options.trials);
   const std::vector<TrialResult> trials = run_trial_tasks(
-      {scenario}, tasks_for(1, options.trials), options.jobs, [&](int done, const TrialTask& t) {
+      {scenario}, tasks_for(1, options.trials), options.jobs,
+      [&](int done, const TrialTask& t) {
         progress.update(done, "trial " + std::to_string(t.trial));
-      });
+      },
+      RunOptions{options.full_frames});
   progress.finish();
   StagedOutput out(out_dir, "run");
   const std::vector<std::string> figure_data = write_run_outputs(out, "", scenario, trials);
@@ -76,12 +77,11 @@ int run_run(const std::string& scenario_path, const std::string& out_dir,
 }
 
 int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
-              const RunOptions& options) {
+              const RunCommandOptions& options) {
   claim_output_dir(out_dir, "paper", options.force);
   Scenario base = load_scenario(base_scenario_path);
   if (options.seed) base.seed = *options.seed;
   if (!options.method.empty()) base.method = parse_method_option("--method", options.method, base);
-  base.full_frames = options.full_frames;
   const std::vector<PaperCondition> conditions = paper_conditions(base);
   std::vector<Scenario> scenarios;
   for (const auto& c : conditions) scenarios.push_back(c.scenario);
@@ -90,10 +90,12 @@ int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
   const std::vector<TrialTask> tasks =
       tasks_for(static_cast<int>(conditions.size()), options.trials);
   Progress progress("paper", static_cast<int>(tasks.size()));
-  const std::vector<TrialResult> results =
-      run_trial_tasks(scenarios, tasks, options.jobs, [&](int done, const TrialTask& t) {
+  const std::vector<TrialResult> results = run_trial_tasks(
+      scenarios, tasks, options.jobs,
+      [&](int done, const TrialTask& t) {
         progress.update(done, conditions[t.scenario].name + " trial " + std::to_string(t.trial));
-      });
+      },
+      RunOptions{options.full_frames});
   progress.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

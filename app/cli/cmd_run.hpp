@@ -21,20 +21,20 @@
 
 namespace sm7::app {
 
-struct RunOptions {
+struct RunCommandOptions {
   int trials = 1;
   int jobs = 1;
-  std::optional<std::uint64_t> seed;                         // overrides the scenario's
-  std::string method;  // --method NAME[:key=value,...]; empty: the scenario's
+  std::optional<std::uint64_t> seed;  // overrides the scenario's
+  std::string method;                 // --method NAME[:key=value,...]; empty: the scenario's
   std::vector<std::string> figure_formats{kDefaultFigures};  // --figures; empty: none
-  bool force = false;  // --force: replace a folder that is not this command's output
+  bool force = false;   // --force: replace a folder that is not this command's output
   bool frames = false;  // run --frames: trial 0's images with overlays and videos (run_frames.hpp)
-  bool full_frames = false;  // --full-frames: every look renders the whole image (Scenario)
+  bool full_frames = false;  // --full-frames: every look renders the whole image (app::RunOptions)
 };
 
 int run_run(const std::string& scenario_path, const std::string& out_dir,
-            const RunOptions& options);
+            const RunCommandOptions& options);
 int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
-              const RunOptions& options);
+              const RunCommandOptions& options);
 
 }  // namespace sm7::app

@@ -25,11 +25,12 @@ controller::JointSet SimArm::move_to(const controller::JointSet& command) {
 }
 
 SimRig::SimRig(sim::World& world, sim::Renderer& renderer, const Scenario& scenario,
-               std::uint64_t trial_seed)
+               std::uint64_t trial_seed, RunOptions options)
     : world_(world),
       renderer_(renderer),
       scenario_(scenario),
       trial_seed_(trial_seed),
+      options_(options),
       sensor_(scenario.sensor) {}
 
 int SimRig::image_width(int camera) const {
@@ -48,7 +49,7 @@ std::string SimRig::camera_name(int camera) const {
 
 std::optional<PixelRect> SimRig::crop_region(int camera, const vision::Roi& roi) const {
   // A frame sink keeps every look's whole image; --full-frames asks for whole images.
-  if (scenario_.full_frames || frames_) return std::nullopt;
+  if (options_.full_frames || frames_) return std::nullopt;
   const int width = image_width(camera), height = image_height(camera);
   const PixelRect region =
       sensor_.region_for(vision::search_window(roi, width, height), width, height);
@@ -62,9 +63,9 @@ bool SimRig::frames_recur(int camera) const {
 
 sm7::GrayImage SimRig::expose(int camera, SeedStream stream, int step,
                               const std::optional<PixelRect>& region) {
-  const std::uint64_t seed =
-      derive_seed(trial_seed_, {static_cast<std::uint64_t>(stream), static_cast<std::uint64_t>(step),
-                                static_cast<std::uint64_t>(camera)});
+  const std::uint64_t seed = derive_seed(
+      trial_seed_, {static_cast<std::uint64_t>(stream), static_cast<std::uint64_t>(step),
+                    static_cast<std::uint64_t>(camera)});
   // The whole frame where it comes back in later trials (the renderer keeps it) or the camera is
   // not rendered by regions; else only the region. Either way only `region` is exposed.
   if (!region || frames_recur(camera) || !renderer_.may_crop(camera)) {
@@ -122,10 +123,10 @@ void place_scenario_obstacles(sim::World& world, const Scenario& scenario, int s
     // Steps past the trajectory are refinement looks: hidden only by a rule that says so;
     // calibration looks (before the placement) by none.
     const bool refinement = step >= static_cast<int>(scenario.trajectory.size());
-    const bool active =
-        step >= controller::kCalibrationLookStep ? false
-        : refinement ? rule.hides_refinement
-                     : std::binary_search(rule.steps.begin(), rule.steps.end(), step);
+    const bool active = step >= controller::kCalibrationLookStep ? false
+                        : refinement
+                            ? rule.hides_refinement
+                            : std::binary_search(rule.steps.begin(), rule.steps.end(), step);
     for (int c = 0; c < world.camera_count(); ++c) {
       const std::string& name = scenario.cameras[c].name;
       if (!rule.hides_from(name)) continue;

@@ -13,6 +13,7 @@
 
 #include "app/infra/stage_times.hpp"
 #include "app/rig/frame_sink.hpp"
+#include "app/rig/run_options.hpp"
 #include "app/rig/seed_streams.hpp"
 #include "app/scenario/scenario.hpp"
 #include "controller/interfaces.hpp"
@@ -66,7 +67,7 @@ struct Exposure {
 class SimRig : public controller::CameraRig {
  public:
   SimRig(sim::World& world, sim::Renderer& renderer, const Scenario& scenario,
-         std::uint64_t trial_seed);
+         std::uint64_t trial_seed, RunOptions options = {});
 
   int camera_count() const override;
   std::string camera_name(int camera) const override;
@@ -108,6 +109,7 @@ class SimRig : public controller::CameraRig {
   sim::Renderer& renderer_;
   const Scenario& scenario_;
   std::uint64_t trial_seed_;
+  RunOptions options_;
   vision::SensorModel sensor_;
   vision::TagDetector detector_;
   std::vector<std::vector<Exposure>> exposures_;

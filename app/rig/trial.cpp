@@ -10,28 +10,27 @@
 #include "vision/camera_model.hpp"
 
 namespace sm7::app {
-Cell::Cell(const Scenario& scenario)
+Cell::Cell(const Scenario& scenario, RunOptions options)
     : scenario_(&scenario),
+      options_(options),
       world_(std::make_unique<sim::World>(scene_spec_for(scenario))),
       renderer_(std::make_unique<sim::Renderer>(*world_)) {
   // --full-frames: every look drawn and exposed whole, as before regions and kept frames.
-  if (!scenario.full_frames) renderer_->keep_frames(kCellFrameMemoBytes);
+  if (!options_.full_frames) renderer_->keep_frames(kCellFrameMemoBytes);
 }
 
 bool Cell::take(const Scenario& next) {
   const sim::SceneSpec scene = scene_spec_for(next);
-  if (next.full_frames != scenario_->full_frames || !sim::same_structure(world_->spec(), scene)) {
-    return false;
-  }
-  world_->update(scene);  // the renderer and the kept moves follow by themselves
+  if (!sim::same_structure(world_->spec(), scene)) return false;
+  world_->update(scene);
   scenario_ = &next;
   return true;
 }
 
-Cell& cell_for(std::unique_ptr<Cell>& slot, const Scenario& scenario) {
-  if (!(slot && slot->take(scenario))) {
+Cell& cell_for(std::unique_ptr<Cell>& slot, const Scenario& scenario, RunOptions options) {
+  if (!(slot && slot->options() == options && slot->take(scenario))) {
     slot.reset();
-    slot = std::make_unique<Cell>(scenario);
+    slot = std::make_unique<Cell>(scenario, options);
   }
   return *slot;
 }
@@ -133,7 +132,7 @@ std::vector<TrialResult> run_trial_methods(Cell& cell, int trial,
   // method's moves follow its noisy estimates and are simulated.
   robot.keep_moves(&cell.moves());
   SimArm arm(robot);
-  SimRig rig(cell.world(), cell.renderer(), s, seed);
+  SimRig rig(cell.world(), cell.renderer(), s, seed, cell.options());
   arm.set_stage_times(times);
   rig.set_stage_times(times);
   rig.set_frame_sink(frames);
@@ -162,9 +161,9 @@ std::vector<TrialResult> run_trial_methods(Cell& cell, int trial,
       const ScopedTimer timer(field(times, &StageTimes::loop_s));
       return loop.finish(observed);
     }();
-    TrialResult t = measured(r, rig, s, trial, seed,
-                             arm.unsettled_moves() + method_arm.unsettled_moves(),
-                             arm.sim_time_s() + method_arm.sim_time_s());
+    TrialResult t =
+        measured(r, rig, s, trial, seed, arm.unsettled_moves() + method_arm.unsettled_moves(),
+                 arm.sim_time_s() + method_arm.sim_time_s());
     t.method = choice.text();
     t.method_wall_s = seconds_since(start);
     results.push_back(std::move(t));

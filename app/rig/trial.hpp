@@ -8,6 +8,7 @@
 
 #include "app/infra/stage_times.hpp"
 #include "app/rig/frame_sink.hpp"
+#include "app/rig/run_options.hpp"
 #include "app/rig/trial_result.hpp"
 #include "app/scenario/scenario.hpp"
 #include "controller/method_registry.hpp"
@@ -26,18 +27,22 @@ inline constexpr std::size_t kCellFrameMemoBytes = std::size_t{128} << 20;
 // of physics state, so 4 MiB holds thousands of moves; moves beyond it are simulated every time.
 inline constexpr std::size_t kCellMoveMemoBytes = std::size_t{4} << 20;
 
-// A scenario's simulated cell, built once and reset for every trial.
+// A scenario's simulated cell, built once and reset for every trial, run with `options`.
+//
+// What the cell keeps between trials and scenarios is each kept by the object that derives it and
+// follows the world by itself (sim::World::update is the one place that says what a scene change
+// invalidates): the world's model (World::update, or a new cell), the renderer's plans, textures
+// and frames (sim/renderer.hpp), the trajectory's moves (sim/move_memo.hpp, of one model
+// revision). Taking a cell over is therefore only updating its world.
 class Cell {
  public:
-  explicit Cell(const Scenario& scenario);
+  explicit Cell(const Scenario& scenario, RunOptions options = {});
   // Makes this the cell of `next` in place when its scene has the same structure
-  // (sim::same_structure; World::update) and the same --full-frames, and says whether it did. What
-  // the cell keeps follows the world by itself (sim::World::update is the one place that says what
-  // a scene change invalidates): the renderer's plans, textures and frames (sim/renderer.hpp), the
-  // trajectory's moves (sim/move_memo.hpp, of one model revision). next must outlive the cell's
-  // use of it, as the constructor's scenario.
+  // (sim::same_structure; World::update), and says whether it did; the options stay the cell's.
+  // next must outlive the cell's use of it, as the constructor's scenario.
   bool take(const Scenario& next);
   const Scenario& scenario() const { return *scenario_; }
+  const RunOptions& options() const { return options_; }
   sim::World& world() { return *world_; }
   sim::Renderer& renderer() { return *renderer_; }
   // The trajectory's moves kept between trials.
@@ -45,19 +50,22 @@ class Cell {
 
  private:
   const Scenario* scenario_;
+  RunOptions options_;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<sim::Renderer> renderer_;
   sim::MoveMemo moves_{kCellMoveMemoBytes};
 };
 
-// The cell for `scenario` in `slot`: the one there taken over (Cell::take), else a new one (the old
-// one destroyed first, so its GL context is gone before the next is made).
-Cell& cell_for(std::unique_ptr<Cell>& slot, const Scenario& scenario);
+// The cell for `scenario` run with `options` in `slot`: the one there taken over (Cell::take) when
+// it runs with the same options, else a new one (the old one destroyed first, so its GL context is
+// gone before the next is made).
+Cell& cell_for(std::unique_ptr<Cell>& slot, const Scenario& scenario, RunOptions options = {});
 
 // The seed of trial k of a scenario.
 std::uint64_t trial_seed(const Scenario& scenario, int trial);
 
-// Runs trial `trial` (0-based) in `cell` with the scenario's method. With `times`, adds where the
+// Runs trial `trial` (0-based) in `cell` with the scenario's method and the cell's options. With
+// `times`, adds where the
 // trial's wall time went (nothing of it enters the result, which stays deterministic).
 // With `frames`, hands it every image the trial makes (app/rig/frame_sink.hpp).
 TrialResult run_trial(Cell& cell, int trial, StageTimes* times = nullptr,

@@ -14,10 +14,11 @@ namespace {
 // rebuilt (tasks come grouped by scenario). Each worker process (a fork) has its own copy.
 class CellCache {
  public:
-  explicit CellCache(const std::vector<Scenario>& scenarios) : scenarios_(scenarios) {}
+  CellCache(const std::vector<Scenario>& scenarios, const RunOptions& options)
+      : scenarios_(scenarios), options_(options) {}
   Cell& of(int scenario) {
     if (scenario != scenario_) {
-      cell_for(cell_, scenarios_.at(scenario));
+      cell_for(cell_, scenarios_.at(scenario), options_);
       scenario_ = scenario;
     }
     return *cell_;
@@ -25,6 +26,7 @@ class CellCache {
 
  private:
   const std::vector<Scenario>& scenarios_;
+  RunOptions options_;
   std::unique_ptr<Cell> cell_;
   int scenario_ = -1;
 };
@@ -33,8 +35,8 @@ class CellCache {
 
 void run_trial_tasks_each(const std::vector<Scenario>& scenarios,
                           const std::vector<TrialTask>& tasks, int jobs,
-                          const TrialResultDone& on_result) {
-  CellCache cells(scenarios);
+                          const TrialResultDone& on_result, const RunOptions& options) {
+  CellCache cells(scenarios, options);
   run_process_pool(
       static_cast<int>(tasks.size()), jobs,
       [&](int i) {
@@ -47,22 +49,26 @@ void run_trial_tasks_each(const std::vector<Scenario>& scenarios,
 
 std::vector<TrialResult> run_trial_tasks(const std::vector<Scenario>& scenarios,
                                          const std::vector<TrialTask>& tasks, int jobs,
-                                         const TrialDone& on_done) {
+                                         const TrialDone& on_done, const RunOptions& options) {
   std::vector<TrialResult> results(tasks.size());
   int done = 0;
-  run_trial_tasks_each(scenarios, tasks, jobs, [&](int i, TrialResult result) {
-    results.at(i) = std::move(result);
-    if (on_done) on_done(++done, tasks[i]);
-  });
+  run_trial_tasks_each(
+      scenarios, tasks, jobs,
+      [&](int i, TrialResult result) {
+        results.at(i) = std::move(result);
+        if (on_done) on_done(++done, tasks[i]);
+      },
+      options);
   return results;
 }
 
 std::vector<std::vector<TrialResult>> run_method_tasks(
     const std::vector<Scenario>& scenarios, const std::vector<TrialTask>& tasks,
-    const std::vector<controller::MethodChoice>& methods, int jobs, const TrialDone& on_done) {
+    const std::vector<controller::MethodChoice>& methods, int jobs, const TrialDone& on_done,
+    const RunOptions& options) {
   std::vector<std::vector<TrialResult>> results(tasks.size());
   int done = 0;
-  CellCache cells(scenarios);
+  CellCache cells(scenarios, options);
   run_process_pool(
       static_cast<int>(tasks.size()), jobs,
       [&](int i) {

@@ -9,6 +9,7 @@
 #include <functional>
 #include <vector>
 
+#include "app/rig/run_options.hpp"
 #include "app/rig/trial.hpp"
 #include "app/scenario/scenario.hpp"
 
@@ -21,21 +22,24 @@ struct TrialTask {
 
 using TrialDone = std::function<void(int done, const TrialTask& task)>;
 
+// Every task run with `options` (app/rig/run_options.hpp).
 std::vector<TrialResult> run_trial_tasks(const std::vector<Scenario>& scenarios,
                                          const std::vector<TrialTask>& tasks, int jobs,
-                                         const TrialDone& on_done = {});
+                                         const TrialDone& on_done = {},
+                                         const RunOptions& options = {});
 
 // The same, each result handed to on_result(task index, result) in the parent as it arrives (a
 // sweep stores a point as soon as its trials are in); the results are those of run_trial_tasks.
 using TrialResultDone = std::function<void(int task, TrialResult result)>;
 void run_trial_tasks_each(const std::vector<Scenario>& scenarios,
                           const std::vector<TrialTask>& tasks, int jobs,
-                          const TrialResultDone& on_result);
+                          const TrialResultDone& on_result, const RunOptions& options = {});
 
 // Every method on the same observations of each task's trial (run_trial_methods):
 // results[task][method], the same for every `jobs`.
 std::vector<std::vector<TrialResult>> run_method_tasks(
     const std::vector<Scenario>& scenarios, const std::vector<TrialTask>& tasks,
-    const std::vector<controller::MethodChoice>& methods, int jobs, const TrialDone& on_done = {});
+    const std::vector<controller::MethodChoice>& methods, int jobs, const TrialDone& on_done = {},
+    const RunOptions& options = {});
 
 }  // namespace sm7::app

@@ -30,7 +30,7 @@ struct ObstacleRule {
   std::vector<int> steps;            // resolved steps (also for regions), ascending
   std::vector<std::string> cameras;  // the cameras it hides the tag from; empty = every camera
   Eigen::Vector3d size_mm{0, 0, 0};  // 0 = the default screen size
-  bool hides_refinement = false;     // also hides the method's refinement looks (past the trajectory)
+  bool hides_refinement = false;  // also hides the method's refinement looks (past the trajectory)
 
   // The rule: the obstacle hides the tag from `camera` (at its steps) when it names no cameras or
   // names this one.
@@ -53,12 +53,7 @@ struct Scenario {
   vision::SensorModelParams sensor;  // applied to every rendered image
   // controller.max_residual_px: the residual (6)-(7) may leave per camera (JointEstimatorOptions).
   double max_residual_px = controller::kDefaultMaxResidualPx;
-  controller::MethodChoice method;   // the estimation method (default: paper)
-  // Not a file key (--full-frames): every look renders, exposes and may search the whole image,
-  // and no frame is kept between trials; false: a look with a predicted region exposes only that
-  // region, renders only it where the frame does not recur (app/rig/sim_rig.hpp), and the cell
-  // keeps its frames (the same pixels either way).
-  bool full_frames = false;
+  controller::MethodChoice method;  // the estimation method (default: paper)
 };
 
 // Camera `camera`'s motion: none when the scenario has none for it.

@@ -42,8 +42,7 @@ BenchCell& default_cell() {
     c->scenario = app::load_scenario(app::default_paper_scenario());
     // Every render draws (no kept frames): the benchmarks measure the drawing; the loop step of a
     // later trial, with its frames kept, is BM_LoopStep_ThreeCamerasKeptFrames.
-    c->scenario.full_frames = true;
-    c->cell = std::make_unique<app::Cell>(c->scenario);
+    c->cell = std::make_unique<app::Cell>(c->scenario, app::RunOptions{.full_frames = true});
     settle_mid(*c);
     return c;
   }();

@@ -57,8 +57,8 @@ Json mean_max(const app::Stats& s) {
 }  // namespace
 
 Json measure_condition(const app::PaperCondition& cond, int trials,
-                       std::unique_ptr<app::Cell>& cell_slot) {
-  app::Cell& cell = app::cell_for(cell_slot, cond.scenario);
+                       std::unique_ptr<app::Cell>& cell_slot, const app::RunOptions& options) {
+  app::Cell& cell = app::cell_for(cell_slot, cond.scenario, options);
   std::vector<double> placement, fit, centre;
   int detections = 0, truth_visible = 0;
   app::StageTimes t;

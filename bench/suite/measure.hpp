@@ -28,6 +28,6 @@ inline constexpr int kReferenceRepeats = 5;
 // suite's simulated cell: made for this condition, or taken over from the previous one when its scene
 // has the same structure (app::Cell::take), as a worker of `paper` does.
 Json measure_condition(const app::PaperCondition& condition, int trials,
-                       std::unique_ptr<app::Cell>& cell);
+                       std::unique_ptr<app::Cell>& cell, const app::RunOptions& options);
 
 }  // namespace sm7::bench

@@ -33,7 +33,6 @@ int run_bench(const BenchOptions& options) {
   if (!options.method.empty()) {
     base.method = app::parse_method_option("--method", options.method, base);
   }
-  base.full_frames = options.full_frames;
   const std::vector<app::PaperCondition> all = app::paper_conditions(base);
 
   const auto start = std::chrono::steady_clock::now();
@@ -54,7 +53,8 @@ int run_bench(const BenchOptions& options) {
     const auto it = std::find_if(all.begin(), all.end(),
                                  [&](const app::PaperCondition& c) { return c.name == n; });
     std::cerr << "bench: " << n << " (" << options.trials << " trials)\n";
-    doc["conditions"].push_back(measure_condition(*it, options.trials, cell));
+    doc["conditions"].push_back(
+        measure_condition(*it, options.trials, cell, app::RunOptions{options.full_frames}));
   }
   for (int i = 0; i < kReferenceRepeats; ++i) reference.push_back(reference_workload_s());
   const double ref = app::median(reference);
