@@ -25,11 +25,12 @@ controller::JointSet SimArm::move_to(const controller::JointSet& command) {
 }
 
 SimRig::SimRig(sim::World& world, sim::Renderer& renderer, const Scenario& scenario,
-               std::uint64_t trial_seed)
+               std::uint64_t trial_seed, RunOptions options)
     : world_(world),
       renderer_(renderer),
       scenario_(scenario),
       trial_seed_(trial_seed),
+      options_(options),
       sensor_(scenario.sensor) {}
 
 int SimRig::image_width(int camera) const {
@@ -48,7 +49,7 @@ std::string SimRig::camera_name(int camera) const {
 
 std::optional<PixelRect> SimRig::crop_region(int camera, const vision::Roi& roi) const {
   // A frame sink keeps every look's whole image; --full-frames asks for whole images.
-  if (scenario_.full_frames || frames_) return std::nullopt;
+  if (options_.full_frames || frames_) return std::nullopt;
   const int width = image_width(camera), height = image_height(camera);
   const PixelRect region =
       sensor_.region_for(vision::search_window(roi, width, height), width, height);
