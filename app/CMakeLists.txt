@@ -5,4 +5,5 @@ add_subdirectory(rig)       # the controller's interfaces implemented on the sim
 add_subdirectory(report)    # result files and figures of run and paper
 add_subdirectory(dataset)   # labelled occlusion datasets
 add_subdirectory(sweep)     # studies over a scenario's keys (sweep, sweep-merge)
-# cli/ (the sm7sim program) is added from the top level after bench/, whose gate it runs.
+add_subdirectory(bench)     # the scenario benchmark and its gate (bench)
+add_subdirectory(cli)       # the sm7sim program: every command above

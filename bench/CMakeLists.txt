@@ -1,8 +1,5 @@
-# bench/: measurement of speed and accuracy.
-#   suite/  the scenario benchmark behind `sm7sim bench`: the fixed suite measured (measure.cpp)
-#           and gated against a committed baseline (gate.cpp); always built, the CLI runs it.
-#   micro/  Google Benchmark micro-benchmarks, built as build/sm7bench.
-sm7_add_library(sm7_bench_suite FOLDER bench/suite DEPENDS sm7_rig sm7_scenario sm7_infra)
+# bench/: Google Benchmark micro-benchmarks (micro/), built as build/sm7bench. The scenario
+# benchmark that gates CI is the `bench` command (app/bench/); its baselines are here.
 if(SM7_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   file(GLOB SM7_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro/*.cpp)

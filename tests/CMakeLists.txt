@@ -8,7 +8,7 @@
 # compiled into each test of their folder; tests/support/ (running the real sm7sim, scratch
 # folders, reading CSV files) into every test.
 set(SM7_TEST_FOLDERS core vision controller sim app/infra app/scenario app/rig app/report app/dataset
-                     app/sweep app/cli bench integration)
+                     app/sweep app/bench app/cli integration)
 set(SM7_TEST_LIBS_core sm7_core)
 set(SM7_TEST_LIBS_vision sm7_vision)
 set(SM7_TEST_LIBS_controller sm7_controller)
@@ -19,8 +19,8 @@ set(SM7_TEST_LIBS_app/rig sm7_rig)
 set(SM7_TEST_LIBS_app/report sm7_report)
 set(SM7_TEST_LIBS_app/dataset sm7_dataset)
 set(SM7_TEST_LIBS_app/sweep sm7_sweep)
+set(SM7_TEST_LIBS_app/bench sm7_bench)
 set(SM7_TEST_LIBS_app/cli sm7_cli)
-set(SM7_TEST_LIBS_bench sm7_bench_suite)
 set(SM7_TEST_LIBS_integration sm7_rig)
 
 add_library(sm7_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/support_cli.cpp

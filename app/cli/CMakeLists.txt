@@ -2,7 +2,7 @@
 # commands that are not a folder's own (run, paper, render, export-scene, fit-camera). Built as a
 # library (for the tests) and the program from main.cpp.
 sm7_add_library(sm7_cli FOLDER app/cli EXCLUDE main.cpp
-                DEPENDS sm7_bench_suite sm7_dataset sm7_sweep sm7_report sm7_rig sm7_scenario sm7_infra
+                DEPENDS sm7_bench sm7_dataset sm7_sweep sm7_report sm7_rig sm7_scenario sm7_infra
                 LIBS CLI11::CLI11)
 add_executable(sm7sim main.cpp)
 target_link_libraries(sm7sim PRIVATE sm7_cli)

@@ -2,9 +2,9 @@
 #include <memory>
 #include <string>
 
+#include "app/bench/measure.hpp"
+#include "app/bench/suite.hpp"
 #include "app/cli/cli.hpp"
-#include "bench/suite/measure.hpp"
-#include "bench/suite/suite.hpp"
 
 namespace sm7::app {
 

@@ -1,4 +1,4 @@
-#include "bench/suite/gate.hpp"
+#include "app/bench/gate.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,5 +1,5 @@
 #pragma once
-// The scenario benchmark's gate: a run's measurements (bench/suite/measure.hpp) against a baseline
+// The scenario benchmark's gate: a run's measurements (app/bench/measure.hpp) against a baseline
 // (bench/baseline.json is the committed one). Prints old, new and change per metric and counts the
 // failures: accuracy that regressed beyond kAccuracyRelTol / kAccuracyAbsTol, counts that dropped,
 // or a condition's time per trial, as a ratio to the reference workload timed in the same run, that

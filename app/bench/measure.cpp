@@ -1,4 +1,4 @@
-#include "bench/suite/measure.hpp"
+#include "app/bench/measure.hpp"
 
 #include <chrono>
 #include <cmath>

@@ -1,18 +1,18 @@
-#include "bench/suite/suite.hpp"
+#include "app/bench/suite.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 
+#include "app/bench/gate.hpp"
+#include "app/bench/measure.hpp"
 #include "app/infra/errors.hpp"
 #include "app/infra/format.hpp"
 #include "app/infra/staged_output.hpp"
 #include "app/infra/stats.hpp"
 #include "app/infra/version.hpp"
 #include "app/scenario/paper_conditions.hpp"
-#include "bench/suite/gate.hpp"
-#include "bench/suite/measure.hpp"
 
 namespace sm7::bench {
 int run_bench(const BenchOptions& options) {
