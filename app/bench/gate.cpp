@@ -1,5 +1,6 @@
 #include "app/bench/gate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -7,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "app/infra/errors.hpp"
 #include "app/infra/format.hpp"
@@ -111,13 +113,45 @@ struct Gate {
 
 }  // namespace
 
-int compare(const Json& old_doc, const Json& new_doc, const std::string& baseline_path,
-            Json& comparison) {
-  // A key a document lacks (a paper suite has no "method") reads as null.
-  auto suite = [](const Json& doc, const char* key) {
-    return doc.contains("suite") && doc.at("suite").contains(key) ? doc.at("suite").at(key)
-                                                                   : Json(nullptr);
-  };
+namespace {
+
+// A suite key of a document; a key it lacks (a paper suite has no "method") reads as null.
+Json suite_key(const Json& doc, const char* key) {
+  return doc.contains("suite") && doc.at("suite").contains(key) ? doc.at("suite").at(key)
+                                                                : Json(nullptr);
+}
+
+// The names of a list of conditions, for a message ("a, b"); "none" when there are none.
+std::string names_of(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s.empty() ? "none" : s;
+}
+
+std::vector<std::string> condition_names(const Json& list) {
+  std::vector<std::string> names;
+  if (!list.is_array()) return names;
+  for (const auto& n : list) names.push_back(n.is_string() ? n.get<std::string>() : n.dump());
+  return names;
+}
+
+// The names of `a` that `b` lacks.
+std::vector<std::string> missing_from(const std::vector<std::string>& a,
+                                      const std::vector<std::string>& b) {
+  std::vector<std::string> out;
+  for (const auto& n : a)
+    if (std::find(b.begin(), b.end(), n) == b.end()) out.push_back(n);
+  return out;
+}
+
+[[noreturn]] void refuse(const std::string& baseline_path, const std::string& what) {
+  throw UserError(baseline_path + ": " + what +
+                  ": compare like with like, or write a new baseline with --update-baseline");
+}
+
+}  // namespace
+
+void check_same_suite(const Json& old_doc, const Json& new_doc, const std::string& baseline_path) {
   for (const char* key : {"trials_per_condition", "seed", "scenario", "method"}) {
     // A seed is a string in every file, a number in baselines written before: compared as seeds.
     const auto differ = [&](const Json& a, const Json& b) {
@@ -128,10 +162,44 @@ int compare(const Json& old_doc, const Json& new_doc, const std::string& baselin
         return true;
       }
     };
-    if (differ(suite(old_doc, key), suite(new_doc, key))) {
-      throw UserError(baseline_path + ": the baseline's suite." + key + " is " +
-                      suite(old_doc, key).dump() + ", this run's " + suite(new_doc, key).dump() +
-                      ": compare like with like, or write a new baseline with --update-baseline");
+    const Json o = suite_key(old_doc, key), n = suite_key(new_doc, key);
+    if (differ(o, n)) {
+      refuse(baseline_path, std::string("the baseline's suite.") + key + " is " + o.dump() +
+                                ", this run's " + n.dump());
+    }
+  }
+  // The conditions, in the suite's order: a run of part of the suite (or more) is another suite.
+  const Json o = suite_key(old_doc, "conditions"), n = suite_key(new_doc, "conditions");
+  if (o != n) {
+    const auto old_names = condition_names(o), new_names = condition_names(n);
+    const auto lacks = missing_from(old_names, new_names),
+               extra = missing_from(new_names, old_names);
+    std::string what = "the baseline's suite.conditions is [" + names_of(old_names) +
+                       "], this run's [" + names_of(new_names) + "]";
+    if (!lacks.empty()) what += " (this run lacks " + names_of(lacks) + ")";
+    if (!extra.empty()) what += " (the baseline lacks " + names_of(extra) + ")";
+    if (lacks.empty() && extra.empty()) what += " (another order)";
+    refuse(baseline_path, what);
+  }
+}
+
+int compare(const Json& old_doc, const Json& new_doc, const std::string& baseline_path,
+            Json& comparison) {
+  check_same_suite(old_doc, new_doc, baseline_path);
+  // Every measured condition of the baseline (its list, not only its suite's header) is in this
+  // run, with the same number of trials.
+  if (!old_doc.contains("conditions") || !old_doc["conditions"].is_array()) {
+    throw UserError(baseline_path + ": conditions: expected an array of measured conditions");
+  }
+  for (const auto& c : old_doc["conditions"]) {
+    const std::string name = c.value("condition", "");
+    const Json* n = find_condition(new_doc, name);
+    if (!n)
+      refuse(baseline_path, "the baseline measured condition '" + name + "', this run did not");
+    const auto trials = [](const Json& d) { return d.contains("trials") ? d["trials"] : Json(); };
+    if (trials(c) != trials(*n)) {
+      refuse(baseline_path, "condition " + name + ": the baseline ran " + trials(c).dump() +
+                                " trials, this run " + trials(*n).dump());
     }
   }
   Gate g;

@@ -17,13 +17,20 @@
 namespace sm7::bench {
 int run_bench(const BenchOptions& options) {
   app::claim_output_dir(options.out_dir, "bench", options.force);
-  std::vector<std::string> names = options.conditions.empty() ? bench_suite() : options.conditions;
   const std::vector<std::string> suite = bench_suite();
-  for (const auto& n : names) {
+  for (const auto& n : options.conditions) {
     if (std::find(suite.begin(), suite.end(), n) == suite.end()) {
       throw app::UserError("--conditions: " + n +
                            " is not in the suite (expected some of the suite's conditions)");
     }
+  }
+  // The conditions run, in the suite's order (so that --conditions b,a is the suite of a,b).
+  std::vector<std::string> names;
+  for (const auto& n : suite) {
+    if (options.conditions.empty() ||
+        std::find(options.conditions.begin(), options.conditions.end(), n) !=
+            options.conditions.end())
+      names.push_back(n);
   }
   Json old_doc;
   if (!options.baseline.empty() && !options.update_baseline)
@@ -36,9 +43,6 @@ int run_bench(const BenchOptions& options) {
   base.full_frames = options.full_frames;
   const std::vector<app::PaperCondition> all = app::paper_conditions(base);
 
-  const auto start = std::chrono::steady_clock::now();
-  std::vector<double> reference;
-  for (int i = 0; i < kReferenceRepeats; ++i) reference.push_back(reference_workload_s());
   Json doc;
   doc["sm7sim"] = app::kVersion;
   Json s;
@@ -48,7 +52,12 @@ int run_bench(const BenchOptions& options) {
   s["conditions"] = names;
   if (base.method.text() != "paper") s["method"] = base.method.text();  // paper: as it always was
   doc["suite"] = s;
+  // A baseline of another suite is refused before anything is measured.
+  if (!old_doc.is_null()) check_same_suite(old_doc, doc, options.baseline);
   doc["conditions"] = Json::array();
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<double> reference;
+  for (int i = 0; i < kReferenceRepeats; ++i) reference.push_back(reference_workload_s());
   std::unique_ptr<app::Cell> cell;
   for (const auto& n : names) {
     const auto it = std::find_if(all.begin(), all.end(),

@@ -1,13 +1,16 @@
 #pragma once
 // `sm7sim bench -o DIR [--baseline FILE] [--update-baseline]`: the scenario benchmark that gates
-// algorithm changes in CI (measurement: measure.hpp; gate: gate.hpp). A fixed suite (bench_suite()) runs in this process, one trial after the
-// other, and DIR/bench.json gets per condition the placement error (9), the fit error (8), the
-// detector's centre error against ground truth, frames per second and where the time went.
+// algorithm changes in CI (measurement: measure.hpp; gate: gate.hpp). A fixed suite
+// (bench_suite()) runs in this process, one trial after the other, and DIR/bench.json gets per
+// condition the placement error (9), the fit error (8), the detector's centre error against ground
+// truth, frames per second and where the time went.
 //
-// Against a baseline (bench/baseline.json is the committed one) it prints old, new and change and
-// fails (exit 1) when accuracy regresses beyond kAccuracyRelTol / kAccuracyAbsTol, or when a
-// condition's time per trial, as a ratio to a reference workload timed in the same run, grew by
-// more than kTimeRatioFactor. --update-baseline writes this run as the new baseline instead.
+// Against a baseline (committed: bench/baseline.json for paper, bench/baseline_<method>.json for
+// the others) of the same suite (conditions, method, trials, seed; else exit 2 before measuring,
+// gate.hpp) it prints old, new and change and fails (exit 1) when accuracy regresses beyond
+// kAccuracyRelTol / kAccuracyAbsTol, or when a condition's time per trial, as a ratio to a
+// reference workload timed in the same run, grew by more than kTimeRatioFactor. --update-baseline
+// writes this run as the new baseline instead.
 #include <string>
 #include <vector>
 

@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "support_cli.hpp"
 
@@ -59,10 +62,23 @@ TEST_F(BenchCli, WritesTheMetricsOfEveryCondition) {
   EXPECT_LT(c["placement_error_rms_mm"]["mean"].get<double>(), 1.0);
   EXPECT_LT(c["fit_rms_px"]["max"].get<double>(), 1.0);
   EXPECT_LT(c["detector_centre_error_px"]["max"].get<double>(), 0.5);
-  EXPECT_GT(c["frames_per_second"].get<double>(), 0.0);
-  for (const char* part : {"physics", "rendering", "sensor_model", "detection", "estimation"}) {
-    EXPECT_GE(c["time_per_trial_s"][part].get<double>(), 0.0) << part;
-  }
+  // The timers: each stage was timed (a stage whose timer is not wired reads 0), and the parts
+  // computed as differences of nested timers (the loop's own work, ground truth, the rest of the
+  // trial) are not negative: no stage is counted twice or outside the timer that holds it. The
+  // parts add up to the trial (a field written from the wrong timer would not).
+  const Json& t = c["time_per_trial_s"];
+  for (const char* part : {"physics", "rendering", "sensor_model", "detection"})
+    EXPECT_GT(t[part].get<double>(), 0.0) << part;
+  for (const char* part : {"estimation", "ground_truth", "other"})
+    EXPECT_GE(t[part].get<double>(), 0.0) << part;
+  double sum = 0.0;
+  for (const char* part :
+       {"physics", "rendering", "sensor_model", "detection", "estimation", "ground_truth", "other"})
+    sum += t[part].get<double>();
+  EXPECT_NEAR(sum, t["total"].get<double>(), 1e-9 * t["total"].get<double>());
+  EXPECT_NEAR(c["frames_per_second"].get<double>(),
+              c["frames_per_trial"].get<double>() / t["total"].get<double>(),
+              1e-9 * c["frames_per_second"].get<double>());
   EXPECT_GT(b["reference_workload_s"].get<double>(), 0.0);
 }
 
@@ -102,10 +118,70 @@ TEST_F(BenchCli, FailsWhenTheBaselineWasFarFaster) {
   EXPECT_NE(r.out.find("SLOWER"), std::string::npos) << r.out;
 }
 
+// A baseline gates only the suite it measured: another number of trials, seed, method, scenario or
+// list of conditions is refused (exit 2), naming the baseline file and what differs, and nothing is
+// written.
 TEST_F(BenchCli, ABaselineOfAnotherSuiteIsBadInput) {
-  Json other = base_;
-  other["suite"]["trials_per_condition"] = 5;
-  EXPECT_EQ(gate(other, "other_suite").exit_code, 2);
+  struct Case {
+    const char* name;
+    std::function<void(Json&)> change;
+    std::vector<std::string> said;  // what the message must name besides the file
+  };
+  const std::vector<Case> cases{
+      {"trials",
+       [](Json& d) { d["suite"]["trials_per_condition"] = 5; },
+       {"suite.trials_per_condition", "5"}},
+      {"seed", [](Json& d) { d["suite"]["seed"] = "1"; }, {"suite.seed"}},
+      {"method", [](Json& d) { d["suite"]["method"] = "flattened"; }, {"suite.method"}},
+      {"scenario",
+       [](Json& d) { d["suite"]["scenario"] = "scenes/examples/minimal.yaml"; },
+       {"suite.scenario"}},
+      {"conditions",
+       [](Json& d) { d["suite"]["conditions"].push_back("B_type_3"); },
+       {"suite.conditions", "this run lacks B_type_3"}},
+      // The measured list itself, where a file's header and its list disagree.
+      {"measured",
+       [](Json& d) {
+         Json extra = d["conditions"][0];
+         extra["condition"] = "B_type_3";
+         d["conditions"].push_back(extra);
+       },
+       {"condition 'B_type_3'"}},
+      {"condition_trials",
+       [](Json& d) { d["conditions"][0]["trials"] = 2; },
+       {"condition no_obstacle", "2 trials"}},
+  };
+  for (const auto& c : cases) {
+    Json other = base_;
+    c.change(other);
+    const auto r = gate(other, std::string("other_") + c.name);
+    EXPECT_EQ(r.exit_code, 2) << c.name << "\n" << r.out << r.err;
+    EXPECT_NE(r.err.find((*dir_ / (std::string("other_") + c.name + ".json")).string()),
+              std::string::npos)
+        << c.name << ": " << r.err;
+    for (const auto& s : c.said)
+      EXPECT_NE(r.err.find(s), std::string::npos) << c.name << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(*dir_ / (std::string("other_") + c.name) / "bench.json"))
+        << c.name;
+  }
+}
+
+// The committed baseline against a run of one of its conditions (the same trials, seed and method):
+// refused, not "gate passed".
+TEST(BenchCliArgs, APartialRunAgainstTheCommittedBaselineIsRefused) {
+  const ScratchDir dir("bench_partial");
+  const std::string baseline = std::string(SM7_SOURCE_DIR) + "/bench/baseline.json";
+  const auto r = run_cli("bench -o '" + (dir / "o").string() +
+                         "' --conditions B_type_3 --trials 3 --baseline '" + baseline + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_EQ(r.out.find("gate passed"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find(baseline), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("suite.conditions"), std::string::npos) << r.err;
+  EXPECT_NE(
+      r.err.find("this run lacks no_obstacle, A_type_3, A_type_7, A_type_11, B_type_1, B_type_2"),
+      std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "o/bench.json"));
 }
 
 TEST(BenchCliArgs, UnknownConditionIsBadInput) {
