@@ -17,7 +17,7 @@ Progress::Progress(std::string label, int total, Style style)
     : label_(std::move(label)),
       total_(total),
       style_(style),
-      start_(std::chrono::steady_clock::now()),
+      start_(style_.now()),
       last_line_(start_) {}
 
 Progress::~Progress() {
@@ -35,7 +35,7 @@ std::string Progress::line(int done, const std::string& what, double elapsed) co
 void Progress::update(int done, const std::string& what) {
   if (finished_ || total_ <= 0) return;
   done_ = done;
-  const auto now = std::chrono::steady_clock::now();
+  const auto now = style_.now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   if (style_.terminal) {
     std::fprintf(style_.stream, "\r\033[K%s", line(done, what, elapsed).c_str());
@@ -54,8 +54,7 @@ void Progress::finish() {
   if (style_.terminal) {
     if (total_ > 0) std::fprintf(style_.stream, "\r\033[K");
   } else if (log_lines_ > 0) {
-    const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double elapsed = std::chrono::duration<double>(style_.now() - start_).count();
     std::fprintf(style_.stream, "sm7sim: %s: %d/%d finished in %.0f s\n", label_.c_str(), done_,
                  total_, elapsed);
   }

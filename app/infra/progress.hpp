@@ -16,6 +16,10 @@ class Progress {
     bool terminal = false;  // redraw one line (\r) instead of writing log lines
     std::chrono::duration<double> interval = std::chrono::seconds(5);  // between log lines
     std::FILE* stream = stderr;
+    // The time (tests give their own clock, to step it).
+    std::chrono::steady_clock::time_point (*now)() = [] {
+      return std::chrono::steady_clock::now();
+    };
   };
   static Style style_for_stderr();
 
