@@ -10,10 +10,6 @@
 namespace sm7::sim {
 namespace {
 
-std::uint8_t grey(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
-  return luma(r, g, b);
-}
-
 bool has_skybox(const mjModel* m) {
   for (int i = 0; i < m->ntex; ++i)
     if (m->tex_type[i] == mjTEXTURE_SKYBOX) return true;
@@ -165,7 +161,7 @@ sm7::GrayImage Renderer::render(int camera, RenderPath path, LensImage lens_imag
     sm7::GrayImage image(width, height);  // after the memo: a kept frame needs no new buffer
     const std::uint8_t* rgba = frame_rgba(width, height);
     for (std::size_t i = 0, n = image.pixels.size(); i < n; ++i, rgba += 4) {
-      image.pixels[i] = grey(rgba[0], rgba[1], rgba[2]);
+      image.pixels[i] = luma(rgba[0], rgba[1], rgba[2]);
     }
     sm7::GrayImage frame = lens(image);
     if (keep) memo_->insert(std::move(key), frame);
@@ -182,7 +178,7 @@ sm7::GrayImage Renderer::render(int camera, RenderPath path, LensImage lens_imag
   for (int y = 0; y < height; ++y) {
     const unsigned char* row = rgb_.data() + static_cast<std::size_t>(height - 1 - y) * width * 3;
     for (int x = 0; x < width; ++x)
-      image.at(x, y) = grey(row[3 * x], row[3 * x + 1], row[3 * x + 2]);
+      image.at(x, y) = luma(row[3 * x], row[3 * x + 1], row[3 * x + 2]);
   }
   return lens(image);
 }
@@ -235,7 +231,8 @@ sm7::GrayImage Renderer::render(int camera, const PixelRect& rect) {
   const std::size_t buffer_width = static_cast<std::size_t>(rect.x) + rect.width;
   for (int y = 0; y < rect.height; ++y) {
     const std::uint8_t* rgba = gl_->rgba() + 4 * ((rect.y + y) * buffer_width + rect.x);
-    for (int x = 0; x < rect.width; ++x, rgba += 4) image.at(x, y) = grey(rgba[0], rgba[1], rgba[2]);
+    for (int x = 0; x < rect.width; ++x, rgba += 4)
+      image.at(x, y) = luma(rgba[0], rgba[1], rgba[2]);
   }
   return image;
 }

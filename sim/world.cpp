@@ -137,9 +137,6 @@ int find_id(const mjModel* m, mjtObj type, const std::string& name, const char* 
 }
 }  // namespace
 
-int World::camera_id(const std::string& name) const {
-  return find_id(model_, mjOBJ_CAMERA, name, "camera");
-}
 int World::body_id(const std::string& name) const {
   return find_id(model_, mjOBJ_BODY, name, "body");
 }

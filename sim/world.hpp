@@ -40,7 +40,6 @@ class World {
   bool update(const SceneSpec& next);
 
   int camera_count() const { return model_->ncam; }
-  int camera_id(const std::string& name) const;  // throws if there is no such camera
   int body_id(const std::string& name) const;    // throws if there is no such body
   int geom_id(const std::string& name) const;    // throws if there is no such geom
 

@@ -20,25 +20,32 @@ struct RunArgs {
   std::string seed;  // as typed: parsed by parse_seed, the one range of every seed
 };
 
+// The options of every command that runs trials (run, paper, compare), declared once.
+void add_trial_options(CLI::App* sub, std::string& out_dir, int& jobs, std::string& seed,
+                       std::string& figures, bool& force, bool& full_frames) {
+  sub->add_option("-o,--out", out_dir, "Output folder")->required();
+  sub->add_option("--jobs", jobs, "Worker processes on this machine")
+      ->default_val(1)
+      ->check(CLI::Range(1, 256));
+  sub->add_option("--seed", seed, "Override the scenario's seed (a whole number in [0, 2^62])");
+  add_figures_option(sub, figures);
+  add_force_option(sub, force);
+  add_full_frames_option(sub, full_frames);
+}
+
 // The options run and paper share; each applies its own default number of trials.
 CLI::App* add_run_like(CLI::App& cli, const std::string& name, const std::string& help,
                        int default_trials, const std::shared_ptr<RunArgs>& a) {
   auto* sub = cli.add_subcommand(name, help);
-  sub->add_option("-o,--out", a->out_dir, "Output folder")->required();
+  add_trial_options(sub, a->out_dir, a->options.jobs, a->seed, a->figures, a->options.force,
+                    a->options.full_frames);
   sub->add_option("--trials", a->options.trials,
                   "Noise trials (per condition), default " + std::to_string(default_trials))
       ->check(CLI::Range(1, 100000));
-  sub->add_option("--jobs", a->options.jobs, "Worker processes on this machine")
-      ->default_val(1)
-      ->check(CLI::Range(1, 256));
-  sub->add_option("--seed", a->seed, "Override the scenario's seed (a whole number in [0, 2^62])");
-  add_figures_option(sub, a->figures);
-  add_force_option(sub, a->options.force);
   sub->add_option("--method", a->options.method,
                   "Estimation method NAME[:key=value,...] instead of the scenario's (default "
                   "paper); known: " +
                       controller::known_methods() + " (docs/methods.md)");
-  add_full_frames_option(sub, a->options.full_frames);
   sub->preparse_callback([a, default_trials](std::size_t) { a->options.trials = default_trials; });
   return sub;
 }
@@ -88,7 +95,7 @@ void add_run_commands(CLI::App& cli, Action& action) {
   compare->add_flag("--paper", c->paper,
                     "The paper's 15 conditions on the default scene, and region B with the "
                     "refinement looks hidden");
-  compare->add_option("-o,--out", *out_dir, "Output folder")->required();
+  add_trial_options(compare, *out_dir, c->jobs, *seed, *figures, c->force, c->full_frames);
   compare
       ->add_option("--methods", c->methods,
                    "Methods NAME[:key=value,...], comma-separated; known: " +
@@ -97,13 +104,6 @@ void add_run_commands(CLI::App& cli, Action& action) {
   compare->add_option("--trials", c->trials, "Noise trials per condition")
       ->default_val(1)
       ->check(CLI::Range(1, 100000));
-  compare->add_option("--jobs", c->jobs, "Worker processes on this machine")
-      ->default_val(1)
-      ->check(CLI::Range(1, 256));
-  add_force_option(compare, c->force);
-  add_full_frames_option(compare, c->full_frames);
-  compare->add_option("--seed", *seed, "Override the scenario's seed (a whole number in [0, 2^62])");
-  add_figures_option(compare, *figures);
   compare->callback([c, out_dir, seed, figures, compare, &action] {
     if (c->paper == !c->scenario.empty()) {
       throw CLI::ValidationError("compare", "give either a SCENARIO or --paper");

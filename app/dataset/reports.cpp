@@ -11,6 +11,7 @@
 #include "app/dataset/files.hpp"
 #include "app/dataset/visib_bins.hpp"
 #include "app/infra/format.hpp"
+#include "app/infra/stats.hpp"
 #include "app/report/figures.hpp"
 
 namespace sm7::app {
@@ -132,7 +133,7 @@ DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
     const std::vector<double>& e = b.centre_errors;
     figure << csv_field(dataset.value("name", "")) << ',' << exact(b.lo) << ',' << exact(b.hi)
            << ',' << b.images << ',' << b.detected << ',' << exact(r) << ',' << exact(mean_of(e))
-           << ',' << exact(median_of(e)) << ',' << exact(max_of(e)) << '\n';
+           << ',' << exact(median(e)) << ',' << exact(max_of(e)) << '\n';
   }
 
   Json summary;

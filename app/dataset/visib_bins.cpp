@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/infra/format.hpp"
+#include "app/infra/stats.hpp"
 
 namespace sm7::app {
 using Json = nlohmann::ordered_json;
@@ -20,7 +21,7 @@ Json json_or_null(double v) {
 }
 std::string three(const std::vector<double>& e) {
   return e.empty() ? "- / - / -"
-                   : num(mean_of(e), 3) + " / " + num(median_of(e), 3) + " / " + num(max_of(e), 3);
+                   : num(mean_of(e), 3) + " / " + num(median(e), 3) + " / " + num(max_of(e), 3);
 }
 
 }  // namespace
@@ -30,12 +31,6 @@ double mean_of(const std::vector<double>& v) {
   double sum = 0;
   for (double x : v) sum += x;
   return sum / static_cast<double>(v.size());
-}
-double median_of(std::vector<double> v) {
-  if (v.empty()) return kNaN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 double max_of(const std::vector<double>& v) {
   return v.empty() ? kNaN : *std::max_element(v.begin(), v.end());
@@ -79,11 +74,11 @@ std::string visib_bins_csv(const std::vector<VisibBin>& bins, bool with_corners)
   for (const VisibBin& b : bins) {
     const std::vector<double>& e = b.centre_errors;
     csv << num(b.lo, 1) << ',' << num(b.hi, 1) << ',' << b.images << ',' << b.detected << ','
-        << num(b.detection_rate()) << ',' << num(mean_of(e)) << ',' << num(median_of(e)) << ','
+        << num(b.detection_rate()) << ',' << num(mean_of(e)) << ',' << num(median(e)) << ','
         << num(max_of(e));
     if (with_corners) {
       const std::vector<double>& c = b.corner_errors;
-      csv << ',' << num(mean_of(c)) << ',' << num(median_of(c)) << ',' << num(max_of(c));
+      csv << ',' << num(mean_of(c)) << ',' << num(median(c)) << ',' << num(max_of(c));
     }
     csv << '\n';
   }
@@ -118,12 +113,12 @@ Json visib_bins_json(const std::vector<VisibBin>& bins, bool with_corners) {
               {"detected", b.detected},
               {"detection_rate", json_or_null(b.detection_rate())},
               {"centre_error_mean_px", json_or_null(mean_of(e))},
-              {"centre_error_median_px", json_or_null(median_of(e))},
+              {"centre_error_median_px", json_or_null(median(e))},
               {"centre_error_max_px", json_or_null(max_of(e))}};
     if (with_corners) {
       const std::vector<double>& c = b.corner_errors;
       j["corner_error_max_mean_px"] = json_or_null(mean_of(c));
-      j["corner_error_max_median_px"] = json_or_null(median_of(c));
+      j["corner_error_max_median_px"] = json_or_null(median(c));
       j["corner_error_max_max_px"] = json_or_null(max_of(c));
     }
     list.push_back(j);

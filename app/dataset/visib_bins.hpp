@@ -38,8 +38,7 @@ std::string visib_bins_table(const std::vector<VisibBin>& bins, bool with_corner
 // summary.json's by_visib_fract (with_corners: plus the corner error's three).
 nlohmann::ordered_json visib_bins_json(const std::vector<VisibBin>& bins, bool with_corners);
 
-double mean_of(const std::vector<double>& v);  // NaN when empty
-double median_of(std::vector<double> v);       // NaN when empty
+double mean_of(const std::vector<double>& v);  // NaN when empty (the median: app/infra/stats.hpp)
 double max_of(const std::vector<double>& v);   // NaN when empty
 
 }  // namespace sm7::app

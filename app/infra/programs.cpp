@@ -12,12 +12,6 @@ extern char** environ;
 
 namespace sm7::app {
 
-std::filesystem::path executable_path() {
-  std::error_code ec;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::filesystem::path() : self;
-}
-
 ProgramExit run_program(const std::vector<std::string>& argv,
                         const std::vector<std::pair<std::string, std::string>>& env) {
   if (argv.empty()) throw std::invalid_argument("run_program: no program");

@@ -1,16 +1,10 @@
 #pragma once
-// Other programs run from this one: where this program's own file is (to find what ships beside it),
-// and running a program to its end.
-#include <filesystem>
+// Other programs run from this one: running a program to its end.
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace sm7::app {
-
-// This program's file, from /proc/self/exe (symlinks resolved, so a program started through a link
-// still finds what ships beside its real file); empty when the system does not say.
-std::filesystem::path executable_path();
 
 struct ProgramExit {
   bool started = false;  // false: not found, or not executable
