@@ -6,7 +6,7 @@
 // the distortion with cv::projectPoints (sim/lens_distortion.hpp).
 //
 // Camera frame C is OpenCV's: x right, y down, z forward (MuJoCo's camera looks along its own −z with
-// +y up, so C = MuJoCo's camera frame turned by 180° about x). Pixels follow vision/image.hpp: the
+// +y up, so C = MuJoCo's camera frame turned by 180° about x). Pixels follow core/gray_image.hpp: the
 // centre of pixel (0, 0) is at (0, 0), so the principal point of a W x H image is ((W−1)/2, (H−1)/2).
 #include <Eigen/Core>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// AprilTag (tag36h11) detection over libapriltag 3.3, in the pixel convention of vision/image.hpp.
+// AprilTag (tag36h11) detection over libapriltag 3.3, in the pixel convention of core/gray_image.hpp.
 //
 // libapriltag's own coordinates are shifted by a measured +0.5 px from that convention; the
 // correction is made in one place in tag_detector.cpp. libapriltag is given a copy of the image (it

@@ -1,7 +1,7 @@
 #pragma once
 // Test support: an exact synthetic renderer of a tag36h11 tag under a known homography, a pose
 // generator and error statistics. The ground truth it gives is in the pixel convention of
-// vision/image.hpp (centre of pixel (0, 0) at (0, 0); pixel (i, j) covers [i-0.5, i+0.5] x [j-0.5,
+// core/gray_image.hpp (centre of pixel (0, 0) at (0, 0); pixel (i, j) covers [i-0.5, i+0.5] x [j-0.5,
 // j+0.5]).
 //
 // Tag coordinates (u, v) are those of apriltag_to_image()'s 10x10 bitmap, in cells: u right, v
