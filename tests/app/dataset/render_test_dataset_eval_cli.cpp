@@ -1,11 +1,19 @@
 // `dataset-eval` end to end on a small dataset: with the built-in detector it reproduces the
 // dataset's summary.csv; the labels' own detections given as a COCO results file score the same;
-// the ground-truth keypoints as detections score AP 1; a bad --detections file is refused with exit
-// 2 naming the file and the key; an unknown --format is refused before anything is written.
+// its AP, and that of detections built to chosen OKS values, are COCO's AP computed here by its
+// definition; the ground-truth keypoints as detections score AP 1; a bad --detections file is
+// refused with exit 2 naming the file and the key; an unknown --format is refused before anything
+// is written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <map>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -72,6 +80,55 @@ class DatasetEvalCli : public ::testing::Test {
 };
 ScratchDir* DatasetEvalCli::dir_ = nullptr;
 
+// COCO's keypoint AP (COCOeval, area "all", maxDets 20) by its definition, for the cases built
+// here: every image has at most one ground truth, each labelled (num_keypoints > 0, not crowd), and
+// at most one detection, so a detection is a true positive at OKS threshold t when its OKS with its
+// image's ground truth is >= t (none: a false positive). Per threshold t = .50, .55, ..., .95: the
+// detections by descending score, recall TP/gts and precision TP/(TP+FP) after each, the precision
+// made non-increasing from the right and read at recall points 0, .01, ..., 1 (the first detection
+// whose recall reaches the point; 0 past the last); AP the mean of the 10 x 101 readings.
+double ap_by_definition(std::vector<std::pair<double, double>> score_oks, int gts) {
+  std::stable_sort(score_oks.begin(), score_oks.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  double sum = 0.0;
+  for (int k = 0; k < 10; ++k) {
+    const double t = 0.5 + 0.05 * k;
+    std::vector<double> recall, precision;
+    int tp = 0, fp = 0;
+    for (const auto& [score, oks] : score_oks) {
+      (oks >= t ? tp : fp) += 1;
+      recall.push_back(double(tp) / gts);
+      precision.push_back(double(tp) / (tp + fp));
+    }
+    for (int i = static_cast<int>(precision.size()) - 2; i >= 0; --i)
+      precision[i] = std::max(precision[i], precision[i + 1]);
+    for (int j = 0; j <= 100; ++j) {
+      const double r = 0.01 * j;
+      const auto it = std::lower_bound(recall.begin(), recall.end(), r);
+      if (it != recall.end()) sum += precision[static_cast<std::size_t>(it - recall.begin())];
+    }
+  }
+  return sum / 1010.0;
+}
+
+// OKS by its formula: the mean over the ground truth's labelled keypoints (v > 0) of
+// exp(-d^2 / (2 area (2 sigma)^2)) (COCOeval's eps of 2^-52 added to the area is below rounding).
+double oks_by_definition(const Json& gt, const std::vector<double>& dt, const Json& sigmas) {
+  const Json& kp = gt.at("keypoints");
+  const double area = gt.at("area").get<double>();
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < sigmas.size(); ++k) {
+    if (kp[3 * k + 2].get<double>() <= 0) continue;
+    const double dx = dt[3 * k] - kp[3 * k].get<double>(),
+                 dy = dt[3 * k + 1] - kp[3 * k + 1].get<double>();
+    const double s2 = std::pow(2.0 * sigmas[k].get<double>(), 2);
+    sum += std::exp(-(dx * dx + dy * dy) / (2.0 * area * s2));
+    ++n;
+  }
+  return sum / n;
+}
+
 // The evaluation's CSV without its three corner columns, line by line.
 std::string without_corner_columns(const std::string& csv) {
   std::istringstream in(csv);
@@ -91,9 +148,29 @@ TEST_F(DatasetEvalCli, TheBuiltInDetectorReproducesTheSummary) {
   const Json summary = Json::parse(read_text(ds() / "summary.json"));
   EXPECT_EQ(doc.at("detection_rate"), summary.at("detection_rate"));
   EXPECT_EQ(doc.at("images_with_tag"), summary.at("images_with_tag"));
-  const double ap = doc.at("keypoints").at("AP").get<double>();
-  EXPECT_GT(ap, 0.0);
-  EXPECT_LE(ap, 1.0);
+  // The built-in detector's AP against the definition, from the detections and the ground truth.
+  const Json coco = Json::parse(read_text(ds() / "annotations.json"));
+  const Json& sigmas = coco.at("info").at("kpt_oks_sigmas");
+  std::map<long, const Json*> gt_of;
+  int gts = 0;
+  for (const Json& a : coco.at("annotations")) {
+    ASSERT_GT(a.at("num_keypoints").get<int>(), 0) << a.dump();  // the definition's case
+    ASSERT_EQ(a.at("iscrowd"), 0);
+    ASSERT_TRUE(gt_of.emplace(a.at("image_id").get<long>(), &a).second) << "one tag per image";
+    ++gts;
+  }
+  std::vector<std::pair<double, double>> score_oks;
+  for (const Json& r : native_results()) {
+    const auto it = gt_of.find(r.at("image_id").get<long>());
+    score_oks.emplace_back(
+        r.at("score").get<double>(),
+        it == gt_of.end()
+            ? 0.0
+            : oks_by_definition(*it->second, r.at("keypoints").get<std::vector<double>>(), sigmas));
+  }
+  ASSERT_FALSE(score_oks.empty());
+  // The same sums in another order: a few roundings.
+  EXPECT_NEAR(doc.at("keypoints").at("AP").get<double>(), ap_by_definition(score_oks, gts), 1e-12);
   EXPECT_EQ(doc.at("kpt_oks_sigmas"),
             Json::parse(read_text(ds() / "annotations.json")).at("info").at("kpt_oks_sigmas"));
 
@@ -116,6 +193,47 @@ TEST_F(DatasetEvalCli, GroundTruthKeypointsAsDetectionsScoreOne) {
   const Json doc = eval("--detections " + q(out.write("truth.json", results.dump())), out / "e");
   EXPECT_EQ(doc.at("keypoints").at("AP").get<double>(), 1.0);
   EXPECT_EQ(doc.at("keypoints").at("AR").get<double>(), 1.0);
+}
+
+// A constructed case on the dataset's own ground truth: detections moved off the truth so that
+// their OKS is chosen (each keypoint k moved along x by d_k with exp(-d_k^2 / (2 area (2 s_k)^2))
+// = the chosen OKS), scored so that precision has to be interpolated (the worst placed first), and
+// the remaining tags missed; AP and AR against the definition.
+TEST_F(DatasetEvalCli, ApIsCocoApOnAConstructedCase) {
+  const ScratchDir out("dataset-eval-constructed");
+  const Json coco = Json::parse(read_text(ds() / "annotations.json"));
+  const Json& sigmas = coco.at("info").at("kpt_oks_sigmas");
+  const Json& annotations = coco.at("annotations");
+  ASSERT_GE(annotations.size(), 6u);
+  for (const Json& a : annotations) ASSERT_GT(a.at("num_keypoints").get<int>(), 0);
+  // OKS chosen away from the thresholds (.50 .. .95), and the scores.
+  const std::vector<double> oks{0.62, 1.0, 0.40, 0.97, 0.83};
+  const std::vector<double> score{0.9, 0.8, 0.7, 0.6, 0.5};
+  Json results = Json::array();
+  std::vector<std::pair<double, double>> score_oks;
+  for (std::size_t i = 0; i < oks.size(); ++i) {
+    const Json& a = annotations[i];
+    std::vector<double> kp = a.at("keypoints").get<std::vector<double>>();
+    for (std::size_t k = 0; k < sigmas.size(); ++k) {
+      const double s2 = std::pow(2.0 * sigmas[k].get<double>(), 2);
+      kp[3 * k] += std::sqrt(-std::log(oks[i]) * 2.0 * a.at("area").get<double>() * s2);
+      kp[3 * k + 2] = 2;
+    }
+    ASSERT_NEAR(oks_by_definition(a, kp, sigmas), oks[i], 1e-12);
+    results.push_back(
+        {{"image_id", a["image_id"]}, {"category_id", 1}, {"keypoints", kp}, {"score", score[i]}});
+    score_oks.emplace_back(score[i], oks[i]);
+  }
+  const int gts = static_cast<int>(annotations.size());
+  const Json doc =
+      eval("--detections " + q(out.write("constructed.json", results.dump())), out / "e");
+  const double ap = ap_by_definition(score_oks, gts);
+  EXPECT_NEAR(doc.at("keypoints").at("AP").get<double>(), ap, 1e-12);
+  // AR: per threshold the share of the tags found, averaged (OKS >= t: 4 of the 5 at .50-.60,
+  // 3 at .65-.80, 2 at .85-.95).
+  EXPECT_NEAR(doc.at("keypoints").at("AR").get<double>(), (3 * 4 + 4 * 3 + 3 * 2) / (10.0 * gts),
+              1e-12);
+  std::printf("constructed case: %d tags, AP %.6f\n", gts, ap);
 }
 
 TEST_F(DatasetEvalCli, ABadDetectionsFileIsRefusedNamingIt) {
