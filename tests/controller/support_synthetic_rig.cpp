@@ -108,8 +108,8 @@ Observation SyntheticRig::observe(int camera, const Eigen::Vector3d& p_mm, int s
                            ? orthographic_project(moved->second.second, p_mm)
                            : exact_pixel(camera, p_mm);
   if (sigma_px_ > 0.0) {
-    std::normal_distribution<double> n(0.0, sigma_px_);
-    px += Eigen::Vector2d(n(rng_), n(rng_));
+    const double dx = sigma_px_ * rng_.normal();  // x, then y
+    px += Eigen::Vector2d(dx, sigma_px_ * rng_.normal());
   }
   if (ortho_.empty() && !pinhole_[static_cast<size_t>(camera)].in_image(px)) return std::nullopt;
   return px;

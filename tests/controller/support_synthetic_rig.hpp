@@ -6,7 +6,6 @@
 //   and occlusions at chosen steps.
 #include <Eigen/Core>
 #include <map>
-#include <random>
 #include <set>
 #include <string>
 #include <utility>
@@ -14,6 +13,7 @@
 
 #include "controller/interfaces.hpp"
 #include "controller/sm7_kinematics.hpp"
+#include "core/random.hpp"
 #include "vision/camera_model.hpp"
 
 namespace sm7::controller::testing {
@@ -78,7 +78,7 @@ class SyntheticRig : public CameraRig {
 
   void set_noise(double sigma_px, unsigned seed) {
     sigma_px_ = sigma_px;
-    rng_.seed(seed);
+    rng_ = CounterRng(seed);
   }
   void occlude(int camera, int step) { occluded_.insert({camera, step}); }
   // A knocked tripod: from trajectory step `from_step` on, orthographic camera q is `after` (the
@@ -103,7 +103,7 @@ class SyntheticRig : public CameraRig {
   std::vector<PinholeCamera> pinhole_;
   Eigen::Vector3d target_mm_;
   double sigma_px_ = 0.0;
-  std::mt19937 rng_{0};
+  CounterRng rng_{0};
   std::set<std::pair<int, int>> occluded_;  // (camera, step)
   std::map<int, std::pair<int, vision::CameraParams>> moved_;  // camera -> (from step, C)
 };

@@ -5,9 +5,9 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
-#include <random>
 
 #include "controller/sm7_kinematics.hpp"
+#include "core/random.hpp"
 
 namespace sm7::controller {
 namespace {
@@ -29,8 +29,8 @@ Eigen::Vector3d chained_transforms(const JointSet& q, const SM7Geometry& g) {
   return T01 * T12 * T23 * T34 * g.P_mm;
 }
 
-JointSet random_in_limits(std::mt19937& rng, const JointLimits& l) {
-  auto u = [&rng](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+JointSet random_in_limits(CounterRng& rng, const JointLimits& l) {
+  auto u = [&rng](double a, double b) { return a + (b - a) * rng.uniform(); };
   return {u(l.theta1_min_rad, l.theta1_max_rad), u(l.theta2_min_rad, l.theta2_max_rad),
           u(l.d3_min_mm, l.d3_max_mm), u(l.theta4_min_rad, l.theta4_max_rad)};
 }
@@ -58,7 +58,7 @@ TEST(SM7Kinematics, ForwardMatchesChainedTransforms) {
   // A second geometry with a tool offset off the axis exercises the Px, Py terms of (1).
   SM7Geometry off_axis;
   off_axis.P_mm = {12.0, -7.0, -46.6};
-  std::mt19937 rng(1);
+  CounterRng rng(1);
   for (const SM7Geometry& g : {SM7Geometry{}, off_axis}) {
     for (int i = 0; i < 200; ++i) {
       const JointSet q = random_in_limits(rng, sm7_joint_limits());
@@ -79,7 +79,7 @@ TEST(SM7Kinematics, HomePoseByHand) {
 TEST(SM7Kinematics, JacobianMatchesCentralDifferences) {
   SM7Geometry off_axis;
   off_axis.P_mm = {12.0, -7.0, -46.6};
-  std::mt19937 rng(2);
+  CounterRng rng(2);
   for (const SM7Geometry& g : {SM7Geometry{}, off_axis}) {
     for (int i = 0; i < 100; ++i) {
       const JointSet q = random_in_limits(rng, sm7_joint_limits());
@@ -103,7 +103,7 @@ TEST(SM7Kinematics, JacobianMatchesCentralDifferences) {
 }
 
 TEST(SM7Kinematics, InverseRoundTrip) {
-  std::mt19937 rng(3);
+  CounterRng rng(3);
   const JointLimits l = sm7_joint_limits();
   int solved = 0;
   for (int i = 0; i < 500; ++i) {

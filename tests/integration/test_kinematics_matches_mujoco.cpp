@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include "controller/sm7_kinematics.hpp"
+#include "core/random.hpp"
 #include "sim/units.hpp"
 #include "sim/world.hpp"
 
@@ -24,18 +24,18 @@ TEST(KinematicsMatchesMujoco, ToolPointOverRandomJointSets) {
   const mjModel* m = world.model();
   mjData* d = world.data();
   const auto limits = controller::sm7_joint_limits();
-  std::mt19937_64 rng(2024);
-  std::uniform_real_distribution<double> t1(limits.theta1_min_rad, limits.theta1_max_rad);
-  std::uniform_real_distribution<double> t2(limits.theta2_min_rad, limits.theta2_max_rad);
-  std::uniform_real_distribution<double> d3(limits.d3_min_mm, limits.d3_max_mm);
-  std::uniform_real_distribution<double> t4(limits.theta4_min_rad, limits.theta4_max_rad);
+  CounterRng rng(2024);
+  const auto u = [&rng](double a, double b) { return a + (b - a) * rng.uniform(); };
   const int qpos[4] = {m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "theta1")],
                        m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "theta2")],
                        m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "d3")],
                        m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "theta4")]};
   double worst = 0.0;
   for (int i = 0; i < 2000; ++i) {
-    const controller::JointSet q{t1(rng), t2(rng), d3(rng), t4(rng)};
+    const controller::JointSet q{u(limits.theta1_min_rad, limits.theta1_max_rad),
+                                 u(limits.theta2_min_rad, limits.theta2_max_rad),
+                                 u(limits.d3_min_mm, limits.d3_max_mm),
+                                 u(limits.theta4_min_rad, limits.theta4_max_rad)};
     // Kinematics only: the joint positions are written directly (mj_kinematics computes poses and
     // nothing else). How the robot gets there through physics is tested in tests/sim.
     d->qpos[qpos[0]] = q.theta1_rad;

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
+#include "core/random.hpp"
 #include "sim/robot.hpp"
 #include "support_sim_fixture.hpp"
 
@@ -14,10 +14,10 @@ namespace {
 using testing::NoMujocoWarnings;
 
 // Joint ranges sampled: the model's limits, 5° / 5 mm inside them so moves never end on a stop.
-JointVector random_joints(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> t1(-105.0, 105.0), t2(-140.0, 140.0), d3(5.0, 195.0),
-      t4(-180.0, 180.0);
-  return {t1(rng) * M_PI / 180.0, t2(rng) * M_PI / 180.0, d3(rng), t4(rng) * M_PI / 180.0};
+JointVector random_joints(CounterRng& rng) {
+  const auto u = [&rng](double a, double b) { return a + (b - a) * rng.uniform(); };
+  return {u(-105.0, 105.0) * M_PI / 180.0, u(-140.0, 140.0) * M_PI / 180.0, u(5.0, 195.0),
+          u(-180.0, 180.0) * M_PI / 180.0};
 }
 
 class RobotServo : public NoMujocoWarnings {};
@@ -26,7 +26,7 @@ TEST_F(RobotServo, ReachesAndHoldsCommandedJointSets) {
   World world(testing::two_camera_scene());
   SimRobot robot(world);
   const ServoOptions& o = robot.options();
-  std::mt19937_64 rng(7);
+  CounterRng rng(7);
   for (int trial = 0; trial < 12; ++trial) {
     const JointVector command = random_joints(rng);
     const MoveResult move = robot.move_to(command);

@@ -5,22 +5,25 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
-#include <random>
+
+#include "core/random.hpp"
 
 namespace sm7::vision {
 namespace {
 
-CameraParams random_params(std::mt19937_64& rng) {
-  std::normal_distribution<double> q(0.0, 0.6);
-  std::uniform_real_distribution<double> t(-400.0, 400.0);
+// Quaternion parts with sigma 0.6, translation uniform in ±400 px (drawn in that order).
+CameraParams random_params(CounterRng& rng) {
   CameraParams C;
-  C << q(rng), q(rng), q(rng), q(rng), t(rng), t(rng);
+  for (int i = 0; i < 4; ++i) C(i) = 0.6 * rng.normal();
+  for (int i = 4; i < 6; ++i) C(i) = 400.0 * (2.0 * rng.uniform() - 1.0);
   return C;
 }
 
-Eigen::Vector3d random_point(std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> u(-700.0, 700.0);
-  return {u(rng), u(rng), u(rng)};
+// Uniform in ±700 mm per axis.
+Eigen::Vector3d random_point(CounterRng& rng) {
+  Eigen::Vector3d p;
+  for (int i = 0; i < 3; ++i) p(i) = 700.0 * (2.0 * rng.uniform() - 1.0);
+  return p;
 }
 
 TEST(CameraModel, ProjectIsEquationThreeWrittenOut) {
@@ -41,7 +44,7 @@ TEST(CameraModel, ProjectIsEquationThreeWrittenOut) {
 }
 
 TEST(CameraModel, JacobianMatchesCentralDifferences) {
-  std::mt19937_64 rng(11);
+  CounterRng rng(11);
   for (int trial = 0; trial < 50; ++trial) {
     const CameraParams C = random_params(rng);
     const Eigen::Vector3d F = random_point(rng);
@@ -61,7 +64,7 @@ TEST(CameraModel, JacobianMatchesCentralDifferences) {
 }
 
 TEST(CameraModel, RowsAreOrthogonalWithNormQuaternionSquared) {
-  std::mt19937_64 rng(12);
+  CounterRng rng(12);
   for (int trial = 0; trial < 100; ++trial) {
     const CameraParams C = random_params(rng);
     const Eigen::Matrix<double, 2, 3> M = model_matrix(C);
@@ -77,7 +80,7 @@ TEST(CameraModel, MatrixIsScaledTransposedRotationOfTheHamiltonQuaternion) {
   // Eigen's Quaterniond(w, x, y, z) is the Hamilton convention; (3) is s times the top two rows of
   // R(q)ᵀ with (w, x, y, z) = (C1, C2, C3, C4). This pins down the convention params_from_model
   // uses.
-  std::mt19937_64 rng(13);
+  CounterRng rng(13);
   for (int trial = 0; trial < 100; ++trial) {
     const CameraParams C = random_params(rng);
     const double s = C.head<4>().squaredNorm();
@@ -88,7 +91,7 @@ TEST(CameraModel, MatrixIsScaledTransposedRotationOfTheHamiltonQuaternion) {
 }
 
 TEST(CameraModel, NormaliseSignKeepsTheModel) {
-  std::mt19937_64 rng(14);
+  CounterRng rng(14);
   for (int trial = 0; trial < 100; ++trial) {
     const CameraParams C = random_params(rng);
     CameraParams minus = C;
@@ -115,7 +118,7 @@ TEST(CameraModel, NormaliseSignBreaksTiesOnLaterComponents) {
 }
 
 TEST(CameraModel, ParamsFromModelInvertsTheModel) {
-  std::mt19937_64 rng(15);
+  CounterRng rng(15);
   for (int trial = 0; trial < 100; ++trial) {
     const CameraParams C = random_params(rng);
     const CameraParams back = params_from_model(model_matrix(C), C.tail<2>());
@@ -126,11 +129,10 @@ TEST(CameraModel, ParamsFromModelInvertsTheModel) {
 
 TEST(CameraModel, ParamsFromModelProjectsOntoTheNearestScaledOrthographic) {
   // a perturbed s R₂ comes back as the polar factor scaled by the mean singular value.
-  std::mt19937_64 rng(16);
-  std::normal_distribution<double> noise(0.0, 0.05);
+  CounterRng rng(16);
   for (int trial = 0; trial < 50; ++trial) {
     Eigen::Matrix<double, 2, 3> M = model_matrix(random_params(rng));
-    for (int i = 0; i < 6; ++i) M(i) += noise(rng);
+    for (int i = 0; i < 6; ++i) M(i) += 0.05 * rng.normal();
     const Eigen::Matrix<double, 2, 3> P =
         model_matrix(params_from_model(M, Eigen::Vector2d::Zero()));
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(M),

@@ -9,41 +9,46 @@
 #include <iostream>
 #include <limits>
 #include <numbers>
-#include <random>
 #include <vector>
+
+#include "core/random.hpp"
 
 namespace sm7::vision {
 namespace {
 
 // A plausible camera: scale 0.4..1.5 px/mm, a uniformly random rotation, translation ±300 px.
-CameraParams random_camera(std::mt19937_64& rng) {
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  std::uniform_real_distribution<double> scale(0.4, 1.5);
-  std::uniform_real_distribution<double> t(-300.0, 300.0);
-  Eigen::Vector4d q(gauss(rng), gauss(rng), gauss(rng), gauss(rng));
+CameraParams random_camera(CounterRng& rng) {
+  const auto t = [&] { return -300.0 + 600.0 * rng.uniform(); };
+  Eigen::Vector4d q(rng.normal(), rng.normal(), rng.normal(), rng.normal());
   CameraParams C;
-  C.head<4>() = std::sqrt(scale(rng)) * q.normalized();
-  C.tail<2>() << t(rng), t(rng);
+  C.head<4>() = std::sqrt(0.4 + 1.1 * rng.uniform()) * q.normalized();
+  const double tx = t();
+  C.tail<2>() << tx, t();
   return normalise_sign(C);
 }
 
 // n points in a box around the SM7's workspace, (450, 0, 200) mm ± half_mm.
-std::vector<Eigen::Vector3d> random_cloud(std::mt19937_64& rng, int n, double half_mm = 150.0) {
-  std::uniform_real_distribution<double> u(-half_mm, half_mm);
+std::vector<Eigen::Vector3d> random_cloud(CounterRng& rng, int n, double half_mm = 150.0) {
+  const auto u = [&] { return half_mm * (2.0 * rng.uniform() - 1.0); };
   std::vector<Eigen::Vector3d> F;
-  for (int i = 0; i < n; ++i) F.emplace_back(450.0 + u(rng), u(rng), 200.0 + u(rng));
+  for (int i = 0; i < n; ++i) {
+    const double x = u(), y = u();
+    F.emplace_back(450.0 + x, y, 200.0 + u());
+  }
   return F;
 }
 
 std::vector<Sample> observe(const CameraParams& C, const std::vector<Eigen::Vector3d>& F,
-                            std::mt19937_64* rng = nullptr, double sigma_px = 0.0) {
-  std::normal_distribution<double> noise(0.0, sigma_px);
+                            CounterRng* rng = nullptr, double sigma_px = 0.0) {
   std::vector<Sample> samples;
   for (const Eigen::Vector3d& f : F) {
     Sample s;
     s.F_mm = f;
     s.pixel_px = project(C, f);
-    if (rng) s.pixel_px += Eigen::Vector2d(noise(*rng), noise(*rng));
+    if (rng) {
+      const double dx = sigma_px * rng->normal();
+      s.pixel_px += Eigen::Vector2d(dx, sigma_px * rng->normal());
+    }
     samples.push_back(s);
   }
   return samples;
@@ -57,7 +62,7 @@ void expect_all_finite(const FitResult& r) {
 }
 
 TEST(ParameterEstimator, RecoversKnownCameraFromNoiseFreeCloud) {
-  std::mt19937_64 rng(101);
+  CounterRng rng(101);
   for (int trial = 0; trial < 40; ++trial) {
     const CameraParams C = random_camera(rng);
     const int n = 4 + trial % 30;
@@ -83,7 +88,7 @@ TEST(ParameterEstimator, NoisyFitIsNoWorseThanTheTruth) {
   // The least-squares minimum cannot cost more than the true camera does: a check that the start
   // values lead Gauss-Newton to the global minimum, for clouds that are 3-D, thin (1 mm deep) and
   // planar, with σ = 0.5 px pixel noise.
-  std::mt19937_64 rng(113);
+  CounterRng rng(113);
   for (int trial = 0; trial < 300; ++trial) {
     const CameraParams C = random_camera(rng);
     std::vector<Eigen::Vector3d> F = random_cloud(rng, 6 + trial % 20);
@@ -112,7 +117,7 @@ TEST(ParameterEstimator, NoisyFitIsNoWorseThanTheTruth) {
 TEST(ParameterEstimator, ThreeSamplesAreFittedExactly) {
   // 6 equations, 6 unknowns, necessarily coplanar: the plane-based start handles it, and the
   // mirror solution fits them as exactly, which the status says.
-  std::mt19937_64 rng(102);
+  CounterRng rng(102);
   for (int trial = 0; trial < 20; ++trial) {
     const CameraParams C = random_camera(rng);
     const FitResult r = fit_camera(observe(C, random_cloud(rng, 3)));
@@ -124,7 +129,7 @@ TEST(ParameterEstimator, ThreeSamplesAreFittedExactly) {
 TEST(ParameterEstimator, CoplanarSamplesAreFittedExactly) {
   // All F at one height (a planar trajectory): the model is determined up to the planar two-fold
   // ambiguity, but both solutions reproduce every point of the plane.
-  std::mt19937_64 rng(103);
+  CounterRng rng(103);
   for (int trial = 0; trial < 20; ++trial) {
     const CameraParams C = random_camera(rng);
     std::vector<Eigen::Vector3d> F = random_cloud(rng, 15);
@@ -145,14 +150,14 @@ TEST(ParameterEstimator, CovarianceMatchesSigmaSquaredNormalInverse) {
   // Mahalanobis distance d² = ΔCᵀ (AᵀA) ΔC / σ² must average 6 (χ² with 6 degrees of freedom).
   constexpr int kDraws = 400;
   constexpr double kSigma = 0.3;
-  std::mt19937_64 rng(104);
+  CounterRng rng(104);
   const CameraParams C = random_camera(rng);
   const std::vector<Eigen::Vector3d> F = random_cloud(rng, 21);
   Eigen::Matrix<double, 6, 1> z_sum = Eigen::Matrix<double, 6, 1>::Zero();
   Eigen::Matrix<double, 6, 1> z2_sum = Eigen::Matrix<double, 6, 1>::Zero();
   double d2_sum = 0.0;
   for (int draw = 0; draw < kDraws; ++draw) {
-    std::mt19937_64 noise_rng(1000 + draw);
+    CounterRng noise_rng(1000 + draw);
     const FitResult r = fit_camera(observe(C, F, &noise_rng, kSigma));
     ASSERT_EQ(r.status, FitStatus::kConverged);
     const Eigen::Matrix<double, 6, 1> e = r.C - C;
@@ -178,7 +183,7 @@ TEST(ParameterEstimator, CovarianceMatchesSigmaSquaredNormalInverse) {
 }
 
 TEST(ParameterEstimator, ZeroWeightOutlierChangesNothing) {
-  std::mt19937_64 rng(105);
+  CounterRng rng(105);
   const CameraParams C = random_camera(rng);
   std::vector<Sample> samples = observe(C, random_cloud(rng, 12), &rng, 0.5);
   const FitResult clean = fit_camera(samples);
@@ -203,7 +208,7 @@ TEST(ParameterEstimator, ZeroWeightOutlierChangesNothing) {
 }
 
 TEST(ParameterEstimator, WeightTwoEqualsADuplicatedSample) {
-  std::mt19937_64 rng(106);
+  CounterRng rng(106);
   for (int trial = 0; trial < 10; ++trial) {
     const CameraParams C = random_camera(rng);
     std::vector<Sample> weighted = observe(C, random_cloud(rng, 10), &rng, 0.5);
@@ -223,7 +228,7 @@ TEST(ParameterEstimator, WeightTwoEqualsADuplicatedSample) {
 
 TEST(ParameterEstimator, ScalingAllWeightsScalesTheNormalInverse) {
   // W = I / σ² makes normal_inverse the covariance itself: C unchanged, (AᵀWA)⁻¹ divided by 10.
-  std::mt19937_64 rng(107);
+  CounterRng rng(107);
   const CameraParams C = random_camera(rng);
   std::vector<Sample> samples = observe(C, random_cloud(rng, 15), &rng, 0.5);
   const FitResult unit = fit_camera(samples);
@@ -241,7 +246,7 @@ TEST(ParameterEstimator, ScalingAllWeightsScalesTheNormalInverse) {
 // every point of the plane alike; the fit says kAmbiguous, with or without noise, instead of
 // returning one of them as converged. Off the plane the two differ, which is what it cannot know.
 TEST(ParameterEstimator, PlanarSamplesAreAmbiguous) {
-  std::mt19937_64 rng(120);
+  CounterRng rng(120);
   for (int trial = 0; trial < 20; ++trial) {
     const CameraParams C = random_camera(rng);
     std::vector<Eigen::Vector3d> F = random_cloud(rng, 21);
@@ -256,7 +261,7 @@ TEST(ParameterEstimator, PlanarSamplesAreAmbiguous) {
 
 // The same samples 50 mm thick (F's spanning 3-D): the data tell C from its mirror, converged.
 TEST(ParameterEstimator, ThickSamplesAreNotAmbiguous) {
-  std::mt19937_64 rng(121);
+  CounterRng rng(121);
   for (int trial = 0; trial < 20; ++trial) {
     const CameraParams C = random_camera(rng);
     std::vector<Eigen::Vector3d> F = random_cloud(rng, 21);
@@ -271,8 +276,7 @@ TEST(ParameterEstimator, ThickSamplesAreNotAmbiguous) {
 // are scaled to a mean of 1 first, so for k = 0.5 and 2 (exact in binary) C is the same bit for bit;
 // for k = 3 it agrees to rounding (1e-12 relative, far below any fit's uncertainty).
 TEST(ParameterEstimator, TheScaleOfTheWeightsChangesNothing) {
-  std::mt19937_64 rng(122);
-  std::uniform_real_distribution<double> weight(0.2, 3.0);
+  CounterRng rng(122);
   for (int trial = 0; trial < 20; ++trial) {
     const CameraParams C = random_camera(rng);
     std::vector<Eigen::Vector3d> F = random_cloud(rng, 15);
@@ -280,7 +284,7 @@ TEST(ParameterEstimator, TheScaleOfTheWeightsChangesNothing) {
       for (Eigen::Vector3d& f : F) f.z() = 180.0;  // planar: the two mirror solutions
     }
     std::vector<Sample> samples = observe(C, F, &rng, 0.3);
-    for (Sample& s : samples) s.weight = weight(rng);
+    for (Sample& s : samples) s.weight = 0.2 + 2.8 * rng.uniform();
     const FitResult base = fit_camera(samples);
     for (const double k : {0.5, 2.0, 3.0}) {
       std::vector<Sample> scaled = samples;
@@ -303,16 +307,16 @@ TEST(ParameterEstimator, TheScaleOfTheWeightsChangesNothing) {
 // offsets, so the direction across the line is lost in the noise. Not converged: kIllConditioned,
 // and the C it would have returned is indeed far from the truth (independently: |C - C_true|).
 TEST(ParameterEstimator, NearDegenerateGeometryIsIllConditioned) {
-  std::mt19937_64 rng(123);
-  std::normal_distribution<double> offset(0.0, 0.01);
+  CounterRng rng(123);
   for (int trial = 0; trial < 20; ++trial) {
     const CameraParams C = random_camera(rng);
     const Eigen::Vector3d start(400.0, -100.0, 120.0);
     const Eigen::Vector3d along = Eigen::Vector3d(0.6, 0.7, 0.39).normalized();
     std::vector<Eigen::Vector3d> F;
     for (int i = 0; i < 21; ++i) {
-      F.push_back(start + along * (170.0 * i / 20.0) +
-                  Eigen::Vector3d(offset(rng), offset(rng), offset(rng)));
+      Eigen::Vector3d offset;
+      for (int k = 0; k < 3; ++k) offset[k] = 0.01 * rng.normal();
+      F.push_back(start + along * (170.0 * i / 20.0) + offset);
     }
     const FitResult r = fit_camera(observe(C, F, &rng, 0.1));
     ASSERT_EQ(r.status, FitStatus::kIllConditioned) << "trial " << trial;
@@ -326,7 +330,7 @@ TEST(ParameterEstimator, NearDegenerateGeometryIsIllConditioned) {
 // The same noise on a well-spread cloud: converged, the noise estimated from the residual, and the
 // covariance's relative spread of C1..C4 small and matching the spread of repeated fits.
 TEST(ParameterEstimator, WellSpreadSamplesKnowTheirUncertainty) {
-  std::mt19937_64 rng(124);
+  CounterRng rng(124);
   const CameraParams C = random_camera(rng);
   const std::vector<Eigen::Vector3d> F = random_cloud(rng, 21);
   double sum_sq = 0.0, predicted = 0.0;
@@ -344,7 +348,7 @@ TEST(ParameterEstimator, WellSpreadSamplesKnowTheirUncertainty) {
 }
 
 TEST(ParameterEstimator, TooFewSamples) {
-  std::mt19937_64 rng(108);
+  CounterRng rng(108);
   const CameraParams C = random_camera(rng);
   std::vector<Sample> samples = observe(C, random_cloud(rng, 3));
   EXPECT_EQ(fit_camera(std::span<const Sample>{}).status, FitStatus::kTooFewSamples);
@@ -358,7 +362,7 @@ TEST(ParameterEstimator, TooFewSamples) {
 }
 
 TEST(ParameterEstimator, CollinearAndCoincidentSamplesAreDegenerate) {
-  std::mt19937_64 rng(109);
+  CounterRng rng(109);
   const CameraParams C = random_camera(rng);
   std::vector<Eigen::Vector3d> line, point;
   for (int i = 0; i < 10; ++i) {
@@ -374,7 +378,7 @@ TEST(ParameterEstimator, CollinearAndCoincidentSamplesAreDegenerate) {
 }
 
 TEST(ParameterEstimator, NonFiniteOrNegativeInputIsRejected) {
-  std::mt19937_64 rng(110);
+  CounterRng rng(110);
   const CameraParams C = random_camera(rng);
   const std::vector<Sample> good = observe(C, random_cloud(rng, 8));
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -399,7 +403,7 @@ TEST(ParameterEstimator, NonFiniteOrNegativeInputIsRejected) {
 }
 
 TEST(ParameterEstimator, SingularNormalMatrix) {
-  std::mt19937_64 rng(111);
+  CounterRng rng(111);
   // every F seen at the same pixel: the best model has scale 0, where (3)'s Jacobian wrt C1..C4 is
   // 0.
   std::vector<Sample> same_pixel = observe(random_camera(rng), random_cloud(rng, 10));
@@ -420,7 +424,7 @@ TEST(ParameterEstimator, SingularNormalMatrix) {
 }
 
 TEST(ParameterEstimator, IterationCapIsReported) {
-  std::mt19937_64 rng(112);
+  CounterRng rng(112);
   FitOptions options;
   options.max_iterations = 1;
   options.cost_tolerance = 0.0;

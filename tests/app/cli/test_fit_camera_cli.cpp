@@ -4,13 +4,13 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <random>
 #include <sstream>
 #include <string>
 
 #include "app/cli/cmd_fit_camera.hpp"
 #include "app/infra/errors.hpp"
 #include "app/scenario/samples_csv.hpp"
+#include "core/random.hpp"
 #include "support_cli.hpp"
 #include "vision/parameter_estimator.hpp"
 
@@ -34,17 +34,18 @@ class FitCameraCli : public ::testing::Test {
 
 // Noisy samples of a plausible camera, as CSV text (17 significant digits: exact round trip).
 std::string noisy_samples_csv(std::uint64_t seed, int n) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> noise(0.0, 0.4);
-  std::uniform_real_distribution<double> u(-150.0, 150.0);
+  CounterRng rng(seed);
   vision::CameraParams C;
   C << 0.62, 0.31, -0.45, 0.28, 210.0, 160.0;
   std::ostringstream csv;
   csv.precision(17);
   csv << "Xc_px,Yc_px,Fx_mm,Fy_mm,Fz_mm\n";
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d F(450.0 + u(rng), u(rng), 200.0 + u(rng));
-    const Eigen::Vector2d p = vision::project(C, F) + Eigen::Vector2d(noise(rng), noise(rng));
+    // F uniform in ±150 mm about (450, 0, 200), then noise of 0.4 px per axis, drawn in order.
+    Eigen::Vector3d F(450.0, 0.0, 200.0);
+    for (int k = 0; k < 3; ++k) F(k) += 150.0 * (2.0 * rng.uniform() - 1.0);
+    Eigen::Vector2d p = vision::project(C, F);
+    for (int k = 0; k < 2; ++k) p(k) += 0.4 * rng.normal();
     csv << p.x() << ',' << p.y() << ',' << F.x() << ',' << F.y() << ',' << F.z() << '\n';
   }
   return csv.str();
