@@ -1,6 +1,7 @@
-// The per-image and per-step computations: the sensor model, the tag detector on a full frame and
-// in the region of interest the loop predicts from the previous steps, one camera's fit (4)-(5)
-// from 21 samples, and the joint-angle estimate (6)-(7) for three cameras.
+// The per-image and per-step computations: the sensor model (as the default scene has it, and with a
+// 1 px defocus blur), the tag detector on a full frame and in the region of interest the loop
+// predicts from the previous steps, one camera's fit (4)-(5) from 21 samples, and the joint-angle
+// estimate (6)-(7) for three cameras.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -48,6 +49,22 @@ void BM_SensorModel(benchmark::State& state) {
   BenchCell& b = default_cell();
   const sm7::GrayImage ideal = b.cell->renderer().render(kCamera);
   const vision::SensorModel sensor(b.scenario.sensor);
+  sm7::GrayImage image = ideal;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    image.pixels = ideal.pixels;
+    sensor.apply_in_place(image, seed++);
+    benchmark::DoNotOptimize(image.pixels.data());
+  }
+}
+
+// The same with a defocus blur of 1 px (the default scene has none): the blur's own cost.
+void BM_SensorModel_Blur1px(benchmark::State& state) {
+  BenchCell& b = default_cell();
+  const sm7::GrayImage ideal = b.cell->renderer().render(kCamera);
+  vision::SensorModelParams params = b.scenario.sensor;
+  params.defocus_blur_sigma_px = 1.0;
+  const vision::SensorModel sensor(params);
   sm7::GrayImage image = ideal;
   std::uint64_t seed = 1;
   for (auto _ : state) {
@@ -120,6 +137,7 @@ void BM_EstimateJoints_3Cameras(benchmark::State& state) {
 }
 
 BENCHMARK(BM_SensorModel)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SensorModel_Blur1px)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Detect_FullFrame)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Detect_PredictedRoi)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FitCamera_21Samples)->Unit(benchmark::kMicrosecond);

@@ -27,13 +27,13 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "app/rig/sim_setup.hpp"
 #include "app/scenario/scenario.hpp"
 #include "controller/sm7_kinematics.hpp"
+#include "core/random.hpp"
 #include "sim/camera_geometry.hpp"
 #include "sim/renderer.hpp"
 #include "sim/robot.hpp"
@@ -117,15 +117,15 @@ std::vector<Eigen::Vector3d> workspace_points(std::uint64_t seed) {
   const Eigen::Vector3d lo(380.0, -280.0, 120.0), hi(560.0, 80.0, 260.0);
   const int nx = 5, ny = 4, nz = 4;
   const Eigen::Vector3d cell = (hi - lo).cwiseQuotient(Eigen::Vector3d(nx, ny, nz));
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+  CounterRng rng(seed);
   std::vector<Eigen::Vector3d> points;
   for (int k = 0; k < nz; ++k)
     for (int jj = 0; jj < ny; ++jj)
       for (int ii = 0; ii < nx; ++ii) {
         const int j = (k % 2 == 0) ? jj : ny - 1 - jj;
         const int i = (jj % 2 == 0) ? ii : nx - 1 - ii;
-        const Eigen::Vector3d r(u(rng), u(rng), u(rng));
+        Eigen::Vector3d r;
+        for (int a = 0; a < 3; ++a) r(a) = rng.uniform();  // x, y, z in order
         points.push_back(lo + cell.cwiseProduct(Eigen::Vector3d(i, j, k) + r));
       }
   return points;

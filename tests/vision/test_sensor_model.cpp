@@ -2,7 +2,6 @@
 // blur, and the tag detector's accuracy on noisy images (reported).
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -113,20 +112,6 @@ TEST(SensorModel, ParamsAreValidated) {
   EXPECT_THROW(SensorModel({-1.0, 0.0, 0.0}), std::invalid_argument);
   EXPECT_THROW(SensorModel({1.0, -0.1, 0.0}), std::invalid_argument);
   EXPECT_THROW(SensorModel({1.0, 0.0, NAN}), std::invalid_argument);
-}
-
-// Timing, reported only (tests never assert a time).
-TEST(SensorModel, ReportsSpeed) {
-  const GrayImage img(640, 480, 128);
-  for (double blur : {0.0, 1.0}) {
-    const SensorModel model({1.0, 0.0125, blur});
-    GrayImage out;
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < 20; ++k) out = model.apply(img, std::uint64_t(k));
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    std::cout << "[speed] 640x480, blur " << blur << ": " << ms / 20 << " ms per image\n";
-  }
 }
 
 // The detector on images with the default noise: accuracy reported; detection must succeed on
