@@ -6,7 +6,6 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
-#include <random>
 
 #include "controller/changepoint_method.hpp"
 #include "controller/method_registry.hpp"
@@ -14,6 +13,7 @@
 #include "controller/pinhole_method.hpp"
 #include "controller/trajectory.hpp"
 #include "controller/vision_control_loop.hpp"
+#include "core/random.hpp"
 #include "support_synthetic_rig.hpp"
 
 namespace sm7::controller {
@@ -299,7 +299,8 @@ TEST(Methods, WithNoiseFlatteningAndRefinementBeatThePaper) {
               weighted, refine, flattened);
   // weighted is not asserted better here: on these cameras it is not (docs/results.md).
   EXPECT_LT(refine, paper / 3.0);
-  EXPECT_LT(flattened, 0.2);
+  // Measured 0.0867 mm (core/random.hpp's draws, 2026-12-21); held to 0.1 mm (+15 %).
+  EXPECT_LT(flattened, 0.1);
 }
 
 TEST(Methods, HiddenLastStepsAreWhatRefinementRecovers) {
@@ -341,10 +342,11 @@ TEST(Methods, PinholeCalibratesOnAGridAndTriangulates) {
   EXPECT_EQ(exact.moves, 21 + 27 + 1);
   for (const StepRecord& look : exact.loop.refinements) EXPECT_GE(look.step, kCalibrationLookStep);
   EXPECT_LT(exact.error_mm, 1e-6);
-  // 0.1 px noise: the grid averages it; measured a few hundredths to tenths of a mm.
+  // 0.1 px noise: the grid averages it; measured 0.047-0.126 mm, mean 0.0889 mm (core/random.hpp's
+  // draws, 2026-12-21); the mean held to 0.1 mm (+12 %).
   double mean = 0.0;
   for (unsigned seed = 1; seed <= 5; ++seed) mean += run({"pinhole", {}}, 0.1, seed).error_mm / 5;
-  EXPECT_LT(mean, 0.5);
+  EXPECT_LT(mean, 0.1);
 }
 
 TEST(Methods, PinholeIgnoresTheTrajectorysObstacles) {
@@ -379,8 +381,7 @@ vision::CameraParams knocked_camera_1() {
 std::vector<MethodSample> knocked_samples(int K, double sigma_px, unsigned seed) {
   const vision::CameraParams before = exact_orthographic_cameras()[1];
   const vision::CameraParams after = knocked_camera_1();
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> noise(0.0, sigma_px);
+  CounterRng rng(seed);
   std::vector<MethodSample> out;
   const std::vector<JointSet> steps = trajectory();
   for (size_t i = 0; i < steps.size(); ++i) {
@@ -388,7 +389,8 @@ std::vector<MethodSample> knocked_samples(int K, double sigma_px, unsigned seed)
     m.step = static_cast<int>(i);
     m.F_mm = forward_kinematics(steps[i], {});
     m.pixel_px = testing::orthographic_project(m.step < K ? before : after, m.F_mm);
-    m.pixel_px += Eigen::Vector2d(noise(rng), noise(rng));
+    const double dx = sigma_px * rng.normal();  // x, then y
+    m.pixel_px += Eigen::Vector2d(dx, sigma_px * rng.normal());
     out.push_back(m);
   }
   return out;
@@ -429,7 +431,7 @@ TEST(ChangePoint, FindsTheStepAtWhichACameraMoved) {
       EXPECT_EQ(c.fit.status, vision::FitStatus::kInconsistentSamples);
       EXPECT_FALSE(c.fit.ok());
       // Why not the fit before K: its model at the target extrapolates from the far end of the
-      // trajectory (printed; 0.2-13 px off for K = 6 and 10 at this noise, 0.03-0.15 px for 15).
+      // trajectory (printed; 0.3-14 px off for K = 6 and 10 at this noise, 0.02-0.14 px for 15).
       const Eigen::Vector2d off =
           vision::project(c.before->C, kTargetMm) -
           testing::orthographic_project(exact_orthographic_cameras()[1], kTargetMm);
@@ -474,7 +476,7 @@ TEST(ChangePoint, PlacesWhereThePaperDoesNot) {
   // Exact orthographic cameras, the detector's noise, camera 1 knocked at step 10 (8 px): the
   // paper's fit of camera 1 mixes both poses and the placement misses by millimetres or fails;
   // changepoint flags camera 1 and places from the two others within 0.1 mm, the order of what the
-  // noise leaves without a knock (printed beside: 0.02-0.04 mm).
+  // noise leaves without a knock (printed beside: 0.01-0.05 mm; knocked, 0.017-0.061 mm).
   for (unsigned seed = 1; seed <= 3; ++seed) {
     const Outcome paper = run_knocked("paper", 10, vision::kDetectorCentreNoisePx, seed);
     const Outcome moved = run_knocked("changepoint", 10, vision::kDetectorCentreNoisePx, seed);

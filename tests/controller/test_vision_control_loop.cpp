@@ -99,9 +99,9 @@ TEST(VisionControlLoop, PerspectiveCamerasConverge) {
   for (const CameraResult& c : r.cameras) EXPECT_TRUE(c.missing_steps.empty()) << c.name;
   const double e9 = placement_error_rms_mm(*r.final_mm, kTargetMm);
   // The orthographic model of a perspective camera leaves a model error that grows with the
-  // extrapolation from the last samples to the target (measured: 1.3 mm at 3.5 mm); the paper
-  // reaches 0.505 mm on real cameras. 2 mm leaves room for rounding, not for a wrong loop.
-  EXPECT_LT(e9, 2.0);
+  // extrapolation from the last samples to the target (measured 2026-12-21: 1.0775 mm at 3.5 mm,
+  // noise-free); the paper reaches 0.505 mm on real cameras. Held to 1.2 mm (+11 %).
+  EXPECT_LT(e9, 1.2);
   // Convergence along the trajectory: print the estimate's distance to the target per step.
   std::printf("  target estimate error along the trajectory (mm):");
   for (const StepRecord& s : r.steps) {
@@ -151,7 +151,8 @@ TEST(VisionControlLoop, PerspectiveCamerasWithNoiseAndQuantisedEncoders) {
   const LoopResult r = loop.run(paper_trajectory());
   print_summary("perspective + noise", r);
   ASSERT_EQ(r.status, LoopStatus::kPlaced) << r.message;
-  EXPECT_LT(placement_error_rms_mm(*r.final_mm, kTargetMm), 3.0);  // 2 mm model + noise margin
+  // Measured 0.9793 mm (core/random.hpp's draws from seed 42, 2026-12-21); held to 1.1 mm (+12 %).
+  EXPECT_LT(placement_error_rms_mm(*r.final_mm, kTargetMm), 1.1);
 }
 
 TEST(VisionControlLoop, OccludedStepsAreReported) {
@@ -172,7 +173,8 @@ TEST(VisionControlLoop, OccludedStepsAreReported) {
   EXPECT_EQ(r.cameras[2].fit.samples_used, 19);
   EXPECT_FALSE(r.steps[10].cameras[0].pixel.has_value());
   EXPECT_TRUE(r.steps[10].cameras[1].pixel.has_value());
-  EXPECT_LT(placement_error_rms_mm(*r.final_mm, kTargetMm), 3.0);
+  // Measured 1.0495 mm, noise-free (2026-12-21); held to 1.2 mm (+14 %).
+  EXPECT_LT(placement_error_rms_mm(*r.final_mm, kTargetMm), 1.2);
 }
 
 TEST(VisionControlLoop, TooFewCamerasSendsNoFinalCommand) {

@@ -31,15 +31,16 @@ TEST(FitDefaultCameras, ConvergesOnThePapersTrajectoryAndMatchesTheCli) {
     const vision::FitResult fit = vision::fit_camera(samples);
     ASSERT_TRUE(fit.converged()) << g.name << ": " << vision::to_string(fit.status);
     // The orthographic model cannot follow perspective exactly: what is left is the model's error,
-    // reported here (paper: 0.001-1.134 px with real cameras). Bound: a few pixels would mean a
-    // wrong fit, since the tag moves ~180 px and the depth varies by ~10 % along the trajectory.
+    // reported here (paper: 0.001-1.134 px with real cameras). Measured 2026-12-21: 0.198 (left),
+    // 0.187 (centre), 0.121 (right) px, exact projections; held to 0.22 px (+11 %).
     std::cout << g.name << ": fit rms (8) on exact perspective projections " << fit.rms_px
               << " px in " << fit.iterations << " iterations\n";
-    EXPECT_LT(fit.rms_px, 2.0);
+    EXPECT_LT(fit.rms_px, 0.22);
     // What the fit knows (vision/parameter_estimator.hpp): C1..C4 uncertain by far less than the
-    // 10 % that would make it ill-conditioned.
+    // 10 % that would make it ill-conditioned: measured 0.0036, 0.0041, 0.0020 (2026-12-21); held
+    // to 0.005 (+21 %).
     std::cout << g.name << ": relative standard deviation of C1..C4 " << fit.relative_std << "\n";
-    EXPECT_LT(fit.relative_std, 0.01);
+    EXPECT_LT(fit.relative_std, 0.005);
 
     // The same samples through the CLI, written with round-trip precision.
     const std::string csv = ::testing::TempDir() + "fit_" + g.name + ".csv";

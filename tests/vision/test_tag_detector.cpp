@@ -197,10 +197,12 @@ TEST(TagDetector, CentreAccuracyOnCleanImages) {
   EXPECT_LE(acc.centre.rms(), 0.15);
   EXPECT_LE(std::abs(acc.centre.mean().x()), 0.05);
   EXPECT_LE(std::abs(acc.centre.mean().y()), 0.05);
-  // Corners: reported; held loosely (measured ~0.06 px rms) to catch an order or offset slip.
+  // Corners: measured 2026-12-21 rms 0.048-0.053 px, |mean| up to 0.0066 px; held to 0.06 px rms
+  // (+14 %) and 0.01 px |mean| (+50 %, a bias this small is within the sample's own error), to catch
+  // an order or offset slip.
   for (int q = 0; q < 4; ++q) {
-    EXPECT_LE(acc.corners[q].rms(), 0.25) << "corner " << q;
-    EXPECT_LE(acc.corners[q].mean().norm(), 0.05) << "corner " << q;
+    EXPECT_LE(acc.corners[q].rms(), 0.06) << "corner " << q;
+    EXPECT_LE(acc.corners[q].mean().norm(), 0.01) << "corner " << q;
   }
 }
 

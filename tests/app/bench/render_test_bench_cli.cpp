@@ -58,10 +58,12 @@ TEST_F(BenchCli, WritesTheMetricsOfEveryCondition) {
   const Json& c = b["conditions"][0];
   EXPECT_EQ(c["condition"], "no_obstacle");
   EXPECT_EQ(c["trials_placed"], 1);
-  // Sub-millimetre placement and sub-pixel fit and detection: the paper's cell, README.
-  EXPECT_LT(c["placement_error_rms_mm"]["mean"].get<double>(), 1.0);
-  EXPECT_LT(c["fit_rms_px"]["max"].get<double>(), 1.0);
-  EXPECT_LT(c["detector_centre_error_px"]["max"].get<double>(), 0.5);
+  // What trial 0 of the paper's cell measures (2026-12-21: placement 0.5240 mm, fit max 0.2139 px,
+  // detector centre error max 0.1940 px), held to that plus 10 %: the gate (bench/baseline.json)
+  // holds the exact values, this that the command reports the right quantities.
+  EXPECT_LT(c["placement_error_rms_mm"]["mean"].get<double>(), 0.58);
+  EXPECT_LT(c["fit_rms_px"]["max"].get<double>(), 0.24);
+  EXPECT_LT(c["detector_centre_error_px"]["max"].get<double>(), 0.22);
   // The timers: each stage was timed (a stage whose timer is not wired reads 0), and the parts
   // computed as differences of nested timers (the loop's own work, ground truth, the rest of the
   // trial) are not negative: no stage is counted twice or outside the timer that holds it. The

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include <Eigen/Core>
 
@@ -84,13 +85,16 @@ TEST(DatasetLabels, GroundTruthPixelsFollowKAndR) {
       }
       // P is the tag's centre: the image of the centre lies on both diagonals of the corners'
       // images. No occluder: the whole tag is visible, every keypoint too, and the detector finds
-      // it within 0.5 px of the ground truth (measured ~0.1 px rms; 0.5 leaves room for noise and
-      // blur).
+      // it near the ground truth: measured 0.039-0.062 px over the two samples' cameras
+      // (2026-12-21), held to 0.08 px (+30 %, for the sensor noise of other draws).
       EXPECT_EQ(cam.at("visib_fract").get<double>(), 1.0);
       EXPECT_TRUE(cam.at("occluders").empty());
       for (const Json& p : points) EXPECT_TRUE(p.at("visible").get<bool>());
       ASSERT_FALSE(cam.at("detection").is_null());
-      EXPECT_LT(cam["detection"]["centre_error_px"].get<double>(), 0.5);
+      std::printf("[labels] sample %d %s: centre error %.4f px\n", index,
+                  cam.at("name").get<std::string>().c_str(),
+                  cam["detection"]["centre_error_px"].get<double>());
+      EXPECT_LT(cam["detection"]["centre_error_px"].get<double>(), 0.08);
       EXPECT_GT(cam.at("tag_pixels_unoccluded").get<long>(), 500);
     }
   }
