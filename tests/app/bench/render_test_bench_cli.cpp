@@ -1,6 +1,7 @@
 // `sm7sim bench` and its gate: a baseline written by this build passes against this build, and a
-// baseline with better numbers than the build (accuracy, or time) makes the command exit 1. One
-// condition and one trial keep it short; the suite's logic is the same for all of them.
+// baseline with better numbers than the build (accuracy, or time) makes the command exit 1, and a
+// baseline of another suite (trials, seed, method, scenario, conditions) is refused with exit 2.
+// One condition and one trial keep it short; the suite's logic is the same for all of them.
 #include <gtest/gtest.h>
 
 #include <fstream>
