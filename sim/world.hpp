@@ -53,7 +53,6 @@ class World {
   std::uint64_t texture_revision() const { return texture_revision_; }
 
   int camera_count() const { return model_->ncam; }
-  int camera_id(const std::string& name) const;  // throws if there is no such camera
   int body_id(const std::string& name) const;    // throws if there is no such body
   int geom_id(const std::string& name) const;    // throws if there is no such geom
 

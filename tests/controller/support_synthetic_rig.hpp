@@ -7,7 +7,6 @@
 //   own, so a test can check that the loop takes its looks in the timeline's order).
 #include <Eigen/Core>
 #include <map>
-#include <random>
 #include <set>
 #include <string>
 #include <utility>
@@ -15,6 +14,7 @@
 
 #include "controller/interfaces.hpp"
 #include "controller/sm7_kinematics.hpp"
+#include "core/random.hpp"
 #include "vision/camera_model.hpp"
 
 namespace sm7::controller::testing {
@@ -79,7 +79,7 @@ class SyntheticRig : public CameraRig {
 
   void set_noise(double sigma_px, unsigned seed) {
     sigma_px_ = sigma_px;
-    rng_.seed(seed);
+    rng_ = CounterRng(seed);
   }
   // Hidden from `camera` at trajectory step `step`.
   void occlude(int camera, int step) { occluded_.insert({camera, step}); }
@@ -111,7 +111,7 @@ class SyntheticRig : public CameraRig {
   std::vector<PinholeCamera> pinhole_;
   Eigen::Vector3d target_mm_;
   double sigma_px_ = 0.0;
-  std::mt19937 rng_{0};
+  CounterRng rng_{0};
   std::set<std::pair<int, int>> occluded_;                             // (camera, trajectory step)
   std::map<int, std::pair<int, vision::CameraParams>> knocked_ortho_;  // camera -> (looks, C)
   std::map<int, std::pair<int, PinholeCamera>> knocked_pinhole_;       // camera -> (looks, camera)
