@@ -81,6 +81,9 @@ SOURCES = {s.name: s for s in [
     Source("study-distortion", ["sweep", "scenes/studies/distortion.yaml"] + SWEEP,
            ["summary.csv"]),
     Source("study-bump", ["sweep", "scenes/studies/bump.yaml"] + SWEEP, ["summary.csv"]),
+    Source("study-distortion-regions", ["sweep", "scenes/studies/distortion_regions.yaml"] + SWEEP,
+           ["summary.csv"]),
+    Source("study-knowledge", ["sweep", "scenes/studies/knowledge.yaml"] + SWEEP, ["summary.csv"]),
 ]}
 
 
@@ -273,6 +276,64 @@ def render_study_bump():
     return table(["translate / roll"] + methods, out)
 
 
+def render_study_distortion_regions():
+    rows = SOURCES["study-distortion-regions"].read_csv("summary.csv")
+    k1_key = "k1"
+    conditions = list(dict.fromkeys(r["obstacles"] for r in rows))
+
+    def label(obstacles):
+        o = json.loads(obstacles)
+        return "no obstacle" if not o else f"{o[0]['region']} type {int(o[0]['type'])}"
+
+    out = []
+    for k in sorted({float(r[k1_key]) for r in rows}, reverse=True):
+        mine = {r["obstacles"]: r for r in rows if float(r[k1_key]) == k}
+        fits = [float(r["fit_rms_px_max"]) for r in mine.values() if r["fit_rms_px_max"]]
+        out.append(["no distortion" if k == 0 else f"k1 = {signed(k)}"]
+                   + [sweep_mean(mine[c]) for c in conditions]
+                   + [fmt(max(fits)) if fits else "–"])
+    # The paper's own values of the same conditions (docs/data/paper/, its reference column).
+    paper = {(c["region"], c["type"]): c for c in SOURCES["paper"].read_json("summary.json")["conditions"]}
+    refs = []
+    for c in conditions:
+        o = json.loads(c)
+        key = ("-", 0) if not o else (o[0]["region"], int(o[0]["type"]))
+        refs.append(en_dash(paper[key]["paper_placement_error_rms_text"]).replace(" (all types)", ""))
+    out.append(["the paper (Tables IV-VII)"] + refs + [""])
+    return table([""] + [label(c) for c in conditions] + ["fit error (8), px, worst camera"], out)
+
+
+def render_study_knowledge():
+    rows = SOURCES["study-knowledge"].read_csv("summary.csv")
+    # What the stated values are measured against: the simulated lens of scenes/paper/no_obstacle.yaml
+    # (240 / tan(9°) px at 10 µm), the cameras' mean distance to the target and the image's centre.
+    true_focal_mm, mean_distance_mm, centre_px = 15.1530036, 2186.0, (319.5, 239.5)
+
+    def label(known):
+        k = json.loads(known)
+        if "distance_mm" in k:
+            return f"distance {signed(round(100 * (k['distance_mm'] / mean_distance_mm - 1)))} %"
+        if k.get("principal_px") != "centre":
+            dx, dy = (k["principal_px"][i] - centre_px[i] for i in (0, 1))
+            return f"principal point ({signed(dx)}, {signed(dy)}) px"
+        return f"focal length {signed(round(100 * (k['focal_mm'] / true_focal_mm - 1)))} %"
+
+    statements = list(dict.fromkeys(r["known"] for r in rows))
+
+    def hidden(r):
+        # the sweep writes a YAML scalar as given: `true` is the string "true"
+        return any(str(o.get("hides_refinement", "false")).lower() == "true"
+                   for o in json.loads(r["obstacles"]))
+
+    out = []
+    for k in statements:
+        mine = [r for r in rows if r["known"] == k]
+        visible = [r for r in mine if not hidden(r)]
+        hid = [r for r in mine if hidden(r)]
+        out.append([label(k), sweep_mean(visible[0]), sweep_mean(hid[0])])
+    return table(["stated value (every camera)", "looks visible", "looks hidden"], out)
+
+
 TABLES = {
     "paper-conditions": ("paper", render_paper_conditions),
     "compare-placement": ("compare-paper", render_compare_placement),
@@ -281,6 +342,8 @@ TABLES = {
     "study-cameras": ("study-cameras", render_study_cameras),
     "study-distortion": ("study-distortion", render_study_distortion),
     "study-bump": ("study-bump", render_study_bump),
+    "study-distortion-regions": ("study-distortion-regions", render_study_distortion_regions),
+    "study-knowledge": ("study-knowledge", render_study_knowledge),
 }
 
 

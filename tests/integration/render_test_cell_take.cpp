@@ -65,7 +65,7 @@ TEST(CellTake, ATakenCellGivesTheResultsOfANewOne) {
 // Every frame of a trial, as bytes.
 class FrameBytes : public FrameSink {
  public:
-  void frame(Look, int, int, const GrayImage& image,
+  void frame(const controller::Look&, int, const GrayImage& image,
              const std::optional<vision::Detection>&) override {
     bytes.append(image.pixels.begin(), image.pixels.end());
   }

@@ -36,11 +36,11 @@ using testing::ScratchDir;
 // Every frame a trial makes, with where it was made, as one string of bytes.
 class FrameBytes : public FrameSink {
  public:
-  void frame(Look look, int step, int camera, const GrayImage& image,
+  void frame(const controller::Look& look, int camera, const GrayImage& image,
              const std::optional<vision::Detection>&) override {
     std::ostringstream head;
-    head << static_cast<int>(look) << ' ' << step << ' ' << camera << ' ' << image.width << 'x'
-         << image.height << '\n';
+    head << controller::to_string(look.kind) << ' ' << look.index << ' ' << camera << ' '
+         << image.width << 'x' << image.height << '\n';
     bytes += head.str();
     bytes.append(image.pixels.begin(), image.pixels.end());
     ++frames;
