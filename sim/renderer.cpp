@@ -188,60 +188,6 @@ sm7::GrayImage Renderer::render(int camera, RenderPath path, LensImage lens_imag
   return lens(image);
 }
 
-bool Renderer::may_crop(int camera) const {
-  if (camera < 0 || camera >= world_.camera_count()) return false;
-  // A remapped image's rectangle is no rectangle of the ideal render (sim/render_plan.hpp). The
-  // crop draws into a smaller default framebuffer in host memory: EGL's pbuffer has its own size.
-  return !lens_remapped(world_.spec().cameras[camera]) && gl_->default_framebuffer() &&
-         gl_->host_framebuffer();
-}
-
-// The region's pixels exactly as in the whole frame: the same viewport (so the same projection,
-// aspect and window coordinates, float for float; a camera with intrinsics gets the same frustum of
-// K) drawn into a smaller colour buffer holding only the frame's top-left corner up to the region's
-// far corner; GL clips away the rest. The viewport is moved down by the rows the buffer lacks, so
-// that Mesa's window coordinates (counted from the buffer's top, as gallium counts them) are the
-// whole frame's. A frustum of the region alone (mjvGLCamera's frustum_* cut to the region, drawn
-// into a region-sized buffer) is ~4x cheaper but not exact: measured on 2026-12-13 over the crops
-// of tests/sim/render_test_region.cpp, 1417 of 18.6 million pixels differed (float rounding of the
-// projection and of the viewport transform), and so did a buffer of the frame's bottom-left corner
-// (371 pixels, by up to 15 grey levels: Mesa flips y with the buffer's height).
-void Renderer::draw_crop(int camera, const PixelRect& rect) {
-  if (!may_crop(camera)) {
-    throw std::invalid_argument("Renderer::render: camera " + std::to_string(camera) +
-                                " is not rendered by regions (Renderer::may_crop)");
-  }
-  const RenderPlan& p = ready(camera, LensImage::kSensor);
-  const int width = p.width_px;
-  const int height = p.height_px;
-  if (rect.x < 0 || rect.y < 0 || rect.width <= 0 || rect.height <= 0 ||
-      rect.x + rect.width > width || rect.y + rect.height > height) {
-    throw std::invalid_argument("Renderer::render: region " + std::to_string(rect.width) + "x" +
-                                std::to_string(rect.height) + " at (" + std::to_string(rect.x) +
-                                ", " + std::to_string(rect.y) + ") of camera " +
-                                std::to_string(camera) + " is not inside its " +
-                                std::to_string(width) + "x" + std::to_string(height) + " image");
-  }
-  const int buffer_height = rect.y + rect.height;
-  gl_->make_current(rect.x + rect.width, buffer_height);
-  mjr_setBuffer(mjFB_WINDOW, &context_);
-  prepare(camera, p);
-  mjr_render(mjrRect{0, buffer_height - height, width, height}, &scene_, &context_);
-  mjr_finish();
-}
-
-sm7::GrayImage Renderer::render(int camera, const PixelRect& rect) {
-  draw_crop(camera, rect);
-  sm7::GrayImage image(rect.width, rect.height);
-  const std::size_t buffer_width = static_cast<std::size_t>(rect.x) + rect.width;
-  for (int y = 0; y < rect.height; ++y) {
-    const std::uint8_t* rgba = gl_->rgba() + 4 * ((rect.y + y) * buffer_width + rect.x);
-    for (int x = 0; x < rect.width; ++x, rgba += 4)
-      image.at(x, y) = luma(rgba[0], rgba[1], rgba[2]);
-  }
-  return image;
-}
-
 RgbImage Renderer::render_rgb(int camera, LensImage lens_image) {
   const RenderPlan& p = ready(camera, lens_image);
   RgbImage image;

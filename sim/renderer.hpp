@@ -21,7 +21,6 @@
 #include <vector>
 
 #include "core/gray_image.hpp"
-#include "core/pixel_rect.hpp"
 #include "sim/frame_memo.hpp"
 #include "sim/gl_context.hpp"
 #include "sim/render_plan.hpp"
@@ -68,21 +67,6 @@ class Renderer {
   sm7::GrayImage render(int camera, RenderPath path = RenderPath::kDirect,
                         LensImage image = LensImage::kSensor);
 
-  // Only the pixels `rect` of camera's image (rect in full-image pixels, inside the image, and
-  // may_crop(camera)): a rect.width x rect.height image whose pixel (x, y) is exactly the whole
-  // frame's (rect.x + x, rect.y + y) (tests/sim/render_test_region.cpp). Its cost grows with the
-  // frame's top-left corner up to the region's far corner (renderer.cpp says why).
-  sm7::GrayImage render(int camera, const sm7::PixelRect& rect);
-
-  // Whether render(camera, rect) may stand in for the whole frame's pixels of rect for this camera:
-  // the one place that decides which cameras are rendered by regions. True for a camera drawn
-  // without a remap (MuJoCo's frustum, or the frustum of square-pixel intrinsics) on a back end
-  // whose default framebuffer is in host memory (OSMesa); false for a camera whose image is a remap
-  // of an ideal render (a rectangle of its image is no rectangle of the ideal one,
-  // sim/render_plan.hpp), on EGL (its pbuffer is drawn whole and read back), and for a camera
-  // number the world lacks.
-  bool may_crop(int camera) const;
-
   // The same scene in colour (the direct path), for colour datasets.
   RgbImage render_rgb(int camera, LensImage image = LensImage::kSensor);
 
@@ -102,8 +86,6 @@ class Renderer {
   void prepare(int camera, const RenderPlan& plan);
   // Draws the scene prepare() made.
   void draw_prepared(const RenderPlan& plan, bool offscreen);
-  // Draws the same viewport into a buffer of the frame's top-left corner up to rect's far corner.
-  void draw_crop(int camera, const sm7::PixelRect& rect);
   // Every draw starts here: the world's textures uploaded when they changed (upload_textures), and
   // the camera's plan for the image asked for, kept with its inputs (its remap maps are made again
   // only when the camera's values change).

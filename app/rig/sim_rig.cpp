@@ -47,7 +47,7 @@ std::string SimRig::camera_name(int camera) const {
   return scenario_.cameras.at(camera).name;
 }
 
-std::optional<PixelRect> SimRig::crop_region(int camera, const vision::Roi& roi) const {
+std::optional<PixelRect> SimRig::exposed_region(int camera, const vision::Roi& roi) const {
   // A frame sink keeps every look's whole image; --full-frames asks for whole images.
   if (options_.full_frames || frames_) return std::nullopt;
   const int width = image_width(camera), height = image_height(camera);
@@ -57,39 +57,20 @@ std::optional<PixelRect> SimRig::crop_region(int camera, const vision::Roi& roi)
   return region;
 }
 
-bool SimRig::frames_recur(int camera) const {
-  return renderer_.frame_memo() && !camera_motion(scenario_, camera).jitter.any();
-}
-
 sm7::GrayImage SimRig::expose(int camera, const controller::Look& look,
                               const std::optional<PixelRect>& region) {
   const std::uint64_t seed =
       image_seed(trial_seed_, look, static_cast<int>(scenario_.trajectory.size()), camera);
-  // The whole frame where it comes back in later trials (the renderer keeps it) or the camera is
-  // not rendered by regions; else only the region. Either way only `region` is exposed.
-  if (!region || frames_recur(camera) || !renderer_.may_crop(camera)) {
-    sm7::GrayImage image = [&] {
-      const ScopedTimer timer(field(times_, &StageTimes::render_s));
-      return renderer_.render(camera);
-    }();
-    const ScopedTimer timer(field(times_, &StageTimes::sensor_s));
-    if (region) {
-      sensor_.apply_in_place(image, seed, *region);
-    } else {
-      sensor_.apply_in_place(image, seed);
-    }
-    return image;
-  }
-  sm7::GrayImage image(image_width(camera), image_height(camera));
-  {
+  sm7::GrayImage image = [&] {
     const ScopedTimer timer(field(times_, &StageTimes::render_s));
-    const sm7::GrayImage crop = renderer_.render(camera, *region);
-    for (int y = 0; y < region->height; ++y)
-      std::copy_n(crop.pixels.data() + static_cast<std::size_t>(y) * region->width, region->width,
-                  &image.at(region->x, region->y + y));
-  }
+    return renderer_.render(camera);
+  }();
   const ScopedTimer timer(field(times_, &StageTimes::sensor_s));
-  sensor_.apply_in_place(image, seed, *region);
+  if (region) {
+    sensor_.apply_in_place(image, seed, *region);
+  } else {
+    sensor_.apply_in_place(image, seed);
+  }
   return image;
 }
 
@@ -169,14 +150,14 @@ std::vector<controller::Observation> SimRig::look(const controller::Look& look) 
 
 std::optional<vision::Detection> SimRig::find_tool(int camera, const controller::Look& look) {
   // The tag where the track predicts it, else anywhere in the image: a prediction only saves time.
-  // With a prediction only the pixels its search reads are rendered and exposed (the same pixels
-  // as in the whole image); when it finds nothing, the whole image is. A method's look (calibration,
+  // With a prediction only the pixels its search reads are exposed (the same pixels as in the
+  // whole image); when it finds nothing, the whole image is. A method's look (calibration,
   // refinement) searches the whole image and leaves the track alone, so what it sees does not
   // depend on the looks before it.
   const bool tracked = look.kind == controller::LookKind::kTrajectory;
   const std::optional<vision::Roi> roi = tracked ? predicted_roi(camera) : std::nullopt;
   if (times_) ++times_->frames;  // one a look, however many renders it takes
-  const std::optional<PixelRect> region = roi ? crop_region(camera, *roi) : std::nullopt;
+  const std::optional<PixelRect> region = roi ? exposed_region(camera, *roi) : std::nullopt;
   sm7::GrayImage image = expose(camera, look, region);
   std::optional<vision::Detection> found =
       roi ? detect(image, world_.spec().tool_tag_id, roi) : std::nullopt;
@@ -184,7 +165,7 @@ std::optional<vision::Detection> SimRig::find_tool(int camera, const controller:
     if (region) image = expose(camera, look);  // the region held no tag
     found = detect(image, world_.spec().tool_tag_id);
   }
-  if (frames_) frames_->frame(look, camera, image, found);  // a whole image (crop_region)
+  if (frames_) frames_->frame(look, camera, image, found);  // a whole image (exposed_region)
   if (found && tracked) track_.resize(camera_count()), track_[camera].push_back(found->centre);
   return found;
 }

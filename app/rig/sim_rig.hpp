@@ -82,18 +82,14 @@ class SimRig : public controller::CameraRig {
   void set_frame_sink(FrameSink* sink) { frames_ = sink; }     // null: images are not kept
 
  private:
-  // The pixels to render and expose for a search of `roi` in camera's image, exactly the whole
-  // image's there (vision::search_window, SensorModel::region_for), or nullopt: the whole image.
-  // Whole images with --full-frames, with a frame sink (it keeps every look's whole image), and
-  // where the region is the whole image anyway.
-  std::optional<PixelRect> crop_region(int camera, const vision::Roi& roi) const;
-  // Whether camera's frames come back in later trials of the cell: the renderer keeps them
-  // (sim/frame_memo.hpp) and the camera does not jitter (its pose is drawn anew every frame).
-  bool frames_recur(int camera) const;
-  // The camera's exposure in `look` (its noise seeded by the look, image_seed): the whole image, or
-  // only `region`'s pixels exposed (crop_region; nothing may read the rest). The region alone is
-  // rendered where the frame does not recur and the renderer may crop the camera
-  // (Renderer::may_crop); else the whole frame (kept or drawn).
+  // The pixels to expose for a search of `roi` in camera's image, exactly the whole exposure's
+  // there (vision::search_window, SensorModel::region_for), or nullopt: the whole image. Whole
+  // images with --full-frames, with a frame sink (it keeps every look's whole image), and where the
+  // region is the whole image anyway.
+  std::optional<PixelRect> exposed_region(int camera, const vision::Roi& roi) const;
+  // The camera's exposure in `look` (its noise seeded by the look, image_seed) of the whole frame
+  // (kept or drawn): the whole image, or only `region`'s pixels exposed (exposed_region; nothing
+  // may read the rest).
   sm7::GrayImage expose(int camera, const controller::Look& look,
                         const std::optional<PixelRect>& region = {});
   int image_width(int camera) const;
@@ -108,8 +104,8 @@ class SimRig : public controller::CameraRig {
   // its ground truth, the marker parked.
   std::vector<controller::Observation> look_at_target();
   // One camera's search for the tool tag in the look: around the track's prediction at a trajectory
-  // step (only the pixels the search reads rendered and exposed, the whole image when that finds
-  // nothing), the whole image at any other look; the image goes to the frame sink.
+  // step (only the pixels the search reads exposed, the whole image when that finds nothing), the
+  // whole image at any other look; the image goes to the frame sink.
   std::optional<vision::Detection> find_tool(int camera, const controller::Look& look);
   std::optional<vision::Detection> detect(const sm7::GrayImage& image, int id,
                                           const std::optional<vision::Roi>& roi = {});

@@ -3,11 +3,11 @@
 // model adds noise, the detector searches the predicted region of interest, then every camera's fit
 // (4)-(5) and the joint estimate (6)-(7) are redone. The counters split the step into its parts
 // (ms per step); BM_LoopStep_ThreeRendersAlone is the reference for the loop step's cost as a
-// multiple of its renders (docs/performance.md). BM_LoopStep_ThreeCamerasRegions is the same step
-// rendering and exposing only the pixels its ROI search reads, as the loop does with a prediction.
+// multiple of its renders (docs/performance.md). BM_LoopStep_ThreeCamerasKeptFrames is the step of a
+// later trial: its frames found among the kept ones and only the pixels its ROI search reads exposed,
+// as the loop does with a prediction.
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -30,13 +30,12 @@ double ms_since(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
-// How the step's frames are made: drawn whole (--full-frames), drawn by regions (only the pixels the
-// ROI search reads, app::SimRig::expose, where a frame does not recur), or found whole among the
-// frames kept by earlier trials (sim/frame_memo.hpp) with only the region exposed.
-enum class Frames { kWhole, kRegions, kKept };
+// How the step's frames are made: drawn and exposed whole (--full-frames), or found among the frames
+// kept by earlier trials (sim/frame_memo.hpp) with only the pixels the ROI search reads exposed
+// (app::SimRig::expose).
+enum class Frames { kWhole, kKept };
 
 void loop_step(benchmark::State& state, Frames frames) {
-  const bool regions = frames != Frames::kWhole;
   BenchCell& b = default_cell();
   sim::World& world = b.cell->world();
   const int cameras = world.camera_count();
@@ -46,12 +45,6 @@ void loop_step(benchmark::State& state, Frames frames) {
   if (frames == Frames::kKept) {
     keeping = std::make_unique<sim::Renderer>(world);
     keeping->keep_frames(app::kCellFrameMemoBytes);
-  }
-  for (int c = 0; frames == Frames::kRegions && c < cameras; ++c) {
-    if (!b.cell->renderer().may_crop(c)) {  // EGL, or a remapped lens: the loop renders whole frames
-      state.SkipWithError("the renderer renders this camera whole (sim::Renderer::may_crop)");
-      return;
-    }
   }
   const auto& traj = b.scenario.trajectory;
   const vision::SensorModel sensor(b.scenario.sensor);
@@ -93,20 +86,10 @@ void loop_step(benchmark::State& state, Frames frames) {
       const sm7::PixelRect region =
           sensor.region_for(vision::search_window(roi, width, height), width, height);
       t = Clock::now();
-      sm7::GrayImage image(width, height);
-      if (keeping) {
-        image = keeping->render(c);
-      } else if (regions) {
-        const sm7::GrayImage crop = b.cell->renderer().render(c, region);
-        for (int y = 0; y < region.height; ++y)
-          std::copy_n(crop.pixels.data() + static_cast<std::size_t>(y) * region.width,
-                      region.width, &image.at(region.x, region.y + y));
-      } else {
-        image = b.cell->renderer().render(c);
-      }
+      sm7::GrayImage image = keeping ? keeping->render(c) : b.cell->renderer().render(c);
       render += ms_since(t);
       t = Clock::now();
-      if (regions) {
+      if (keeping) {
         sensor.apply_in_place(image, seed++, region);
       } else {
         sensor.apply_in_place(image, seed++);
@@ -140,9 +123,6 @@ void loop_step(benchmark::State& state, Frames frames) {
 void BM_LoopStep_ThreeCameras(benchmark::State& state) {
   loop_step(state, Frames::kWhole);
 }
-void BM_LoopStep_ThreeCamerasRegions(benchmark::State& state) {
-  loop_step(state, Frames::kRegions);
-}
 // The physics is still simulated here (in a later trial the cell's move memo finds it too).
 void BM_LoopStep_ThreeCamerasKeptFrames(benchmark::State& state) {
   loop_step(state, Frames::kKept);
@@ -158,7 +138,6 @@ void BM_LoopStep_ThreeRendersAlone(benchmark::State& state) {
 }
 
 BENCHMARK(BM_LoopStep_ThreeCameras)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_LoopStep_ThreeCamerasRegions)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LoopStep_ThreeCamerasKeptFrames)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LoopStep_ThreeRendersAlone)->Unit(benchmark::kMillisecond)->UseRealTime();
 

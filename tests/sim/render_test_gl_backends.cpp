@@ -5,8 +5,7 @@
 // Mesa's llvmpipe (OSMesa, and EGL's software device), the same rasterizer on the same commands, so
 // the tolerance is zero: any difference is a difference of what the renderer asks for (a default
 // framebuffer against MuJoCo's framebuffer object, a row order, a channel). The child also reports
-// its /proc/self/maps: the back end it used is mapped, the other one's library is not. And only
-// OSMesa renders cameras by regions (Renderer::may_crop): EGL's pbuffer is drawn whole.
+// its /proc/self/maps: the back end it used is mapped, the other one's library is not.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -151,49 +150,6 @@ TEST(GlBackends, EglRendersTheSameImagesAsOsmesaAndNeitherLoadsTheOther) {
   EXPECT_EQ(osmesa.maps.find("libEGL"), std::string::npos) << "the OSMesa process mapped libEGL";
   EXPECT_NE(egl.maps.find("libEGL"), std::string::npos);
   EXPECT_EQ(egl.maps.find("libOSMesa"), std::string::npos) << "the EGL process mapped libOSMesa";
-}
-
-// Runs in a child: 0 when Renderer::may_crop(c) is `expected` for every camera of the scene and, where
-// it is false, a region render is refused while the whole frame renders; 3 when may_crop is not
-// `expected` for a camera, 4 when a region render was not refused, 1 on any other error.
-int may_crop_child(GlBackend backend, bool expected) {
-  try {
-    select_gl_backend(backend);
-    World world(textured_scene());
-    Renderer renderer(world);
-    for (int c = 0; c < world.camera_count(); ++c) {
-      if (renderer.may_crop(c) != expected) return 3;
-      if (expected) continue;
-      try {
-        renderer.render(c, PixelRect{100, 100, 50, 50});
-        return 4;
-      } catch (const std::invalid_argument&) {
-      }
-      if (renderer.render(c).pixels.empty()) return 1;
-    }
-    return 0;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s child: %s\n", gl_backend_name(backend), e.what());
-    return 1;
-  }
-}
-
-int exit_code_in_child(GlBackend backend, bool expected) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int code = may_crop_child(backend, expected);
-    std::fflush(nullptr);
-    _exit(code);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-TEST(GlBackends, OnlyOsmesaRendersCamerasByRegions) {
-  // 3: may_crop was not as expected; 4: a region render was not refused; 1: an error (stderr).
-  EXPECT_EQ(exit_code_in_child(GlBackend::kOsmesa, true), 0) << "OSMesa";
-  EXPECT_EQ(exit_code_in_child(GlBackend::kEgl, false), 0) << "EGL";
 }
 
 }  // namespace
