@@ -46,10 +46,11 @@ class SensorModel {
   // Only the pixels `region` (clipped to the image) of an image whose other pixels may hold
   // anything: each pixel gets the noise of its absolute position, as in a whole frame, and the
   // blur reflects at the region's edges. So the pixels of a window w are exactly the whole frame's
-  // when the region was rendered as region_for(w, ...) (and the pixels outside it are garbage).
+  // when the image holds the ideal pixels of region_for(w, ...) (the pixels outside it may be
+  // anything).
   void apply_in_place(GrayImage& image, std::uint64_t seed, const PixelRect& region) const;
 
-  // The pixels that must be rendered and exposed for `window`'s pixels to come out as in a whole
+  // The pixels that must be exposed for `window`'s pixels to come out as in a whole
   // width x height frame: the window itself without blur; with blur, grown by the blur kernel's
   // radius and made of whole rows (OpenCV's row filter then runs over the same rows, the same
   // arithmetic for every pixel). Clipped to the image.

@@ -24,7 +24,7 @@ struct BenchOptions {
   int trials = 3;                       // per condition; part of the suite (a baseline must match)
   std::vector<std::string> conditions;  // a subset of the suite's conditions; empty = all
   std::string method;  // --method NAME[:key=value,...]; empty: paper (the suite of the baseline)
-  bool full_frames = false;  // --full-frames: every look renders the whole image
+  bool full_frames = false;  // --full-frames: whole images, no kept frames (app::RunOptions)
 };
 
 int run_bench(const BenchOptions& options);

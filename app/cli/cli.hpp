@@ -29,8 +29,8 @@ CLI::Option* add_figures_option(CLI::App* command, std::string& text);
 // export-scene, bench; main.cpp): take a folder that is not this command's own output.
 CLI::Option* add_force_option(CLI::App* command, bool& force);
 
-// --full-frames of run, paper, compare and bench: every look renders the whole image instead of
-// only the region the track predicts (the same pixels there, so the same results).
+// --full-frames of run, paper, compare and bench: every look draws and exposes the whole image
+// and no frame is kept between trials (the same pixels, so the same results; app::RunOptions).
 CLI::Option* add_full_frames_option(CLI::App* command, bool& full_frames);
 
 }  // namespace sm7::app

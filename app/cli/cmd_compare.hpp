@@ -20,7 +20,7 @@ struct CompareOptions {
   std::optional<std::uint64_t> seed;
   std::vector<std::string> figure_formats;
   bool force = false;        // replace an -o folder that is not compare's own
-  bool full_frames = false;  // --full-frames: every look renders the whole image (app::RunOptions)
+  bool full_frames = false;  // --full-frames: whole images, no kept frames (app::RunOptions)
 };
 
 int run_compare(const std::string& out_dir, const CompareOptions& options);

@@ -29,7 +29,7 @@ struct RunCommandOptions {
   std::vector<std::string> figure_formats{kDefaultFigures};  // --figures; empty: none
   bool force = false;   // --force: replace a folder that is not this command's output
   bool frames = false;  // run --frames: trial 0's images with overlays and videos (run_frames.hpp)
-  bool full_frames = false;  // --full-frames: every look renders the whole image (app::RunOptions)
+  bool full_frames = false;  // --full-frames: whole images, no kept frames (app::RunOptions)
 };
 
 int run_run(const std::string& scenario_path, const std::string& out_dir,

@@ -43,8 +43,8 @@ CLI::Option* add_force_option(CLI::App* command, bool& force) {
 }
 CLI::Option* add_full_frames_option(CLI::App* command, bool& full_frames) {
   return command->add_flag("--full-frames", full_frames,
-                           "Render every look's whole image, not only the region the track "
-                           "predicts (the same results; docs/performance.md)");
+                           "Draw and expose every look's whole image and keep no frame between "
+                           "trials (the same results; docs/performance.md)");
 }
 }  // namespace sm7::app
 

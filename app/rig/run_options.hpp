@@ -5,10 +5,10 @@
 namespace sm7::app {
 
 struct RunOptions {
-  // --full-frames: every look renders, exposes and may search the whole image, and no frame is
-  // kept between trials; false: a look with a predicted region exposes only that region, renders
-  // only it where the frame does not recur (app/rig/sim_rig.hpp), and the cell keeps its frames
-  // (the same pixels either way).
+  // --full-frames: every look draws, exposes and may search the whole image, and no frame is kept
+  // between trials; false: the cell keeps its frames (sim/frame_memo.hpp) and a look with a
+  // predicted region exposes only that region of the whole frame (app/rig/sim_rig.hpp). The same
+  // pixels either way.
   bool full_frames = false;
   bool operator==(const RunOptions&) const = default;
 };

@@ -15,7 +15,7 @@ Cell::Cell(const Scenario& scenario, RunOptions options)
       options_(options),
       world_(std::make_unique<sim::World>(scene_spec_for(scenario))),
       renderer_(std::make_unique<sim::Renderer>(*world_)) {
-  // --full-frames: every look drawn and exposed whole, as before regions and kept frames.
+  // --full-frames: every look drawn and exposed whole, as before kept frames.
   if (!options_.full_frames) renderer_->keep_frames(kCellFrameMemoBytes);
 }
 

@@ -1,6 +1,7 @@
-// SensorModel on a region of an image (what a region render exposes): the pixels of a window come
-// out exactly as in the whole frame when the region is region_for(window), with and without blur,
-// whatever the rest of the image holds; and the detector's search window is what it reads.
+// SensorModel on a region of an image (what a look with a predicted search exposes): the pixels
+// of a window come out exactly as in the whole frame when the region is region_for(window), with
+// and without blur, whatever the rest of the image holds; and the detector's search window is what
+// it reads.
 #include <gtest/gtest.h>
 
 #include <vector>
