@@ -403,11 +403,12 @@ TEST(Methods, PinholeCalibratesOnAGridAndTriangulates) {
     EXPECT_EQ(exact.loop.calibration[i].look, Look::calibration(static_cast<int>(i)));
   }
   EXPECT_LT(exact.error_mm, 1e-6);
-  // 0.1 px noise: the grid averages it; measured 0.047-0.126 mm, mean 0.0889 mm (core/random.hpp's
-  // draws, 2026-12-21); the mean held to 0.1 mm (+12 %).
+  // 0.1 px noise: the grid averages it; measured 0.071-0.163 mm, mean 0.1198 mm (core/random.hpp's
+  // draws, the grid over the planned trajectory's box, calibrated before the target look,
+  // 2026-12-21); the mean held to 0.135 mm (+13 %).
   double mean = 0.0;
   for (unsigned seed = 1; seed <= 5; ++seed) mean += run({"pinhole", {}}, 0.1, seed).error_mm / 5;
-  EXPECT_LT(mean, 0.1);
+  EXPECT_LT(mean, 0.135);
 }
 
 TEST(Methods, PinholeIgnoresTheTrajectorysObstacles) {

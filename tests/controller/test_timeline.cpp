@@ -35,9 +35,17 @@ std::vector<JointSet> trajectory() {
 }
 
 // What a user of the synthetic cameras knows (flattened needs it): image centre and focal length.
+// What a user states of the cameras: a datasheet focal length 3 % long and the principal point a
+// few pixels off, as tests/controller/test_methods.cpp states them; never the synthetic exact values.
 std::vector<CameraKnowledge> knowledge(const std::vector<testing::PinholeCamera>& cams) {
   std::vector<CameraKnowledge> k;
-  for (const auto& c : cams) k.push_back({{c.cx_px, c.cy_px}, c.f_px});
+  for (size_t i = 0; i < cams.size(); ++i) {
+    CameraKnowledge c;
+    c.name = "cam" + std::to_string(i);
+    c.focal_px = 1.03 * cams[i].f_px;
+    c.principal_px = Eigen::Vector2d(cams[i].cx_px + 4.0, cams[i].cy_px - 3.0);
+    k.push_back(c);
+  }
   return k;
 }
 

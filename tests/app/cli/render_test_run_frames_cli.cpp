@@ -115,13 +115,13 @@ TEST(RunFramesCli, FramesChangeNoResult) {
 TEST(RunFramesCli, MovingCamerasAreTheSeeds) {
   const ScratchDir dir("jitter");
   std::string yaml = read_text(kMinimal);
-  const std::string side = "resolution_px: [640, 480]}\n";
+  const std::string side = "resolution_px: [640, 480],";  // the last camera's, the side camera
   const auto at = yaml.rfind(side);
   ASSERT_NE(at, std::string::npos);
-  // The flow-style camera map gets the keys before its closing brace.
+  // The flow-style camera map gets the keys after its resolution.
   yaml.replace(at, side.size(),
                "resolution_px: [640, 480], jitter: {translate_mm: 0.3, rotate_deg: 0.03}, bump: "
-               "{at_step: 10, translate_mm: [10, 0, 0], rotate_deg: [0, 1, 0]}}\n");
+               "{at_step: 10, translate_mm: [10, 0, 0], rotate_deg: [0, 1, 0]},");
   const fs::path file = dir.write("moving.yaml", yaml);
   for (const char* jobs : {"1", "2"}) {
     const auto r = run_cli("run '" + file.string() + "' --trials 2 --figures none --jobs " + jobs +
