@@ -12,7 +12,9 @@ namespace sm7::controller {
 namespace {
 
 // Parameter defaults, chosen on the synthetic tests (tests/controller/test_methods.cpp) and the
-// reasons in docs/methods.md; never on the default paper scene.
+// reasons in docs/methods.md, with one exception: changepoint's model_error_px is set from the fit
+// errors (8) the paper scene's cameras leave (docs/methods.md says how), so on that scene it is not
+// an independent choice.
 std::vector<MethodParameter> refinement_parameters() {
   return {
       {"rounds", 1, 10, true, 3, "refinement looks at most"},

@@ -27,6 +27,7 @@ import csv
 import difflib
 import json
 import os
+import shutil
 import re
 import subprocess
 import sys
@@ -55,8 +56,10 @@ DECIMALS = 3
 class Source:
     """One command of sm7sim and the files of its -o folder that tables read."""
 
-    def __init__(self, name, command, files):
-        self.name, self.command, self.files = name, command, files
+    def __init__(self, name, command, files, figure=None):
+        # figure: (file of the -o folder, where docs/ shows it), copied by `update` only: a PNG's
+        # bytes depend on matplotlib's version, so `rerun` compares the data files alone.
+        self.name, self.command, self.files, self.figure = name, command, files, figure
 
     def path(self, file):
         return os.path.join(DATA, self.name, file)
@@ -70,20 +73,22 @@ class Source:
             return json.load(f)
 
 
-SWEEP = ["--jobs", "2", "--figures", "none"]
+SWEEP = ["--jobs", "2", "--figures", "png"]
+
+
+def study(name, figure=True):
+    """A shipped study: `sweep scenes/studies/NAME.yaml`, its summary and (figure) its figure."""
+    return Source(f"study-{name}", ["sweep", f"scenes/studies/{name}.yaml"] + SWEEP,
+                  ["summary.csv"], ("sweep.png", f"docs/studies/{name}.png") if figure else None)
+
 SOURCES = {s.name: s for s in [
     Source("paper", ["paper", "--jobs", "2", "--figures", "none"], ["summary.json"]),
     Source("compare-paper",
-           ["compare", "--paper", "--methods", "paper,weighted,refine,flattened,pinhole,changepoint",
-            "--trials", "10", "--jobs", "2", "--figures", "none"], ["compare.csv"]),
-    Source("study-approach", ["sweep", "scenes/studies/approach.yaml"] + SWEEP, ["summary.csv"]),
-    Source("study-cameras", ["sweep", "scenes/studies/cameras.yaml"] + SWEEP, ["summary.csv"]),
-    Source("study-distortion", ["sweep", "scenes/studies/distortion.yaml"] + SWEEP,
-           ["summary.csv"]),
-    Source("study-bump", ["sweep", "scenes/studies/bump.yaml"] + SWEEP, ["summary.csv"]),
-    Source("study-distortion-regions", ["sweep", "scenes/studies/distortion_regions.yaml"] + SWEEP,
-           ["summary.csv"]),
-    Source("study-knowledge", ["sweep", "scenes/studies/knowledge.yaml"] + SWEEP, ["summary.csv"]),
+           ["compare", "--paper", "--methods",
+            "paper,weighted,refine,flattened,flattened:rounds=0,pinhole,changepoint",
+            "--trials", "5", "--jobs", "2", "--figures", "none"], ["compare.csv"]),
+    study("approach"), study("cameras"), study("distortion"), study("bump"),
+    study("distortion_regions"), study("knowledge"), study("approach_directions", figure=False),
 ]}
 
 
@@ -236,6 +241,38 @@ def render_study_approach():
     return table(["approach − target: x → / z ↓"] + [signed(x - target_x) for x in xs], out)
 
 
+def render_study_approach_directions():
+    rows = SOURCES["study-approach_directions"].read_csv("summary.csv")
+    target = (512.949, -243.686, 132.3)  # scenes/paper/no_obstacle.yaml's target, mm
+    default = (0.0, 0.0, 10.0)  # the scene's own approach point, relative to it
+    out = []
+    for r in rows:
+        d = [round(a - t, 3) for a, t in zip(json.loads(r["trajectory.approach_mm"]), target)]
+        distance = sum(x * x for x in d) ** 0.5
+        moved = [i for i in range(3) if d[i] != 0]
+        if not moved:
+            direction = "at the target"
+        elif moved == [2]:
+            direction = "above" if d[2] > 0 else "below"
+        elif len(moved) == 1:
+            direction = f"lateral, {'+' if d[moved[0]] > 0 else '−'}{'xyz'[moved[0]]}"
+        else:
+            direction = "oblique"
+        offset = "(" + ", ".join(signed(x).lstrip("+") for x in d) + ")"
+        placed = sweep_mean(r)
+        if placed != "–":
+            placed += f" ± {fmt(r['placement_error_rms_mm_std'])}"
+        line = [offset, f"{distance:.1f}".rstrip("0").rstrip("."), direction, placed,
+                f"{fmt(r['fit_rms_px_mean'])} / {fmt(r['fit_rms_px_max'])}"]
+        if tuple(d) == default:
+            line = [f"**{c}**" for c in line[:4]] + line[4:]
+            line[2] = "**above (the default)**"
+        out.append(line)
+    return table(["approach − target, mm", "distance, mm", "direction",
+                  "placement error (9), mm: mean ± std", "fit error (8), px: mean / worst camera"],
+                 out)
+
+
 def render_study_cameras():
     rows = SOURCES["study-cameras"].read_csv("summary.csv")
     methods = list(dict.fromkeys(r["method"] for r in rows))
@@ -277,7 +314,7 @@ def render_study_bump():
 
 
 def render_study_distortion_regions():
-    rows = SOURCES["study-distortion-regions"].read_csv("summary.csv")
+    rows = SOURCES["study-distortion_regions"].read_csv("summary.csv")
     k1_key = "k1"
     conditions = list(dict.fromkeys(r["obstacles"] for r in rows))
 
@@ -334,15 +371,42 @@ def render_study_knowledge():
     return table(["stated value (every camera)", "looks visible", "looks hidden"], out)
 
 
+def figure_study_knowledge(path):
+    """The knowledge study's figure: its sweep cannot draw one (its values are whole `known` blocks),
+    so it is drawn here from the same summary.csv, in the figure scripts' style."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    plt.style.use(os.path.join(ROOT, "python", "sm7_figures", "sm7.mplstyle"))
+    rows = [line.strip("| ").split(" | ") for line in render_study_knowledge().split("\n")[2:]]
+    labels = [r[0] for r in rows]
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for k, (name, column) in enumerate([("refinement looks visible", 1), ("looks hidden", 2)]):
+        values = [float(r[column]) if r[column] != "–" else float("nan") for r in rows]
+        ax.barh([i + 0.4 * k for i in range(len(rows))], values, height=0.4, label=name)
+    ax.set_yticks([i + 0.2 for i in range(len(rows))], labels)
+    ax.invert_yaxis()
+    ax.set_xlabel("placement error (9), mm: mean of the trials")
+    ax.set_title("flattened, region B type 3: one stated value off at a time")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+FIGURES = {"study-knowledge": figure_study_knowledge}
+
+
 TABLES = {
     "paper-conditions": ("paper", render_paper_conditions),
     "compare-placement": ("compare-paper", render_compare_placement),
     "compare-costs": ("compare-paper", render_compare_costs),
     "study-approach": ("study-approach", render_study_approach),
+    "study-approach_directions": ("study-approach_directions", render_study_approach_directions),
     "study-cameras": ("study-cameras", render_study_cameras),
     "study-distortion": ("study-distortion", render_study_distortion),
     "study-bump": ("study-bump", render_study_bump),
-    "study-distortion-regions": ("study-distortion-regions", render_study_distortion_regions),
+    "study-distortion_regions": ("study-distortion_regions", render_study_distortion_regions),
     "study-knowledge": ("study-knowledge", render_study_knowledge),
 }
 
@@ -460,6 +524,14 @@ def update(names, sm7sim):
                 with open(source.path(f) + ".new", "wb") as new:
                     new.write(kept(out, f))
                 os.replace(source.path(f) + ".new", source.path(f))
+            if source.figure:
+                made, shown = source.figure
+                if os.path.exists(os.path.join(out, made)):
+                    shutil.copyfile(os.path.join(out, made), os.path.join(ROOT, shown))
+                elif source.name in FIGURES:  # a sweep draws no figure over non-numeric values
+                    FIGURES[source.name](os.path.join(ROOT, shown))
+                else:
+                    raise SystemExit(f"docs_tables: `{' '.join(source.command)}` drew no {made}")
     rewrite_tables()
     return check()
 
