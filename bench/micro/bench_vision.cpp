@@ -45,10 +45,12 @@ vision::Roi predicted_roi() {
           2 * half + 1, 2 * half + 1};
 }
 
-void BM_SensorModel(benchmark::State& state) {
+// The sensor model with `params` applied to one of the default scene's ideal images, a new seed a
+// frame.
+void time_sensor(benchmark::State& state, const vision::SensorModelParams& params) {
   BenchCell& b = default_cell();
   const sm7::GrayImage ideal = b.cell->renderer().render(kCamera);
-  const vision::SensorModel sensor(b.scenario.sensor);
+  const vision::SensorModel sensor(params);
   sm7::GrayImage image = ideal;
   std::uint64_t seed = 1;
   for (auto _ : state) {
@@ -58,20 +60,15 @@ void BM_SensorModel(benchmark::State& state) {
   }
 }
 
+void BM_SensorModel(benchmark::State& state) {
+  time_sensor(state, default_cell().scenario.sensor);
+}
+
 // The same with a defocus blur of 1 px (the default scene has none): the blur's own cost.
 void BM_SensorModel_Blur1px(benchmark::State& state) {
-  BenchCell& b = default_cell();
-  const sm7::GrayImage ideal = b.cell->renderer().render(kCamera);
-  vision::SensorModelParams params = b.scenario.sensor;
+  vision::SensorModelParams params = default_cell().scenario.sensor;
   params.defocus_blur_sigma_px = 1.0;
-  const vision::SensorModel sensor(params);
-  sm7::GrayImage image = ideal;
-  std::uint64_t seed = 1;
-  for (auto _ : state) {
-    image.pixels = ideal.pixels;
-    sensor.apply_in_place(image, seed++);
-    benchmark::DoNotOptimize(image.pixels.data());
-  }
+  time_sensor(state, params);
 }
 
 void BM_Detect_FullFrame(benchmark::State& state) {
