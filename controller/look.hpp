@@ -21,8 +21,8 @@ const char* to_string(LookKind kind);
 
 struct Look {
   LookKind kind = LookKind::kTrajectory;
-  int index =
-      0;  // calibration pose i, trajectory step k, refinement round r; 0 for the target look
+  // calibration pose i, trajectory step k, refinement round r; 0 for the target look
+  int index = 0;
 
   static constexpr Look calibration(int i) { return {LookKind::kCalibration, i}; }
   static constexpr Look target() { return {LookKind::kTarget, 0}; }
