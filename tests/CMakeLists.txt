@@ -49,6 +49,9 @@ foreach(folder ${SM7_TEST_FOLDERS})
       continue()
     endif()
     set(target ${folder_id}_${stem})
+    if(label STREQUAL unit)
+      list(APPEND SM7_UNIT_TEST_TARGETS ${target})
+    endif()
     add_executable(${target} ${source} ${helpers})
     target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${target} PRIVATE ${SM7_TEST_LIBS_${folder}} sm7_test_support
@@ -60,6 +63,10 @@ foreach(folder ${SM7_TEST_FOLDERS})
                          DISCOVERY_TIMEOUT 60)
   endforeach()
 endforeach()
+# The `unit` tests' executables alone (and sm7sim, which they run): what the sanitizer build makes
+# (CMakePresets.json, build preset asan-unit), since only the `unit` tests run under the sanitizers.
+add_custom_target(sm7_unit_tests)
+add_dependencies(sm7_unit_tests sm7sim ${SM7_UNIT_TEST_TARGETS})
 
 # The build's include rule itself (cmake/Sm7Layering.cmake) can fail.
 add_test(NAME layering.RefusesAnIncludeAgainstTheArrows
