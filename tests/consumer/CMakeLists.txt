@@ -26,5 +26,4 @@ target_compile_definitions(render_one_frame PRIVATE SM7SIM_DATA_DIR="${sm7sim_DA
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SM7SIM_PC REQUIRED IMPORTED_TARGET sm7sim)
 add_executable(fit_known_camera_pkgconfig fit_known_camera.cpp)
-target_link_libraries(fit_known_camera_pkgconfig PRIVATE PkgConfig::SM7SIM_PC)
-set_target_properties(fit_known_camera_pkgconfig PROPERTIES CXX_STANDARD 20)
+target_link_libraries(fit_known_camera_pkgconfig PRIVATE PkgConfig::SM7SIM_PC)  # -std=c++20 from sm7sim.pc

@@ -5,7 +5,7 @@
 # build tree or the prefix either: the package is relocatable); the installed sm7sim renders a frame
 # from its own share/sm7sim, and the installed Python module finds it too; then tests/consumer/, a
 # user's project, is configured, built and run against the prefix with find_package(sm7sim) and
-# with pkg-config. Fails (a CMake error) at the first step that does not; WORK is kept then.
+# with pkg-config, and render_one_frame.cpp compiled by c++ with pkg-config's flags alone. Fails (a CMake error) at the first step that does not; WORK is kept then.
 cmake_minimum_required(VERSION 3.25)  # policies of a script: empty list elements kept
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -70,4 +70,15 @@ foreach(program fit_known_camera fit_known_camera_pkgconfig render_one_frame)
   run("consumer: ${program}" ${clean_env} ${WORK}/consumer/${program})
   message(STATUS "  ${last_output}")
 endforeach()
+
+# The pkg-config route on its own, as a Makefile user takes it: the compiler is given nothing but
+# what `pkg-config --cflags --libs sm7sim` prints (the C++ standard included), no CMake around it.
+run("pkg-config --cflags --libs sm7sim" ${CMAKE_COMMAND} -E env
+    PKG_CONFIG_PATH=${prefix}/${LIBDIR}/pkgconfig pkg-config --cflags --libs sm7sim)
+string(STRIP "${last_output}" pc_flags)
+separate_arguments(pc_flags UNIX_COMMAND "${pc_flags}")
+run("consumer: c++ with pkg-config's flags alone" c++ -O1 -o ${WORK}/render_one_frame_pc
+    -DSM7SIM_DATA_DIR="${prefix}/share/sm7sim" ${ROOT}/tests/consumer/render_one_frame.cpp ${pc_flags})
+run("consumer: render_one_frame_pc" ${clean_env} ${WORK}/render_one_frame_pc)
+message(STATUS "  ${last_output}")
 file(REMOVE_RECURSE ${WORK})
