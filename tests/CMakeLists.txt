@@ -74,6 +74,11 @@ add_test(NAME layering.RefusesAnIncludeAgainstTheArrows
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layering-test -P
                  ${CMAKE_CURRENT_SOURCE_DIR}/layering/test_layering.cmake)
 set_tests_properties(layering.RefusesAnIncludeAgainstTheArrows PROPERTIES LABELS unit)
+# Every test name is readable and stable: no parameter shown as its bytes (tests/suite/test_names.cmake).
+add_test(NAME tests.EveryNameIsReadable
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/suite/test_names.cmake)
+set_tests_properties(tests.EveryNameIsReadable PROPERTIES LABELS unit)
 
 # The installed package, used as a user would (tests/package/test_package.cmake): installed into a
 # scratch prefix, run from there, and built against by tests/consumer/. Not under the sanitizers:

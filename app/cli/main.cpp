@@ -33,6 +33,20 @@ std::string unknown_command(CLI::App& cli, int argc, char** argv) {
   return "";
 }
 
+// No option of any command takes an empty value: `--shard "$SHARD"` with the variable unset in a job
+// script must stop (exit 2), not run as if --shard had not been given. Flags take no value.
+void refuse_empty_values(CLI::App& app) {
+  const CLI::Validator non_empty(
+      [](std::string& value) {
+        return value.empty() ? std::string("expected a value, got an empty one") : std::string();
+      },
+      "");
+  for (CLI::Option* option : app.get_options())
+    if (option->get_type_size_max() > 0) option->check(non_empty);
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    refuse_empty_values(*sub);
+}
+
 }  // namespace
 
 namespace sm7::app {
@@ -66,11 +80,13 @@ int main(int argc, char** argv) {
   add_dataset_commands(cli, action);
   add_plot_commands(cli, action);
   add_sweep_commands(cli, action);
+  refuse_empty_values(cli);
 
   // CLI11 reports a word that names no command as "a subcommand is required": say what it is.
   if (const std::string unknown = unknown_command(cli, argc, argv); !unknown.empty()) {
     std::cerr << "sm7sim: unknown command '" << unknown << "'; the commands are:";
-    for (const CLI::App* sub : cli.get_subcommands([](CLI::App*) { return true; })) std::cerr << " " << sub->get_name();
+    for (const CLI::App* sub : cli.get_subcommands([](CLI::App*) { return true; }))
+      std::cerr << " " << sub->get_name();
     std::cerr << " (sm7sim --help explains them)\n";
     return 2;
   }
@@ -90,8 +106,7 @@ int main(int argc, char** argv) {
     // The GL back end, before any work: an unknown name or an unusable EGL is bad input (exit 2).
     if (!gl.empty()) {
       const auto backend = sm7::sim::parse_gl_backend(gl);
-      if (!backend)
-        throw UserError("--gl '" + gl + "': expected 'osmesa' (the default) or 'egl'");
+      if (!backend) throw UserError("--gl '" + gl + "': expected 'osmesa' (the default) or 'egl'");
       sm7::sim::select_gl_backend(*backend);
     }
     if (sm7::sim::current_gl_backend() == sm7::sim::GlBackend::kEgl) sm7::sim::load_gl_backend();

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <map>
+#include <ostream>
 #include <string>
 
 #include "app/infra/errors.hpp"
@@ -63,6 +64,8 @@ std::string case_name(const KillCase& c) {
   return std::string(names[static_cast<int>(c.point)]) +
          (c.no_exchange ? "_TwoRenames" : "_Exchange");
 }
+// What ctest's test list shows of a case (gtest prints a type it does not know as its bytes).
+void PrintTo(const KillCase& c, std::ostream* os) { *os << case_name(c); }
 
 class CommitKill : public ::testing::TestWithParam<KillCase> {};
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <ostream>
 
 #include "app/scenario/scenario.hpp"
 #include "support_bad_input.hpp"
@@ -62,6 +63,8 @@ struct Case {
   const char* key;       // must appear in the message
   const char* expected;  // a fragment of the "expected ..." part
 };
+// What ctest's test list shows of a case (gtest prints a type it does not know as its bytes).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.what; }
 
 class KnowledgeErrors : public ::testing::TestWithParam<Case> {};
 

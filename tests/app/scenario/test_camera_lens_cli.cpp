@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 
 #include "support_bad_input.hpp"
 #include "support_cli.hpp"
@@ -30,6 +31,8 @@ struct Case {
   const char* key;       // must appear in the message
   const char* expected;  // a fragment of the "expected ..." part
 };
+// What ctest's test list shows of a case (gtest prints a type it does not know as its bytes).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.what; }
 
 class LensErrors : public ::testing::TestWithParam<Case> {};
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,8 @@ struct Case {
   const char* key;       // must appear in the message
   const char* expected;  // a fragment of the "expected ..." part
 };
+// What ctest's test list shows of a case (gtest prints a type it does not know as its bytes).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.what; }
 
 class CameraMotionErrors : public ::testing::TestWithParam<Case> {};
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <ostream>
 
 #include "app/scenario/dataset_spec.hpp"
 #include "support_bad_input.hpp"
@@ -67,6 +68,8 @@ struct Case {
   std::string yaml;
   const char* fragment;  // must appear in the message
 };
+// What ctest's test list shows of a case (gtest prints a type it does not know as its bytes).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.what; }
 
 class DatasetSpecErrors : public ::testing::TestWithParam<Case> {};
 

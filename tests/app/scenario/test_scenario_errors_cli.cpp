@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <ostream>
 
 #include "support_bad_input.hpp"
 #include "support_cli.hpp"
@@ -27,6 +28,8 @@ struct Case {
   const char* key;       // must appear in the message
   const char* expected;  // a fragment of the "expected ..." part
 };
+// What ctest's test list shows of a case (gtest prints a type it does not know as its bytes).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.what; }
 
 class ScenarioErrors : public ::testing::TestWithParam<Case> {};
 
