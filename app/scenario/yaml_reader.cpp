@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include <yaml-cpp/eventhandler.h>
@@ -18,42 +19,91 @@ std::string join_key(const std::string& parent, const std::string& child) {
   return parent.empty() ? child : parent + "." + child;
 }
 
-// Remembers where each document starts; reads nothing else.
-class DocumentStarts : public YAML::EventHandler {
+// Remembers where each document starts, and counts the values of each document as a reader of its
+// tree meets them, an alias counting as everything its anchor holds. The count is made from the
+// events (each anchored value's count kept once), so it costs the file's length even when the tree
+// it describes is astronomically large; it stops the load once the count passes kMaxYamlValues.
+class DocumentShape : public YAML::EventHandler {
  public:
   std::vector<YAML::Mark> starts;
-  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  std::optional<YAML::Mark> too_large;  // where the count passed kMaxYamlValues
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    starts.push_back(mark);
+    total_ = 0;
+    anchored_.clear();
+  }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
-  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                const std::string&) override {}
-  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                       YAML::EmitterStyle::value) override {}
-  void OnSequenceEnd() override {}
-  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
-                  YAML::EmitterStyle::value) override {}
-  void OnMapEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor, 1); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    const auto it = anchored_.find(anchor);
+    leaf(mark, YAML::NullAnchor, it == anchored_.end() ? 1 : it->second);
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                const std::string&) override {
+    leaf(mark, anchor, 1);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    open(mark, anchor);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    open(mark, anchor);
+  }
+  void OnMapEnd() override { close(); }
+
+ private:
+  // A double: an alias may stand for 10^30 values.
+  void count(const YAML::Mark& mark, double values) {
+    total_ += values;
+    if (total_ > static_cast<double>(kMaxYamlValues) && !too_large) too_large = mark;
+  }
+  void leaf(const YAML::Mark& mark, YAML::anchor_t anchor, double values) {
+    if (anchor != YAML::NullAnchor) anchored_[anchor] = values;
+    count(mark, values);
+  }
+  void open(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    open_.push_back({anchor, total_});
+    count(mark, 1);
+  }
+  void close() {
+    const auto [anchor, before] = open_.back();
+    open_.pop_back();
+    if (anchor != YAML::NullAnchor) anchored_[anchor] = total_ - before;
+  }
+  double total_ = 0;                                     // values so far in this document
+  std::vector<std::pair<YAML::anchor_t, double>> open_;  // open collections: anchor, total_ before
+  std::map<YAML::anchor_t, double> anchored_;            // each anchor's count
 };
 
 // yaml-cpp 0.7's LoadAll never returns on a ',' outside any [list] or {map} (a file that starts with
 // one, say): the parser reads an empty document there without moving on, and LoadAll collects such
 // documents until memory runs out. So the documents are walked first, without building them, and a
-// document that starts where the one before it did is refused as invalid YAML at that place.
-void refuse_stuck_parse(const std::string& path, const std::string& text) {
+// document that starts where the one before it did is refused as invalid YAML at that place. The
+// same walk refuses a document whose aliases make it larger than kMaxYamlValues values (ten levels
+// of ten-fold aliases in a few hundred bytes are 10^10 values: reading them would take hours or all
+// memory).
+void refuse_stuck_or_huge_parse(const std::string& path, const std::string& text) {
   std::istringstream in(text);
   YAML::Parser parser(in);
-  DocumentStarts documents;
+  DocumentShape documents;
   while (parser.HandleNextDocument(documents)) {
     const auto n = documents.starts.size();
     if (n >= 2 && documents.starts[n - 1].pos == documents.starts[n - 2].pos) {
       const YAML::Mark& at = documents.starts.back();
-      const std::string what =
-          at.pos >= 0 && static_cast<std::size_t>(at.pos) < text.size()
-              ? "'" + text.substr(static_cast<std::size_t>(at.pos), 1) + "'"
-              : "the end of the file";
+      const std::string what = at.pos >= 0 && static_cast<std::size_t>(at.pos) < text.size()
+                                   ? "'" + text.substr(static_cast<std::size_t>(at.pos), 1) + "'"
+                                   : "the end of the file";
       throw UserError(path + ":" + std::to_string(at.line + 1) + ": not valid YAML: unexpected " +
                       what + " (a ',' belongs inside [ ] or { })");
+    }
+    if (documents.too_large) {
+      throw UserError(
+          path + ":" + std::to_string(documents.too_large->line + 1) + ": expected at most " +
+          std::to_string(kMaxYamlValues) +
+          " values in the file with its aliases (*name) expanded, got more from here on");
     }
   }
 }
@@ -73,7 +123,7 @@ YamlValue YamlValue::load_file(const std::string& path) {
   text << in.rdbuf();
   std::vector<YAML::Node> documents;
   try {
-    refuse_stuck_parse(path, text.str());
+    refuse_stuck_or_huge_parse(path, text.str());
     std::istringstream documents_in(text.str());
     documents = YAML::LoadAll(documents_in);
   } catch (const YAML::ParserException& e) {

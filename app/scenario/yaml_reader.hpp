@@ -23,6 +23,10 @@ struct UnknownKeyError : UserError {
   std::string key;
 };
 
+// The most values a YAML file may hold once its aliases are expanded (every scalar, list and map
+// counts one): far above any scenario, spec or trajectory, far below what takes a second to read.
+inline constexpr long kMaxYamlValues = 200000;
+
 class YamlValue {
  public:
   // Loads a whole file; a missing, unreadable or malformed file is a UserError.
