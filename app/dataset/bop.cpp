@@ -1,5 +1,6 @@
 #include "app/dataset/bop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -92,7 +93,88 @@ std::string size_key(const Json& size) {
   return size.dump();
 }
 
-// bop/dataset_info.md (the BOP datasets' own note file): which scenes hold a distorted camera's
+// A BOP sensor: the cameras (their indices, ascending) of one image size.
+struct Sensor {
+  int width_px = 0, height_px = 0;
+  std::vector<std::size_t> cameras;
+  std::string name;  // "640x480"
+};
+
+// The first sample's cameras grouped by image size (a camera's size is the spec's, the same in
+// every sample), in the order of their first camera.
+std::vector<Sensor> sensors_of(const Json& first) {
+  std::vector<Sensor> sensors;
+  const Json& cameras = first.at("cameras");
+  for (std::size_t c = 0; c < cameras.size(); ++c) {
+    const int w = cameras[c].at("width_px").get<int>(), h = cameras[c].at("height_px").get<int>();
+    auto it = std::find_if(sensors.begin(), sensors.end(),
+                           [&](const Sensor& s) { return s.width_px == w && s.height_px == h; });
+    if (it == sensors.end()) {
+      sensors.push_back({w, h, {}, std::to_string(w) + "x" + std::to_string(h)});
+      it = sensors.end() - 1;
+    }
+    it->cameras.push_back(c);
+  }
+  return sensors;
+}
+
+// One sensor: BOP's single-sensor layout (train/, camera.json). Several: its multi-sensor one, as
+// T-LESS's: a split and a camera file per sensor (train_640x480/, camera_640x480.json).
+std::string split_of(const Sensor& s, std::size_t sensors) {
+  return sensors == 1 ? std::string(kBopSplit) : std::string(kBopSplit) + "_" + s.name;
+}
+std::string camera_file_of(const Sensor& s, std::size_t sensors) {
+  return sensors == 1 ? std::string("camera.json") : "camera_" + s.name + ".json";
+}
+
+// What bop/dataset_info.md (the BOP datasets' own note file) says of every dataset: the pixel
+// convention of cam_K against the toolkit renderer's, and how objects are numbered.
+std::string conventions_info() {
+  return "# Conventions\n\n"
+         "Pixels: cam_K uses OpenCV's convention, the centre of pixel (0, 0) at (0, 0) (a centred "
+         "principal point of a 640 x 480 image is cx = 319.5, cy = 239.5), and mask/, mask_visib/ "
+         "and scene_gt_info.json are the silhouettes rendered with it. The BOP toolkit's renderer "
+         "(bop_toolkit_lib/rendering, the projection it makes from cam_K) puts pixel edges at "
+         "integers, the centre of pixel (0, 0) at (0.5, 0.5): its masks, and what calc_gt_info.py "
+         "and calc_gt_masks.py compute from them (visib_fract, px_count_*, boxes, mask/, "
+         "mask_visib/), come out half a pixel up and to the left of this dataset's. To render "
+         "this dataset's silhouettes with the toolkit, give its renderer cx + 0.5 and cy + 0.5 "
+         "(the poses and the focal lengths stay).\n\n"
+         "Objects: one per tag size (models/obj_OBJ_ID.ply, models_info.json); obj_id is 1 + the "
+         "index (im_id) of the first sample with that size, so an object keeps its id when the "
+         "dataset grows, and a merged folder's ids are an unsharded run's. (A shard's own folder "
+         "holds only its samples: a size it shares with an earlier sample of another shard has "
+         "another id there.)\n";
+}
+
+// The "Sensors" section of dataset_info.md, when the cameras are of several image sizes.
+std::string sensors_info(const Json& first, const std::vector<Sensor>& sensors) {
+  if (sensors.size() < 2) return "";
+  std::ostringstream s;
+  s << "\n# Sensors\n\n"
+       "The cameras are of "
+    << sensors.size()
+    << " image sizes. Each size is a sensor in BOP's multi-sensor layout (as T-LESS's "
+       "train_primesense/ and camera_primesense.json): its own split and camera file, named by "
+       "its image size, and its cameras the split's scenes (scene_id = the camera's index, as "
+       "in a single-sensor dataset). A camera file holds the first sample's intrinsics of the "
+       "sensor's first camera (for sensor simulation only, as BOP's camera.json); each image's "
+       "own are cam_K in scene_camera.json.\n\n"
+       "| sensor | split | camera file | width x height (px) | scenes (scene_id camera) |\n"
+       "|---|---|---|---|---|\n";
+  for (const Sensor& sensor : sensors) {
+    s << "| " << sensor.name << " | " << split_of(sensor, sensors.size()) << "/ | "
+      << camera_file_of(sensor, sensors.size()) << " | " << sensor.width_px << " x "
+      << sensor.height_px << " |";
+    for (std::size_t k = 0; k < sensor.cameras.size(); ++k)
+      s << (k ? ", " : " ") << id6(static_cast<long>(sensor.cameras[k])) << ' '
+        << first.at("cameras").at(sensor.cameras[k]).at("name").get<std::string>();
+    s << " |\n";
+  }
+  return s.str();
+}
+
+// The "Rectified scenes" section of dataset_info.md: which scenes hold a distorted camera's
 // rectified view, and that lens's coefficients (a dataset spec does not change a lens, so the first
 // sample's are every sample's); empty when no camera is distorted.
 std::string rectified_scenes_info(const Json& first) {
@@ -106,10 +188,10 @@ std::string rectified_scenes_info(const Json& first) {
          << ", " << d.at("p2").dump() << ", " << d.at("k3").dump() << " |\n";
   }
   if (rows.str().empty()) return "";
-  return "# Rectified scenes\n\n"
+  return "\n# Rectified scenes\n\n"
          "BOP's cameras have no distortion terms (cam_K only). The scenes below are of distorted "
-         "cameras: their images, masks (mask/, mask_visib/) and depth are rectified, rendered as an "
-         "ideal pinhole camera with cam_K and the same image size, so that cam_K is exact for "
+         "cameras: their images, masks (mask/, mask_visib/) and depth are rectified, rendered as "
+         "an ideal pinhole camera with cam_K and the same image size, so that cam_K is exact for "
          "them; cam_R_m2c and cam_t_m2c do not depend on the lens, and scene_gt_info.json counts "
          "the rectified masks. The lens's own images and labels (pixels through the distortion) "
          "are the dataset's native files: samples/NNNNNN/labels.json, whose camera block holds "
@@ -150,17 +232,22 @@ void write_bop(const fs::path& dir, const std::vector<Json>& labels) {
   // The folder is the dataset's, whether `dataset` or `dataset-merge` writes it: one marker for both, so
   // a merged folder stays byte-identical to an unsharded run.
   StagedOutput out(dir / kBopDir, "dataset");
-  // Objects: one per distinct tag size, ids by ascending size.
-  std::map<std::vector<double>, std::string> sizes;  // size -> its JSON
+  // Objects: one per distinct tag size, obj_id = 1 + the index of the first sample with it, so
+  // that a grown dataset keeps its ids (a size seen first at a new index is a new object).
+  std::map<std::string, int> obj_of_size;  // size's JSON -> obj_id
+  std::map<int, std::vector<double>> size_of_obj;
   for (const Json& L : labels) {
     const Json& size = L.at("tag_model").at("size_mm");
-    sizes.emplace(size.get<std::vector<double>>(), size_key(size));
+    const int obj_id = L.at("index").get<int>() + 1;
+    const auto [it, added] = obj_of_size.emplace(size_key(size), obj_id);
+    if (added || obj_id < it->second) {
+      size_of_obj.erase(it->second);
+      it->second = obj_id;
+      size_of_obj[obj_id] = size.get<std::vector<double>>();
+    }
   }
-  std::map<std::string, int> obj_of_size;
   Json models_info = Json::object();
-  for (const auto& [size, key] : sizes) {
-    const int obj_id = static_cast<int>(obj_of_size.size()) + 1;
-    obj_of_size[key] = obj_id;
+  for (const auto& [obj_id, size] : size_of_obj) {
     const Eigen::Vector3d s(size[0], size[1], size[2]);
     const std::string stem = "obj_" + id6(obj_id);
     // The largest distance between two vertices of a box: its space diagonal.
@@ -172,11 +259,17 @@ void write_bop(const fs::path& dir, const std::vector<Json>& labels) {
                     sim::tag36h11_png(sim::kToolTagId, sim::kTagPixelsPerCell));
   }
   out.write_text("models/models_info.json", models_info.dump(2) + "\n");
+  if (labels.empty()) {
+    out.commit();
+    return;
+  }
 
-  if (!labels.empty()) {
-    const std::string info = rectified_scenes_info(labels.front());
-    if (!info.empty()) out.write_text("dataset_info.md", info);
-    const Json& cam0 = labels.front().at("cameras").at(0);
+  const Json& first = labels.front();
+  const std::vector<Sensor> sensors = sensors_of(first);
+  out.write_text("dataset_info.md",
+                 conventions_info() + sensors_info(first, sensors) + rectified_scenes_info(first));
+  for (const Sensor& sensor : sensors) {
+    const Json& cam0 = first.at("cameras").at(sensor.cameras.front());
     const Json& K = cam0.at("K");
     const Json camera = {{"cx", K[0][2]},
                          {"cy", K[1][2]},
@@ -185,17 +278,24 @@ void write_bop(const fs::path& dir, const std::vector<Json>& labels) {
                          {"fy", K[1][1]},
                          {"height", cam0.at("height_px")},
                          {"width", cam0.at("width_px")}};
-    out.write_text("camera.json", camera.dump(2) + "\n");
+    out.write_text(camera_file_of(sensor, sensors.size()), camera.dump(2) + "\n");
   }
 
-  const std::size_t cameras = labels.empty() ? 0 : labels.front().at("cameras").size();
-  for (std::size_t c = 0; c < cameras; ++c) {
-    const std::string scene = std::string(kBopSplit) + "/" + id6(static_cast<long>(c)) + "/";
+  std::vector<std::pair<std::size_t, const Sensor*>> scenes;  // camera, its sensor
+  for (const Sensor& sensor : sensors)
+    for (const std::size_t c : sensor.cameras) scenes.emplace_back(c, &sensor);
+  for (const auto& [c, sensor] : scenes) {
+    const std::string scene =
+        split_of(*sensor, sensors.size()) + "/" + id6(static_cast<long>(c)) + "/";
     Json scene_camera = Json::object(), scene_gt = Json::object(), scene_gt_info = Json::object();
     for (const Json& L : labels) {
       const int index = L.at("index").get<int>();
       const std::string im = std::to_string(index);
       const Json& cam = L.at("cameras").at(c);
+      if (cam.at("width_px") != sensor->width_px || cam.at("height_px") != sensor->height_px)
+        throw UserError((dir / sample_dir_name(index) / kLabelsFile).string() + ": camera '" +
+                        cam.at("name").get<std::string>() + "': expected the image size of " +
+                        "sample " + first.at("index").dump() + "'s, " + sensor->name);
       const Eigen::Matrix3d R_CW = matrix_of(cam.at("R_CW"));
       const Eigen::Vector3d p_WC = vector_of(cam.at("position_mm"));
       const Json& model = L.at("tag_model");

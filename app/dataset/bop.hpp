@@ -8,13 +8,24 @@
 //   bop/models/obj_000001.ply       the tag plate (ASCII PLY, normals, texture_u/v), and its texture
 //   bop/train/<scene_id>/           one BOP scene per camera: scene_id = the camera's index
 //     scene_camera.json             per im_id (= the sample's index): cam_K, cam_R_w2c, cam_t_w2c, depth_scale
-//     scene_gt.json                 per im_id: [{obj_id, cam_R_m2c, cam_t_m2c}], the tag as object 1
+//     scene_gt.json                 per im_id: [{obj_id, cam_R_m2c, cam_t_m2c}]
 //     scene_gt_info.json            per im_id: [{bbox_obj, bbox_visib, px_count_all, px_count_valid,
 //                                   px_count_visib, visib_fract}]
 //     gray/ (or rgb/)  <im_id>.png  the image (the folder follows the PNG's channels)
 //     depth/<im_id>.png             16-bit depth, depth_scale mm per unit, 0 = no depth
 //     mask/ and mask_visib/ <im_id>_000000.png   the tag's full and visible masks
-//   bop/dataset_info.md             only when some camera is distorted: which scenes are rectified
+//   bop/dataset_info.md             the conventions (pixels against the toolkit renderer's, object
+//                                   ids), the sensors when several, the rectified scenes if any
+//
+// Sensors: the cameras of one image size are one sensor. With one sensor the layout is the above;
+// with several it is BOP's multi-sensor one (T-LESS's train_primesense/, camera_primesense.json):
+// per sensor, named by its size, a split train_<W>x<H>/ holding its cameras' scenes (scene_id still
+// the camera's index) and a camera file camera_<W>x<H>.json (its first camera in the first sample),
+// and no camera.json.
+//
+// Objects: one per distinct tag size (tag_model.size_mm), obj_id = 1 + the index of the first
+// sample with that size. A grown dataset (new samples at higher indices) keeps every id, and every
+// object's PLY; a merged folder's ids are an unsharded run's.
 //
 // BOP's cameras have no distortion terms (cam_K only). A distorted camera's BOP files are therefore
 // its rectified view, which every sample holds beside the sensor's (labels.json's `rectified`
@@ -25,7 +36,8 @@
 // Rotations are row-major lists of 9, translations in mm, the camera frame OpenCV's, pixels with
 // the centre of pixel (0, 0) at (0, 0) (as cam_K), boxes [x, y, w, h] as the BOP toolkit computes
 // them (x, y the first pixel's index, w = last - first; [-1, -1, -1, -1] when nothing is visible).
-// Tags of one size share one object; each distinct size is its own object (ids by ascending size).
+// The toolkit's renderer puts the centre of pixel (0, 0) at (0.5, 0.5): its silhouettes match these
+// with cx + 0.5, cy + 0.5 (said in dataset_info.md).
 #include <filesystem>
 #include <string>
 #include <vector>
