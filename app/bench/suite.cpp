@@ -16,7 +16,7 @@
 
 namespace sm7::bench {
 int run_bench(const BenchOptions& options) {
-  app::claim_output_dir(options.out_dir, "bench", options.force);
+  app::claim_output_dir(options.out_dir, "bench", options.force, {options.baseline});
   const std::vector<std::string> suite = bench_suite();
   for (const auto& n : options.conditions) {
     if (std::find(suite.begin(), suite.end(), n) == suite.end()) {

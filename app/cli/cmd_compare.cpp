@@ -64,7 +64,8 @@ int scenario_type(const Scenario& s) {
 }  // namespace
 
 int run_compare(const std::string& out_dir, const CompareOptions& options) {
-  claim_output_dir(out_dir, "compare", options.force);
+  claim_output_dir(out_dir, "compare", options.force,
+                   {options.paper ? default_paper_scenario() : options.scenario});
   Scenario base = load_scenario(options.paper ? default_paper_scenario() : options.scenario);
   if (options.seed) base.seed = *options.seed;
   const std::vector<controller::MethodChoice> methods = parse_methods(options.methods, base);

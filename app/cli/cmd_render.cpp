@@ -23,7 +23,7 @@
 
 namespace sm7::app {
 int run_render(const std::string& scenario_path, int step, const std::string& out_dir, bool force) {
-  claim_output_dir(out_dir, "render", force);
+  claim_output_dir(out_dir, "render", force, {scenario_path});
   const Scenario scenario = load_scenario(scenario_path);
   const int n = static_cast<int>(scenario.trajectory.size());
   if (step < 0 || step >= n) {
@@ -65,7 +65,7 @@ int run_render(const std::string& scenario_path, int step, const std::string& ou
 }
 
 int run_export_scene(const std::string& scenario_path, const std::string& out_dir, bool force) {
-  claim_output_dir(out_dir, "export-scene", force);
+  claim_output_dir(out_dir, "export-scene", force, {scenario_path});
   const Scenario scenario = load_scenario(scenario_path);
   const SceneKeyframes keys = trajectory_keyframes(scenario);
   sim::World world(scene_spec_for(scenario));

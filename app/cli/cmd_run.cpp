@@ -42,7 +42,7 @@ std::vector<std::filesystem::path> in_folder(const std::string& dir,
 
 int run_run(const std::string& scenario_path, const std::string& out_dir,
             const RunCommandOptions& options) {
-  claim_output_dir(out_dir, "run", options.force);
+  claim_output_dir(out_dir, "run", options.force, {scenario_path});
   Scenario scenario = load_scenario(scenario_path);
   if (options.seed) scenario.seed = *options.seed;
   if (!options.method.empty()) {
@@ -78,7 +78,7 @@ int run_run(const std::string& scenario_path, const std::string& out_dir,
 
 int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
               const RunCommandOptions& options) {
-  claim_output_dir(out_dir, "paper", options.force);
+  claim_output_dir(out_dir, "paper", options.force, {base_scenario_path});
   Scenario base = load_scenario(base_scenario_path);
   if (options.seed) base.seed = *options.seed;
   if (!options.method.empty()) base.method = parse_method_option("--method", options.method, base);

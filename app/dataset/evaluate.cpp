@@ -99,7 +99,8 @@ double distance(const KeypointDt& d, int k, const Json& pixel) {
 
 int run_dataset_eval(const std::string& dir_text, const EvalOptions& options) {
   const fs::path dir(dir_text);
-  if (!options.out_dir.empty()) claim_output_dir(options.out_dir, kEvalCommand, options.force);
+  if (!options.out_dir.empty())
+    claim_output_dir(options.out_dir, kEvalCommand, options.force, {dir, options.detections});
   const Json dataset = read_dataset_file(dir);
   std::vector<Json> labels;
   for (int i : scan_samples(dir, false)) labels.push_back(read_sample_labels(dir, i));

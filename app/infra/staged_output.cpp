@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -43,6 +44,12 @@ fs::path resolved(const fs::path& dir) {
   return p;
 }
 
+// True when `inner` is `outer` or lies below it (both as resolved() gives them).
+bool is_within(const fs::path& inner, const fs::path& outer) {
+  const auto [o, i] = std::mismatch(outer.begin(), outer.end(), inner.begin(), inner.end());
+  return o == outer.end();
+}
+
 // ".NAME" + tag: the prefix of what a commit into target puts beside it.
 std::string prefix_beside(const fs::path& target, const char* tag) {
   std::string prefix(1, '.');
@@ -58,7 +65,8 @@ fs::path beside(const fs::path& target, const char* tag, long pid) {
 std::optional<long> dead_pid(const std::string& name, const std::string& prefix) {
   if (name.rfind(prefix, 0) != 0) return std::nullopt;
   const std::string digits = name.substr(prefix.size());
-  if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos)
+  if (digits.empty() || digits.size() > 9 ||
+      digits.find_first_not_of("0123456789") != std::string::npos)
     return std::nullopt;
   const long pid = std::stol(digits);
   if (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH)
@@ -149,8 +157,32 @@ void check_output_dir(const fs::path& dir) {
   }
 }
 
-void claim_output_dir(const fs::path& dir, const std::string& command, bool force) {
+void refuse_replacing(const fs::path& dir, const std::vector<fs::path>& reads) {
+  const fs::path target = resolved(dir);
+  for (const fs::path& read : reads) {
+    if (read.empty() || !is_within(resolved(read), target)) continue;
+    throw UserError(
+        dir.string() + ": -o: " +
+        (resolved(read) == target ? std::string("the folder is ") : "the folder holds ") +
+        read.string() +
+        ", which this command reads, and the output folder is replaced as a whole "
+        "(even with --force): choose another -o folder");
+  }
+  std::error_code ec;
+  const fs::path here = fs::current_path(ec);
+  if (!ec && is_within(resolved(here), target)) {
+    throw UserError(dir.string() + ": -o: the folder " +
+                    (resolved(here) == target ? std::string("is") : "holds") +
+                    " the working folder sm7sim runs in, and the output folder is replaced as a "
+                    "whole (the shell would be left in a deleted folder): choose a new folder, "
+                    "for instance a name inside this one");
+  }
+}
+
+void claim_output_dir(const fs::path& dir, const std::string& command, bool force,
+                      const std::vector<fs::path>& reads) {
   check_output_dir(dir);
+  refuse_replacing(dir, reads);
   const fs::path target = resolved(dir);
   std::error_code ec;
   if (fs::is_directory(target.parent_path(), ec)) recover(target);

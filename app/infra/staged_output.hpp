@@ -58,10 +58,19 @@ class StagedOutput {
 void check_output_dir(const std::filesystem::path& dir);
 
 // The rule above, before any work, for a command committing its folder with StagedOutput:
-// check_output_dir, then finishes or undoes a commit a killed process left half done, then refuses
-// a folder that is not empty and not marked as `command`'s own unless `force`, and a folder whose
-// parent cannot be written (the folder is replaced in its parent).
-void claim_output_dir(const std::filesystem::path& dir, const std::string& command, bool force);
+// check_output_dir, then refuses_replacing(dir, reads), then finishes or undoes a commit a killed
+// process left half done, then refuses a folder that is not empty and not marked as `command`'s own
+// unless `force`, and a folder whose parent cannot be written (the folder is replaced in its
+// parent). `reads`: every file and folder the command reads (its scenario, spec, dataset, ...).
+void claim_output_dir(const std::filesystem::path& dir, const std::string& command, bool force,
+                      const std::vector<std::filesystem::path>& reads);
+
+// Refuses (UserError naming -o, even with --force) an output folder that would take with it, when
+// replaced as a whole, something the user still needs: a file or folder of `reads` (which the
+// folder is, or holds), or the working folder the command runs in (or a folder above it: `-o .`
+// would leave the caller's shell in a deleted folder).
+void refuse_replacing(const std::filesystem::path& dir,
+                      const std::vector<std::filesystem::path>& reads);
 
 // The marker's text for `command` (what commit() writes). A command that fills its folder piece by
 // piece so that a killed run resumes (sweep) writes it first, so that claim_output_dir knows the
@@ -74,9 +83,9 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 // For tests only: the points of StagedOutput::commit() at which a test may stop the process
 // (e.g. _exit in a forked child) to check that a kill there leaves the previous or the new output.
 enum class CommitPoint {
-  kStaged,          // every file and the marker are in the staging folder, nothing renamed
-  kOldMovedAside,   // two-rename commit only: the old folder renamed aside, the new not yet in place
-  kSwapped,         // the new folder in place, the old one not yet removed
+  kStaged,         // every file and the marker are in the staging folder, nothing renamed
+  kOldMovedAside,  // two-rename commit only: the old folder renamed aside, the new not yet in place
+  kSwapped,        // the new folder in place, the old one not yet removed
   kOldHalfRemoved,  // part of the old folder removed
 };
 struct CommitTestHooks {

@@ -79,7 +79,8 @@ Json sweep_json(const SweepSpec& spec, const std::vector<SweepPoint>& points) {
   return d;
 }
 
-Json point_json(const SweepSpec& spec, const SweepPoint& p, const std::vector<TrialResult>& trials) {
+Json point_json(const SweepSpec& spec, const SweepPoint& p,
+                const std::vector<TrialResult>& trials) {
   Json j;
   j["point"] = p.index;
   j["parameters"] = Json::object();
@@ -182,8 +183,10 @@ std::vector<int> parse_frames_points(const std::string& text) {
     int v = -1;
     const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
     if (item.empty() || ec != std::errc() || end != item.data() + item.size() || v < 0) {
-      throw UserError("--frames: expected point indices (whole numbers >= 0) separated by commas, "
-                      "e.g. 3,7; got '" + text + "'");
+      throw UserError(
+          "--frames: expected point indices (whole numbers >= 0) separated by commas, "
+          "e.g. 3,7; got '" +
+          text + "'");
     }
     if (std::find(points.begin(), points.end(), v) != points.end()) {
       throw UserError("--frames: point " + item + " given twice in '" + text + "'");
@@ -219,7 +222,7 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
 
   // The folder: this sweep's own (resumed), or new. Nothing is written before every check.
   const fs::path dir(out_dir);
-  claim_output_dir(dir, kSweepCommand, options.force);
+  claim_output_dir(dir, kSweepCommand, options.force, {spec_path, spec.scenario_file});
   std::error_code ec;
   if (fs::exists(dir / kSweepFile, ec) && read_whole(dir / kSweepFile) != sweep.dump(2) + "\n") {
     if (!options.force) {
@@ -230,8 +233,7 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
     }
   }
   if (options.force && fs::exists(dir, ec) &&
-      (!fs::exists(dir / kSweepFile, ec) ||
-       read_whole(dir / kSweepFile) != sweep.dump(2) + "\n")) {
+      (!fs::exists(dir / kSweepFile, ec) || read_whole(dir / kSweepFile) != sweep.dump(2) + "\n")) {
     fs::remove_all(dir, ec);  // --force: the folder is replaced as a whole
   }
   // The marker first: a folder killed at any later point is this command's own.
@@ -318,7 +320,8 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
   int invalid = 0;
   for (const auto& p : points) invalid += p.scenario ? 0 : 1;
   std::cout << "sweep " << spec.name;
-  if (options.shard.count > 1) std::cout << ", shard " << options.shard.index << "/" << options.shard.count;
+  if (options.shard.count > 1)
+    std::cout << ", shard " << options.shard.index << "/" << options.shard.count;
   std::cout << ": " << points.size() << " points (" << invalid << " invalid) x " << spec.trials
             << " trials; " << pending.size() << " points made now, " << resumed
             << " already complete, " << tasks.size() << " trials in " << fixed(seconds, 1)
@@ -339,8 +342,8 @@ int run_sweep_merge(const std::vector<std::string>& dirs, const std::string& out
     if (!sweep) {
       sweep = here, first = d;
     } else if (here != *sweep) {
-      throw UserError(d + ": a sweep of another spec or base scenario than " + first +
-                      " (their " + kSweepFile + " differ); only shards of one sweep merge");
+      throw UserError(d + ": a sweep of another spec or base scenario than " + first + " (their " +
+                      kSweepFile + " differ); only shards of one sweep merge");
     }
     const int n = here.at("points").get<int>();
     for (int i = 0; i < n; ++i) {
@@ -355,12 +358,13 @@ int run_sweep_merge(const std::vector<std::string>& dirs, const std::string& out
   if (static_cast<int>(points.size()) != n) {
     int missing = 0;
     while (points.count(missing)) ++missing;
-    throw UserError("sweep-merge: " + std::to_string(n - points.size()) + " of " +
-                    std::to_string(n) + " points are missing from the folders given (the first: " +
-                    std::to_string(missing) +
-                    "); make or finish the missing shards (a run resumes) and merge again");
+    throw UserError(
+        "sweep-merge: " + std::to_string(n - points.size()) + " of " + std::to_string(n) +
+        " points are missing from the folders given (the first: " + std::to_string(missing) +
+        "); make or finish the missing shards (a run resumes) and merge again");
   }
-  claim_output_dir(out_dir, kSweepCommand, options.force);
+  claim_output_dir(out_dir, kSweepCommand, options.force,
+                   std::vector<fs::path>(dirs.begin(), dirs.end()));
   commit_sweep(out_dir, *sweep, points, from, options);
   std::cout << "merged " << dirs.size() << " folders: " << n << " points in " << out_dir << "\n";
   return 0;

@@ -62,5 +62,38 @@ TEST(OutputDirCli, TheHomeFolderItselfIsRefused) {
   EXPECT_TRUE(fs::is_empty(dir.path())) << "nothing written into it";
 }
 
+// A folder replaced as a whole never takes the command's own input with it, --force or not: the
+// scenario inside the folder (`run DIR/s.yaml -o DIR --force`), the folder above it (`-o DIR/..`),
+// and the folder the command runs in (`-o .`, which left the caller in a deleted folder).
+TEST(OutputDirCli, NeverReplacesItsInputOrTheWorkingFolder) {
+  const ScratchDir dir("out-input");
+  const fs::path scenario = dir / "cell" / "s.yaml";
+  fs::create_directories(scenario.parent_path());
+  fs::copy_file(kPaperScene, scenario);
+  const std::string s = "'" + scenario.string() + "'";
+  for (const std::string out : {(dir / "cell").string(), (dir / "cell" / "..").string()}) {
+    for (const std::string command :
+         {"run " + s, "paper --scenario " + s, "render " + s, "compare --methods paper " + s}) {
+      SCOPED_TRACE(command + " -o " + out);
+      const auto r = run_cli(command + " -o '" + out + "' --force");
+      EXPECT_EQ(r.exit_code, 2) << r.err;
+      EXPECT_NE(r.err.find(out + ": -o: the folder holds " + scenario.string() +
+                           ", which this command reads"),
+                std::string::npos)
+          << r.err;
+    }
+  }
+  EXPECT_TRUE(fs::is_regular_file(scenario));
+  // From inside the folder: `-o .` and `-o ..` are refused, a new name inside it is taken.
+  const std::string in_cell = "cd '" + (dir / "cell").string() + "' &&";
+  for (const std::string out : {".", ".."}) {
+    const auto r = run_cli("run '" + kPaperScene + "' -o " + out + " --force", in_cell);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(out + ": -o: the folder"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("working folder sm7sim runs in"), std::string::npos) << r.err;
+  }
+  EXPECT_TRUE(fs::is_regular_file(scenario));
+}
+
 }  // namespace
 }  // namespace sm7::app

@@ -65,7 +65,9 @@ std::string case_name(const KillCase& c) {
          (c.no_exchange ? "_TwoRenames" : "_Exchange");
 }
 // What ctest's test list shows of a case (gtest prints a type it does not know as its bytes).
-void PrintTo(const KillCase& c, std::ostream* os) { *os << case_name(c); }
+void PrintTo(const KillCase& c, std::ostream* os) {
+  *os << case_name(c);
+}
 
 class CommitKill : public ::testing::TestWithParam<KillCase> {};
 
@@ -105,7 +107,7 @@ TEST_P(CommitKill, LeavesTheOldOrTheNewOutputWholeAndTheNextCommandCleansUp) {
 
   // The next command into the folder: before any work it restores or keeps a whole output and
   // removes what the killed one left.
-  claim_output_dir(dir, "test-command", false);
+  claim_output_dir(dir, "test-command", false, {});
   EXPECT_TRUE(leftovers(dir).empty());
   EXPECT_EQ(listing(dir), expect == "new" ? new_files : old_files);
   write_output(dir, "third");
@@ -115,16 +117,17 @@ TEST_P(CommitKill, LeavesTheOldOrTheNewOutputWholeAndTheNextCommandCleansUp) {
   EXPECT_FALSE(fs::exists(dir / "new_only.txt"));
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Points, CommitKill,
-    ::testing::Values(KillCase{CommitPoint::kStaged, false, "old"},
-                      KillCase{CommitPoint::kSwapped, false, "new"},
-                      KillCase{CommitPoint::kOldHalfRemoved, false, "new"},
-                      KillCase{CommitPoint::kStaged, true, "old"},
-                      KillCase{CommitPoint::kOldMovedAside, true, "none"},
-                      KillCase{CommitPoint::kSwapped, true, "new"},
-                      KillCase{CommitPoint::kOldHalfRemoved, true, "new"}),
-    [](const ::testing::TestParamInfo<KillCase>& p) { return case_name(p.param); });
+INSTANTIATE_TEST_SUITE_P(Points, CommitKill,
+                         ::testing::Values(KillCase{CommitPoint::kStaged, false, "old"},
+                                           KillCase{CommitPoint::kSwapped, false, "new"},
+                                           KillCase{CommitPoint::kOldHalfRemoved, false, "new"},
+                                           KillCase{CommitPoint::kStaged, true, "old"},
+                                           KillCase{CommitPoint::kOldMovedAside, true, "none"},
+                                           KillCase{CommitPoint::kSwapped, true, "new"},
+                                           KillCase{CommitPoint::kOldHalfRemoved, true, "new"}),
+                         [](const ::testing::TestParamInfo<KillCase>& p) {
+                           return case_name(p.param);
+                         });
 
 TEST(StagedOutput, AReRunReplacesTheFolderAsAWhole) {
   const ScratchDir scratch("staged-rerun");
@@ -151,14 +154,14 @@ TEST(OutputFolderRule, OwnOutputIsTakenOthersOnlyWithForce) {
   const ScratchDir scratch("staged-rule");
   const fs::path own = scratch / "own";
   write_output(own, "old");
-  EXPECT_NO_THROW(claim_output_dir(own, "test-command", false));
-  EXPECT_NO_THROW(claim_output_dir(scratch / "missing", "test-command", false));
+  EXPECT_NO_THROW(claim_output_dir(own, "test-command", false, {}));
+  EXPECT_NO_THROW(claim_output_dir(scratch / "missing", "test-command", false, {}));
   fs::create_directories(scratch / "empty");
-  EXPECT_NO_THROW(claim_output_dir(scratch / "empty", "test-command", false));
+  EXPECT_NO_THROW(claim_output_dir(scratch / "empty", "test-command", false, {}));
 
   const auto refused = [](const fs::path& dir, const std::string& command, const std::string& why) {
     try {
-      claim_output_dir(dir, command, false);
+      claim_output_dir(dir, command, false, {});
       ADD_FAILURE() << dir << " taken by " << command;
     } catch (const UserError& e) {
       EXPECT_NE(std::string(e.what()).find(dir.string() + ": -o:"), std::string::npos) << e.what();
@@ -172,10 +175,60 @@ TEST(OutputFolderRule, OwnOutputIsTakenOthersOnlyWithForce) {
   scratch.write("broken/.sm7-output.json", "{not json");
   refused(scratch / "broken", "test-command", "did not write");
 
-  EXPECT_NO_THROW(claim_output_dir(own, "another-command", true));
-  EXPECT_NO_THROW(claim_output_dir(scratch / "users", "test-command", true));
+  EXPECT_NO_THROW(claim_output_dir(own, "another-command", true, {}));
+  EXPECT_NO_THROW(claim_output_dir(scratch / "users", "test-command", true, {}));
   EXPECT_EQ(read_text(scratch / "users/notes.txt"), "the user's own file") << "claiming is no work";
-  EXPECT_THROW(claim_output_dir("/", "test-command", true), UserError);
+  EXPECT_THROW(claim_output_dir("/", "test-command", true, {}), UserError);
+}
+
+// Replacing a folder as a whole never takes with it what the command reads, or the folder the
+// command runs in, with --force or without: `dataset-eval DS -o DS --force` deleted the dataset, a
+// folder holding the scenario went with it, `-o .` left the caller's shell in a deleted folder.
+TEST(OutputFolderRule, NeverReplacesWhatItReadsOrTheWorkingFolder) {
+  const ScratchDir scratch("staged-reads");
+  const fs::path own = scratch / "own";
+  write_output(own, "old");
+  const fs::path scenario = scratch.write("own/s.yaml", "seed: 1\n");
+  const auto refused = [](const fs::path& dir, const std::vector<fs::path>& reads,
+                          const std::string& why) {
+    for (const bool force : {false, true}) {
+      try {
+        claim_output_dir(dir, "test-command", force, reads);
+        ADD_FAILURE() << dir << " taken, force " << force;
+      } catch (const UserError& e) {
+        EXPECT_NE(std::string(e.what()).find(dir.string() + ": -o:"), std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+      }
+    }
+  };
+  refused(own, {scenario}, "the folder holds " + scenario.string() + ", which this command reads");
+  refused(own, {own}, "the folder is " + own.string());
+  refused(own / "..", {scenario}, "which this command reads");  // a folder above the input
+  fs::create_directory_symlink(own, scratch / "alias");         // the same folder by another name
+  refused(scratch / "alias", {scenario}, "which this command reads");
+  EXPECT_EQ(read_text(scenario), "seed: 1\n");
+  // What the command does not read, beside the folder, does not matter.
+  EXPECT_NO_THROW(claim_output_dir(own, "test-command", false, {scratch / "elsewhere.yaml"}));
+  EXPECT_NO_THROW(claim_output_dir(scratch / "own2", "test-command", false, {scenario}));
+
+  // The working folder, and a folder above it.
+  const fs::path before = fs::current_path();
+  fs::create_directories(own / "inner");
+  fs::current_path(own / "inner");
+  const auto here = [&](const fs::path& dir, const std::string& why) {
+    try {
+      claim_output_dir(dir, "test-command", true, {});
+      ADD_FAILURE() << dir << " taken";
+    } catch (const UserError& e) {
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  };
+  here(".", "the folder is the working folder sm7sim runs in");
+  here("..", "the folder holds the working folder sm7sim runs in");
+  EXPECT_NO_THROW(claim_output_dir("new", "test-command", false, {}));  // a new name inside it
+  fs::current_path(before);
+  EXPECT_TRUE(fs::is_directory(own / "inner"));
 }
 
 }  // namespace
