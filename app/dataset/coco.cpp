@@ -1,6 +1,10 @@
 #include "app/dataset/coco.hpp"
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "app/dataset/files.hpp"
+#include "app/dataset/masks.hpp"
+#include "app/infra/errors.hpp"
 #include "app/infra/json_util.hpp"
 #include "core/gray_image.hpp"
 
@@ -23,20 +27,23 @@ void add_keypoint(const Json& point, Json& keypoints, int& labelled) {
   ++labelled;
 }
 
-// The project's pixel convention (pixel centres at integers) to COCO's pixel edges: + 0.5.
-Json coco_polygons(const Json& outline) {
-  Json polygons = Json::array();
-  for (const Json& polygon : outline) {
-    Json p = Json::array();
-    for (const Json& v : polygon) p.push_back(v.get<double>() + 0.5);
-    polygons.push_back(p);
-  }
-  return polygons;
+// The segmentation of a camera's visible mask, read from its PNG in the sample's folder.
+Json segmentation_of(const std::filesystem::path& sample_dir, const Json& cam) {
+  const std::filesystem::path path = sample_dir / cam.at("mask_visib_image").get<std::string>();
+  const std::string bytes = read_bytes(path);
+  const std::vector<std::uint8_t> buf(bytes.begin(), bytes.end());
+  const cv::Mat mask = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
+  if (mask.empty() || mask.type() != CV_8U || mask.cols != cam.at("width_px").get<int>() ||
+      mask.rows != cam.at("height_px").get<int>())
+    throw UserError(path.string() + ": expected an 8-bit grey PNG mask of " +
+                    cam.at("width_px").dump() + " x " + cam.at("height_px").dump() + " px");
+  return coco_segmentation(mask);
 }
 
 }  // namespace
 
-Json coco_annotations(const std::vector<Json>& labels, const Json& dataset) {
+Json coco_annotations(const std::vector<Json>& labels, const Json& dataset,
+                      const std::filesystem::path& dir) {
   Json sigmas = Json::array();
   for (double s : kTagKeypointSigmas) sigmas.push_back(s);
   Json coco;
@@ -48,7 +55,8 @@ Json coco_annotations(const std::vector<Json>& labels, const Json& dataset) {
                                   std::string(kPixelConvention) + ")"},
       {"bbox_and_segmentation_convention",
        "pixel edges: the image's top-left corner is (0, 0), pixel (i, j) spans [i, i + 1] x [j, "
-       "j + 1]"},
+       "j + 1]; polygons run along pixel edges (a mask with a hole: uncompressed RLE), so COCO's "
+       "annToMask gives the mask exactly"},
       {"region",
        "the tool tag's visible face (black square and white border): segmentation, area and "
        "bbox; keypoints P and the black square's corners lie on it"}};
@@ -89,7 +97,7 @@ Json coco_annotations(const std::vector<Json>& labels, const Json& dataset) {
           {{"id", id},
            {"image_id", id},
            {"category_id", kTagCategoryId},
-           {"segmentation", coco_polygons(cam.at("tag_outline_visible_px"))},
+           {"segmentation", segmentation_of(dir / sample_dir_name(index), cam)},
            {"area", cam.at("tag_pixels_visible")},
            {"bbox", {x0, y0, x1 - x0 + 1, y1 - y0 + 1}},
            {"iscrowd", 0},

@@ -6,10 +6,14 @@
 //
 // The region of an annotation is the tool tag's visible face: the pixels where the tag plate (its
 // black square and its white border) is drawn with the obstacles in place (the sample's
-// <camera>_mask_visib.png). `segmentation` is that mask's outline as polygons, `area` its pixel
-// count, `bbox` its pixels' box; `iscrowd` is 0. Boxes and polygons use COCO's pixel-edge
-// coordinates: the image's top-left corner is (0, 0) and pixel (i, j) spans [i, i + 1] x
-// [j, j + 1], so bbox = [x_first, y_first, x_last - x_first + 1, y_last - y_first + 1].
+// <camera>_mask_visib.png). `segmentation` is that mask as coco_segmentation (masks.hpp) writes
+// it: polygons along its pixel edges, or uncompressed RLE where the mask has a hole, either of
+// which COCO's annToMask turns into the mask exactly; `area` is its pixel count, `bbox` its
+// pixels' box; `iscrowd` is 0 whatever the segmentation's form (one tag; COCO's crowd regions are
+// groups of objects, which COCOeval matches otherwise).
+// Boxes and polygons use COCO's pixel-edge coordinates: the image's top-left corner is (0, 0) and
+// pixel (i, j) spans [i, i + 1] x [j, j + 1], so bbox = [x_first, y_first, x_last - x_first + 1,
+// y_last - y_first + 1].
 //
 // The keypoints lie on that face: P (the tag's centre), then the black square's corners in
 // libapriltag's order (bottom-left, bottom-right, top-right, top-left seen from the front), as
@@ -21,6 +25,7 @@
 // COCO's keypoint evaluation (OKS) needs one sigma per keypoint: kTagKeypointSigmas, written into
 // the file's info. COCO's default sigmas are for its 17 person keypoints and do not apply.
 #include <array>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -40,8 +45,10 @@ inline constexpr int kTagCategoryId = 1;
 // + 1. The annotation of an image has the image's id.
 long coco_image_id(int index, int camera, int cameras);
 
-// labels: every sample's labels.json, ascending index.
+// labels: every sample's labels.json, ascending index; dir: the dataset folder, whose samples'
+// visible masks (PNG) give the segmentations (UserError naming a file that is not such a mask).
 nlohmann::ordered_json coco_annotations(const std::vector<nlohmann::ordered_json>& labels,
-                                        const nlohmann::ordered_json& dataset);
+                                        const nlohmann::ordered_json& dataset,
+                                        const std::filesystem::path& dir);
 
 }  // namespace sm7::app

@@ -104,7 +104,7 @@ int run_dataset_eval(const std::string& dir_text, const EvalOptions& options) {
   std::vector<Json> labels;
   for (int i : scan_samples(dir, false)) labels.push_back(read_sample_labels(dir, i));
   if (labels.empty()) throw UserError(dir.string() + ": the dataset has no complete sample");
-  const Json coco = coco_annotations(labels, dataset);
+  const Json coco = coco_annotations(labels, dataset, dir);
   std::set<long> image_ids;
   for (const Json& im : coco.at("images")) image_ids.insert(im.at("id").get<long>());
   const std::vector<KeypointDt> dts = options.detections.empty()

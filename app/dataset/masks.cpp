@@ -1,7 +1,9 @@
 #include "app/dataset/masks.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 
 #include <opencv2/imgproc.hpp>
 
@@ -62,6 +64,116 @@ Json mask_polygons(const cv::Mat& mask) {
     polygons.push_back(p);
   }
   return polygons;
+}
+
+namespace {
+
+// The four directions along pixel edges, in image coordinates (y down), clockwise as seen.
+constexpr std::array<int, 4> kDx{1, 0, -1, 0}, kDy{0, 1, 0, -1};  // right, down, left, up
+
+bool on(const cv::Mat& mask, int x, int y) {
+  return x >= 0 && y >= 0 && x < mask.cols && y < mask.rows && mask.at<std::uint8_t>(y, x);
+}
+
+// The boundary's edges, directed so that the region is on their right (each pixel's own sides run
+// clockwise: top rightwards, right side down, bottom leftwards, left side up): per pixel corner
+// (x, y), index y * (cols + 1) + x, the directions leaving it as bits 1 << d.
+std::vector<std::uint8_t> boundary_edges(const cv::Mat& mask) {
+  const int w = mask.cols + 1;
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(w) * (mask.rows + 1), 0);
+  for (int y = 0; y < mask.rows; ++y) {
+    for (int x = 0; x < mask.cols; ++x) {
+      if (!on(mask, x, y)) continue;
+      if (!on(mask, x, y - 1)) out[y * w + x] |= 1 << 0;            // top: (x, y) -> (x + 1, y)
+      if (!on(mask, x + 1, y)) out[y * w + x + 1] |= 1 << 1;        // right: (x + 1, y) -> down
+      if (!on(mask, x, y + 1)) out[(y + 1) * w + x + 1] |= 1 << 2;  // bottom: -> (x, y + 1)
+      if (!on(mask, x - 1, y)) out[(y + 1) * w + x] |= 1 << 3;      // left: (x, y + 1) -> up
+    }
+  }
+  return out;
+}
+
+// The boundary as closed loops of pixel corners, each vertex a corner where the outline turns.
+// Where two pixels touch only at a corner, the loop turns right (keeps to the pixel it came
+// along), so diagonal neighbours belong to separate loops unless joined through edge neighbours.
+// Region outlines run clockwise as seen (positive shoelace area in y-down coordinates), holes
+// anticlockwise.
+std::vector<std::vector<cv::Point>> boundary_loops(const cv::Mat& mask) {
+  const int w = mask.cols + 1;
+  const std::vector<std::uint8_t> all = boundary_edges(mask);
+  std::vector<std::uint8_t> out = all;  // the edges not yet in a loop
+  std::vector<std::vector<cv::Point>> loops;
+  for (std::size_t start = 0; start < out.size(); ++start) {
+    while (out[start]) {
+      int d = 0;
+      while (!(out[start] >> d & 1)) ++d;
+      std::vector<int> dirs;
+      int x = static_cast<int>(start % w), y = static_cast<int>(start / w);
+      std::vector<cv::Point> corners;
+      for (;;) {
+        out[y * w + x] &= static_cast<std::uint8_t>(~(1 << d));
+        corners.emplace_back(x, y);
+        dirs.push_back(d);
+        x += kDx[d], y += kDy[d];
+        // the edge to follow, chosen among all of the corner's edges (used or not): the right
+        // turn, else straight on, else the left turn; used, it is the loop's first
+        const std::uint8_t next = all[y * w + x];
+        const int right = (d + 1) % 4, left = (d + 3) % 4;
+        d = next >> right & 1 ? right : next >> d & 1 ? d : left;
+        if (!(out[y * w + x] >> d & 1)) break;
+      }
+      // the corners where the direction changes (closed: the last edge leads into the first)
+      std::vector<cv::Point> loop;
+      for (std::size_t i = 0; i < dirs.size(); ++i) {
+        if (dirs[i] != dirs[(i + dirs.size() - 1) % dirs.size()]) loop.push_back(corners[i]);
+      }
+      loops.push_back(std::move(loop));
+    }
+  }
+  return loops;
+}
+
+long twice_signed_area(const std::vector<cv::Point>& loop) {
+  long a = 0;
+  for (std::size_t i = 0; i < loop.size(); ++i) {
+    const cv::Point& p = loop[i];
+    const cv::Point& q = loop[(i + 1) % loop.size()];
+    a += static_cast<long>(p.x) * q.y - static_cast<long>(q.x) * p.y;
+  }
+  return a;
+}
+
+}  // namespace
+
+Json coco_segmentation(const cv::Mat& mask) {
+  const std::vector<std::vector<cv::Point>> loops = boundary_loops(mask);
+  const bool holes = std::any_of(loops.begin(), loops.end(),
+                                 [](const auto& l) { return twice_signed_area(l) < 0; });
+  if (!holes) {
+    Json polygons = Json::array();
+    for (const auto& loop : loops) {
+      Json p = Json::array();
+      for (const cv::Point& v : loop) p.insert(p.end(), {v.x, v.y});
+      polygons.push_back(p);
+    }
+    return polygons;
+  }
+  // COCO's uncompressed RLE: run lengths over the pixels in column-major order, starting with a
+  // run of background (0 when the first pixel is the region's).
+  Json counts = Json::array();
+  bool value = false;
+  long run = 0;
+  for (int x = 0; x < mask.cols; ++x) {
+    for (int y = 0; y < mask.rows; ++y) {
+      if (on(mask, x, y) != value) {
+        counts.push_back(run);
+        value = !value, run = 0;
+      }
+      ++run;
+    }
+  }
+  counts.push_back(run);
+  return {{"size", {mask.rows, mask.cols}}, {"counts", counts}};
 }
 
 void add_mask_labels(Json& cam, const std::string& camera_name, const TagMasks& masks) {

@@ -2,7 +2,8 @@
 // The tag's per-pixel labels of one camera image, as the dataset files hold them: its full (amodal)
 // mask and its visible mask (8-bit PNG, 255 on the tag), the depth image (16-bit PNG, kDepthScaleMm
 // mm per unit, 0 where nothing is drawn or the depth does not fit), the count of mask pixels with a
-// valid depth, the masks' pixel extents and the visible mask's outline as polygons.
+// valid depth, the masks' pixel extents, the visible mask's outline as polygons, and a mask as
+// COCO's segmentation.
 #include <optional>
 #include <string>
 #include <vector>
@@ -44,9 +45,24 @@ TagMasks tag_masks(const std::vector<int>& unoccluded, const std::vector<int>& o
 // The outer outlines of a mask's regions (OpenCV findContours, RETR_EXTERNAL: holes are not
 // subtracted) as polygons [x1, y1, x2, y2, ...] in the project's pixel convention
 // (core/gray_image.hpp): each vertex is a boundary pixel's centre (i, j). A region too thin for
-// three vertices becomes the rectangle of its pixels' edges (i - 0.5 .. i + 0.5), so that every
-// polygon has at least three vertices (COCO's API reads a list of four numbers as a box).
+// three vertices becomes the rectangle of its pixels' edges (i - 0.5 .. i + 0.5). A drawing aid:
+// filled, these polygons miss about half of each boundary pixel; coco_segmentation is exact.
 Json mask_polygons(const cv::Mat& mask);
+
+// A mask (non-zero: the region) as COCO's `segmentation`, exact under COCO's rasteriser
+// (cocoapi common/maskApi.c rleFrPoly, which fills the pixels whose centre (i + 0.5, j + 0.5) an
+// odd number of the polygon's edges pass above; a mask of several polygons is their union):
+// - without holes, the outline traced along pixel edges, in COCO's pixel-edge coordinates (pixel
+//   (i, j) spans [i, i + 1] x [j, j + 1]): one polygon [x1, y1, x2, y2, ...] of integer corners
+//   per region (pixels joined through their sides: pixels touching only at a corner are separate
+//   regions, or one outline that touches itself at that corner), clockwise as seen, a vertex
+//   where the outline turns, so every polygon has at least four vertices (COCO's API reads a list
+//   of four numbers as a box);
+// - with a hole (background the mask encloses so that it reaches the outside not even at a
+//   corner), which a union of polygons cannot leave out: COCO's uncompressed RLE {"size": [rows,
+//   cols], "counts": [...]}, run lengths over the pixels in column-major order, the first a run
+//   of background (0 when pixel (0, 0) is the region's).
+Json coco_segmentation(const cv::Mat& mask);
 
 // Adds to a camera block: depth_image, mask_image, mask_visib_image (the file names),
 // depth_scale_mm, tag_pixels_valid_depth, tag_extent_px ({"mask", "mask_visib"}: [x0, y0, x1, y1],

@@ -153,7 +153,7 @@ DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
 
   std::error_code ec;
   if (formats.coco) {
-    write_bytes_atomically(dir / kCocoFile, coco_annotations(labels, dataset).dump() + "\n");
+    write_bytes_atomically(dir / kCocoFile, coco_annotations(labels, dataset, dir).dump() + "\n");
   } else {
     std::filesystem::remove(dir / kCocoFile, ec);
   }

@@ -3,7 +3,7 @@
 // its AP, and that of detections built to chosen OKS values, are COCO's AP computed here by its
 // definition; the ground-truth keypoints as detections score AP 1; a bad --detections file is
 // refused with exit 2 naming the file and the key; an unknown --format is refused before anything
-// is written.
+// is written. Every annotation's segmentation rasterises by COCO's rule to its visible mask.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,8 +16,10 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 
 #include "support_cli.hpp"
+#include "support_coco_raster.hpp"
 #include "support_csv.hpp"
 
 namespace sm7::app {
@@ -179,6 +181,46 @@ TEST_F(DatasetEvalCli, TheBuiltInDetectorReproducesTheSummary) {
   const Json from_file = eval("--detections " + q(results), out / "f");
   EXPECT_EQ(read_text(out / "f/evaluation.csv"), read_text(out / "e/evaluation.csv"));
   EXPECT_EQ(from_file.at("keypoints"), doc.at("keypoints"));
+}
+
+// Every annotation's segmentation, read by COCO's rule (support_coco_raster, a port of
+// pycocotools' annToMask), is its image's visible mask PNG pixel for pixel; area is that mask's
+// pixel count and bbox its pixels' box in pixel edges.
+TEST_F(DatasetEvalCli, SegmentationsRasteriseToTheVisibleMasks) {
+  const Json coco = Json::parse(read_text(ds() / "annotations.json"));
+  std::map<long, Json> images;
+  for (const Json& im : coco.at("images")) images[im.at("id").get<long>()] = im;
+  int checked = 0;
+  for (const Json& a : coco.at("annotations")) {
+    const Json& im = images.at(a.at("image_id").get<long>());
+    const fs::path sample = ds() / fs::path(im.at("file_name").get<std::string>()).parent_path();
+    const Json labels = Json::parse(read_text(sample / "labels.json"));
+    Json cam;
+    for (const Json& c : labels.at("cameras"))
+      if (c.at("name") == im.at("camera")) cam = c;
+    const cv::Mat mask = cv::imread(
+        (sample / cam.at("mask_visib_image").get<std::string>()).string(), cv::IMREAD_UNCHANGED);
+    ASSERT_EQ(mask.type(), CV_8U);
+    const int w = im.at("width"), h = im.at("height");
+    ASSERT_EQ(mask.cols, w);
+    ASSERT_EQ(mask.rows, h);
+    const std::vector<std::uint8_t> got = coco_ann_to_mask(a.at("segmentation"), h, w);
+    long wrong = 0, count = 0;
+    int x0 = w, y0 = h, x1 = -1, y1 = -1;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const bool on = mask.at<std::uint8_t>(y, x) != 0;
+        wrong += got[static_cast<std::size_t>(y) * w + x] != (on ? 1 : 0);
+        if (!on) continue;
+        ++count;
+        x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+      }
+    EXPECT_EQ(wrong, 0) << im.at("file_name");
+    EXPECT_EQ(a.at("area").get<long>(), count) << im.at("file_name");
+    EXPECT_EQ(a.at("bbox"), Json({x0, y0, x1 - x0 + 1, y1 - y0 + 1})) << im.at("file_name");
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);
 }
 
 TEST_F(DatasetEvalCli, GroundTruthKeypointsAsDetectionsScoreOne) {
