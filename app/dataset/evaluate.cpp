@@ -73,6 +73,18 @@ std::vector<KeypointDt> builtin_detections(const fs::path& dir, const std::vecto
   return dts;
 }
 
+// Detections as COCO's keypoint results file: an array of {image_id, category_id, keypoints,
+// score}, which read_detections_file reads back to the same numbers (doubles written to round trip).
+std::string results_file(const std::vector<KeypointDt>& dts) {
+  Json results = Json::array();
+  for (const KeypointDt& d : dts)
+    results.push_back({{"image_id", d.image_id},
+                       {"category_id", kTagCategoryId},
+                       {"keypoints", d.keypoints},
+                       {"score", d.score}});
+  return results.dump() + "\n";
+}
+
 std::vector<KeypointGt> keypoint_gts(const Json& coco) {
   std::vector<KeypointGt> gts;
   for (const Json& a : coco.at("annotations")) {
@@ -176,9 +188,11 @@ int run_dataset_eval(const std::string& dir_text, const EvalOptions& options) {
     StagedOutput out(options.out_dir, kEvalCommand);
     out.write_text("evaluation.json", doc.dump(2) + "\n");
     out.write_text("evaluation.csv", visib_bins_csv(bins, true));
+    if (options.detections.empty()) out.write_text(kDetectionsFile, results_file(dts));
     out.commit();
     std::cout << "files: " << (fs::path(options.out_dir) / "evaluation.json").string()
-              << ", evaluation.csv\n";
+              << ", evaluation.csv"
+              << (options.detections.empty() ? std::string(", ") + kDetectionsFile : "") << "\n";
   }
   return 0;
 }

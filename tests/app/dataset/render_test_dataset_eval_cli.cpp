@@ -3,7 +3,8 @@
 // its AP, and that of detections built to chosen OKS values, are COCO's AP computed here by its
 // definition; the ground-truth keypoints as detections score AP 1; a bad --detections file is
 // refused with exit 2 naming the file and the key; an unknown --format is refused before anything
-// is written. Every annotation's segmentation rasterises by COCO's rule to its visible mask.
+// is written. The built-in run's detections file reads back to the same numbers, and every
+// annotation's segmentation rasterises by COCO's rule to its visible mask.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -221,6 +222,25 @@ TEST_F(DatasetEvalCli, SegmentationsRasteriseToTheVisibleMasks) {
     ++checked;
   }
   EXPECT_GE(checked, 5);
+}
+
+// The built-in run writes its detections as COCO keypoint results: the labels' own detections
+// (the detector that made them, on the same images), score the decision margin; given back with
+// --detections they score the same numbers, bin by bin and AP by AP, and a run on a user's file
+// writes no detections of its own.
+TEST_F(DatasetEvalCli, TheBuiltInDetectionsFileReadBackScoresTheSame) {
+  const ScratchDir out("dataset-eval-own");
+  const Json builtin = eval("", out / "e");
+  ASSERT_TRUE(fs::is_regular_file(out / "e/detections.json"));
+  const Json written = Json::parse(read_text(out / "e/detections.json"));
+  EXPECT_EQ(written, native_results());
+  ASSERT_FALSE(written.empty());
+  const Json from_file = eval("--detections " + q(out / "e/detections.json"), out / "f");
+  EXPECT_EQ(read_text(out / "f/evaluation.csv"), read_text(out / "e/evaluation.csv"));
+  EXPECT_EQ(from_file.at("keypoints"), builtin.at("keypoints"));
+  EXPECT_EQ(from_file.at("detection_rate"), builtin.at("detection_rate"));
+  EXPECT_EQ(from_file.at("by_visib_fract"), builtin.at("by_visib_fract"));
+  EXPECT_FALSE(fs::exists(out / "f/detections.json"));
 }
 
 TEST_F(DatasetEvalCli, GroundTruthKeypointsAsDetectionsScoreOne) {
