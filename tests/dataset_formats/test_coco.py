@@ -55,7 +55,8 @@ def sample_of(dataset, image):
 
 
 def raster(polygons, width, height):
-    """Pixels whose centre (i + 0.5, j + 0.5) in COCO's pixel-edge coordinates lies inside a polygon."""
+    """Pixels whose centre (i + 0.5, j + 0.5) in COCO's pixel-edge coordinates lies inside a polygon
+    (COCO's maskApi.c rleFrPoly samples the same centres; several polygons: their union)."""
     xs, ys = np.meshgrid(np.arange(width) + 0.5, np.arange(height) + 0.5)
     centres = np.column_stack([xs.ravel(), ys.ravel()])
     inside = np.zeros(width * height, bool)
@@ -81,19 +82,27 @@ def test_every_annotation_against_its_mask_and_labels(dataset):
         assert x >= 0 and y >= 0 and w > 0 and h > 0
         assert x + w <= image["width"] and y + h <= image["height"]
         assert w * h >= a["area"]
-        # segmentation: polygons of at least 3 vertices (a list of 4 numbers would be read as a
-        # box by the COCO API), inside the bbox, covering the mask: vertices sit on the outline's
-        # pixel centres, so the polygons miss at most the outline's outer half pixels.
-        assert isinstance(a["segmentation"], list) and a["segmentation"]
-        for p in a["segmentation"]:
-            assert len(p) >= 6 and len(p) % 2 == 0
-            q = np.array(p).reshape(-1, 2)
-            assert (q[:, 0] >= x).all() and (q[:, 0] <= x + w).all()
-            assert (q[:, 1] >= y).all() and (q[:, 1] <= y + h).all()
-        filled = raster(a["segmentation"], image["width"], image["height"])
-        union = (filled | visib).sum()
-        assert (filled & visib).sum() / union > 0.8, image["file_name"]
-        assert not (filled & ~visib).any() or (filled & ~visib).sum() < 0.05 * visib.sum()
+        # segmentation: COCO's annToMask of it is the mask, pixel for pixel. Polygons (at least 4
+        # integer pixel corners: a list of 4 numbers would be read as a box by the COCO API) inside
+        # the bbox, filled by COCO's rule (pixel centres inside); uncompressed RLE (column-major
+        # runs, the first of background) where the mask has a hole.
+        seg = a["segmentation"]
+        if isinstance(seg, dict):
+            assert seg["size"] == [image["height"], image["width"]]
+            runs = np.array(seg["counts"])
+            assert runs.sum() == image["width"] * image["height"]
+            values = np.arange(len(runs)) % 2 == 1
+            filled = np.repeat(values, runs).reshape(image["width"], image["height"]).T
+        else:
+            assert isinstance(seg, list) and seg
+            for p in seg:
+                assert len(p) >= 8 and len(p) % 2 == 0
+                assert all(isinstance(c, int) for c in p)
+                q = np.array(p).reshape(-1, 2)
+                assert (q[:, 0] >= x).all() and (q[:, 0] <= x + w).all()
+                assert (q[:, 1] >= y).all() and (q[:, 1] <= y + h).all()
+            filled = raster(seg, image["width"], image["height"])
+        assert (filled == visib).all(), image["file_name"]
         # keypoints: the native pixels unchanged (pixel indices), v as the labels say.
         points = [cam["P"]] + cam["tag_corners"]
         kp = np.array(a["keypoints"], float).reshape(-1, 3)
