@@ -49,9 +49,11 @@ TagMasks tag_masks(const std::vector<int>& unoccluded, const std::vector<int>& o
 // filled, these polygons miss about half of each boundary pixel; coco_segmentation is exact.
 Json mask_polygons(const cv::Mat& mask);
 
-// A mask (non-zero: the region) as COCO's `segmentation`, exact under COCO's rasteriser
-// (cocoapi common/maskApi.c rleFrPoly, which fills the pixels whose centre (i + 0.5, j + 0.5) an
-// odd number of the polygon's edges pass above; a mask of several polygons is their union):
+// A mask (non-zero: the region) as COCO's `segmentation`, exact under COCO's rasteriser (cocoapi
+// common/maskApi.c rleFrPoly walks the edges on a grid 5 times finer and toggles each column from
+// where an edge crosses its centre down, which for vertices at integer pixel corners fills exactly
+// the pixels whose centre (i + 0.5, j + 0.5) lies inside; pycocotools' annToMask takes the union of
+// a segmentation's polygons):
 // - without holes, the outline traced along pixel edges, in COCO's pixel-edge coordinates (pixel
 //   (i, j) spans [i, i + 1] x [j, j + 1]): one polygon [x1, y1, x2, y2, ...] of integer corners
 //   per region (pixels joined through their sides: pixels touching only at a corner are separate
