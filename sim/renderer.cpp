@@ -108,6 +108,17 @@ const RenderPlan& Renderer::ready(int camera, LensImage image) {
 
 void Renderer::prepare(int camera, const RenderPlan& p) {
   update_scene(camera);
+  if (geom_alone_ >= 0) {  // keep its scene geoms only, each with its new index as segid
+    int kept = 0;
+    for (int i = 0; i < scene_.ngeom; ++i) {
+      const mjvGeom& g = scene_.geoms[i];
+      if (g.objtype != mjOBJ_GEOM || g.objid != geom_alone_) continue;
+      scene_.geoms[kept] = g;
+      scene_.geoms[kept].segid = kept;
+      ++kept;
+    }
+    scene_.ngeom = kept;
+  }
   if (p.frustum) apply_frustum(*p.frustum, scene_);
 }
 
@@ -234,6 +245,18 @@ std::vector<int> Renderer::render_geom_ids(int camera, LensImage lens_image) {
     ids.assign(out.begin(), out.end());
   }
   return ids;
+}
+
+std::vector<int> Renderer::render_geom_alone(int camera, int geom, LensImage lens_image) {
+  if (geom < 0 || geom >= world_.model()->ngeom) {
+    throw std::out_of_range("no geom " + std::to_string(geom));
+  }
+  struct Reset {
+    int& geom;
+    ~Reset() { geom = -1; }
+  } reset{geom_alone_};
+  geom_alone_ = geom;
+  return render_geom_ids(camera, lens_image);
 }
 
 std::vector<double> Renderer::render_depth_mm(int camera, LensImage lens_image) {

@@ -73,6 +73,10 @@ class Renderer {
   // Segmentation: per pixel the geom id drawn there (−1 for background), row 0 at the top.
   std::vector<int> render_geom_ids(int camera, LensImage image = LensImage::kSensor);
 
+  // The same segmentation with geom alone drawn (every other geom left out of the scene): its whole
+  // silhouette (amodal), whatever covers it in the full scene; geom or −1 per pixel.
+  std::vector<int> render_geom_alone(int camera, int geom, LensImage image = LensImage::kSensor);
+
   // Depth: per pixel the Z coordinate in the camera frame (OpenCV's, z forward) of the surface drawn
   // there, in mm, from MuJoCo's depth buffer; 0 where nothing is drawn (the far plane). Row 0 at the
   // top. Not the ray's length.
@@ -82,7 +86,8 @@ class Renderer {
   void update_scene(int camera);
   // Draws the plan's viewport of camera (its frustum when it has one): prepare(), then draw_prepared().
   void draw(int camera, const RenderPlan& plan, bool offscreen);
-  // The scene of camera as the plan draws it (mjv_updateScene, the plan's frustum).
+  // The scene of camera as the plan draws it (mjv_updateScene, the plan's frustum; only geom_alone_
+  // when it is set, by render_geom_alone).
   void prepare(int camera, const RenderPlan& plan);
   // Draws the scene prepare() made.
   void draw_prepared(const RenderPlan& plan, bool offscreen);
@@ -111,6 +116,7 @@ class Renderer {
   std::vector<std::optional<KeptPlan>> plans_[2];  // per LensImage, per camera
   std::uint64_t texture_revision_ = 0;             // of the textures uploaded last
   std::unique_ptr<FrameMemo> memo_;                // keep_frames
+  int geom_alone_ = -1;                            // render_geom_alone's geom while it draws
 };
 
 }  // namespace sm7::sim

@@ -21,6 +21,8 @@ TagPixels count_tag_pixels(const std::vector<int>& unoccluded, const std::vector
       t.x1 = std::max(t.x1, x), t.y1 = std::max(t.y1, y);
     } else if (const auto it = obstacle_of_geom.find(occluded[i]); it != obstacle_of_geom.end()) {
       ++t.covered_by[it->second];
+    } else if (occluded[i] >= 0) {
+      ++t.covered_by_robot;
     }
   }
   return t;
@@ -41,6 +43,9 @@ void add_visibility_labels(Json& cam, const TagPixels& t,
   for (const auto& [k, pixels] : t.covered_by) {
     cam["occluders"].push_back({{"name", obstacles[k].spec.name}, {"tag_pixels_covered", pixels}});
   }
+  if (t.covered_by_robot > 0)
+    cam["occluders"].push_back(
+        {{"name", kRobotOccluder}, {"tag_pixels_covered", t.covered_by_robot}});
 }
 
 Json detection_label(const std::optional<vision::Detection>& found, const sim::CameraGeometry& g,

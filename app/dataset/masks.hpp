@@ -29,15 +29,16 @@ struct PixelBox {
 };
 
 struct TagMasks {
-  cv::Mat mask;        // CV_8U, 255 where the tag is drawn with the obstacles parked (amodal)
-  cv::Mat mask_visib;  // CV_8U, 255 where it is still drawn with the obstacles in place
+  cv::Mat mask;        // CV_8U, 255 on the tag's whole silhouette, whatever covers it (amodal)
+  cv::Mat mask_visib;  // CV_8U, 255 where it is seen in the full scene, obstacles in place
   cv::Mat depth;       // CV_16U, depth in units of kDepthScaleMm, obstacles in place
   long valid = 0;      // mask pixels with a non-zero depth (BOP's px_count_valid)
   std::optional<PixelBox> box, box_visib;  // extents of mask and mask_visib (none: empty)
 };
 
-// unoccluded/occluded: geom ids per pixel (row-major) without and with the obstacles; depth_mm: the
-// depth of the scene with the obstacles (sim::Renderer::render_depth_mm).
+// unoccluded/occluded: geom ids per pixel (row-major) of the tag drawn alone
+// (sim::Renderer::render_geom_alone) and of the full scene, obstacles in place; depth_mm: the depth
+// of the full scene (sim::Renderer::render_depth_mm).
 TagMasks tag_masks(const std::vector<int>& unoccluded, const std::vector<int>& occluded,
                    const std::vector<double>& depth_mm, int tag_geom, int width_px, int height_px);
 

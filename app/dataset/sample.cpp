@@ -103,14 +103,14 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
   std::vector<sim::CameraGeometry> cams;
   for (int c = 0; c < world.camera_count(); ++c) cams.push_back(sim::camera_geometry(world, c));
 
-  // Segmentation without occluders: the tag's full (amodal) mask in each camera (and in a distorted
-  // camera's rectified view).
+  // The tag drawn alone: its full (amodal) mask in each camera (and in a distorted camera's
+  // rectified view), whatever covers it, obstacles or the robot's own links and tool.
   sim::Renderer& renderer = made.renderer;
   std::vector<std::vector<int>> unoccluded, unoccluded_rectified(world.camera_count());
   for (int c = 0; c < world.camera_count(); ++c) {
-    unoccluded.push_back(renderer.render_geom_ids(c));
+    unoccluded.push_back(renderer.render_geom_alone(c, tag_geom));
     if (has_rectified_view(scene.cameras[c]))
-      unoccluded_rectified[c] = renderer.render_geom_ids(c, sim::LensImage::kRectified);
+      unoccluded_rectified[c] = renderer.render_geom_alone(c, tag_geom, sim::LensImage::kRectified);
   }
 
   place_obstacles(spec, index, cams, tag.centre_mm, look.tag_scale, obstacles);
@@ -165,9 +165,9 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
     const std::vector<int> occluded = renderer.render_geom_ids(c, lens_image);
     const TagPixels pixels =
         count_tag_pixels(unoccluded_ids, occluded, tag_geom, g.width_px, obstacle_of_geom);
-    const TagMasks masks = tag_masks(unoccluded_ids, occluded,
-                                     renderer.render_depth_mm(c, lens_image), tag_geom, g.width_px,
-                                     g.height_px);
+    const TagMasks masks =
+        tag_masks(unoccluded_ids, occluded, renderer.render_depth_mm(c, lens_image), tag_geom,
+                  g.width_px, g.height_px);
     out.images.emplace_back(stem + kDepthSuffix, encode_png(masks.depth));
     out.images.emplace_back(stem + kMaskSuffix, encode_png(masks.mask));
     out.images.emplace_back(stem + kMaskVisibSuffix, encode_png(masks.mask_visib));
