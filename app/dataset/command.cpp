@@ -66,8 +66,8 @@ void print_summary(const DatasetSummary& s, const fs::path& dir, const Json& dat
             << " images with the tag):\n"
             << s.table
             << "samples with the tag partly or fully hidden in some camera: " << s.occluded_samples
-            << " of " << s.samples << " ("
-            << (s.samples ? 100.0 * s.occluded_samples / s.samples : 0.0) << " %, spec "
+            << " of " << s.samples << ", by an obstacle: " << s.obstacle_samples << " ("
+            << (s.samples ? 100.0 * s.obstacle_samples / s.samples : 0.0) << " %, spec "
             << 100.0 * dataset.value("occluded_share", 0.0) << " %)\n"
             << "files in " << dir.string() << ": " << (options.formats.native ? "labels.csv, " : "")
             << (options.formats.coco ? "annotations.json (COCO), " : "")
@@ -192,7 +192,8 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir,
   draw_summary_figure(dir, options);
   const int images = static_cast<int>(pending.size()) * cameras;
   std::cout << "dataset " << spec.name;
-  if (options.shard_count > 1) std::cout << ", shard " << options.shard << "/" << options.shard_count;
+  if (options.shard_count > 1)
+    std::cout << ", shard " << options.shard << "/" << options.shard_count;
   std::cout << ": " << pending.size() << " samples made, " << resumed << " already complete; "
             << present.size() << " of " << spec.samples << " samples in " << dir.string() << "\n";
   print_summary(summary, dir, dataset, options);

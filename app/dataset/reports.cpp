@@ -9,6 +9,7 @@
 #include "app/dataset/bop.hpp"
 #include "app/dataset/coco.hpp"
 #include "app/dataset/files.hpp"
+#include "app/dataset/labels.hpp"
 #include "app/dataset/visib_bins.hpp"
 #include "app/infra/format.hpp"
 #include "app/infra/stats.hpp"
@@ -100,7 +101,7 @@ DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
   int designed = 0, partly = 0, fully = 0, detected = 0;
   std::vector<ImageOutcome> outcomes;
   for (const Json& L : labels) {
-    bool hidden = false;
+    bool hidden = false, by_obstacle = false;
     designed += L.at("occluded_by_design").get<bool>() ? 1 : 0;
     for (const Json& cam : L.at("cameras")) {
       ++sum.images;
@@ -110,6 +111,8 @@ DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
       hidden = hidden || v < 1.0;
       partly += v > 0.0 && v < 1.0 ? 1 : 0;
       fully += v == 0.0 ? 1 : 0;
+      for (const Json& o : cam.at("occluders"))
+        by_obstacle = by_obstacle || o.at("name").get<std::string>() != kRobotOccluder;
       ImageOutcome o;
       o.visib_fract = v;
       if (!cam.at("detection").is_null()) {
@@ -120,6 +123,7 @@ DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
       outcomes.push_back(o);
     }
     sum.occluded_samples += hidden ? 1 : 0;
+    sum.obstacle_samples += by_obstacle ? 1 : 0;
   }
   sum.detection_rate = sum.images_with_tag ? double(detected) / sum.images_with_tag : 0.0;
   const std::vector<VisibBin> bins = visib_bins(outcomes);
@@ -144,8 +148,10 @@ DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
   summary["occluded_share_spec"] = dataset.value("occluded_share", 0.0);
   summary["samples_occluded_by_design"] = designed;
   summary["samples_with_tag_hidden"] = sum.occluded_samples;
+  summary["samples_with_tag_hidden_by_obstacle"] = sum.obstacle_samples;
+  // What occluded_share asks for: obstacles (the robot's own tool hides a little of many tags).
   summary["occluded_share_achieved"] =
-      sum.samples ? double(sum.occluded_samples) / sum.samples : 0.0;
+      sum.samples ? double(sum.obstacle_samples) / sum.samples : 0.0;
   summary["images_partly_hidden"] = partly;
   summary["images_fully_hidden"] = fully;
   summary["detection_rate"] = sum.detection_rate;

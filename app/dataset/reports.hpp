@@ -25,6 +25,7 @@ const std::vector<std::string>& dataset_report_files();
 struct DatasetSummary {
   int samples = 0, images = 0, images_with_tag = 0;
   int occluded_samples = 0;  // some camera's visible fraction < 1
+  int obstacle_samples = 0;  // of those, some camera's tag partly hidden by an obstacle
   double detection_rate = 0.0;
   std::string table;  // a text table for the terminal
 };
