@@ -1,17 +1,23 @@
 // Renderer::render_geom_alone: the tag's whole silhouette whatever covers it. It holds the tag and
 // nothing else, every pixel where the full scene shows the tag, and the same pixels with a screen
-// in front of the tag as without; drawing it leaves the other renders as they were.
+// in front of the tag as without; drawing it leaves the other renders as they were. Where the
+// robot's own tool covers the tag, the ray casts of keypoint visibility agree that it is hidden.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include <Eigen/Geometry>
 
 #include "sim/camera_geometry.hpp"
 #include "sim/renderer.hpp"
 #include "sim/robot.hpp"
+#include "sim/scene_builder.hpp"
 #include "sim/tag_geometry.hpp"
+#include "sim/visibility.hpp"
 #include "support_sim_fixture.hpp"
 
 namespace sm7::sim {
@@ -66,6 +72,64 @@ TEST_F(GeomAlone, TheTagsWholeSilhouetteWhateverCoversIt) {
 
   EXPECT_THROW(renderer.render_geom_alone(0, world.model()->ngeom), std::out_of_range);
   EXPECT_THROW(renderer.render_geom_alone(0, -1), std::out_of_range);
+}
+
+TEST_F(GeomAlone, WhereTheRobotCoversTheTagRayCastsSayHidden) {
+  // A camera high above the tool looks down past its flange and quill onto the plate's top edge.
+  SceneSpec spec;
+  spec.cameras.push_back(
+      {"high", {1600.0, -50.0, 1800.0}, {450.0, -50.0, 150.0}, 20.0, 640, 480, {}, {}});
+  spec.cameras.push_back(
+      {"level", {2600.0, -50.0, 400.0}, {450.0, -50.0, 150.0}, 20.0, 640, 480, {}, {}});
+  World world(spec);
+  SimRobot robot(world);
+  const double deg = M_PI / 180.0;  // theta1 + theta2 + theta4 = 0: the tag faces +x
+  robot.move_to({20.0 * deg, -60.0 * deg, 60.0, 40.0 * deg});
+  world.forward();
+  Renderer renderer(world);
+  const int tag = world.geom_id(kToolTagGeom);
+  const TagPose pose = tag_pose(world, kToolTagGeom);
+  const Eigen::Vector3d right = (pose.corners_mm[1] - pose.corners_mm[0]).normalized();
+  const Eigen::Vector3d up = (pose.corners_mm[2] - pose.corners_mm[1]).normalized();
+  const CameraGeometry g = camera_geometry(world, 0);
+  const Eigen::Matrix3d K_inv = g.K().inverse();
+  const std::vector<int> alone = renderer.render_geom_alone(0, tag);
+  const std::vector<int> full = renderer.render_geom_ids(0);
+  const auto at = [&](const std::vector<int>& ids, int x, int y) {
+    return ids[static_cast<std::size_t>(y) * g.width_px + x];
+  };
+  // A pixel well inside a region (its four neighbours alike) whose centre's ray meets the face at
+  // least 1 mm inside its edges: the ray cast to that point sees what the render drew there.
+  long hidden = 0, seen = 0;
+  for (int y = 1; y + 1 < g.height_px; ++y) {
+    for (int x = 1; x + 1 < g.width_px; ++x) {
+      if (at(alone, x, y) != tag) continue;
+      const bool covered = at(full, x, y) != tag;
+      bool interior = true;
+      for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+        interior = interior && at(alone, x + dx, y + dy) == tag &&
+                   (at(full, x + dx, y + dy) != tag) == covered;
+      if (!interior) continue;
+      const Eigen::Vector3d ray = g.R_CW.transpose() * (K_inv * Eigen::Vector3d(x, y, 1.0));
+      const double t = (pose.centre_mm - g.p_WC_mm).dot(pose.normal) / ray.dot(pose.normal);
+      const Eigen::Vector3d p = g.p_WC_mm + t * ray, local = p - pose.centre_mm;
+      const double half = kTagFaceHalfMm - 1.0;
+      if (std::abs(local.dot(right)) > half || std::abs(local.dot(up)) > half) continue;
+      if (covered) {
+        ++hidden;
+        EXPECT_GE(at(full, x, y), 0);
+        EXPECT_FALSE(point_visible(world, 0, p, pose.body)) << x << ", " << y;
+      } else {
+        ++seen;
+        EXPECT_TRUE(point_visible(world, 0, p, pose.body)) << x << ", " << y;
+      }
+    }
+  }
+  std::printf("[geom alone] robot-covered interior pixels %ld, seen %ld\n", hidden, seen);
+  // Enough pixels of each kind for the checks above to mean something (measured 2026-12-21: 62
+  // covered by the robot, 1343 seen).
+  EXPECT_GT(hidden, 20);
+  EXPECT_GT(seen, 500);
 }
 
 }  // namespace
