@@ -192,8 +192,7 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir,
   draw_summary_figure(dir, options);
   const int images = static_cast<int>(pending.size()) * cameras;
   std::cout << "dataset " << spec.name;
-  if (options.shard_count > 1)
-    std::cout << ", shard " << options.shard << "/" << options.shard_count;
+  if (options.shard_count > 1) std::cout << ", shard " << options.shard << "/" << options.shard_count;
   std::cout << ": " << pending.size() << " samples made, " << resumed << " already complete; "
             << present.size() << " of " << spec.samples << " samples in " << dir.string() << "\n";
   print_summary(summary, dir, dataset, options);

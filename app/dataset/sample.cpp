@@ -165,9 +165,9 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
     const std::vector<int> occluded = renderer.render_geom_ids(c, lens_image);
     const TagPixels pixels =
         count_tag_pixels(unoccluded_ids, occluded, tag_geom, g.width_px, obstacle_of_geom);
-    const TagMasks masks =
-        tag_masks(unoccluded_ids, occluded, renderer.render_depth_mm(c, lens_image), tag_geom,
-                  g.width_px, g.height_px);
+    const TagMasks masks = tag_masks(unoccluded_ids, occluded,
+                                     renderer.render_depth_mm(c, lens_image), tag_geom, g.width_px,
+                                     g.height_px);
     out.images.emplace_back(stem + kDepthSuffix, encode_png(masks.depth));
     out.images.emplace_back(stem + kMaskSuffix, encode_png(masks.mask));
     out.images.emplace_back(stem + kMaskVisibSuffix, encode_png(masks.mask_visib));
