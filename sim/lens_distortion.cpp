@@ -126,6 +126,32 @@ LensRemap make_lens_remap(const Intrinsics& K, const Distortion& d, int width_px
   return r;
 }
 
+LensRemap make_label_remap(const Intrinsics& K, int width_px, int height_px, int scale) {
+  const bool x_larger = K.fx_px >= K.fy_px;
+  const double f = scale * std::max(K.fx_px, K.fy_px);
+  // Ideal pixels per image pixel along each axis: exactly scale along the larger focal length's.
+  const double sx = x_larger ? scale : f / K.fx_px, sy = x_larger ? f / K.fy_px : scale;
+  LensRemap r;
+  // Image pixel (0, 0) is ideal pixel (m, m); the last one's centre is m + (w − 1) sx, m beyond it.
+  const double m = kRemapMarginPx;
+  r.ideal_width_px = static_cast<int>(std::ceil(m + (width_px - 1) * sx)) + kRemapMarginPx + 1;
+  r.ideal_height_px = static_cast<int>(std::ceil(m + (height_px - 1) * sy)) + kRemapMarginPx + 1;
+  // The ideal principal point: where the ray of image pixel (cx, cy) falls.
+  r.ideal_frustum = frustum_from_pixels(f, m + K.cx_px * sx, m + K.cy_px * sy, r.ideal_width_px,
+                                        r.ideal_height_px);
+  r.map_x.create(height_px, width_px, CV_32FC1);
+  r.map_y.create(height_px, width_px, CV_32FC1);
+  for (int v = 0; v < height_px; ++v) {
+    float* mx = r.map_x.ptr<float>(v);
+    float* my = r.map_y.ptr<float>(v);
+    for (int u = 0; u < width_px; ++u) {
+      mx[u] = static_cast<float>(m + u * sx);
+      my[u] = static_cast<float>(m + v * sy);
+    }
+  }
+  return r;
+}
+
 std::optional<std::string> lens_problem(const Intrinsics& K, const Distortion& d, int width_px,
                                         int height_px) {
   std::ostringstream s;

@@ -44,6 +44,14 @@ struct LensRemap {
 LensRemap make_lens_remap(const Intrinsics& K, const Distortion& d, int width_px, int height_px,
                           LensImage image);
 
+// The remap of the undistorted view of a camera of non-square pixels (K alone, an affine map) for
+// its segmentation and depth (sim/render_plan.hpp, label_plan): an ideal image of square pixels of
+// focal length scale × max(fx, fy) placed so that, along the axis of the larger focal length, every
+// scale-th ideal pixel centre is an image pixel's centre (the maps hold integers there); along the
+// other axis an image pixel's nearest ideal centre is at most 0.5 / (scale × max / min) image px
+// from its own. kRemapMarginPx ideal pixels beyond the image's outer centres on every side.
+LensRemap make_label_remap(const Intrinsics& K, int width_px, int height_px, int scale);
+
 // Why the lens cannot be rendered, or nullopt: a distortion that folds the image (the radial factor
 // r (1 + k1 r² + k2 r⁴ + k3 r⁶) stops increasing before it reaches the image's corners, or
 // cv::undistortPoints does not invert cv::projectPoints over the pixel grid), or an ideal image over

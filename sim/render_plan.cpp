@@ -59,4 +59,24 @@ RenderPlan render_plan(const PlanInputs& in) {
   return plan;
 }
 
+RenderPlan label_plan(const PlanInputs& in) {
+  const bool distorted = in.image == LensImage::kSensor && !in.distortion.is_zero();
+  if (distorted || !lens_remapped(in)) return render_plan(in);
+  const Intrinsics K = intrinsics_of(in);
+  RenderPlan plan;
+  for (int scale = kLabelSupersample;; --scale) {
+    LensRemap r = make_label_remap(K, in.width_px, in.height_px, scale);
+    const bool fits = r.ideal_width_px <= kMaxImageSidePx && r.ideal_height_px <= kMaxImageSidePx &&
+                      static_cast<long>(r.ideal_width_px) * r.ideal_height_px <= kMaxImagePixels;
+    if (fits || scale == 1) {
+      plan.width_px = r.ideal_width_px;
+      plan.height_px = r.ideal_height_px;
+      plan.frustum = r.ideal_frustum;
+      plan.remap = std::move(r);
+      plan.fine_labels = true;
+      return plan;
+    }
+  }
+}
+
 }  // namespace sm7::sim

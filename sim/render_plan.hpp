@@ -23,6 +23,8 @@ struct RenderPlan {
   int width_px = 0, height_px = 0;   // the viewport MuJoCo draws
   std::optional<GlFrustum> frustum;  // nullopt: MuJoCo's own (fovy_deg)
   std::optional<LensRemap> remap;    // nullopt: the viewport is the image
+  // label_plan's fine remap: segmentation nearest through the maps, depth plane-consistent (below).
+  bool fine_labels = false;
 };
 
 // A fovy_deg camera's focal length: MuJoCo's perspective frustum spans fovy vertically over the
@@ -54,5 +56,24 @@ RenderPlan render_plan(const PlanInputs& inputs);
 inline RenderPlan render_plan(const CameraSpec& camera, LensImage image = LensImage::kSensor) {
   return render_plan(plan_inputs(camera, image));
 }
+
+// How segmentation and depth are drawn: as render_plan, but for the one case a remap is affine (fx ≠
+// fy and no distortion in the image asked for: an undistorted camera of non-square pixels, or a
+// distorted one's rectified view). MuJoCo 2.2.2 cannot draw non-square pixels (its mjr_render sets
+// the frustum's width from the viewport's aspect and mjr_lookAt normalizes the camera's axes), and a
+// nearest resample of render_plan's ideal image is off by up to half a pixel (its centres fall
+// between the image's), which moves a mask's edges and a depth along a tilted face. So the ideal
+// image is drawn kLabelSupersample times finer (sim/lens_distortion.hpp, make_label_remap): along the
+// larger focal length's axis its centres include the image's, along the other the nearest is within
+// 0.5 / kLabelSupersample px (0.1 px), and a mask's edges are that exact. Depth is then no nearest
+// sample but the face's own: the window depth is affine in 1 / z, and 1 / z of a plane is affine in
+// the pixel, so the first-order expansion of the window depth about the nearest ideal pixel, with
+// slopes from that pixel's neighbours of the same geom (never blending two geoms; the smaller of two
+// one-sided slopes of one sign, none where they disagree, so that a fold or a geom's own occlusion
+// is not smeared), gives the face's depth at the image pixel's own ray (exactly for a plane).
+// Finer no longer fitting the renderer's pixel budget (sim/scene_spec.hpp), the largest factor that
+// does (at least 1). Every other plan is render_plan's (nearest for a distorted sensor's image).
+inline constexpr int kLabelSupersample = 5;
+RenderPlan label_plan(const PlanInputs& inputs);
 
 }  // namespace sm7::sim

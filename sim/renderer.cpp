@@ -4,6 +4,8 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -37,6 +39,67 @@ std::vector<T> remapped(std::vector<T>& ideal, const RenderPlan& plan, const Len
   cv::Mat dst(height, width, type, out.data());
   cv::remap(src, dst, r.map_x, r.map_y, interpolation, cv::BORDER_CONSTANT,
             cv::Scalar::all(border));
+  return out;
+}
+
+// The nearest ideal pixel of each image pixel (rounded as cv::remap's INTER_NEAREST rounds), or
+// -1 outside the ideal image.
+std::ptrdiff_t nearest_index(const RenderPlan& p, int u, int v) {
+  const long i = std::lrint(p.remap->map_x.at<float>(v, u));
+  const long j = std::lrint(p.remap->map_y.at<float>(v, u));
+  if (i < 0 || j < 0 || i >= p.width_px || j >= p.height_px) return -1;
+  return static_cast<std::ptrdiff_t>(j) * p.width_px + i;
+}
+
+// label_plan's segmentation: the ideal image's ids at each image pixel's nearest ideal pixel.
+std::vector<int> nearest(const std::vector<int>& ideal, const RenderPlan& p) {
+  const int width = p.remap->map_x.cols, height = p.remap->map_x.rows;
+  std::vector<int> out(static_cast<std::size_t>(width) * height, -1);
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u)
+      if (const std::ptrdiff_t k = nearest_index(p, u, v); k >= 0)
+        out[static_cast<std::size_t>(v) * width + u] = ideal[k];
+  return out;
+}
+
+// label_plan's depth (sim/render_plan.hpp says why): the window depth of the nearest ideal pixel
+// carried to the image pixel's own ray along its geom's face, d + (x - i) dd/di + (y - j) dd/dj;
+// window (OpenGL's rows, bottom first) and ids are the ideal image's, depth_of turns a window depth
+// into mm (0 for none).
+template <typename DepthOf>
+std::vector<double> plane_depth(const std::vector<float>& window, const std::vector<int>& ids,
+                                const RenderPlan& p, const DepthOf& depth_of) {
+  const int w = p.width_px, h = p.height_px;
+  const auto d_at = [&](int i, int j) -> double {
+    return window[static_cast<std::size_t>(h - 1 - j) * w + i];
+  };
+  const auto id_at = [&](int i, int j) {
+    return i < 0 || j < 0 || i >= w || j >= h ? -2 : ids[static_cast<std::size_t>(j) * w + i];
+  };
+  // The slope of d along (di, dj) at (i, j) from the neighbours of the same geom: one side's when
+  // only one is, the smaller of the two when they agree in sign, none when they do not.
+  const auto slope = [&](int i, int j, int di, int dj) {
+    const int id = id_at(i, j);
+    const bool ahead = id_at(i + di, j + dj) == id, behind = id_at(i - di, j - dj) == id;
+    const double a = ahead ? d_at(i + di, j + dj) - d_at(i, j) : 0.0;
+    const double b = behind ? d_at(i, j) - d_at(i - di, j - dj) : 0.0;
+    if (ahead && behind) return (a > 0.0) == (b > 0.0) ? (std::abs(a) < std::abs(b) ? a : b) : 0.0;
+    return ahead ? a : b;
+  };
+  const int width = p.remap->map_x.cols, height = p.remap->map_x.rows;
+  std::vector<double> out(static_cast<std::size_t>(width) * height, 0.0);
+  for (int v = 0; v < height; ++v) {
+    for (int u = 0; u < width; ++u) {
+      const std::ptrdiff_t k = nearest_index(p, u, v);
+      if (k < 0) continue;
+      const int i = static_cast<int>(k % w), j = static_cast<int>(k / w);
+      double d = d_at(i, j);
+      if (ids[k] >= 0 && d < 1.0)
+        d += (double{p.remap->map_x.at<float>(v, u)} - i) * slope(i, j, 1, 0) +
+             (double{p.remap->map_y.at<float>(v, u)} - j) * slope(i, j, 0, 1);
+      out[static_cast<std::size_t>(v) * width + u] = depth_of(std::min(d, 1.0));
+    }
+  }
   return out;
 }
 
@@ -93,16 +156,16 @@ void Renderer::update_scene(int camera) {
                   mjCAT_ALL, &scene_);
 }
 
-const RenderPlan& Renderer::ready(int camera, LensImage image) {
+const RenderPlan& Renderer::ready(int camera, LensImage image, bool labels) {
   if (camera < 0 || camera >= world_.camera_count()) {
     throw std::out_of_range("no camera " + std::to_string(camera));
   }
   if (texture_revision_ != world_.texture_revision()) upload_textures();
-  auto& plans = plans_[image == LensImage::kSensor ? 0 : 1];
+  auto& plans = (labels ? label_plans_ : plans_)[image == LensImage::kSensor ? 0 : 1];
   plans.resize(world_.camera_count());
   const PlanInputs inputs = plan_inputs(world_.spec().cameras[camera], image);
   if (!plans[camera] || !(plans[camera]->inputs == inputs))
-    plans[camera] = KeptPlan{inputs, render_plan(inputs)};
+    plans[camera] = KeptPlan{inputs, labels ? label_plan(inputs) : render_plan(inputs)};
   return plans[camera]->plan;
 }
 
@@ -217,10 +280,7 @@ RgbImage Renderer::render_rgb(int camera, LensImage lens_image) {
   return image;
 }
 
-std::vector<int> Renderer::render_geom_ids(int camera, LensImage lens_image) {
-  const RenderPlan& p = ready(camera, lens_image);
-  const int width = p.width_px;
-  const int height = p.height_px;
+std::vector<int> Renderer::ideal_geom_ids(int camera, const RenderPlan& p) {
   const mjtByte skybox = scene_.flags[mjRND_SKYBOX];
   scene_.flags[mjRND_SEGMENT] = 1;
   scene_.flags[mjRND_IDCOLOR] = 1;
@@ -230,8 +290,8 @@ std::vector<int> Renderer::render_geom_ids(int camera, LensImage lens_image) {
   scene_.flags[mjRND_IDCOLOR] = 0;
   scene_.flags[mjRND_SKYBOX] = skybox;
   // With mjRND_IDCOLOR each geom is drawn in the colour segid + 1 (r + 256 g + 65536 b); 0 is none.
-  std::vector<int> ids(static_cast<std::size_t>(width) * height, -1);
-  const std::uint8_t* rgba = frame_rgba(width, height);
+  std::vector<int> ids(static_cast<std::size_t>(p.width_px) * p.height_px, -1);
+  const std::uint8_t* rgba = frame_rgba(p.width_px, p.height_px);
   for (std::size_t i = 0; i < ids.size(); ++i, rgba += 4) {
     const int segid = rgba[0] + 256 * rgba[1] + 65536 * rgba[2] - 1;
     if (segid >= 0 && segid < scene_.ngeom) {
@@ -239,6 +299,13 @@ std::vector<int> Renderer::render_geom_ids(int camera, LensImage lens_image) {
       ids[i] = g.objtype == mjOBJ_GEOM ? g.objid : -1;
     }
   }
+  return ids;
+}
+
+std::vector<int> Renderer::render_geom_ids(int camera, LensImage lens_image) {
+  const RenderPlan& p = ready(camera, lens_image, true);
+  std::vector<int> ids = ideal_geom_ids(camera, p);
+  if (p.fine_labels) return nearest(ids, p);
   if (p.remap) {  // through floats, exact for ids below 2^24 (cv::remap has no 32-bit integers)
     std::vector<float> f(ids.begin(), ids.end());
     const std::vector<float> out = remapped(f, p, *p.remap, CV_32FC1, cv::INTER_NEAREST, -1.0);
@@ -260,9 +327,11 @@ std::vector<int> Renderer::render_geom_alone(int camera, int geom, LensImage len
 }
 
 std::vector<double> Renderer::render_depth_mm(int camera, LensImage lens_image) {
-  const RenderPlan& p = ready(camera, lens_image);
+  const RenderPlan& p = ready(camera, lens_image, true);
   const int width = p.width_px;
   const int height = p.height_px;
+  std::vector<int> ids;  // the fine plan's, of the same ideal pixels as the depth
+  if (p.fine_labels) ids = ideal_geom_ids(camera, p);
   draw(camera, p, false);
   std::vector<float> buffer(static_cast<std::size_t>(width) * height);
   mjr_readPixels(nullptr, buffer.data(), mjrRect{0, 0, width, height}, &context_);
@@ -272,15 +341,16 @@ std::vector<double> Renderer::render_depth_mm(int camera, LensImage lens_image) 
   // gives the eye-space depth z = n f / (f - d (f - n)).
   const mjModel* m = world_.model();
   const double n = m->vis.map.znear * m->stat.extent, f = m->vis.map.zfar * m->stat.extent;
+  const auto depth_of = [&](double d) {
+    return d < 1.0 ? m_to_mm(n * f / (f - d * (f - n))) : 0.0;
+  };
+  if (p.fine_labels) return plane_depth(buffer, ids, p, depth_of);
   std::vector<double> depth(buffer.size(), 0.0);
   for (int y = 0; y < height; ++y) {
     const float* row =
         buffer.data() + static_cast<std::size_t>(height - 1 - y) * width;  // GL: bottom first
-    for (int x = 0; x < width; ++x) {
-      const double d = row[x];
-      if (d < 1.0)
-        depth[static_cast<std::size_t>(y) * width + x] = m_to_mm(n * f / (f - d * (f - n)));
-    }
+    for (int x = 0; x < width; ++x)
+      depth[static_cast<std::size_t>(y) * width + x] = depth_of(row[x]);
   }
   // The camera-frame z of a surface is the same whichever pixel sees it: nearest, unblended.
   if (p.remap) depth = remapped(depth, p, *p.remap, CV_64FC1, cv::INTER_NEAREST, 0.0);

@@ -11,7 +11,9 @@
 //
 // A camera with calibrated intrinsics or lens distortion is drawn as sim/render_plan.hpp says (its
 // own frustum, and for distortion or non-square pixels an ideal render remapped into the image:
-// bilinear for grey and colour, nearest for segmentation and depth, which must not blend surfaces).
+// bilinear for grey and colour, nearest for segmentation and depth, which must not blend surfaces;
+// for non-square pixels without distortion segmentation and depth come from a finer ideal render,
+// depth as the face's plane: label_plan).
 // Each call draws the sensor's image (LensImage::kSensor) or the rectified one (kRectified: the
 // same K without the distortion, for a dataset's BOP files); the two differ only for a distorted
 // camera.
@@ -94,7 +96,11 @@ class Renderer {
   // Every draw starts here: the world's textures uploaded when they changed (upload_textures), and
   // the camera's plan for the image asked for, kept with its inputs (its remap maps are made again
   // only when the camera's values change).
-  const RenderPlan& ready(int camera, LensImage image);
+  // labels: the plan of segmentation and depth (label_plan), else of grey and colour.
+  const RenderPlan& ready(int camera, LensImage image, bool labels = false);
+  // The ideal image's segmentation as the plan draws it (before any remap): per pixel the geom id
+  // drawn there (−1 for background), row 0 at the top.
+  std::vector<int> ideal_geom_ids(int camera, const RenderPlan& plan);
   // Uploads the world's textures again and forgets the frames kept, drawn with the old ones.
   void upload_textures();
   // The frame draw() made, RGBA with row 0 at the top: the back end's own buffer in host memory
@@ -113,10 +119,11 @@ class Renderer {
     PlanInputs inputs;  // what plan was made from
     RenderPlan plan;
   };
-  std::vector<std::optional<KeptPlan>> plans_[2];  // per LensImage, per camera
-  std::uint64_t texture_revision_ = 0;             // of the textures uploaded last
-  std::unique_ptr<FrameMemo> memo_;                // keep_frames
-  int geom_alone_ = -1;                            // render_geom_alone's geom while it draws
+  std::vector<std::optional<KeptPlan>> plans_[2];        // per LensImage, per camera
+  std::vector<std::optional<KeptPlan>> label_plans_[2];  // the same, of label_plan
+  std::uint64_t texture_revision_ = 0;                   // of the textures uploaded last
+  std::unique_ptr<FrameMemo> memo_;                      // keep_frames
+  int geom_alone_ = -1;                                  // render_geom_alone's geom while it draws
 };
 
 }  // namespace sm7::sim
