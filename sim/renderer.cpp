@@ -330,9 +330,13 @@ std::vector<double> Renderer::render_depth_mm(int camera, LensImage lens_image) 
   const RenderPlan& p = ready(camera, lens_image, true);
   const int width = p.width_px;
   const int height = p.height_px;
-  std::vector<int> ids;  // the fine plan's, of the same ideal pixels as the depth
-  if (p.fine_labels) ids = ideal_geom_ids(camera, p);
-  draw(camera, p, false);
+  // The fine plan's depth is the segmentation draw's own depth buffer: one draw (of 25 times the
+  // pixels) gives each ideal pixel's geom and depth from the same rasterization.
+  std::vector<int> ids;
+  if (p.fine_labels)
+    ids = ideal_geom_ids(camera, p);
+  else
+    draw(camera, p, false);
   std::vector<float> buffer(static_cast<std::size_t>(width) * height);
   mjr_readPixels(nullptr, buffer.data(), mjrRect{0, 0, width, height}, &context_);
   // MuJoCo 2.2.2 draws with OpenGL's standard perspective projection (no reversed Z) between the
