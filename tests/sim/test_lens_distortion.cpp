@@ -4,6 +4,7 @@
 // distortion that folds the image.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/gl_frustum.hpp"
@@ -68,6 +69,47 @@ TEST(LensDistortion, RectifiedMapIsTheInverseOfK) {
   EXPECT_NEAR(r.map_x.at<float>(100, 201) - r.map_x.at<float>(100, 200), f / kK.fx_px, 1e-4);
   EXPECT_NEAR(r.map_y.at<float>(101, 200) - r.map_y.at<float>(100, 200), f / kK.fy_px, 1e-4);
   EXPECT_NEAR(r.map_x.at<float>(100, 201) - r.map_x.at<float>(99, 201), 0.0, 1e-4);
+}
+
+TEST(LensDistortion, LabelMapSamplesTheImagesOwnRays) {
+  const int scale = 5;
+  const LensRemap r = make_label_remap(kK, kW, kH, scale);
+  // The ray the ideal frustum gives an ideal pixel position (x right, y down, z = 1): its pixels
+  // are (top - bottom) / H square, its left edge at centre - W / H (top - bottom) / 2.
+  const GlFrustum& fr = r.ideal_frustum;
+  const double pitch = (fr.top - fr.bottom) / r.ideal_height_px;
+  const double left = fr.center - 0.5 * r.ideal_width_px * pitch;
+  double worst = 0.0;
+  for (int v = 0; v < kH; v += 7) {
+    for (int u = 0; u < kW; u += 5) {
+      const double i = r.map_x.at<float>(v, u), j = r.map_y.at<float>(v, u);
+      // fx is the larger focal length: every image column is an ideal one exactly.
+      EXPECT_EQ(i, std::round(i)) << u << " " << v;
+      ASSERT_GE(i, 0.0);
+      ASSERT_GE(j, 0.0);
+      ASSERT_LT(i, r.ideal_width_px - 1.0);
+      ASSERT_LT(j, r.ideal_height_px - 1.0);
+      const double x = left + (i + 0.5) * pitch, y = -fr.top + (j + 0.5) * pitch;
+      worst = std::max(worst, std::hypot(kK.fx_px * x + kK.cx_px - u, kK.fy_px * y + kK.cy_px - v));
+    }
+  }
+  // In image pixels; float maps hold the positions to about 2e-4 ideal pixels.
+  EXPECT_LE(worst, 1e-4);
+  // Along the other axis scale fx / fy ideal pixels per image pixel: the nearest ideal centre is
+  // within 0.5 fy / (scale fx) image px.
+  EXPECT_NEAR(r.map_y.at<float>(101, 0) - r.map_y.at<float>(100, 0), scale * kK.fx_px / kK.fy_px,
+              1e-3);
+}
+
+TEST(LensDistortion, OnlyAnAffineRemapGetsTheLabelPlan) {
+  CameraSpec c{"c", {0, 0, 1000}, {0, 1000, 0}, 30.0, kW, kH, kK, {}};
+  EXPECT_TRUE(label_plan(plan_inputs(c)).fine_labels);  // fx != fy, undistorted
+  c.distortion = kBarrel;
+  EXPECT_FALSE(label_plan(plan_inputs(c)).fine_labels);  // the sensor's image: the lens's remap
+  EXPECT_TRUE(label_plan(plan_inputs(c, LensImage::kRectified)).fine_labels);
+  c.intrinsics->fy_px = c.intrinsics->fx_px;  // square pixels: the rectified view has no remap
+  EXPECT_FALSE(label_plan(plan_inputs(c, LensImage::kRectified)).fine_labels);
+  EXPECT_FALSE(label_plan(plan_inputs(c, LensImage::kRectified)).remap.has_value());
 }
 
 TEST(GlFrustum, FovyIsTheCentredPixelFrustum) {
