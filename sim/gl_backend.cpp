@@ -1,8 +1,13 @@
 #include "sim/gl_backend.hpp"
 
 #include <dlfcn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
 
 #include "sim/gl_context.hpp"
@@ -47,8 +52,8 @@ std::optional<GlBackend> parse_gl_backend(const std::string& name) {
 void select_gl_backend(GlBackend backend) {
   std::lock_guard lock(g_mutex);
   if (g_loaded && *g_loaded != backend) {
-    throw GlBackendError(std::string("--gl ") + gl_backend_name(backend) + ": this process already " +
-                         "renders with " + gl_backend_name(*g_loaded) +
+    throw GlBackendError(std::string("--gl ") + gl_backend_name(backend) +
+                         ": this process already " + "renders with " + gl_backend_name(*g_loaded) +
                          " (the two back ends never share a process)");
   }
   g_selected = backend;
@@ -75,6 +80,53 @@ void load_gl_backend() {
   else
     load_osmesa_library();
   g_loaded = backend;
+}
+
+void check_gl_backend_in_child() {
+  current_gl_backend();  // an unknown MUJOCO_GL is refused here, without a child
+  int pipe_fds[2];
+  if (::pipe(pipe_fds) != 0) throw GlBackendError(std::string("pipe: ") + std::strerror(errno));
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(pipe_fds[0]);
+    ::close(pipe_fds[1]);
+    throw GlBackendError(std::string("fork: ") + std::strerror(errno));
+  }
+  if (pid == 0) {
+    ::close(pipe_fds[0]);
+    std::string message;
+    try {
+      load_gl_backend();
+    } catch (const std::exception& e) {
+      message = e.what();
+    }
+    if (!message.empty()) {
+      [[maybe_unused]] const ssize_t n = ::write(pipe_fds[1], message.data(), message.size());
+    }
+    ::_exit(message.empty() ? 0 : 2);  // no exit handlers: the GL library's are the parent's
+  }
+  ::close(pipe_fds[1]);
+  std::string message;
+  char buffer[512];
+  for (ssize_t n; (n = ::read(pipe_fds[0], buffer, sizeof buffer)) != 0;) {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) break;
+    message.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(pipe_fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  const std::string name =
+      std::string(kGlBackendVariable) + "=" + gl_backend_name(current_gl_backend());
+  if (WIFSIGNALED(status)) {
+    throw GlBackendError(name + ": checking the back end killed its process (signal " +
+                         std::to_string(WTERMSIG(status)) + ", " + strsignal(WTERMSIG(status)) +
+                         ")");
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw GlBackendError(message.empty() ? name + ": the back end could not be loaded" : message);
+  }
 }
 
 void* open_gl_library(const char* soname) {

@@ -43,4 +43,11 @@ GlBackend current_gl_backend();
 // Throws GlBackendError naming what failed.
 void load_gl_backend();
 
+// The same check made in a child process (fork, load_gl_backend, exit), so that this process loads
+// no GL library: a process that forks rendering workers must not hold EGL's driver state or Mesa's
+// threads, which a fork does not carry over (the workers hung at their first EGL call). Throws
+// GlBackendError with the child's message when the back end cannot be used. Call it while the
+// process has one thread.
+void check_gl_backend_in_child();
+
 }  // namespace sm7::sim

@@ -109,7 +109,10 @@ int main(int argc, char** argv) {
       if (!backend) throw UserError("--gl '" + gl + "': expected 'osmesa' (the default) or 'egl'");
       sm7::sim::select_gl_backend(*backend);
     }
-    if (sm7::sim::current_gl_backend() == sm7::sim::GlBackend::kEgl) sm7::sim::load_gl_backend();
+    // EGL is checked in a child process: the workers a command forks load it themselves (an EGL
+    // loaded here before the fork hung them).
+    if (sm7::sim::current_gl_backend() == sm7::sim::GlBackend::kEgl)
+      sm7::sim::check_gl_backend_in_child();
     return action();
   } catch (const sm7::sim::GlBackendError& e) {
     std::cerr << "sm7sim: " << e.what() << "\n";

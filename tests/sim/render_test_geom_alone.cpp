@@ -51,8 +51,11 @@ TEST_F(GeomAlone, TheTagsWholeSilhouetteWhateverCoversIt) {
     EXPECT_EQ(renderer.render_geom_ids(c), full[c]) << "render_geom_ids after render_geom_alone";
     EXPECT_GT(count_of(alone[c], tag), 500);
     EXPECT_EQ(count_of(alone[c], tag) + count_of(alone[c], -1), static_cast<long>(alone[c].size()));
-    for (std::size_t i = 0; i < full[c].size(); ++i)
-      if (full[c][i] == tag) ASSERT_EQ(alone[c][i], tag) << "pixel " << i;
+    for (std::size_t i = 0; i < full[c].size(); ++i) {
+      if (full[c][i] == tag) {
+        ASSERT_EQ(alone[c][i], tag) << "pixel " << i;
+      }
+    }
   }
 
   // A screen 400 mm in front of the tag on camera 0's line of sight hides it there; the tag's

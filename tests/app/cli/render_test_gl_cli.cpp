@@ -66,24 +66,53 @@ TEST(GlCli, RenderWritesTheSameImagesWithEglAsWithOsmesa) {
   EXPECT_EQ(read_text(dir / "osmesa/frame.json"), read_text(dir / "egl/frame.json"));
 }
 
-TEST(GlCli, RunGivesTheSameResultsWithEglAsWithOsmesa) {
+// With one process and with worker processes: the parent checks EGL in a child of its own and
+// loads no GL library, so the workers it forks start EGL themselves (an EGL loaded in the parent
+// before the fork hung every worker at 0 % CPU). `timeout` turns a hang into exit 124.
+TEST(GlCli, RunGivesTheSameResultsWithEglAsWithOsmesaWithAndWithoutWorkers) {
   const ScratchDir dir("gl-run");
+  for (const char* jobs : {"1", "2"}) {
+    SCOPED_TRACE(std::string("--jobs ") + jobs);
+    const std::string osmesa_dir = (dir / (std::string("osmesa") + jobs)).string();
+    const std::string egl_dir = (dir / (std::string("egl") + jobs)).string();
+    for (const auto& [backend, out] : {std::pair{"osmesa", osmesa_dir}, std::pair{"egl", egl_dir}}) {
+      const auto r = run_cli("run '" + kMinimal + "' --trials 2 --figures none --jobs " + jobs +
+                                 " -o '" + out + "'",
+                             std::string("MUJOCO_GL=") + backend + " timeout 300");
+      ASSERT_EQ(r.exit_code, 0) << backend << " (124: it hung): " << r.err;
+    }
+    const auto osmesa = nlohmann::json::parse(read_text(osmesa_dir + "/result.json"));
+    const auto egl = nlohmann::json::parse(read_text(egl_dir + "/result.json"));
+    ASSERT_EQ(osmesa["trials"].size(), 2u);
+    ASSERT_EQ(egl["trials"].size(), 2u);
+    for (int t = 0; t < 2; ++t) {
+      EXPECT_EQ(osmesa["trials"][t]["placement_error_rms_mm"].get<double>(),
+                egl["trials"][t]["placement_error_rms_mm"].get<double>())
+          << "trial " << t;
+    }
+    EXPECT_EQ(read_text(osmesa_dir + "/steps.csv"), read_text(egl_dir + "/steps.csv"));
+  }
+}
+
+// A dataset made by two workers with EGL is the one OSMesa makes, file for file.
+TEST(GlCli, ADatasetOfTwoWorkersIsTheSameWithEglAsWithOsmesa) {
+  const ScratchDir dir("gl-dataset");
+  const std::string spec = std::string(SM7_SOURCE_DIR) + "/scenes/datasets/occlusion.yaml";
   for (const char* backend : {"osmesa", "egl"}) {
-    const auto r = run_cli("run '" + kMinimal + "' --trials 2 --figures none -o '" +
+    const auto r = run_cli("dataset '" + spec + "' --samples 2 --jobs 2 --figures none -o '" +
                                (dir / backend).string() + "'",
-                           std::string("MUJOCO_GL=") + backend);
-    ASSERT_EQ(r.exit_code, 0) << backend << ": " << r.err;
+                           std::string("MUJOCO_GL=") + backend + " timeout 300");
+    ASSERT_EQ(r.exit_code, 0) << backend << " (124: it hung): " << r.err;
   }
-  const auto osmesa = nlohmann::json::parse(read_text(dir / "osmesa/result.json"));
-  const auto egl = nlohmann::json::parse(read_text(dir / "egl/result.json"));
-  ASSERT_EQ(osmesa["trials"].size(), 2u);
-  ASSERT_EQ(egl["trials"].size(), 2u);
-  for (int t = 0; t < 2; ++t) {
-    EXPECT_EQ(osmesa["trials"][t]["placement_error_rms_mm"].get<double>(),
-              egl["trials"][t]["placement_error_rms_mm"].get<double>())
-        << "trial " << t;
+  int files = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir / "osmesa")) {
+    if (!e.is_regular_file()) continue;
+    const fs::path rel = fs::relative(e.path(), dir / "osmesa");
+    ASSERT_TRUE(fs::exists(dir / "egl" / rel)) << rel;
+    EXPECT_EQ(read_text(e.path()), read_text(dir / "egl" / rel)) << rel;
+    ++files;
   }
-  EXPECT_EQ(read_text(dir / "osmesa/steps.csv"), read_text(dir / "egl/steps.csv"));
+  EXPECT_GT(files, 10);
 }
 
 }  // namespace
