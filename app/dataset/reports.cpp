@@ -99,7 +99,9 @@ DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
   DatasetSummary sum;
   sum.samples = static_cast<int>(labels.size());
   int designed = 0, partly = 0, fully = 0, detected = 0;
-  std::vector<ImageOutcome> outcomes;
+  // every image with the tag rendered, and of those hidden partly or fully: by some obstacle, or
+  // only by the robot's own tool
+  std::vector<ImageOutcome> outcomes, by_obstacle_images, by_robot_only_images;
   for (const Json& L : labels) {
     bool hidden = false, by_obstacle = false;
     designed += L.at("occluded_by_design").get<bool>() ? 1 : 0;
@@ -111,8 +113,10 @@ DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
       hidden = hidden || v < 1.0;
       partly += v > 0.0 && v < 1.0 ? 1 : 0;
       fully += v == 0.0 ? 1 : 0;
+      bool obstacle_here = false;
       for (const Json& o : cam.at("occluders"))
-        by_obstacle = by_obstacle || o.at("name").get<std::string>() != kRobotOccluder;
+        obstacle_here = obstacle_here || o.at("name").get<std::string>() != kRobotOccluder;
+      by_obstacle = by_obstacle || obstacle_here;
       ImageOutcome o;
       o.visib_fract = v;
       if (!cam.at("detection").is_null()) {
@@ -121,6 +125,11 @@ DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
           o.centre_error_px = cam["detection"]["centre_error_px"].get<double>();
       }
       outcomes.push_back(o);
+      if (obstacle_here) {
+        by_obstacle_images.push_back(o);
+      } else if (v < 1.0) {
+        by_robot_only_images.push_back(o);
+      }
     }
     sum.occluded_samples += hidden ? 1 : 0;
     sum.obstacle_samples += by_obstacle ? 1 : 0;
@@ -156,6 +165,21 @@ DatasetSummary write_dataset_reports(const std::filesystem::path& dir,
   summary["images_fully_hidden"] = fully;
   summary["detection_rate"] = sum.detection_rate;
   summary["by_visib_fract"] = visib_bins_json(bins, false);
+  // The same bins of the hidden images split by what hides the tag (the robot's tool covers an edge
+  // of many tags; an obstacle, more), with each part's least visible fraction.
+  const auto hidden_part = [](const std::vector<ImageOutcome>& images) {
+    Json part;
+    part["images"] = images.size();
+    part["visib_fract_min"] = nullptr;
+    for (const ImageOutcome& o : images)
+      if (part["visib_fract_min"].is_null() ||
+          o.visib_fract < part["visib_fract_min"].get<double>())
+        part["visib_fract_min"] = o.visib_fract;
+    part["by_visib_fract"] = visib_bins_json(visib_bins(images), false);
+    return part;
+  };
+  summary["hidden_by_obstacle"] = hidden_part(by_obstacle_images);
+  summary["hidden_by_robot_only"] = hidden_part(by_robot_only_images);
 
   std::error_code ec;
   if (formats.coco) {

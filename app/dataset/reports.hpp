@@ -5,7 +5,8 @@
 //   bop/              the BOP scene-wise folder (app/dataset/bop.hpp), format bop
 //   labels.csv        one row per image, format native
 //   summary.csv       detection rate and centre error per visible-fraction bin
-//   summary.json      the same, plus the achieved share of occluded samples
+//   summary.json      the same, plus the achieved share of occluded samples and the hidden images'
+//                     bins split by what hides the tag (an obstacle, or only the robot's tool)
 //   summary_data.csv  the summary figure's data: per bin images, detections, centre errors
 // (the figure itself, summary.png, is drawn from it by the command: app/report/figures.hpp)
 #include <filesystem>

@@ -193,6 +193,62 @@ TEST_F(DatasetCli, SummaryFigureDataHoldSummaryJsonsBins) {
   EXPECT_EQ(images, summary.at("images_with_tag").get<int>());
 }
 
+// summary.json's hidden images split by what hides the tag, against the samples' labels: an image
+// whose occluders name an obstacle is in hidden_by_obstacle, one hidden only by the robot's tool in
+// hidden_by_robot_only; counts, detections and least visible fractions are exact (integers, and a
+// visible fraction copied from the labels), and the two parts' bins below 1 add up to the dataset's.
+TEST_F(DatasetCli, HiddenImagesSplitByWhatHidesTheTag) {
+  using Json = nlohmann::json;
+  struct Part {
+    int images = 0;
+    double least = 2.0;
+    int bin_images[11] = {}, bin_detected[11] = {};
+  } obstacle, robot;
+  for (int i = 0; i < 6; ++i) {
+    const Json labels =
+        Json::parse(read_text(full() / "samples" / ("00000" + std::to_string(i)) / "labels.json"));
+    for (const Json& cam : labels.at("cameras")) {
+      const double v = cam.at("visib_fract").get<double>();
+      bool by_obstacle = false;
+      for (const Json& o : cam.at("occluders"))
+        by_obstacle = by_obstacle || o.at("name").get<std::string>() != "robot";
+      if (!by_obstacle && v == 1.0) continue;
+      Part& p = by_obstacle ? obstacle : robot;
+      // the bins written out: [k/10, (k+1)/10) for v < 1
+      int bin = 0;
+      while (bin < 9 && v >= (bin + 1) / 10.0) ++bin;
+      ++p.images, p.least = std::min(p.least, v);
+      ++p.bin_images[bin];
+      p.bin_detected[bin] += cam.at("detection").is_null() ? 0 : 1;
+    }
+  }
+  const Json summary = Json::parse(read_text(full() / "summary.json"));
+  for (const auto& [key, p] : {std::pair<const char*, const Part&>{"hidden_by_obstacle", obstacle},
+                               {"hidden_by_robot_only", robot}}) {
+    const Json& part = summary.at(key);
+    EXPECT_EQ(part.at("images").get<int>(), p.images) << key;
+    if (p.images == 0) {
+      EXPECT_TRUE(part.at("visib_fract_min").is_null()) << key;
+    } else {
+      EXPECT_EQ(part.at("visib_fract_min").get<double>(), p.least) << key;
+    }
+    const Json& bins = part.at("by_visib_fract");
+    ASSERT_EQ(bins.size(), 11u) << key;
+    for (int b = 0; b < 11; ++b) {
+      EXPECT_EQ(bins[b].at("images").get<int>(), p.bin_images[b]) << key << " " << b;
+      EXPECT_EQ(bins[b].at("detected").get<int>(), p.bin_detected[b]) << key << " " << b;
+    }
+  }
+  for (int b = 0; b < 10; ++b) {
+    EXPECT_EQ(summary.at("by_visib_fract")[b].at("images").get<int>(),
+              obstacle.bin_images[b] + robot.bin_images[b])
+        << b;
+  }
+  // the small spec's seed gives both parts (an obstacle in some images, the tool alone in another)
+  EXPECT_GT(obstacle.images, 0);
+  EXPECT_GT(robot.images, 0);
+}
+
 // A machine without matplotlib: the same dataset, exit status 0, one note on stderr, no figure.
 TEST_F(DatasetCli, WithoutMatplotlibTheSameFilesAndOneNote) {
   const ScratchDir dir("dataset-no-mpl");
