@@ -18,8 +18,9 @@ as the command wrote them), so the tables can be checked without running anythin
                                                    # differs from docs/data/ (a stale snapshot)
     python3 scripts/docs_tables.py list            # the sources, their commands and tables
 
-`check` runs in the test suite (tests/docs/), and `rerun paper` too, so a change of the paper method's
-numbers fails until the tables say the new ones. Kept as a small script of its own (standard library
+`check` runs in the test suite (tests/docs/), and `rerun paper` and `rerun dataset-occlusion` too, so
+a change of the paper method's numbers, or of what the example dataset holds, fails until the tables say
+the new ones. Kept as a small script of its own (standard library
 only): no Debian package renders Markdown tables from these files.
 """
 import argparse
@@ -89,6 +90,9 @@ SOURCES = {s.name: s for s in [
             "--trials", "5", "--jobs", "2", "--figures", "none"], ["compare.csv"]),
     study("approach"), study("cameras"), study("distortion"), study("bump"),
     study("distortion_regions"), study("knowledge"), study("approach_directions", figure=False),
+    Source("dataset-occlusion",
+           ["dataset", "scenes/datasets/occlusion.yaml", "--jobs", "2", "--figures", "none"],
+           ["summary.json"]),
 ]}
 
 
@@ -397,6 +401,70 @@ def figure_study_knowledge(path):
 FIGURES = {"study-knowledge": figure_study_knowledge}
 
 
+# --- the example dataset (`sm7sim dataset scenes/datasets/occlusion.yaml`) -------------------------
+
+def pooled(bins):
+    """Several visible-fraction bins of summary.json as one: images, detected, centre error mean
+    (the bins' means weighted by their detections) and max, px (None without a detection)."""
+    images = sum(b["images"] for b in bins)
+    detected = sum(b["detected"] for b in bins)
+    errors = [b for b in bins if b["centre_error_mean_px"] is not None]
+    n = sum(b["detected"] for b in errors)
+    mean = sum(b["centre_error_mean_px"] * b["detected"] for b in errors) / n if n else None
+    worst = max((b["centre_error_max_px"] for b in errors), default=None)
+    return images, detected, mean, worst
+
+
+def visib_row(label, bins):
+    images, detected, mean, worst = pooled(bins)
+    rate = fmt(detected / images, 2) if images else "–"
+    error = f"{fmt(mean)} / {fmt(worst)}" if mean is not None else "–"
+    return [label, str(images), str(detected), rate, error]
+
+
+def render_dataset_occlusion():
+    doc = SOURCES["dataset-occlusion"].read_json("summary.json")
+    bins = doc["by_visib_fract"]
+    obstacle = doc["hidden_by_obstacle"]["by_visib_fract"]
+    robot = doc["hidden_by_robot_only"]["by_visib_fract"]
+    # The last bin below 1, [0.9, 1), split by what hides the tag; every hidden image is in one part.
+    top = len(bins) - 2
+    if obstacle[top]["images"] + robot[top]["images"] != bins[top]["images"]:
+        raise SystemExit("docs_tables: dataset-occlusion: the [0.9, 1) bin's images are not the sum "
+                         "of hidden_by_obstacle's and hidden_by_robot_only's")
+    lo = f"{bins[top]['visib_fract_lo']:g}"
+    return table(["visible fraction", "images", "detected", "rate", "centre error mean / max (px)"], [
+        visib_row(f"0 – {lo}", bins[:top]),
+        visib_row(f"{lo} – < 1, an obstacle over the tag", [obstacle[top]]),
+        visib_row(f"{lo} – < 1, only the robot's tool over it", [robot[top]]),
+        visib_row("1 (whole tag)", [bins[-1]]),
+    ])
+
+
+def render_dataset_occlusion_counts():
+    doc = SOURCES["dataset-occlusion"].read_json("summary.json")
+    samples, images = doc["samples"], doc["images_with_tag"]
+
+    def of_samples(n):
+        return f"{n} of {samples} ({100 * n / samples:.1f} %)"
+
+    robot = doc["hidden_by_robot_only"]
+    least = robot["visib_fract_min"]
+    least = "–" if least is None else f"{least:.4f} (the tool hides {100 * (1 - least):.2f} % of the face)"
+    return table(["the samples and their images", "count"], [
+        [f"occluded by design (the spec's occluded_share: {100 * doc['occluded_share_spec']:g} %)",
+         of_samples(doc["samples_occluded_by_design"])],
+        ["samples whose tag an obstacle hides partly or fully in some camera",
+         of_samples(doc["samples_with_tag_hidden_by_obstacle"])],
+        ["samples whose tag anything hides in some camera, the robot's tool included",
+         of_samples(doc["samples_with_tag_hidden"])],
+        ["images with the tag partly hidden", f"{doc['images_partly_hidden']} of {images}"],
+        ["images with the tag fully hidden", f"{doc['images_fully_hidden']} of {images}"],
+        ["images whose tag only the robot's tool hides", f"{robot['images']} of {images}"],
+        ["their least visible fraction", least],
+    ])
+
+
 TABLES = {
     "paper-conditions": ("paper", render_paper_conditions),
     "compare-placement": ("compare-paper", render_compare_placement),
@@ -408,6 +476,8 @@ TABLES = {
     "study-bump": ("study-bump", render_study_bump),
     "study-distortion_regions": ("study-distortion_regions", render_study_distortion_regions),
     "study-knowledge": ("study-knowledge", render_study_knowledge),
+    "dataset-occlusion": ("dataset-occlusion", render_dataset_occlusion),
+    "dataset-occlusion-counts": ("dataset-occlusion", render_dataset_occlusion_counts),
 }
 
 

@@ -135,3 +135,9 @@ add_test(NAME docs.PaperDataEqualANewRun
          COMMAND ${SM7_TEST_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py rerun paper
                  --sm7sim $<TARGET_FILE:sm7sim>)
 set_tests_properties(docs.PaperDataEqualANewRun PROPERTIES LABELS slow TIMEOUT 900)
+# The example dataset's summary in docs/data/dataset-occlusion/ equals a new run of its 300 samples
+# byte for byte (the dataset is seeded and the same whatever --jobs; a minute or so on two cores).
+add_test(NAME docs.DatasetDataEqualANewRun
+         COMMAND ${SM7_TEST_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/docs_tables.py rerun dataset-occlusion
+                 --sm7sim $<TARGET_FILE:sm7sim>)
+set_tests_properties(docs.DatasetDataEqualANewRun PROPERTIES LABELS slow TIMEOUT 900)

@@ -98,3 +98,68 @@ def test_the_paper_table_groups_as_its_rows_say(copy):
                        "| |")
     assert rows[5] == "| region B, type 1 | 1.000 ± 0.020 (0.900–1.100) | 9.9 | 0.050–0.250 | 0.1–0.2 |"
     assert rows[7] == "| region B, type 3 | 3.000 ± 0.020 (2.900–3.100) | 9.9 | 0.050–0.250 | |"
+
+
+def visib_bins(counts):
+    """summary.json's by_visib_fract from {bin: (images, detected, centre error mean, max px)}: the
+    eleven bins [0, 0.1) … [0.9, 1) and 1, empty where not given."""
+    bins = []
+    for b in range(11):
+        images, detected, mean, worst = counts.get(b, (0, 0, None, None))
+        bins.append({"visib_fract_lo": b / 10, "visib_fract_hi": min(1.0, (b + 1) / 10),
+                     "images": images, "detected": detected,
+                     "detection_rate": detected / images if images else None,
+                     "centre_error_mean_px": mean, "centre_error_median_px": mean,
+                     "centre_error_max_px": worst})
+    return bins
+
+
+def dataset_summary(robot_least=0.99248):
+    """A constructed `dataset` summary.json: 10 samples, 30 images."""
+    return {"samples": 10, "images": 30, "images_with_tag": 30, "occluded_share_spec": 0.6,
+            "samples_occluded_by_design": 6, "samples_with_tag_hidden_by_obstacle": 5,
+            "samples_with_tag_hidden": 9, "images_partly_hidden": 12, "images_fully_hidden": 2,
+            "by_visib_fract": visib_bins({0: (2, 0, None, None), 4: (3, 1, 0.5, 0.5),
+                                          8: (2, 1, 0.1, 0.1), 9: (7, 6, 0.06, 0.2),
+                                          10: (16, 16, 0.05, 0.3)}),
+            "hidden_by_obstacle": {"images": 8, "visib_fract_min": 0.0, "by_visib_fract": visib_bins(
+                {0: (2, 0, None, None), 4: (3, 1, 0.5, 0.5), 8: (2, 1, 0.1, 0.1),
+                 9: (1, 0, None, None)})},
+            "hidden_by_robot_only": {"images": 6, "visib_fract_min": robot_least,
+                                     "by_visib_fract": visib_bins({9: (6, 6, 0.07, 0.2)})}}
+
+
+def test_the_dataset_tables_pool_and_split_the_bins_as_their_rows_say(copy):
+    """Constructed numbers, each row worked out by hand: bins below 0.9 pooled (images and detections
+    added, the centre error's mean weighted by the detections: (0.5 + 0.1) / 2, its max the largest),
+    [0.9, 1) from the two parts of the hidden images, rates to two decimals; the counts as given,
+    shares of the samples to 0.1 %."""
+    path = copy / "docs" / "data" / "dataset-occlusion" / "summary.json"
+    path.write_text(json.dumps(dataset_summary()))
+    docs_tables.set_root(str(copy))
+    rows = docs_tables.render_dataset_occlusion().split("\n")[2:]
+    assert rows == ["| 0 – 0.9 | 7 | 2 | 0.29 | 0.300 / 0.500 |",
+                    "| 0.9 – < 1, an obstacle over the tag | 1 | 0 | 0.00 | – |",
+                    "| 0.9 – < 1, only the robot's tool over it | 6 | 6 | 1.00 | 0.070 / 0.200 |",
+                    "| 1 (whole tag) | 16 | 16 | 1.00 | 0.050 / 0.300 |"]
+    rows = docs_tables.render_dataset_occlusion_counts().split("\n")[2:]
+    assert rows[0] == "| occluded by design (the spec's occluded_share: 60 %) | 6 of 10 (60.0 %) |"
+    assert rows[2] == ("| samples whose tag anything hides in some camera, the robot's tool included "
+                       "| 9 of 10 (90.0 %) |")
+    assert rows[4] == "| images with the tag fully hidden | 2 of 30 |"
+    # 1 - 0.99248 = 0.752 %
+    assert rows[6] == "| their least visible fraction | 0.9925 (the tool hides 0.75 % of the face) |"
+
+
+def test_a_split_that_does_not_add_up_to_its_bin_is_refused(copy):
+    doc = dataset_summary()
+    doc["hidden_by_robot_only"]["by_visib_fract"][9]["images"] = 5  # 1 + 5 of the bin's 7
+    (copy / "docs" / "data" / "dataset-occlusion" / "summary.json").write_text(json.dumps(doc))
+    p = run("check", "--root", str(copy))
+    assert p.returncode != 0 and "[0.9, 1)" in p.stderr
+
+
+def test_every_source_has_a_table_in_some_document():
+    """`update` of a source whose files no table reads would keep data nothing checks."""
+    for name in docs_tables.SOURCES:
+        assert any(source == name for source, _ in docs_tables.TABLES.values()), name
