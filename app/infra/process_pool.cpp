@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "app/infra/errors.hpp"
+#include "app/infra/signal_guard.hpp"
 
 namespace sm7::app {
 namespace {
@@ -70,57 +71,6 @@ void take_line(const std::string& line, const PoolResult& on_result, Failure& fa
   }
 }
 
-volatile sig_atomic_t g_signal = 0;
-extern "C" void record_signal(int signal_number) {
-  g_signal = signal_number;
-}
-
-// While it lives: SIGINT and SIGTERM are recorded instead of ending the process, and blocked except
-// inside wait_for_input (so a signal cannot slip in between a check of g_signal and the wait).
-class SignalGuard {
- public:
-  SignalGuard() {
-    g_signal = 0;
-    struct sigaction action {};
-    action.sa_handler = record_signal;
-    sigemptyset(&action.sa_mask);
-    ::sigaction(SIGINT, &action, &old_int_);
-    ::sigaction(SIGTERM, &action, &old_term_);
-    sigset_t block;
-    sigemptyset(&block);
-    sigaddset(&block, SIGINT);
-    sigaddset(&block, SIGTERM);
-    ::sigprocmask(SIG_BLOCK, &block, &old_mask_);
-  }
-  ~SignalGuard() {
-    ::sigprocmask(SIG_SETMASK, &old_mask_, nullptr);
-    ::sigaction(SIGINT, &old_int_, nullptr);
-    ::sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  SignalGuard(const SignalGuard&) = delete;
-  SignalGuard& operator=(const SignalGuard&) = delete;
-
-  // poll with the two signals let through; false when one arrived.
-  bool wait_for_input(std::vector<pollfd>& p) const {
-    if (g_signal) return false;
-    const int r = ::ppoll(p.data(), p.size(), nullptr, &old_mask_);
-    if (r < 0 && errno != EINTR)
-      throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
-    return !g_signal;
-  }
-  // What a forked worker must do first: the caller's actions and mask back.
-  void restore_in_child() const {
-    ::sigaction(SIGINT, &old_int_, nullptr);
-    ::sigaction(SIGTERM, &old_term_, nullptr);
-    ::sigprocmask(SIG_SETMASK, &old_mask_, nullptr);
-  }
-
- private:
-  struct sigaction old_int_ {
-  }, old_term_{};
-  sigset_t old_mask_{};
-};
-
 void rethrow(const Failure& f) {
   if (f.task == INT_MAX) return;
   if (f.user) throw UserError(f.message);
@@ -175,7 +125,7 @@ void run_process_pool(int task_count, int jobs, const PoolTask& work, const Pool
     }
     if (!signals.wait_for_input(p)) {
       // Forward, then wait: no worker may outlive the parent or write after it.
-      const int signal_number = g_signal;
+      const int signal_number = signals.received();
       for (pid_t pid : pids) ::kill(pid, signal_number);
       for (int w = 0; w < jobs; ++w) {
         if (open[w]) ::close(fds[w]);

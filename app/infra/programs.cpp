@@ -1,12 +1,21 @@
 #include "app/infra/programs.hpp"
 
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/infra/errors.hpp"
+#include "app/infra/signal_guard.hpp"
 
 extern char** environ;
 
@@ -31,14 +40,50 @@ ProgramExit run_program(const std::vector<std::string>& argv,
   for (auto& a : argv_copy) args.push_back(a.data());
   args.push_back(nullptr);
 
+  // SIGINT and SIGTERM held while the program runs: passed on to it, and the caller exits only after
+  // it has (Interrupted), so no figure script goes on writing into a folder after sm7sim ended. A
+  // pipe whose write end only the program holds tells when it ends, with the signals let through.
+  std::fflush(nullptr);
+  const SignalGuard signals;
+  int alive[2];
+  if (::pipe2(alive, O_CLOEXEC) != 0)
+    throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO, STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, alive[1], alive[1]);  // the same fd: kept open in it
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  sigset_t defaults;
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGINT);
+  sigaddset(&defaults, SIGTERM);
+  posix_spawnattr_setsigdefault(&attributes, &defaults);
+  posix_spawnattr_setsigmask(&attributes, &signals.caller_mask());
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
   pid_t pid = 0;
   // glibc's posix_spawnp reports a program that cannot be executed (ENOENT, EACCES) as its result.
-  const int error = ::posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), envp.data());
+  const int error = ::posix_spawnp(&pid, args[0], &actions, &attributes, args.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
-  if (error != 0) return {};
+  posix_spawnattr_destroy(&attributes);
+  ::close(alive[1]);
+  if (error != 0) {
+    ::close(alive[0]);
+    return {};
+  }
+  std::vector<pollfd> ends{{alive[0], POLLIN, 0}};
+  while (true) {
+    if (!signals.wait_for_input(ends)) {
+      const int signal_number = signals.received();
+      ::kill(pid, signal_number);
+      ::close(alive[0]);
+      while (::waitpid(pid, nullptr, 0) < 0 && errno == EINTR) {
+      }
+      throw Interrupted(signal_number);
+    }
+    if (ends[0].revents & (POLLIN | POLLHUP | POLLERR)) break;  // its end closed: it has ended
+  }
+  ::close(alive[0]);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));

@@ -13,7 +13,8 @@ struct ProgramExit {
 
 // Runs argv (argv[0] looked up in PATH when it holds no '/') with this process's environment plus
 // `env` (NAME, value; replacing a variable of that name) and waits for it. Its stdout goes to this
-// process's stderr: what this program prints on stdout stays its own (the paper's table).
+// process's stderr: what this program prints on stdout stays its own (the paper's table). SIGINT or
+// SIGTERM meanwhile is passed on to it; once it has ended, Interrupted is thrown.
 ProgramExit run_program(const std::vector<std::string>& argv,
                         const std::vector<std::pair<std::string, std::string>>& env);
 

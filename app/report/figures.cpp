@@ -84,16 +84,28 @@ std::vector<std::string> parse_figure_formats(const std::string& text) {
 
 void draw_figures(const std::vector<fs::path>& data_files, const std::vector<std::string>& formats,
                   const fs::path& redraw_dir) {
-  // A figure beside new data is either drawn from it now or gone: never one of the data before.
-  for (const fs::path& data : data_files) {
-    for (const std::string& format : figure_formats()) {
-      std::error_code ec;
-      fs::remove(data.parent_path() / (figure_of(data) + "." + format), ec);
+  // A figure beside new data is either drawn from it now or gone: never one of the data before,
+  // nor one half drawn when a signal stopped the scripts.
+  const auto remove_figures = [&] {
+    for (const fs::path& data : data_files) {
+      for (const std::string& format : figure_formats()) {
+        std::error_code ec;
+        fs::remove(data.parent_path() / (figure_of(data) + "." + format), ec);
+      }
     }
-  }
+  };
+  remove_figures();
   if (formats.empty() || data_files.empty()) return;
   const auto start = std::chrono::steady_clock::now();
-  const FigureScriptsRun run = run_figure_scripts(data_files, formats);
+  FigureScriptsRun run;
+  try {
+    run = run_figure_scripts(data_files, formats);
+  } catch (const Interrupted&) {
+    remove_figures();
+    std::cerr << "sm7sim: figures not drawn (interrupted); the results in " << redraw_dir.string()
+              << " are complete: sm7sim plot " << redraw_dir.string() << " draws them\n";
+    throw;
+  }
   if (run.status == FigureScriptsRun::Status::kBadData) {
     throw std::runtime_error("the figure scripts refused figure data this program wrote in " +
                              redraw_dir.string() + " (their message is above)");
