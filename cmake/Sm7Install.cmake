@@ -62,6 +62,8 @@ function(sm7_install_package)
   # The figure scripts, found by the programs in python/ of the data folder.
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/sm7_figures DESTINATION ${SM7_INSTALL_DATADIR}/python
           PATTERN "__pycache__" EXCLUDE)
+  # README.md beside docs/, so that its links (docs/*.md) lead somewhere in the installed tree too.
   install(FILES ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR}/LICENSE
                 ${PROJECT_SOURCE_DIR}/NOTICE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs DESTINATION ${CMAKE_INSTALL_DOCDIR})
 endfunction()

@@ -20,8 +20,9 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
     "libc6 (>= 2.34), libstdc++6 (>= 12), libgcc-s1, libmujoco2.2.2, libosmesa6, libegl1, libopencv-core406, libopencv-imgproc406, libopencv-imgcodecs406, libopencv-videoio406, libopencv-calib3d406, libapriltag3, libyaml-cpp0.7, libbenchmark1debian, python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
-# EGL without a GPU driver's own: Mesa's (llvmpipe).
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libegl-mesa0")
+# EGL without a GPU driver's own: Mesa's (llvmpipe); matplotlib draws the figures of every command
+# (without it the results are written and the figures are not, with a message saying so).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libegl-mesa0, python3-matplotlib")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS
     "libmujoco-dev, libosmesa6-dev, libegl-dev, libeigen3-dev, libopencv-core-dev, libopencv-imgproc-dev, libopencv-imgcodecs-dev, libopencv-videoio-dev, libopencv-calib3d-dev, libapriltag-dev, libyaml-cpp-dev, nlohmann-json3-dev, libboost-dev, pkg-config, cmake")
 set(CPACK_GENERATOR DEB)

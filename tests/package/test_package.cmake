@@ -43,6 +43,27 @@ foreach(expected bin/sm7sim share/sm7sim/models/sm7.xml share/sm7sim/scenes/pape
   endif()
 endforeach()
 
+# The installed README's links into docs/ lead to installed files (share/doc/sm7sim/docs/).
+file(GLOB_RECURSE installed_readme ${prefix}/share/doc/*/README.md)
+if(NOT installed_readme)
+  message(FATAL_ERROR "the install has no README.md under share/doc")
+endif()
+get_filename_component(doc_dir ${installed_readme} DIRECTORY)
+file(READ ${installed_readme} readme)
+# From "(" on: a "]" at the start of a list element would break the CMake list.
+string(REGEX MATCHALL "\\(docs/[^)#]+" links "${readme}")
+list(LENGTH links link_count)
+if(link_count LESS 5)
+  message(FATAL_ERROR "the installed README links to ${link_count} files of docs/, expected its links")
+endif()
+foreach(link ${links})
+  string(SUBSTRING "${link}" 1 -1 target)
+  if(NOT EXISTS ${doc_dir}/${target})
+    message(FATAL_ERROR "the installed README links to ${target}, which is not installed")
+  endif()
+endforeach()
+message(STATUS "the installed README's ${link_count} links into docs/: ok")
+
 run("installed sm7sim render" ${clean_env} ${prefix}/bin/sm7sim render
     ${prefix}/share/sm7sim/scenes/paper/no_obstacle.yaml --step 0 -o ${WORK}/render)
 if(NOT EXISTS ${WORK}/render/frame.json OR NOT EXISTS ${WORK}/render/cam_centre.png)
