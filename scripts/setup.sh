@@ -2,8 +2,19 @@
 # Sets up a Debian 12 machine for the SM7 testbed and builds it: installs the Debian packages the
 # project needs (only those missing), configures with the `release` CMake preset and builds into build/.
 # Safe to run again: it does only what is left to do.
+# Usage: scripts/setup.sh [--tests]
+#   (nothing)  builds the program, sm7sim, alone: what the main job needs (its data and the figure
+#              scripts are read from the source tree), so a first result comes in minutes
+#   --tests    builds everything: the tests, the benchmarks and the Python module as well (README's
+#              test command; .ci/run)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+targets=(--target sm7sim)
+case "${1:-}" in
+  "") ;;
+  --tests) targets=() ;;
+  *) echo "setup: expected no argument or --tests, got '$1'" >&2; exit 2 ;;
+esac
 
 packages=(
   cmake g++ pkg-config
@@ -32,4 +43,4 @@ if ((${#missing[@]})); then
 fi
 
 cmake --preset release >/dev/null
-cmake --build --preset release -j "$(nproc)"
+cmake --build --preset release -j "$(nproc)" "${targets[@]}"
