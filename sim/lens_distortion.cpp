@@ -104,6 +104,22 @@ Eigen::Vector2d ideal_view(const Intrinsics& K, const Survey& s, LensRemap& r) {
   return {i0, j0};
 }
 
+// The remap's two maps: the ideal image's point that image pixel (u, v) takes (`at`).
+template <typename At>
+void fill_maps(LensRemap& r, int width_px, int height_px, At at) {
+  r.map_x.create(height_px, width_px, CV_32FC1);
+  r.map_y.create(height_px, width_px, CV_32FC1);
+  for (int v = 0; v < height_px; ++v) {
+    float* mx = r.map_x.ptr<float>(v);
+    float* my = r.map_y.ptr<float>(v);
+    for (int u = 0; u < width_px; ++u) {
+      const cv::Point2d p = at(u, v);
+      mx[u] = static_cast<float>(p.x);
+      my[u] = static_cast<float>(p.y);
+    }
+  }
+}
+
 }  // namespace
 
 LensRemap make_lens_remap(const Intrinsics& K, const Distortion& d, int width_px, int height_px,
@@ -112,17 +128,10 @@ LensRemap make_lens_remap(const Intrinsics& K, const Distortion& d, int width_px
   LensRemap r;
   const Eigen::Vector2d principal = ideal_view(K, s, r);
   const double f = std::max(K.fx_px, K.fy_px);
-  r.map_x.create(height_px, width_px, CV_32FC1);
-  r.map_y.create(height_px, width_px, CV_32FC1);
-  for (int v = 0; v < height_px; ++v) {
-    float* mx = r.map_x.ptr<float>(v);
-    float* my = r.map_y.ptr<float>(v);
-    for (int u = 0; u < width_px; ++u) {
-      const cv::Point2d& p = s.rays[static_cast<std::size_t>(v) * width_px + u];
-      mx[u] = static_cast<float>(principal.x() + f * p.x);
-      my[u] = static_cast<float>(principal.y() + f * p.y);
-    }
-  }
+  fill_maps(r, width_px, height_px, [&](int u, int v) {
+    const cv::Point2d& p = s.rays[static_cast<std::size_t>(v) * width_px + u];
+    return cv::Point2d(principal.x() + f * p.x, principal.y() + f * p.y);
+  });
   return r;
 }
 
@@ -139,16 +148,8 @@ LensRemap make_label_remap(const Intrinsics& K, int width_px, int height_px, int
   // The ideal principal point: where the ray of image pixel (cx, cy) falls.
   r.ideal_frustum = frustum_from_pixels(f, m + K.cx_px * sx, m + K.cy_px * sy, r.ideal_width_px,
                                         r.ideal_height_px);
-  r.map_x.create(height_px, width_px, CV_32FC1);
-  r.map_y.create(height_px, width_px, CV_32FC1);
-  for (int v = 0; v < height_px; ++v) {
-    float* mx = r.map_x.ptr<float>(v);
-    float* my = r.map_y.ptr<float>(v);
-    for (int u = 0; u < width_px; ++u) {
-      mx[u] = static_cast<float>(m + u * sx);
-      my[u] = static_cast<float>(m + v * sy);
-    }
-  }
+  fill_maps(r, width_px, height_px,
+            [&](int u, int v) { return cv::Point2d(m + u * sx, m + v * sy); });
   return r;
 }
 
