@@ -1,7 +1,5 @@
 #include "app/dataset/coco.hpp"
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "app/dataset/files.hpp"
 #include "app/dataset/masks.hpp"
 #include "app/infra/errors.hpp"
@@ -30,9 +28,7 @@ void add_keypoint(const Json& point, Json& keypoints, int& labelled) {
 // The segmentation of a camera's visible mask, read from its PNG in the sample's folder.
 Json segmentation_of(const std::filesystem::path& sample_dir, const Json& cam) {
   const std::filesystem::path path = sample_dir / cam.at("mask_visib_image").get<std::string>();
-  const std::string bytes = read_bytes(path);
-  const std::vector<std::uint8_t> buf(bytes.begin(), bytes.end());
-  const cv::Mat mask = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
+  const cv::Mat mask = read_png(path);
   if (mask.empty() || mask.type() != CV_8U || mask.cols != cam.at("width_px").get<int>() ||
       mask.rows != cam.at("height_px").get<int>())
     throw UserError(path.string() + ": expected an 8-bit grey PNG mask of " +

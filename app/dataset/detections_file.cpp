@@ -107,4 +107,14 @@ std::vector<KeypointDt> read_detections_file(const std::filesystem::path& path,
   return dts;
 }
 
+std::string detections_file_text(const std::vector<KeypointDt>& dts) {
+  nlohmann::ordered_json results = nlohmann::ordered_json::array();  // keys in COCO's order
+  for (const KeypointDt& d : dts)
+    results.push_back({{"image_id", d.image_id},
+                       {"category_id", kTagCategoryId},
+                       {"keypoints", d.keypoints},
+                       {"score", d.score}});
+  return results.dump() + "\n";
+}
+
 }  // namespace sm7::app

@@ -8,6 +8,7 @@
 // the file, the result and the key.
 #include <filesystem>
 #include <set>
+#include <string>
 #include <vector>
 
 #include "app/dataset/keypoint_eval.hpp"
@@ -16,5 +17,9 @@ namespace sm7::app {
 
 std::vector<KeypointDt> read_detections_file(const std::filesystem::path& path,
                                              const std::set<long>& image_ids);
+
+// The file's text for `dts` (the tag's category; doubles written so that they read back exactly):
+// what read_detections_file reads back to the same detections.
+std::string detections_file_text(const std::vector<KeypointDt>& dts);
 
 }  // namespace sm7::app

@@ -7,8 +7,6 @@
 #include <map>
 #include <set>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "app/dataset/coco.hpp"
 #include "app/dataset/detections_file.hpp"
 #include "app/dataset/files.hpp"
@@ -30,9 +28,7 @@ namespace {
 constexpr const char* kEvalCommand = "dataset-eval";
 
 GrayImage read_gray(const fs::path& path) {
-  const std::string bytes = read_bytes(path);
-  const std::vector<std::uint8_t> buf(bytes.begin(), bytes.end());
-  cv::Mat m = cv::imdecode(buf, cv::IMREAD_UNCHANGED);
+  const cv::Mat m = read_png(path);
   if (m.empty() || m.depth() != CV_8U || (m.channels() != 1 && m.channels() != 3))
     throw UserError(path.string() + ": expected an 8-bit grey or RGB PNG image");
   GrayImage g(m.cols, m.rows);
@@ -71,18 +67,6 @@ std::vector<KeypointDt> builtin_detections(const fs::path& dir, const std::vecto
     }
   }
   return dts;
-}
-
-// Detections as COCO's keypoint results file: an array of {image_id, category_id, keypoints,
-// score}, which read_detections_file reads back to the same numbers (doubles written to round trip).
-std::string results_file(const std::vector<KeypointDt>& dts) {
-  Json results = Json::array();
-  for (const KeypointDt& d : dts)
-    results.push_back({{"image_id", d.image_id},
-                       {"category_id", kTagCategoryId},
-                       {"keypoints", d.keypoints},
-                       {"score", d.score}});
-  return results.dump() + "\n";
 }
 
 std::vector<KeypointGt> keypoint_gts(const Json& coco) {
@@ -189,7 +173,7 @@ int run_dataset_eval(const std::string& dir_text, const EvalOptions& options) {
     StagedOutput out(options.out_dir, kEvalCommand);
     out.write_text("evaluation.json", doc.dump(2) + "\n");
     out.write_text("evaluation.csv", visib_bins_csv(bins, true));
-    if (options.detections.empty()) out.write_text(kDetectionsFile, results_file(dts));
+    if (options.detections.empty()) out.write_text(kDetectionsFile, detections_file_text(dts));
     out.commit();
     std::cout << "files: " << (fs::path(options.out_dir) / "evaluation.json").string()
               << ", evaluation.csv"

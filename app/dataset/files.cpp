@@ -10,6 +10,8 @@
 #include <iterator>
 #include <system_error>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "app/dataset/sha256.hpp"
 #include "app/infra/errors.hpp"
 
@@ -92,6 +94,12 @@ std::string read_bytes(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw UserError(path.string() + ": cannot be read");
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+cv::Mat read_png(const fs::path& path) {
+  const std::string bytes = read_bytes(path);
+  const std::vector<std::uint8_t> buf(bytes.begin(), bytes.end());
+  return cv::imdecode(buf, cv::IMREAD_UNCHANGED);
 }
 
 void write_sample(const fs::path& dir, int index, const std::vector<NamedFile>& files) {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 
 namespace sm7::app {
 
@@ -35,6 +36,9 @@ std::string sample_dir_name(int index);
 // UserError naming the file and the system's reason.
 void write_bytes_atomically(const std::filesystem::path& path, const std::string& bytes);
 std::string read_bytes(const std::filesystem::path& path);
+// A PNG file of the dataset decoded as written (OpenCV's codec, IMREAD_UNCHANGED: 8- or 16-bit, 1 or
+// 3 channels); an empty cv::Mat when its bytes are no image (the caller says what it expected).
+cv::Mat read_png(const std::filesystem::path& path);
 
 // Writes the sample's files and its manifest, then renames the folder into place (replacing an
 // incomplete one).
