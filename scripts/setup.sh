@@ -3,19 +3,14 @@
 # project needs (only those missing), configures with the `release` CMake preset and builds into build/.
 # Safe to run again: it does only what is left to do.
 # Usage: scripts/setup.sh [--tests]
-#   (nothing)  builds the program, sm7sim, alone: what the main job needs (its data and the figure
-#              scripts are read from the source tree), so a first result comes in minutes
-#   --tests    builds everything: the tests, the benchmarks and the Python module as well (README's
-#              test command; .ci/run)
+#   (nothing)  installs what the program needs and builds sm7sim alone: what the main job needs (its
+#              data and the figure scripts are read from the source tree), so a first result comes in
+#              minutes
+#   --tests    installs the test packages too and builds everything: the tests, the benchmarks and the
+#              Python module as well (README's test command; .ci/run)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-targets=(--target sm7sim)
-case "${1:-}" in
-  "") ;;
-  --tests) targets=() ;;
-  *) echo "setup: expected no argument or --tests, got '$1'" >&2; exit 2 ;;
-esac
-
+# What the program needs to build and to draw its figures (the first command) ...
 packages=(
   cmake g++ pkg-config
   libmujoco-dev libosmesa6-dev libeigen3-dev
@@ -24,12 +19,30 @@ packages=(
   libopencv-videoio-dev   # the videos of `run --frames` (Motion JPEG AVI through FFmpeg's libavcodec)
   libapriltag-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libboost-dev   # Boost.Math, header-only: the chi-square bounds of the `changepoint` method
-  libgtest-dev libbenchmark-dev libssl-dev
+  libssl-dev     # SHA-256 of the dataset's files
+  python3 python3-matplotlib   # the figures (python/sm7_figures)
+)
+# ... and what the tests, the benchmarks, the Python module and the fuzz targets need as well.
+test_packages=(
+  libgtest-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
-  python3-matplotlib   # the figures (python/sm7_figures)
-  python3-pil          # tests/dataset_formats reads the PNGs (matplotlib needs it too)
+  python3-pil          # tests/dataset_formats reads the PNGs
   clang libclang-rt-14-dev   # the `fuzz` preset (scripts/fuzz.sh): clang++ -fsanitize=fuzzer's runtime
 )
+case "${1:-}" in
+  "")
+    # The program alone. A build folder configured before keeps its settings (with --tests, its tests
+    # stay); a new one leaves out what needs the test packages.
+    targets=(--target sm7sim)
+    configure=()
+    [ -f build/CMakeCache.txt ] || configure=(-DSM7_BUILD_TESTS=OFF -DSM7_BUILD_BENCH=OFF -DSM7_BUILD_PYTHON=OFF) ;;
+  --tests)
+    packages+=("${test_packages[@]}")
+    targets=()
+    configure=(-DSM7_BUILD_TESTS=ON -DSM7_BUILD_BENCH=ON -DSM7_BUILD_PYTHON=ON) ;;
+  *) echo "setup: expected no argument or --tests, got '$1'" >&2; exit 2 ;;
+esac
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -42,5 +55,5 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 fi
 
-cmake --preset release >/dev/null
+cmake --preset release "${configure[@]}" >/dev/null
 cmake --build --preset release -j "$(nproc)" "${targets[@]}"
