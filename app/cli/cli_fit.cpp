@@ -12,7 +12,8 @@ void add_fit_commands(CLI::App& cli, Action& action) {
   auto samples = std::make_shared<std::string>();
   auto* fit =
       cli.add_subcommand("fit-camera", "Fit the six-parameter camera model (3)-(5) to samples");
-  fit->add_option("--samples", *samples, "CSV with Fx_mm,Fy_mm,Fz_mm,Xc_px,Yc_px[,weight]")
+  fit->add_option("--samples", *samples,
+                  "CSV with Fx_mm,Fy_mm,Fz_mm,detected_x_px,detected_y_px[,weight]")
       ->required();
   fit->callback(
       [samples, &action] { action = [samples] { return run_fit_camera(*samples, std::cout); }; });

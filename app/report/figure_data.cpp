@@ -20,7 +20,7 @@ double coordinate(const std::optional<Eigen::Vector2d>& px, int axis) {
 
 std::string tracks_data_csv(const std::string& scenario_name, const TrialResult& trial) {
   std::ostringstream csv;
-  csv << "scenario,trial,step,camera,measured_x_px,measured_y_px,model_x_px,model_y_px,"
+  csv << "scenario,trial,step,camera,detected_x_px,detected_y_px,model_x_px,model_y_px,"
          "residual_x_px,residual_y_px,vision_data\n";
   for (const TrialStep& step : trial.steps) {
     for (std::size_t c = 0; c < step.cameras.size(); ++c) {

@@ -11,7 +11,7 @@
 namespace sm7::app {
 
 // tracks_data.csv (Figs 5-7), one trial: one row per step and camera with the detected pixel of the
-// tool tag (Xc, Yc), the final model's (3) pixel for the step's F (Xm, Ym), measured minus model,
+// tool tag (Xc, Yc; detected_x_px, detected_y_px as in steps.csv), the final model's (3) pixel for the step's F (Xm, Ym), measured minus model,
 // and whether the camera had vision data at that step (0: the step is one of its missing_steps).
 std::string tracks_data_csv(const std::string& scenario_name, const TrialResult& trial);
 

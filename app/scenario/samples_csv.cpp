@@ -22,9 +22,12 @@ double& field_of(vision::Sample& s, Column c) {
                                         &s.pixel_px.x(), &s.pixel_px.y(), &s.weight};
   return *fields[c];
 }
-constexpr std::array<std::string_view, kColumnCount> kNames = {"Fx_mm", "Fy_mm", "Fz_mm",
-                                                               "Xc_px", "Yc_px", "weight"};
-constexpr const char* kExpectedHeader = "a header of Fx_mm,Fy_mm,Fz_mm,Xc_px,Yc_px[,weight]";
+// the names steps.csv gives these quantities (docs/names.md); the pixel's names before, still read.
+constexpr std::array<std::string_view, kColumnCount> kNames = {
+    "Fx_mm", "Fy_mm", "Fz_mm", "detected_x_px", "detected_y_px", "weight"};
+constexpr std::array<std::string_view, kColumnCount> kOldNames = {"", "", "", "Xc_px", "Yc_px", ""};
+constexpr const char* kExpectedHeader =
+    "a header of Fx_mm,Fy_mm,Fz_mm,detected_x_px,detected_y_px[,weight]";
 
 std::string_view trim(std::string_view s) {
   const auto first = s.find_first_not_of(" \t");
@@ -57,13 +60,21 @@ class Reader {
     for (std::string_view name : split(line)) {
       std::optional<Column> column;
       for (int c = 0; c < kColumnCount; ++c) {
-        if (name == kNames[c]) column = static_cast<Column>(c);
+        if (name == kNames[c] || (!kOldNames[c].empty() && name == kOldNames[c])) {
+          column = static_cast<Column>(c);
+        }
       }
       if (!column) {
         fail(line_no, "unknown column '" + std::string(name) + "', expected " + kExpectedHeader);
       }
       if (seen[*column]) {
-        fail(line_no, "column '" + std::string(name) + "' appears twice, expected each once");
+        const std::string also = kOldNames[*column].empty()
+                                     ? ""
+                                     : " (" + std::string(kOldNames[*column]) +
+                                           " is the old name of " + std::string(kNames[*column]) +
+                                           ")";
+        fail(line_no,
+             "column '" + std::string(name) + "' appears twice" + also + ", expected each once");
       }
       seen[*column] = true;
       columns.push_back(*column);

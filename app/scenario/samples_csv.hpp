@@ -2,9 +2,9 @@
 // Vision samples from a CSV file, for `sm7sim fit-camera`.
 //
 // The first line is a header naming the columns, in any order: Fx_mm, Fy_mm, Fz_mm (the tool
-// point), Xc_px, Yc_px (where a camera saw it, image.hpp's pixel convention) and optionally weight
-// (the sample's entry of W, >= 0; 1 when absent). Every further line is one sample with one number
-// per column. Fields are trimmed of spaces and tabs; CRLF line ends, a UTF-8 byte-order mark and
+// point), detected_x_px, detected_y_px (where a camera saw it, image.hpp's pixel convention; their
+// old names Xc_px, Yc_px are read as these) and optionally weight (the sample's entry of W, >= 0; 1
+// when absent). Every further line is one sample with one number per column. Fields are trimmed of spaces and tabs; CRLF line ends, a UTF-8 byte-order mark and
 // blank lines at the end are accepted. Anything else wrong throws UserError "FILE:LINE: what,
 // expected what" (a file that cannot be opened: "FILE: ...").
 #include <istream>

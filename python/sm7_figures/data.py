@@ -6,6 +6,11 @@ import csv
 import numpy as np
 
 
+# The names a column had before it took its one name (docs/names.md), still read: an old file's
+# column is read under its new name.
+OLD_NAMES = {"detected_x_px": "measured_x_px", "detected_y_px": "measured_y_px"}
+
+
 class DataError(Exception):
     """A data file that is not as sm7sim writes it; the message names the file and what was
     expected."""
@@ -41,6 +46,12 @@ class Table:
         return values.astype(int)
 
 
+def _new_names(header):
+    """The header with each old name replaced by its new one, unless the new one is there too."""
+    old = {o: n for n, o in OLD_NAMES.items() if n not in header}
+    return [old.get(name, name) for name in header]
+
+
 def read_table(path, required):
     """The file's columns; DataError unless it has a header with every column in `required` and
     at least one row, each row with as many fields as the header."""
@@ -51,7 +62,7 @@ def read_table(path, required):
         raise DataError(f"{path}: cannot be read ({e})") from None
     if not rows:
         raise DataError(f"{path}: empty (expected a header line: {','.join(required)})")
-    header, body = rows[0], rows[1:]
+    header, body = _new_names(rows[0]), rows[1:]
     missing = [c for c in required if c not in header]
     if missing:
         raise DataError(f"{path}: the header lacks the column(s) {', '.join(missing)} "

@@ -26,7 +26,7 @@ def _shade_steps(ax, steps):
         ax.axvspan(s - 0.5, s + 0.5, color=_NO_DATA_GREY, lw=0, zorder=0)
 
 
-TRACKS_COLUMNS = ["scenario", "trial", "step", "camera", "measured_x_px", "measured_y_px",
+TRACKS_COLUMNS = ["scenario", "trial", "step", "camera", "detected_x_px", "detected_y_px",
                   "model_x_px", "model_y_px", "residual_x_px", "residual_y_px", "vision_data"]
 
 
@@ -44,7 +44,7 @@ def tracks(t):
     axes = fig.subplots(4, 1, sharex=True, gridspec_kw={"height_ratios": [3, 1.4, 3, 1.4]})
     for k, (c, C) in enumerate([("x", "X"), ("y", "Y")]):
         ax, res = axes[2 * k], axes[2 * k + 1]
-        measured = t.numbers(f"measured_{c}_px")
+        measured = t.numbers(f"detected_{c}_px")
         model = t.numbers(f"model_{c}_px")
         residual = t.numbers(f"residual_{c}_px")
         for i, cam in enumerate(cameras):

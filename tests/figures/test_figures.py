@@ -97,13 +97,40 @@ def test_tracks_have_a_residual_panel_under_each_coordinate():
     t = read_table(os.path.join(DATA_DIR, "tracks_data.csv"), FIGURES["tracks"][1])
     left = np.array(t.text("camera")) == "cam_left"
     drawn = axes[1].get_lines()[0].get_ydata()
-    expected = (t.numbers("measured_x_px") - t.numbers("model_x_px"))[left]
+    expected = (t.numbers("detected_x_px") - t.numbers("model_x_px"))[left]
     np.testing.assert_allclose(np.asarray(drawn, float), expected, rtol=1e-12, equal_nan=True)
     # Steps 8-12 have no vision data (the obstacle of A_type_5): shaded on every panel.
     for ax in axes:
         spans = [p.get_xy()[:, 0] for p in ax.patches]
         assert sorted(round(x.min() + 0.5) for x in spans) == [8, 9, 10, 11, 12]
         assert all(x.max() - x.min() == 1.0 for x in spans)
+
+
+@pytest.mark.parametrize("fmt", ["png", "svg"])
+def test_a_tracks_file_with_the_old_column_names_draws_the_same_figure(data, tmp_path, fmt):
+    # Files written before the detected pixel took its one name call it measured_x_px,
+    # measured_y_px: the same bytes must come out of them.
+    new = (data / "tracks_data.csv").read_text()
+    header, rest = new.split("\n", 1)
+    assert "detected_x_px,detected_y_px" in header
+    old = tmp_path / "old"
+    old.mkdir()
+    (old / "tracks_data.csv").write_text(
+        header.replace("detected_x_px,detected_y_px", "measured_x_px,measured_y_px") + "\n" + rest)
+    assert main(["--formats", fmt, str(data / "tracks_data.csv")]) == 0
+    assert main(["--formats", fmt, str(old / "tracks_data.csv")]) == 0
+    assert (old / f"tracks.{fmt}").read_bytes() == (data / f"tracks.{fmt}").read_bytes()
+
+
+def test_an_old_name_beside_its_new_name_is_not_read_as_it(data):
+    # A file with both names reads the new one; the old stays an ordinary (unread) column.
+    path = data / "tracks_data.csv"
+    header, rest = path.read_text().split("\n", 1)
+    rows = [r + ",1e9" for r in rest.rstrip("\n").split("\n")]
+    path.write_text(header + ",measured_x_px\n" + "\n".join(rows) + "\n")
+    t = read_table(str(path), FIGURES["tracks"][1])
+    assert not np.any(t.numbers("detected_x_px") == 1e9)
+    np.testing.assert_array_equal(t.numbers("measured_x_px"), 1e9)
 
 
 def test_dataset_summary_counts_images_per_bin_on_shared_axes():

@@ -47,7 +47,7 @@ TEST(FitDefaultCameras, ConvergesOnThePapersTrajectoryAndMatchesTheCli) {
     {
       std::ofstream out(csv);
       out.precision(17);
-      out << "Fx_mm,Fy_mm,Fz_mm,Xc_px,Yc_px\n";
+      out << "Fx_mm,Fy_mm,Fz_mm,detected_x_px,detected_y_px\n";
       for (const auto& smp : samples) {
         out << smp.F_mm.x() << ',' << smp.F_mm.y() << ',' << smp.F_mm.z() << ',' << smp.pixel_px.x()
             << ',' << smp.pixel_px.y() << '\n';

@@ -39,7 +39,7 @@ std::string noisy_samples_csv(std::uint64_t seed, int n) {
   C << 0.62, 0.31, -0.45, 0.28, 210.0, 160.0;
   std::ostringstream csv;
   csv.precision(17);
-  csv << "Xc_px,Yc_px,Fx_mm,Fy_mm,Fz_mm\n";
+  csv << "detected_x_px,detected_y_px,Fx_mm,Fy_mm,Fz_mm\n";
   for (int i = 0; i < n; ++i) {
     // F uniform in ±150 mm about (450, 0, 200), then noise of 0.4 px per axis, drawn in order.
     Eigen::Vector3d F(450.0, 0.0, 200.0);
@@ -74,6 +74,21 @@ TEST_F(FitCameraCli, PrintsTheLibraryFit) {
   std::ostringstream out;
   EXPECT_EQ(run_fit_camera(csv, out), 0);
   EXPECT_EQ(out.str(), run.out);
+}
+
+// A file written with the pixel's old names Xc_px, Yc_px prints the same fit, to the byte.
+TEST_F(FitCameraCli, OldColumnNamesGiveTheSameFit) {
+  std::string text = noisy_samples_csv(7, 21);
+  const std::string new_csv = write("new.csv", text);
+  const std::string header = "detected_x_px,detected_y_px,";
+  ASSERT_EQ(text.rfind(header, 0), 0u);
+  text.replace(0, header.size(), "Xc_px,Yc_px,");
+  const std::string old_csv = write("old.csv", text);
+  const testing::CliResult with_new = run_cli(new_csv), with_old = run_cli(old_csv);
+  ASSERT_EQ(with_new.exit_code, 0) << with_new.err;
+  ASSERT_EQ(with_old.exit_code, 0) << with_old.err;
+  EXPECT_EQ(with_old.err, "");
+  EXPECT_EQ(with_old.out, with_new.out);
 }
 
 TEST_F(FitCameraCli, MalformedFileExitsTwoNamingTheLine) {

@@ -88,7 +88,8 @@ TEST(FigureData, TracksHoldTheFirstTrialsPixelsAsStepsCsvDoes) {
         same = &r;
     ASSERT_NE(same, nullptr) << "step " << s << " " << row.at("camera");
     for (const char* axis : {"x", "y"}) {
-      const double measured = csv_number(row.at(std::string("measured_") + axis + "_px"));
+      // One name for one quantity: the detected pixel is detected_*_px in both files.
+      const double measured = csv_number(row.at(std::string("detected_") + axis + "_px"));
       const double model = csv_number(row.at(std::string("model_") + axis + "_px"));
       const double detected = csv_number(same->at(std::string("detected_") + axis + "_px"));
       const double model_steps = csv_number(same->at(std::string("model_") + axis + "_px"));
@@ -107,7 +108,7 @@ TEST(FigureData, TracksHoldTheFirstTrialsPixelsAsStepsCsvDoes) {
     // To the bit, against the typed trial.
     const StepCamera& cam = trials[0].steps[s].cameras[c];
     if (cam.detected_px) {
-      EXPECT_EQ(csv_number(row.at("measured_x_px")), cam.detected_px->x());
+      EXPECT_EQ(csv_number(row.at("detected_x_px")), cam.detected_px->x());
     }
     if (cam.model_px) {
       EXPECT_EQ(csv_number(row.at("model_y_px")), cam.model_px->y());
