@@ -27,12 +27,12 @@ std::string labels_csv(const std::vector<Json>& labels) {
   std::ostringstream s;
   s << "sample,camera,image,width_px,height_px,fx_px,fy_px,cx_px,cy_px,camera_x_mm,camera_y_mm,"
        "camera_z_mm,"
-       "theta1_deg,theta2_deg,d3_mm,theta4_deg,P_x_mm,P_y_mm,P_z_mm,P_u_px,P_v_px,P_in_image,P_"
+       "theta1_deg,theta2_deg,d3_mm,theta4_deg,P_x_mm,P_y_mm,P_z_mm,P_x_px,P_y_px,P_in_image,P_"
        "visible";
   for (int k = 0; k < 4; ++k)
-    s << ",corner" << k << "_u_px,corner" << k << "_v_px,corner" << k << "_visible";
-  s << ",tag_pixels_unoccluded,tag_pixels_visible,visib_fract,occluders,detected,detected_u_px,"
-       "detected_v_px,"
+    s << ",corner" << k << "_x_px,corner" << k << "_y_px,corner" << k << "_visible";
+  s << ",tag_pixels_unoccluded,tag_pixels_visible,visib_fract,occluders,detected,detected_x_px,"
+       "detected_y_px,"
        "centre_error_px,corner_error_max_px,headlight_scale,read_noise_dn,obstacles,occluded_by_"
        "design\n";
   for (const Json& L : labels) {

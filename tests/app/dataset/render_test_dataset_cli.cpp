@@ -115,6 +115,22 @@ TEST_F(DatasetCli, WritesEveryFile) {
   // One labels.csv row per image, plus the header.
   const std::string csv = read_text(full() / "labels.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 18);
+  // The detected pixel under steps.csv's name, equal to labels.json's detection (6 decimals).
+  int detected = 0;
+  for (const CsvRow& row : read_csv(full() / "labels.csv")) {
+    const nlohmann::json labels = nlohmann::json::parse(
+        read_text(full() / fs::path(row.at("image")).parent_path() / "labels.json"));
+    for (const nlohmann::json& cam : labels.at("cameras")) {
+      if (cam.at("name") != row.at("camera")) continue;
+      const nlohmann::json& det = cam.at("detection");
+      EXPECT_EQ(row.at("detected") == "1", !det.is_null()) << row.at("image");
+      if (det.is_null()) continue;
+      ++detected;
+      EXPECT_NEAR(std::stod(row.at("detected_x_px")), det["centre_px"][0].get<double>(), 1e-6);
+      EXPECT_NEAR(std::stod(row.at("detected_y_px")), det["centre_px"][1].get<double>(), 1e-6);
+    }
+  }
+  EXPECT_GT(detected, 0);
 }
 
 // annotations.json against the samples' labels: ids from (index, camera), one annotation per image
