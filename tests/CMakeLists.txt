@@ -126,9 +126,25 @@ set_tests_properties(python.dataset_formats PROPERTIES LABELS render
 # The results tables of README.md and docs/ (scripts/docs_tables.py): each equals its rendering of the
 # command output kept in docs/data/, and the check fails when a table or its data is edited by hand.
 add_test(NAME docs.TablesEqualTheirData
-         COMMAND ${SM7_TEST_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/docs)
+         COMMAND ${SM7_TEST_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_docs_tables.py)
 set_tests_properties(docs.TablesEqualTheirData PROPERTIES LABELS unit
   ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+# The shell blocks of README.md and docs/: each marked runnable or not (with the reason), and the
+# runner's reductions and reports (tests/docs/runnable_blocks.py); then every runnable block run at the
+# size its marker states against this build, in a scratch copy of the root (a minute or so on two
+# cores; the module too, for python.md's test command).
+add_test(NAME docs.ShellBlocksMarked
+         COMMAND ${SM7_TEST_PYTHON} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/docs/test_runnable_blocks.py)
+set_tests_properties(docs.ShellBlocksMarked PROPERTIES LABELS "unit;docs"
+  ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+add_test(NAME docs.RunnableBlocksRun
+         COMMAND ${SM7_TEST_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/runnable_blocks.py
+                 --sm7sim $<TARGET_FILE:sm7sim>)
+# (no bytecode or pytest cache written into the source tree the scratch folder links)
+set_tests_properties(docs.RunnableBlocksRun PROPERTIES LABELS "render;docs" TIMEOUT 900
+  ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTEST_ADDOPTS=-p no:cacheprovider")
 # The paper's data in docs/data/paper/ equal a new run of `sm7sim paper` byte for byte (about a
 # minute on two cores), so a change of the paper method's numbers fails until the tables say them.
 add_test(NAME docs.PaperDataEqualANewRun
