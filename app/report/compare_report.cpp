@@ -81,7 +81,7 @@ CompareReport write_compare_outputs(StagedOutput& out, const CompareInput& in) {
          "placement_error_euclid_min_mm,placement_error_euclid_max_mm,fit_rms_mean_px,fit_rms_std_px,"
          "fit_rms_min_px,fit_rms_max_px,extra_moves_mean,extra_frames_mean\n";
   const std::string fig_header =
-      "condition,method,trials,trials_placed,placement_error_rms_mm,placement_error_rms_std_mm\n";
+      "condition,method,trials,trials_placed,placement_error_rms_mean_mm,placement_error_rms_std_mm\n";
   fig_a << fig_header;
   fig_b << fig_header;
   table << "condition                       method                   placed   (9) mean ± std, mm"

@@ -43,8 +43,8 @@ std::string tracks_data_csv(const std::string& scenario_name, const TrialResult&
 
 std::string placement_bars_csv(const std::vector<PlacementBars>& conditions) {
   std::ostringstream csv;
-  csv << "condition,obstacle_type,bar,trials_placed,placement_error_rms_mm,placement_error_rms_std_mm,"
-         "paper_range_low_mm,paper_range_high_mm\n";
+  csv << "condition,obstacle_type,bar,trials_placed,placement_error_rms_mean_mm,"
+         "placement_error_rms_std_mm,paper_range_low_mm,paper_range_high_mm\n";
   for (const PlacementBars& c : conditions) {
     const std::string row = csv_field(c.condition) + ',' + csv_field(c.obstacle_type) + ',';
     csv << row << "simulated," << c.trials_placed << ',' << exact(c.mean_mm) << ','

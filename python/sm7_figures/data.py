@@ -6,9 +6,13 @@ import csv
 import numpy as np
 
 
-# The names a column had before it took its one name (docs/names.md), still read: an old file's
-# column is read under its new name.
-OLD_NAMES = {"detected_x_px": "measured_x_px", "detected_y_px": "measured_y_px"}
+# The names a column had before it took its one name (docs/names.md), old: new, still read: an old
+# file's column is read under its new name.
+OLD_NAMES = {
+    "measured_x_px": "detected_x_px",
+    "measured_y_px": "detected_y_px",
+    "placement_error_rms_mm": "placement_error_rms_mean_mm",  # the bars of Figs 8-9 and compare
+}
 
 
 class DataError(Exception):
@@ -48,7 +52,7 @@ class Table:
 
 def _new_names(header):
     """The header with each old name replaced by its new one, unless the new one is there too."""
-    old = {o: n for n, o in OLD_NAMES.items() if n not in header}
+    old = {o: n for o, n in OLD_NAMES.items() if n not in header}
     return [old.get(name, name) for name in header]
 
 

@@ -77,7 +77,7 @@ def tracks(t):
     return fig
 
 
-PLACEMENT_COLUMNS = ["condition", "obstacle_type", "bar", "trials_placed", "placement_error_rms_mm",
+PLACEMENT_COLUMNS = ["condition", "obstacle_type", "bar", "trials_placed", "placement_error_rms_mean_mm",
                      "placement_error_rms_std_mm", "paper_range_low_mm", "paper_range_high_mm"]
 
 
@@ -88,7 +88,7 @@ def _placement_bars(t, title):
     bar = np.array(t.text("bar"))
     condition = np.array(t.text("condition"))
     kind = np.array(t.text("obstacle_type"))
-    value = t.numbers("placement_error_rms_mm")
+    value = t.numbers("placement_error_rms_mean_mm")
     std = t.numbers("placement_error_rms_std_mm")
     low, high = t.numbers("paper_range_low_mm"), t.numbers("paper_range_high_mm")
     placed = t.numbers("trials_placed")
@@ -210,7 +210,7 @@ def summary(t):
     return fig
 
 
-COMPARE_COLUMNS = ["condition", "method", "trials", "trials_placed", "placement_error_rms_mm",
+COMPARE_COLUMNS = ["condition", "method", "trials", "trials_placed", "placement_error_rms_mean_mm",
                    "placement_error_rms_std_mm"]
 
 
@@ -219,7 +219,7 @@ def _compare_bars(t, title):
     trials placed; a method that placed no trial of a condition has no bar there, and says so."""
     condition = np.array(t.text("condition"))
     method = np.array(t.text("method"))
-    value = t.numbers("placement_error_rms_mm")
+    value = t.numbers("placement_error_rms_mean_mm")
     std = t.numbers("placement_error_rms_std_mm")
     placed = t.integers("trials_placed")
     trials = t.integers("trials")

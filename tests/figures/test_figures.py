@@ -106,20 +106,28 @@ def test_tracks_have_a_residual_panel_under_each_coordinate():
         assert all(x.max() - x.min() == 1.0 for x in spans)
 
 
+# Files written before a quantity took its one name (docs/names.md) must draw the same bytes.
+OLD_HEADERS = [
+    ("tracks", "detected_x_px,detected_y_px", "measured_x_px,measured_y_px"),
+    ("fig8_region_A", ",placement_error_rms_mean_mm,", ",placement_error_rms_mm,"),
+    ("fig9_region_B", ",placement_error_rms_mean_mm,", ",placement_error_rms_mm,"),
+    ("compare_region_A", ",placement_error_rms_mean_mm,", ",placement_error_rms_mm,"),
+    ("compare_region_B", ",placement_error_rms_mean_mm,", ",placement_error_rms_mm,"),
+]
+
+
 @pytest.mark.parametrize("fmt", ["png", "svg"])
-def test_a_tracks_file_with_the_old_column_names_draws_the_same_figure(data, tmp_path, fmt):
-    # Files written before the detected pixel took its one name call it measured_x_px,
-    # measured_y_px: the same bytes must come out of them.
-    new = (data / "tracks_data.csv").read_text()
-    header, rest = new.split("\n", 1)
-    assert "detected_x_px,detected_y_px" in header
-    old = tmp_path / "old"
-    old.mkdir()
-    (old / "tracks_data.csv").write_text(
-        header.replace("detected_x_px,detected_y_px", "measured_x_px,measured_y_px") + "\n" + rest)
-    assert main(["--formats", fmt, str(data / "tracks_data.csv")]) == 0
-    assert main(["--formats", fmt, str(old / "tracks_data.csv")]) == 0
-    assert (old / f"tracks.{fmt}").read_bytes() == (data / f"tracks.{fmt}").read_bytes()
+@pytest.mark.parametrize("name, new, old", OLD_HEADERS)
+def test_a_file_with_the_old_column_names_draws_the_same_figure(data, tmp_path, fmt, name, new,
+                                                                old):
+    header, rest = (data / f"{name}_data.csv").read_text().split("\n", 1)
+    assert new in header
+    folder = tmp_path / "old"
+    folder.mkdir()
+    (folder / f"{name}_data.csv").write_text(header.replace(new, old) + "\n" + rest)
+    assert main(["--formats", fmt, str(data / f"{name}_data.csv")]) == 0
+    assert main(["--formats", fmt, str(folder / f"{name}_data.csv")]) == 0
+    assert (folder / f"{name}.{fmt}").read_bytes() == (data / f"{name}.{fmt}").read_bytes()
 
 
 def test_an_old_name_beside_its_new_name_is_not_read_as_it(data):
@@ -211,4 +219,4 @@ def test_compare_draws_one_bar_per_condition_and_method():
     heights = sorted(round(p.get_height(), 6) for p in ax.patches)
     t = read_table(os.path.join(DATA_DIR, "compare_region_B_data.csv"),
                    FIGURES["compare_region_B"][1])
-    assert heights == sorted(round(v, 6) for v in t.numbers("placement_error_rms_mm"))
+    assert heights == sorted(round(v, 6) for v in t.numbers("placement_error_rms_mean_mm"))

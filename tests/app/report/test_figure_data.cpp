@@ -158,11 +158,11 @@ TEST(FigureData, Figs8And9HoldSummaryJsonsMeanAndStdAndThePapersValues) {
       const auto& s = cond->at("summary");
       EXPECT_EQ(std::stoi(simulated.at("trials_placed")), s.at("trials_placed").get<int>());
       // Exactly the doubles of summary.json.
-      EXPECT_EQ(csv_number(simulated.at("placement_error_rms_mm")),
+      EXPECT_EQ(csv_number(simulated.at("placement_error_rms_mean_mm")),
                 s.at("placement_error_rms_mm").at("mean").get<double>());
       EXPECT_EQ(csv_number(simulated.at("placement_error_rms_std_mm")),
                 s.at("placement_error_rms_mm").at("std").get<double>());
-      EXPECT_TRUE(same_or_both_missing(csv_number(paper.at("placement_error_rms_mm")),
+      EXPECT_TRUE(same_or_both_missing(csv_number(paper.at("placement_error_rms_mean_mm")),
                                        number_or_nan(cond->at("paper_placement_error_rms_mm"))));
       // Region A's range is the paper's over all its types; elsewhere the paper gives a value.
       const bool in_a = expected[i].rfind("A_", 0) == 0;
