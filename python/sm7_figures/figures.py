@@ -77,8 +77,9 @@ def tracks(t):
     return fig
 
 
-PLACEMENT_COLUMNS = ["condition", "obstacle_type", "bar", "trials_placed", "placement_error_rms_mean_mm",
-                     "placement_error_rms_std_mm", "paper_range_low_mm", "paper_range_high_mm"]
+PLACEMENT_COLUMNS = ["condition", "obstacle_type", "bar", "trials_placed",
+                     "placement_error_rms_mean_mm", "placement_error_rms_std_mm",
+                     "paper_range_low_mm", "paper_range_high_mm"]
 
 
 def _placement_bars(t, title):

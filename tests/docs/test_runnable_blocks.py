@@ -37,9 +37,11 @@ def test_a_block_without_a_marker_or_a_reason_is_a_problem(tmp_path):
     ("sm7sim paper -o out/p --trials=7", "sm7sim paper -o out/p --trials 1"),
     ("build/sm7sim dataset d.yaml -o out/d --samples 5   # a quick look",
      "build/sm7sim dataset d.yaml -o out/d --samples 2   # a quick look"),
-    ("build/sm7sim dataset d.yaml -o out/d  # comment", "build/sm7sim dataset d.yaml -o out/d --samples 2  # comment"),
+    ("build/sm7sim dataset d.yaml -o out/d  # comment",
+     "build/sm7sim dataset d.yaml -o out/d --samples 2  # comment"),
     ("build/sm7sim dataset-merge a b -o out/m", "build/sm7sim dataset-merge a b -o out/m"),
-    ("cp a b && build/sm7sim run b -o o | tee log", "cp a b && build/sm7sim run b -o o --trials 1 | tee log"),
+    ("cp a b && build/sm7sim run b -o o | tee log",
+     "cp a b && build/sm7sim run b -o o --trials 1 | tee log"),
     ("echo 'sm7sim run # x' && sm7sim render s.yaml --step 3 -o o",
      "echo 'sm7sim run # x' && sm7sim render s.yaml --step 3 -o o"),
 ])
