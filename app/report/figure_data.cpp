@@ -20,7 +20,7 @@ double coordinate(const std::optional<Eigen::Vector2d>& px, int axis) {
 
 std::string tracks_data_csv(const std::string& scenario_name, const TrialResult& trial) {
   std::ostringstream csv;
-  csv << "scenario,trial,step,camera,measured_x_px,measured_y_px,model_x_px,model_y_px,"
+  csv << "scenario,trial,step,camera,detected_x_px,detected_y_px,model_x_px,model_y_px,"
          "residual_x_px,residual_y_px,vision_data\n";
   for (const TrialStep& step : trial.steps) {
     for (std::size_t c = 0; c < step.cameras.size(); ++c) {
@@ -43,8 +43,8 @@ std::string tracks_data_csv(const std::string& scenario_name, const TrialResult&
 
 std::string placement_bars_csv(const std::vector<PlacementBars>& conditions) {
   std::ostringstream csv;
-  csv << "condition,obstacle_type,bar,trials_placed,placement_error_rms_mm,placement_error_rms_std_mm,"
-         "paper_range_low_mm,paper_range_high_mm\n";
+  csv << "condition,obstacle_type,bar,trials_placed,placement_error_rms_mean_mm,"
+         "placement_error_rms_std_mm,paper_range_low_mm,paper_range_high_mm\n";
   for (const PlacementBars& c : conditions) {
     const std::string row = csv_field(c.condition) + ',' + csv_field(c.obstacle_type) + ',';
     csv << row << "simulated," << c.trials_placed << ',' << exact(c.mean_mm) << ','

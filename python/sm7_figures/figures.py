@@ -26,7 +26,7 @@ def _shade_steps(ax, steps):
         ax.axvspan(s - 0.5, s + 0.5, color=_NO_DATA_GREY, lw=0, zorder=0)
 
 
-TRACKS_COLUMNS = ["scenario", "trial", "step", "camera", "measured_x_px", "measured_y_px",
+TRACKS_COLUMNS = ["scenario", "trial", "step", "camera", "detected_x_px", "detected_y_px",
                   "model_x_px", "model_y_px", "residual_x_px", "residual_y_px", "vision_data"]
 
 
@@ -44,7 +44,7 @@ def tracks(t):
     axes = fig.subplots(4, 1, sharex=True, gridspec_kw={"height_ratios": [3, 1.4, 3, 1.4]})
     for k, (c, C) in enumerate([("x", "X"), ("y", "Y")]):
         ax, res = axes[2 * k], axes[2 * k + 1]
-        measured = t.numbers(f"measured_{c}_px")
+        measured = t.numbers(f"detected_{c}_px")
         model = t.numbers(f"model_{c}_px")
         residual = t.numbers(f"residual_{c}_px")
         for i, cam in enumerate(cameras):
@@ -77,8 +77,9 @@ def tracks(t):
     return fig
 
 
-PLACEMENT_COLUMNS = ["condition", "obstacle_type", "bar", "trials_placed", "placement_error_rms_mm",
-                     "placement_error_rms_std_mm", "paper_range_low_mm", "paper_range_high_mm"]
+PLACEMENT_COLUMNS = ["condition", "obstacle_type", "bar", "trials_placed",
+                     "placement_error_rms_mean_mm", "placement_error_rms_std_mm",
+                     "paper_range_low_mm", "paper_range_high_mm"]
 
 
 def _placement_bars(t, title):
@@ -88,7 +89,7 @@ def _placement_bars(t, title):
     bar = np.array(t.text("bar"))
     condition = np.array(t.text("condition"))
     kind = np.array(t.text("obstacle_type"))
-    value = t.numbers("placement_error_rms_mm")
+    value = t.numbers("placement_error_rms_mean_mm")
     std = t.numbers("placement_error_rms_std_mm")
     low, high = t.numbers("paper_range_low_mm"), t.numbers("paper_range_high_mm")
     placed = t.numbers("trials_placed")
@@ -210,7 +211,7 @@ def summary(t):
     return fig
 
 
-COMPARE_COLUMNS = ["condition", "method", "trials", "trials_placed", "placement_error_rms_mm",
+COMPARE_COLUMNS = ["condition", "method", "trials", "trials_placed", "placement_error_rms_mean_mm",
                    "placement_error_rms_std_mm"]
 
 
@@ -219,7 +220,7 @@ def _compare_bars(t, title):
     trials placed; a method that placed no trial of a condition has no bar there, and says so."""
     condition = np.array(t.text("condition"))
     method = np.array(t.text("method"))
-    value = t.numbers("placement_error_rms_mm")
+    value = t.numbers("placement_error_rms_mean_mm")
     std = t.numbers("placement_error_rms_std_mm")
     placed = t.integers("trials_placed")
     trials = t.integers("trials")

@@ -88,7 +88,8 @@ TEST(FigureData, TracksHoldTheFirstTrialsPixelsAsStepsCsvDoes) {
         same = &r;
     ASSERT_NE(same, nullptr) << "step " << s << " " << row.at("camera");
     for (const char* axis : {"x", "y"}) {
-      const double measured = csv_number(row.at(std::string("measured_") + axis + "_px"));
+      // One name for one quantity: the detected pixel is detected_*_px in both files.
+      const double measured = csv_number(row.at(std::string("detected_") + axis + "_px"));
       const double model = csv_number(row.at(std::string("model_") + axis + "_px"));
       const double detected = csv_number(same->at(std::string("detected_") + axis + "_px"));
       const double model_steps = csv_number(same->at(std::string("model_") + axis + "_px"));
@@ -107,7 +108,7 @@ TEST(FigureData, TracksHoldTheFirstTrialsPixelsAsStepsCsvDoes) {
     // To the bit, against the typed trial.
     const StepCamera& cam = trials[0].steps[s].cameras[c];
     if (cam.detected_px) {
-      EXPECT_EQ(csv_number(row.at("measured_x_px")), cam.detected_px->x());
+      EXPECT_EQ(csv_number(row.at("detected_x_px")), cam.detected_px->x());
     }
     if (cam.model_px) {
       EXPECT_EQ(csv_number(row.at("model_y_px")), cam.model_px->y());
@@ -157,11 +158,11 @@ TEST(FigureData, Figs8And9HoldSummaryJsonsMeanAndStdAndThePapersValues) {
       const auto& s = cond->at("summary");
       EXPECT_EQ(std::stoi(simulated.at("trials_placed")), s.at("trials_placed").get<int>());
       // Exactly the doubles of summary.json.
-      EXPECT_EQ(csv_number(simulated.at("placement_error_rms_mm")),
+      EXPECT_EQ(csv_number(simulated.at("placement_error_rms_mean_mm")),
                 s.at("placement_error_rms_mm").at("mean").get<double>());
       EXPECT_EQ(csv_number(simulated.at("placement_error_rms_std_mm")),
                 s.at("placement_error_rms_mm").at("std").get<double>());
-      EXPECT_TRUE(same_or_both_missing(csv_number(paper.at("placement_error_rms_mm")),
+      EXPECT_TRUE(same_or_both_missing(csv_number(paper.at("placement_error_rms_mean_mm")),
                                        number_or_nan(cond->at("paper_placement_error_rms_mm"))));
       // Region A's range is the paper's over all its types; elsewhere the paper gives a value.
       const bool in_a = expected[i].rfind("A_", 0) == 0;
