@@ -211,7 +211,7 @@ def sweep_mean(r):
     """A point's mean placement error, or – when no trial placed."""
     if int(r["trials_placed"]) == 0:
         return "–"
-    cell = fmt(r["placement_error_rms_mm_mean"])
+    cell = fmt(r["placement_error_rms_mean_mm"])
     if r["trials_placed"] != r["trials"]:
         cell += f" ({r['trials_placed']}/{r['trials']} placed)"
     return cell
@@ -265,9 +265,9 @@ def render_study_approach_directions():
         offset = "(" + ", ".join(signed(x).lstrip("+") for x in d) + ")"
         placed = sweep_mean(r)
         if placed != "–":
-            placed += f" ± {fmt(r['placement_error_rms_mm_std'])}"
+            placed += f" ± {fmt(r['placement_error_rms_std_mm'])}"
         line = [offset, f"{distance:.1f}".rstrip("0").rstrip("."), direction, placed,
-                f"{fmt(r['fit_rms_px_mean'])} / {fmt(r['fit_rms_px_max'])}"]
+                f"{fmt(r['fit_rms_mean_px'])} / {fmt(r['fit_rms_max_px'])}"]
         if tuple(d) == default:
             line = [f"**{c}**" for c in line[:4]] + line[4:]
             line[2] = "**above (the default)**"
@@ -299,7 +299,7 @@ def render_study_distortion():
     at = {(r["method"], float(r["k1"])): r for r in rows}
     out = [[m] + [sweep_mean(at[(m, k)]) for k in k1s] for m in methods]
     out.append(["fit error (8), px, paper: mean / max"] +
-               [f"{fmt(at[('paper', k)]['fit_rms_px_mean'])} / {fmt(at[('paper', k)]['fit_rms_px_max'])}"
+               [f"{fmt(at[('paper', k)]['fit_rms_mean_px'])} / {fmt(at[('paper', k)]['fit_rms_max_px'])}"
                 for k in k1s])
     return table(["k1"] + [signed(k) for k in k1s], out)
 
@@ -329,7 +329,7 @@ def render_study_distortion_regions():
     out = []
     for k in sorted({float(r[k1_key]) for r in rows}, reverse=True):
         mine = {r["obstacles"]: r for r in rows if float(r[k1_key]) == k}
-        fits = [float(r["fit_rms_px_max"]) for r in mine.values() if r["fit_rms_px_max"]]
+        fits = [float(r["fit_rms_max_px"]) for r in mine.values() if r["fit_rms_max_px"]]
         out.append(["no distortion" if k == 0 else f"k1 = {signed(k)}"]
                    + [sweep_mean(mine[c]) for c in conditions]
                    + [fmt(max(fits)) if fits else "–"])

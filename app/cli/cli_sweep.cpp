@@ -1,5 +1,6 @@
 // `sweep` and `sweep-merge`.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@ namespace {
 
 struct SweepArgs {
   std::string spec, out_dir, shard, frames, figures = kDefaultFigures;
+  std::optional<int> trials;  // the spec's unless given
   SweepOptions options;
   std::vector<std::string> inputs;
 };
@@ -20,12 +22,17 @@ struct SweepArgs {
 
 void add_sweep_commands(CLI::App& cli, Action& action) {
   auto a = std::make_shared<SweepArgs>();
-  auto* sweep = cli.add_subcommand(
-      "sweep",
-      "A study over a scenario's keys: every point of a sweep spec run like `run` (docs/sweeps.md); "
-      "resumes an interrupted run");
+  auto* sweep = cli.add_subcommand("sweep",
+                                   "A study over a scenario's keys: every point of a sweep spec "
+                                   "run like `run` (docs/sweeps.md); "
+                                   "resumes an interrupted run");
   sweep->add_option("spec", a->spec, "Sweep spec YAML file")->required();
   sweep->add_option("-o,--out", a->out_dir, "Output folder")->required();
+  sweep
+      ->add_option("--trials", a->trials,
+                   "Noise trials per point instead of the spec's trials (a folder resumes only "
+                   "with the count it was made with)")
+      ->check(CLI::Range(1, kMaxSweepTrials));
   sweep->add_option("--shard", a->shard,
                     "K/N: make shard K of N (the points K, K+N, ...); merge with sweep-merge");
   sweep->add_option("--jobs", a->options.jobs, "Worker processes on this machine")
@@ -40,6 +47,7 @@ void add_sweep_commands(CLI::App& cli, Action& action) {
     action = [a] {
       if (!a->shard.empty()) a->options.shard = parse_shard(a->shard, "points");
       if (!a->frames.empty()) a->options.frames = parse_frames_points(a->frames);
+      a->options.trials = a->trials;
       a->options.figure_formats = parse_figure_formats(a->figures);
       return run_sweep(a->spec, a->out_dir, a->options);
     };

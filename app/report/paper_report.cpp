@@ -9,6 +9,7 @@
 #include "app/report/figure_data.hpp"
 #include "app/report/figures.hpp"
 #include "app/report/report.hpp"
+#include "app/report/results_table.hpp"
 
 namespace sm7::app {
 PaperReport write_paper_outputs(StagedOutput& out, const Scenario& base,
@@ -28,9 +29,8 @@ PaperReport write_paper_outputs(StagedOutput& out, const Scenario& base,
   std::vector<PlacementBars> bars_a, bars_b;
   std::vector<std::string> figure_data;
   std::ostringstream table;
-  table << "condition     placed | placement error (9), mm:  mean    std    min    max | paper     "
-           "     "
-           "| fit error (8), px: min - max | paper\n";
+  table << "condition     placed | " << kPlacementColumnsHeader
+        << " | paper          | fit error (8), px: min - max | paper\n";
   bool all_placed = true;
   for (std::size_t c = 0; c < conditions.size(); ++c) {
     const PaperCondition& cond = conditions[c];
@@ -61,11 +61,9 @@ PaperReport write_paper_outputs(StagedOutput& out, const Scenario& base,
         << (std::isfinite(cond.paper_placement_mm) ? fixed(cond.paper_placement_mm) : "") << ",\""
         << cond.paper_fit_text << "\"\n";
     char line[256];
-    std::snprintf(line, sizeof(line),
-                  "%-13s %3d/%-3d| %30s %6s %6s %6s | %-14s | %18s - %-7s | %s\n",
-                  cond.name.c_str(), s.placed, trials_per_condition,
-                  fixed(value_or_nan(e, e.mean)).c_str(), fixed(value_or_nan(e, e.std)).c_str(),
-                  fixed(value_or_nan(e, e.min)).c_str(), fixed(value_or_nan(e, e.max)).c_str(),
+    std::snprintf(line, sizeof(line), "%-13s %s| %s | %-14s | %18s - %-7s | %s\n",
+                  cond.name.c_str(), placed_column(s.placed, trials_per_condition).c_str(),
+                  placement_columns(e).c_str(),
                   (std::isfinite(cond.paper_placement_mm) ? fixed(cond.paper_placement_mm)
                                                           : std::string("0.504-0.577"))
                       .c_str(),

@@ -131,9 +131,11 @@ bool has_frames(const fs::path& dir, int index) {
 }
 
 // Writes the folder's files from its point files and commits it as a whole; draws the figure. A
-// point's frames folder (--frames) is copied from the folder its point came from (`from`).
-void commit_sweep(const fs::path& dir, const Json& sweep, const std::map<int, std::string>& points,
-                  const std::map<int, fs::path>& from, const SweepOptions& options) {
+// point's frames folder (--frames) is copied from the folder its point came from (`from`). Returns
+// the results table (sweep_files).
+std::string commit_sweep(const fs::path& dir, const Json& sweep,
+                         const std::map<int, std::string>& points,
+                         const std::map<int, fs::path>& from, const SweepOptions& options) {
   std::vector<Json> parsed;
   for (const auto& [i, text] : points) parsed.push_back(Json::parse(text));
   const SweepFiles files = sweep_files(sweep, parsed);
@@ -158,6 +160,7 @@ void commit_sweep(const fs::path& dir, const Json& sweep, const std::map<int, st
   out.commit();
   if (!files.figure_data.empty())
     draw_figures({dir / figure_data_file(kSweepFigure)}, options.figure_formats, dir);
+  return files.table;
 }
 
 }  // namespace
@@ -201,7 +204,15 @@ std::vector<int> parse_frames_points(const std::string& text) {
 int run_sweep(const std::string& spec_path, const std::string& out_dir,
               const SweepOptions& options) {
   check_output_dir(out_dir);
-  const SweepSpec spec = load_sweep_spec(spec_path);
+  SweepSpec spec = load_sweep_spec(spec_path);
+  if (options.trials) {
+    if (*options.trials < 1 || *options.trials > kMaxSweepTrials) {
+      throw UserError("--trials: expected a whole number in [1, " +
+                      std::to_string(kMaxSweepTrials) + "], got " +
+                      std::to_string(*options.trials));
+    }
+    spec.trials = *options.trials;
+  }
   const SweepBase base = load_sweep_base(spec);
   std::vector<SweepPoint> points;
   for (const auto& values : sweep_points(spec)) points.push_back(make_point(spec, base, values));
@@ -226,6 +237,18 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
   std::error_code ec;
   if (fs::exists(dir / kSweepFile, ec) && read_whole(dir / kSweepFile) != sweep.dump(2) + "\n") {
     if (!options.force) {
+      // The same sweep but for its trials: say so (a resume takes the trials the folder was made with).
+      Json there = read_sweep_file(dir), here = sweep;
+      if (there.value("trials", 0) != spec.trials) {
+        const int made = there.value("trials", 0);
+        there.erase("trials"), here.erase("trials");
+        if (there == here) {
+          throw UserError(out_dir + ": holds this sweep made with " + std::to_string(made) +
+                          " trials per point, this run asks for " + std::to_string(spec.trials) +
+                          " (the spec's trials or --trials); resume it with the same count, write "
+                          "this one to another -o folder, or pass --force to replace it");
+        }
+      }
       throw UserError(out_dir + ": holds a sweep of another spec or base scenario (its " +
                       std::string(kSweepFile) +
                       " differs); write this one to another -o folder, or pass --force to "
@@ -315,7 +338,7 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::map<int, fs::path> from;
   for (const auto& [i, text] : done) from.emplace(i, dir);
-  commit_sweep(dir, sweep, done, from, options);
+  const std::string table = commit_sweep(dir, sweep, done, from, options);
 
   int invalid = 0;
   for (const auto& p : points) invalid += p.scenario ? 0 : 1;
@@ -324,8 +347,8 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
     std::cout << ", shard " << options.shard.index << "/" << options.shard.count;
   std::cout << ": " << points.size() << " points (" << invalid << " invalid) x " << spec.trials
             << " trials; " << pending.size() << " points made now, " << resumed
-            << " already complete, " << tasks.size() << " trials in " << fixed(seconds, 1)
-            << " s; results in " << out_dir << "\n";
+            << " already complete, " << tasks.size() << " trials in " << fixed(seconds, 1) << " s\n"
+            << table << "results in " << out_dir << "\n";
   return 0;
 }
 
@@ -365,8 +388,9 @@ int run_sweep_merge(const std::vector<std::string>& dirs, const std::string& out
   }
   claim_output_dir(out_dir, kSweepCommand, options.force,
                    std::vector<fs::path>(dirs.begin(), dirs.end()));
-  commit_sweep(out_dir, *sweep, points, from, options);
-  std::cout << "merged " << dirs.size() << " folders: " << n << " points in " << out_dir << "\n";
+  const std::string table = commit_sweep(out_dir, *sweep, points, from, options);
+  std::cout << "merged " << dirs.size() << " folders: " << n << " points\n"
+            << table << "results in " << out_dir << "\n";
   return 0;
 }
 

@@ -1,10 +1,11 @@
 #pragma once
-// `sm7sim sweep SPEC.yaml -o DIR [--shard K/N] [--jobs J] [--frames P,Q] [--force] [--figures F]`:
+// `sm7sim sweep SPEC.yaml -o DIR [--trials N] [--shard K/N] [--jobs J] [--frames P,Q] [--force]
+// [--figures F]`:
 // a study over a base scenario's keys (spec: app/sweep/sweep_spec.hpp, docs/sweeps.md). Each point
 // runs like `run` of the equivalent scenario file (the same trial seeds, the same numbers). A point
 // is the unit of resume: DIR/points/NNNNNN.json is written whole as soon as the point's trials are
 // in, and the same command run again after a kill makes only the missing points; a folder of another
-// spec is refused.
+// spec is refused. At the end the results are printed, a line per point, as `paper` prints its own.
 // Once every point of the shard is in, DIR is committed as a whole (app/infra/staged_output.hpp)
 // with sweep.csv, summary.csv, summary.json and the figure `sweep`. With --frames P,Q,... those
 // points' trial 0 is drawn as `run --frames` draws it, into points/NNNNNN/ (committed whole before the
@@ -12,6 +13,7 @@
 //
 // `sm7sim sweep-merge DIR... -o OUT`: shards of one spec into OUT, byte for byte the folder of one
 // unsharded run.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,9 @@ struct SweepOptions {
   // --frames: the points whose trial 0 is drawn like `run --frames`, into the point's folder
   // (point_frames_dir). Results, sweep.json and every other file are the same with or without it.
   std::vector<int> frames;
+  // --trials: the trials per point instead of the spec's `trials` (sweep.json records the count,
+  // so a folder resumes or merges only with the same).
+  std::optional<int> trials;
 };
 
 int run_sweep(const std::string& spec_path, const std::string& out_dir, const SweepOptions& options);

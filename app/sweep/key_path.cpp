@@ -1,6 +1,7 @@
 #include "app/sweep/key_path.hpp"
 
 #include <regex>
+#include <utility>
 
 namespace sm7::app {
 
@@ -25,9 +26,76 @@ std::optional<KeyPath> parse_key_path(const std::string& text) {
   return path;
 }
 
+std::string KeyPath::canonical() const {
+  std::string out;
+  for (const KeyStep& s : steps)
+    out += s.index < 0 ? (out.empty() ? "" : ".") + s.name : "[" + std::to_string(s.index) + "]";
+  return out;
+}
+
+bool KeyPath::starts_with(const KeyPath& other) const {
+  if (other.steps.size() > steps.size()) return false;
+  for (std::size_t i = 0; i < other.steps.size(); ++i)
+    if (steps[i].name != other.steps[i].name || steps[i].index != other.steps[i].index)
+      return false;
+  return true;
+}
+
 bool KeyPath::starts_with(const std::string& other) const {
-  if (text.compare(0, other.size(), other) != 0) return false;
+  if (const auto path = parse_key_path(other)) return starts_with(*path);
+  if (text.compare(0, other.size(), other) != 0) return false;  // not a path: as text
   return other.size() == text.size() || text[other.size()] == '.' || text[other.size()] == '[';
+}
+
+namespace {
+
+// A name's unit suffix and the name without it: "approach_mm" is {"approach", "mm"}.
+std::pair<std::string, std::string> split_unit(const std::string& name) {
+  for (const char* unit : {"mm", "deg", "px", "s"}) {
+    const std::string suffix = std::string("_") + unit;
+    if (name.size() > suffix.size() &&
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return {name.substr(0, name.size() - suffix.size()), unit};
+  }
+  return {name, ""};
+}
+
+}  // namespace
+
+std::string key_unit(const KeyPath& path) {
+  std::string unit;
+  for (const KeyStep& s : path.steps)
+    if (s.index < 0) unit = split_unit(s.name).second;
+  return unit;
+}
+
+std::string key_label(const KeyPath& path) {
+  const std::string key = path.canonical();
+  if (key == "cameras.count") return "number of cameras";
+  if (key == "cameras.distance_mm") return "camera distance, mm";
+  std::string words, unit;
+  for (std::size_t i = 0; i < path.steps.size(); ++i) {
+    const KeyStep& s = path.steps[i];
+    std::string word;
+    if (s.index < 0) {
+      auto [name, u] = split_unit(s.name);
+      unit = u;
+      // "cameras[1]" is "camera 1"
+      if (name == "cameras" && i + 1 < path.steps.size() && path.steps[i + 1].index >= 0) {
+        word = "camera " + std::to_string(path.steps[++i].index);
+      } else {
+        word = name;
+      }
+    } else if (!unit.empty() && s.index < 3) {
+      word = std::string(1, "xyz"[s.index]);
+    } else {
+      word = "[" + std::to_string(s.index) + "]";
+    }
+    for (char& c : word)
+      if (c == '_') c = ' ';
+    words += (words.empty() ? "" : " ") + word;
+  }
+  return unit.empty() ? words : words + ", " + unit;
 }
 
 YAML::Node fresh_copy(const YAML::Node& value) {

@@ -1,5 +1,6 @@
 #include "app/sweep/sweep_point.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -54,6 +55,20 @@ YAML::Node arranged_cameras(const SweepBase& base, int count, double distance_mm
 SweepBase load_sweep_base(const SweepSpec& spec) {
   YamlValue root = YamlValue::load_file(spec.scenario_file);
   Scenario s = load_scenario(root, spec.scenario_file);
+  // The arrangement gives each camera a fovy_deg: a reference camera stating intrinsics (a focal
+  // length in pixels instead) cannot be arranged so.
+  for (const SweepParameter& p : spec.parameters) {
+    const std::string& key = p.paths.front().text;
+    if ((key == kCameraCountKey || key == kCameraDistanceKey) &&
+        root.tree()["cameras"][0]["intrinsics"]) {
+      throw UserError(p.where + ": " + key +
+                      ": the camera arrangement sets each camera's fovy_deg "
+                      "from the base scenario's first camera, and that camera (" +
+                      spec.scenario_file +
+                      ", cameras[0]) states intrinsics; give it a fovy_deg instead, or vary "
+                      "cameras[i].KEY of the scenario's own cameras");
+    }
+  }
   std::ifstream in(spec.scenario_file, std::ios::binary);
   std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   return {std::move(text), YamlValue::from_tree(root.tree(), spec.scenario_file), std::move(s)};
@@ -71,9 +86,9 @@ YAML::Node point_tree(const SweepSpec& spec, const SweepBase& base, const SweepP
   }
   if (count || distance) {
     const sim::CameraSpec& ref = base.scenario.cameras.front();
-    tree["cameras"] = arranged_cameras(
-        base, count.value_or(static_cast<int>(base.scenario.cameras.size())),
-        distance.value_or((ref.position_mm - ref.look_at_mm).norm()));
+    tree["cameras"] =
+        arranged_cameras(base, count.value_or(static_cast<int>(base.scenario.cameras.size())),
+                         distance.value_or((ref.position_mm - ref.look_at_mm).norm()));
   }
   edit_problem.clear();
   for (const auto& [path, value] : spec.set) {
@@ -95,12 +110,15 @@ SweepPoint make_point(const SweepSpec& spec, const SweepBase& base,
   p.values = values.values;
   std::string problem;
   const YAML::Node tree = point_tree(spec, base, values, problem);
+  // The point's messages name the base by its file's name, as sweep.json does: the folder's files
+  // are the same wherever the command was run from and however its path was spelled.
+  const std::string file = std::filesystem::path(spec.scenario_file).filename().string();
   if (!problem.empty()) {
-    p.message = spec.scenario_file + ": " + problem;
+    p.message = file + ": " + problem;
     return p;
   }
   try {
-    p.scenario = load_scenario(YamlValue::from_tree(tree, spec.scenario_file), spec.scenario_file);
+    p.scenario = load_scenario(YamlValue::from_tree(tree, file), file);
   } catch (const UnknownKeyError& e) {
     const auto refuse = [&](const std::string& where, const KeyPath& path) {
       throw UserError(spec.file + ": " + where + ": expected a key of the scenario schema, got '" +

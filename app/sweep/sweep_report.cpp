@@ -1,10 +1,13 @@
 #include "app/sweep/sweep_report.hpp"
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 
 #include "app/infra/format.hpp"
 #include "app/infra/stats.hpp"
+#include "app/report/results_table.hpp"
+#include "app/sweep/key_path.hpp"
 
 namespace sm7::app {
 namespace {
@@ -55,7 +58,61 @@ PointStats point_stats(const Json& point) {
   return s;
 }
 
+// A parameter in words with its unit (key_label): a parameter of several keys is its name, with the
+// unit its keys share.
+std::string parameter_label(const Json& parameter) {
+  const std::string name = parameter.at("key").get<std::string>();
+  std::vector<KeyPath> paths;
+  for (const auto& k : parameter.at("keys"))
+    if (auto path = parse_key_path(k.get<std::string>())) paths.push_back(*path);
+  if (paths.empty()) return name;
+  if (paths.size() == 1) return key_label(paths.front());
+  const std::string unit = key_unit(paths.front());
+  for (const auto& path : paths)
+    if (key_unit(path) != unit) return name;
+  return unit.empty() ? name : name + ", " + unit;
+}
+
+// Columns padded to their widest cell, then the placement error (9) as `paper` prints it
+// (app/report/results_table.hpp) and the worst camera's fit error (8).
+std::string results_table(const std::vector<std::string>& keys,
+                          const std::vector<std::vector<std::string>>& cells,
+                          const std::vector<PointStats>& stats) {
+  std::vector<std::string> head{"point"};
+  for (const auto& k : keys)
+    if (k != "method") head.push_back(k);
+  head.push_back("method");
+  std::vector<std::size_t> width(head.size());
+  for (std::size_t c = 0; c < head.size(); ++c) {
+    width[c] = head[c].size();
+    for (const auto& row : cells) width[c] = std::max(width[c], row[c].size());
+  }
+  const auto line = [&](const std::vector<std::string>& row) {
+    std::string out;
+    for (std::size_t c = 0; c < row.size(); ++c)
+      out += row[c] + std::string(width[c] - row[c].size() + 1, ' ');
+    return out;
+  };
+  std::string table =
+      line(head) + "placed | " + kPlacementColumnsHeader + " | fit error (8), px: max\n";
+  for (std::size_t r = 0; r < cells.size(); ++r) {
+    const PointStats& s = stats[r];
+    table += line(cells[r]) + placed_column(s.placed, s.trials) + "| " + placement_columns(s.rms) +
+             " | " + fixed(value_or_nan(s.fit, s.fit.max)) + "\n";
+  }
+  return table;
+}
+
 }  // namespace
+
+bool is_sweep_column(const std::string& name) {
+  if (name == "point") return true;
+  for (const char* c : kSweepCsvColumns)
+    if (name == c) return true;
+  for (const char* c : kSweepSummaryColumns)
+    if (name == c) return true;
+  return false;
+}
 
 SweepFiles sweep_files(const Json& sweep, const std::vector<Json>& points) {
   const std::vector<std::string> keys = keys_of(sweep);
@@ -65,12 +122,13 @@ SweepFiles sweep_files(const Json& sweep, const std::vector<Json>& points) {
   // A varied `method` is in the method column (one column of that name), not also among the values.
   for (const auto& k : keys)
     if (k != "method") rows << "," << csv_field(k), summary << "," << csv_field(k);
-  rows << ",method,trial,seed,status,error_x_mm,error_y_mm,error_z_mm,placement_error_rms_mm,"
-          "placement_error_euclid_mm,fit_rms_px_max,message\n";
-  summary << ",method,status,trials,trials_placed,placement_error_rms_mm_mean,"
-             "placement_error_rms_mm_std,placement_error_rms_mm_max,placement_error_euclid_mm_mean,"
-             "placement_error_euclid_mm_std,placement_error_euclid_mm_max,fit_rms_px_mean,"
-             "fit_rms_px_max,message\n";
+  for (const char* c : kSweepCsvColumns) rows << "," << c;
+  for (const char* c : kSweepSummaryColumns) summary << "," << c;
+  rows << "\n";
+  summary << "\n";
+  // The table for stdout: the point, its values, the method, then as `paper` prints its own.
+  std::vector<std::vector<std::string>> cells;  // per point: its index, values and method
+  std::vector<PointStats> cell_stats;
   Json summary_json;
   summary_json["name"] = sweep.at("name");
   summary_json["points"] = Json::array();
@@ -93,8 +151,9 @@ SweepFiles sweep_files(const Json& sweep, const std::vector<Json>& points) {
            << "," << csv_field(t.at("status").get<std::string>());
       const Json& f = t.at("final_position_mm");
       for (int i = 0; i < 3; ++i) {
-        rows << "," << (f.is_array() ? exact(f[i].get<double>() - t.at("target_mm")[i].get<double>())
-                                     : std::string());
+        rows << ","
+             << (f.is_array() ? exact(f[i].get<double>() - t.at("target_mm")[i].get<double>())
+                              : std::string());
       }
       double fit_max = std::numeric_limits<double>::quiet_NaN();
       for (const auto& c : t.at("cameras")) {
@@ -107,6 +166,12 @@ SweepFiles sweep_files(const Json& sweep, const std::vector<Json>& points) {
            << "," << csv_field(t.at("message").get<std::string>()) << "\n";
     }
     const PointStats s = point_stats(p);
+    cells.push_back({std::to_string(p.at("point").get<int>())});
+    for (const auto& k : keys)
+      if (k != "method") cells.back().push_back(value_field(p.at("parameters").at(k)));
+    cells.back().push_back(status == "invalid" ? (method.empty() ? "" : method + " ") + "(invalid)"
+                                               : method);
+    cell_stats.push_back(s);
     summary << head << "," << status << "," << s.trials << "," << s.placed << ","
             << stats_fields(s.rms, true) << "," << stats_fields(s.euclid, true) << ","
             << stats_fields(s.fit, false) << "," << csv_field(p.at("message").get<std::string>())
@@ -132,7 +197,7 @@ SweepFiles sweep_files(const Json& sweep, const std::vector<Json>& points) {
   // valid point: its value, the panel (the other grid keys' values) and the method.
   std::ostringstream figure;
   bool any = false;
-  figure << "parameter,x,panel,method,placement_error_rms_mm_mean,placement_error_rms_mm_std,"
+  figure << "parameter,label,x,panel,method,placement_error_rms_mean_mm,placement_error_rms_std_mm,"
             "trials_placed\n";
   const Json& params = sweep.at("parameters");
   for (std::size_t j = 0; j < keys.size(); ++j) {
@@ -147,19 +212,21 @@ SweepFiles sweep_files(const Json& sweep, const std::vector<Json>& points) {
       std::string panel;
       for (std::size_t k = 0; k < keys.size(); ++k) {
         if (k == j || keys[k] == "method" || params[k].at("random").get<bool>()) continue;
-        panel += (panel.empty() ? "" : "; ") + keys[k] + " = " +
+        panel += (panel.empty() ? "" : "; ") + parameter_label(params[k]) + " = " +
                  value_field(p.at("parameters").at(keys[k]));
       }
       const PointStats s = point_stats(p);
-      figure << csv_field(keys[j]) << "," << exact(p.at("parameters").at(keys[j]).get<double>())
-             << "," << csv_field(panel) << "," << csv_field(p.at("method").get<std::string>())
-             << "," << exact(value_or_nan(s.rms, s.rms.mean)) << ","
+      figure << csv_field(keys[j]) << "," << csv_field(parameter_label(params[j])) << ","
+             << exact(p.at("parameters").at(keys[j]).get<double>()) << "," << csv_field(panel)
+             << "," << csv_field(p.at("method").get<std::string>()) << ","
+             << exact(value_or_nan(s.rms, s.rms.mean)) << ","
              << exact(s.rms.n > 1 ? s.rms.std : std::numeric_limits<double>::quiet_NaN()) << ","
              << s.placed << "\n";
       any = true;
     }
   }
-  return {rows.str(), summary.str(), summary_json.dump(2) + "\n", any ? figure.str() : ""};
+  return {rows.str(), summary.str(), summary_json.dump(2) + "\n", any ? figure.str() : "",
+          results_table(keys, cells, cell_stats)};
 }
 
 }  // namespace sm7::app

@@ -1,5 +1,6 @@
 #include "app/sweep/sweep_spec.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 
@@ -8,6 +9,7 @@
 #include "app/scenario/camera_arrangement.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/scenario/yaml_reader.hpp"
+#include "app/sweep/sweep_report.hpp"
 #include "core/random.hpp"
 #include "core/seeds.hpp"
 
@@ -17,12 +19,26 @@ namespace {
 
 constexpr double kMaxCameraDistanceMm = 20000.0;
 
+// Where a value is, as YamlValue::fail names it: "FILE:LINE: KEY".
+std::string where(const YamlValue& v) {
+  std::string at = v.file();
+  if (!v.tree().Mark().is_null()) at += ":" + std::to_string(v.tree().Mark().line + 1);
+  return at + ": " + (v.key().empty() ? std::string("(top level)") : v.key());
+}
+
+// YamlValue::fail with what was got said in words (fail says the value).
+[[noreturn]] void refuse(const YamlValue& v, const std::string& expected, const std::string& got) {
+  throw UserError(where(v) + ": expected " + expected + ", got " + got);
+}
+
 // A key path: the text `text`, read at `key` (which a message names).
 KeyPath read_path(const std::string& text, const YamlValue& key) {
   const auto path = parse_key_path(text);
   if (!path) {
-    key.fail("a scenario key path such as trajectory.approach_mm, cameras[1].fovy_deg or "
-             "trajectory.approach_mm[2]");
+    refuse(key,
+           "a scenario key path such as trajectory.approach_mm, cameras[1].fovy_deg or "
+           "trajectory.approach_mm[2]",
+           "the path '" + text + "'");
   }
   const bool arrangement = path->text == kCameraCountKey || path->text == kCameraDistanceKey;
   if (!arrangement && path->steps.size() >= 2 && path->steps[0].name == "cameras" &&
@@ -75,11 +91,27 @@ SweepParameter read_parameter(const YamlValue& v) {
     p.lo = items[0].number();
     p.hi = items[1].number();
     if (!(p.lo < p.hi)) range.fail("[lo, hi] with lo < hi");
+    // Every draw lo + (hi − lo)·u is a finite number when hi − lo is one.
+    if (!std::isfinite(p.hi - p.lo)) {
+      refuse(range, "[lo, hi] whose width hi − lo is a finite number",
+             "[" + exact(p.lo) + ", " + exact(p.hi) + "], whose width overflows");
+    }
     if (path.text == kCameraDistanceKey) {
       items[0].number_in(0.0, kMaxCameraDistanceMm, true, false, "mm");
       items[1].number_in(0.0, kMaxCameraDistanceMm, true, false, "mm");
     }
   }
+  // A name that is a column of the files would lose its column or give two of one name; the key
+  // `method` is the method column itself.
+  if (is_sweep_column(p.name) && !(p.name == "method" && v.has("key"))) {
+    const YamlValue at = v.at(v.has("key") ? "key" : "name");
+    refuse(at,
+           "a parameter name that is not a column of sweep.csv or summary.csv (point, method, "
+           "trial, seed, status, message, ...)",
+           "'" + p.name + "'" +
+               (v.has("key") ? " (give the parameter keys and a name of its own)" : ""));
+  }
+  p.where = where(v.at(v.has("key") ? "key" : "keys"));
   v.expect_no_other_keys();
   return p;
 }
@@ -103,6 +135,11 @@ SweepSpec load_sweep_spec(const std::string& path) {
   s.scenario_file = base.is_absolute()
                         ? base.string()
                         : (fs::path(path).parent_path() / base).lexically_normal().string();
+  std::error_code ec;
+  if (!fs::is_regular_file(s.scenario_file, ec)) {
+    refuse(scenario, "the base scenario's file, relative to the spec's folder",
+           "'" + scenario.string() + "': no such file (looked for " + s.scenario_file + ")");
+  }
   if (const auto t = root.find("trials"))
     s.trials = static_cast<int>(t->integer_in(1, kMaxSweepTrials));
   if (const auto seed = root.find("seed"))
@@ -113,35 +150,62 @@ SweepSpec load_sweep_spec(const std::string& path) {
   std::set<std::string> names;
   bool random = false;
   long points = 1;
-  std::vector<std::pair<std::string, YamlValue>> paths;  // every key set, and where
+  std::vector<std::pair<KeyPath, YamlValue>> paths;  // every key set, and where
   if (const auto set = root.find("set")) {
-    if (!set->is_map() || set->tree().size() == 0) set->fail("a map of key paths and their values");
+    if (!set->is_map()) set->fail("a map of key paths and their values");
+    if (set->tree().size() == 0) {
+      refuse(*set, "a map of at least one key path and its value (or no set)", "an empty map");
+    }
     for (const auto& entry : set->tree()) {
       const YamlValue key = set->at(entry.first.Scalar());
       s.set.emplace_back(read_path(entry.first.Scalar(), key), YAML::Clone(entry.second));
-      if (s.set.back().first.text == kCameraCountKey || s.set.back().first.text == kCameraDistanceKey)
+      if (s.set.back().first.text == kCameraCountKey ||
+          s.set.back().first.text == kCameraDistanceKey)
         key.fail("a scenario key (the camera arrangement's keys are parameters)");
-      paths.emplace_back(s.set.back().first.text, key);
+      paths.emplace_back(s.set.back().first, key);
     }
   }
-  for (const auto& item : items) {
+  // Both spellings, when they differ: "trajectory.approach_mm[02] is trajectory.approach_mm[2]".
+  const auto spelled = [](const KeyPath& a, const KeyPath& b) {
+    return a.text == b.text ? a.text : a.text + " is " + b.text;
+  };
+  for (std::size_t j = 0; j < items.size(); ++j) {
+    const YamlValue& item = items[j];
     s.parameters.push_back(read_parameter(item));
     const SweepParameter& p = s.parameters.back();
     if (!names.insert(p.name).second)
       item.at(item.has("key") ? "key" : "name").fail("a name no other parameter has");
     for (const auto& q : p.paths) {
+      const bool arrangement = q.text == kCameraCountKey || q.text == kCameraDistanceKey;
       for (std::size_t k = 0; k < paths.size(); ++k) {
-        const std::string& other = paths[k].first;
+        const KeyPath& other = paths[k].first;
+        const bool in_set = k < s.set.size();
+        // The arrangement makes the whole camera list from the base's first camera: a set entry
+        // of that list, of a whole camera or of what the arrangement writes would undo it.
+        if (arrangement && in_set && other.steps[0].name == "cameras" &&
+            (other.steps.size() == 1 || (other.steps.size() == 2 && other.steps[1].index >= 0) ||
+             (other.steps.size() == 3 &&
+              (other.steps[2].name == "name" || other.steps[2].name == "position_mm" ||
+               other.steps[2].name == "fovy_deg" || other.steps[2].name == "intrinsics")))) {
+          paths[k].second.fail(
+              "a key the camera arrangement of parameters[" + std::to_string(j) + "] (" + q.text +
+              ") does not make: it makes every camera's name, position_mm and fovy_deg from the "
+              "base scenario's first camera (put the cameras in the base scenario, or set another "
+              "key of a camera, cameras[i].KEY)");
+        }
+        const bool same = q.canonical() == other.canonical();
         // A parameter may set a key inside a set entry (set comes first), nothing else nests.
-        const bool inside_set = k < s.set.size() && q.text != other;
-        if ((q.starts_with(other) && !inside_set) || parse_key_path(other)->starts_with(q.text)) {
+        const bool inside_set = in_set && !same;
+        if ((q.starts_with(other) && !inside_set) || other.starts_with(q)) {
           item.at(item.has("key") ? "key" : "keys")
-              .fail(q.text == other ? "a key no other parameter or set entry varies (" + other + ")"
-                                    : "a key that neither holds nor lies inside another "
-                                      "parameter's or set entry's (" + other + ")");
+              .fail(same
+                        ? "a key no other parameter or set entry varies (" + spelled(q, other) + ")"
+                        : "a key that neither holds nor lies inside another parameter's or set "
+                          "entry's (" +
+                              other.text + ")");
         }
       }
-      paths.emplace_back(q.text, item);
+      paths.emplace_back(q, item);
     }
     random = random || p.random;
     if (!p.random) {
@@ -154,7 +218,8 @@ SweepSpec load_sweep_spec(const std::string& path) {
     if (!random) n->fail("no random_points: no parameter has a range (or give one a range)");
     s.random_points = static_cast<int>(n->integer_in(1, kMaxSweepPoints));
     if (points * s.random_points > kMaxSweepPoints)
-      n->fail("at most " + std::to_string(kMaxSweepPoints) + " points in all (grid points x draws)");
+      n->fail("at most " + std::to_string(kMaxSweepPoints) +
+              " points in all (grid points x draws)");
   } else if (random) {
     root.at("random_points");  // missing: the error names it
   }
@@ -176,8 +241,8 @@ std::vector<SweepPointValues> sweep_points(const SweepSpec& spec) {
       for (int j = 0, g = 0; j < static_cast<int>(spec.parameters.size()); ++j) {
         const SweepParameter& q = spec.parameters[j];
         if (q.random) {
-          CounterRng rng(derive_seed(spec.seed, {static_cast<std::uint64_t>(d),
-                                                 static_cast<std::uint64_t>(j)}));
+          CounterRng rng(derive_seed(
+              spec.seed, {static_cast<std::uint64_t>(d), static_cast<std::uint64_t>(j)}));
           p.values.push_back(YAML::Node(exact(q.lo + (q.hi - q.lo) * rng.uniform())));
         } else {
           p.values.push_back(q.values[at[g++]]);

@@ -35,11 +35,12 @@ inline constexpr int kMaxSweepPoints = 100000;  // points are named with six dig
 inline constexpr int kMaxSweepTrials = 10000;
 
 struct SweepParameter {
-  std::string name;             // the key, or `name` of a parameter of several keys
-  std::vector<KeyPath> paths;   // the keys it sets (one, or `keys`)
+  std::string name;                // the key, or `name` of a parameter of several keys
+  std::vector<KeyPath> paths;      // the keys it sets (one, or `keys`)
   std::vector<YAML::Node> values;  // a grid parameter's values
   bool random = false;             // a range instead
   double lo = 0.0, hi = 0.0;
+  std::string where;  // "FILE:LINE: parameters[0].key", for messages about it
 };
 
 struct SweepSpec {
@@ -47,7 +48,7 @@ struct SweepSpec {
   std::string scenario_file;  // resolved against the spec's folder
   int trials = 1;
   std::uint64_t seed = 1;
-  int random_points = 0;  // 0 without random parameters
+  int random_points = 0;                            // 0 without random parameters
   std::vector<std::pair<KeyPath, YAML::Node>> set;  // `set`, in the file's order
   std::vector<SweepParameter> parameters;
 };

@@ -6,6 +6,14 @@ import csv
 import numpy as np
 
 
+# Columns a file written by an earlier sm7sim may name differently (old name: today's name), read
+# as today's: the sweep's statistics are named as paper's and compare's (app/sweep/sweep_report.hpp).
+OLD_COLUMN_NAMES = {
+    "placement_error_rms_mm_mean": "placement_error_rms_mean_mm",
+    "placement_error_rms_mm_std": "placement_error_rms_std_mm",
+}
+
+
 class DataError(Exception):
     """A data file that is not as sm7sim writes it; the message names the file and what was
     expected."""
@@ -20,6 +28,9 @@ class Table:
 
     def __len__(self):
         return len(next(iter(self._columns.values()), []))
+
+    def has(self, name):
+        return name in self._columns
 
     def text(self, name):
         return list(self._columns[name])
@@ -52,6 +63,8 @@ def read_table(path, required):
     if not rows:
         raise DataError(f"{path}: empty (expected a header line: {','.join(required)})")
     header, body = rows[0], rows[1:]
+    header = [OLD_COLUMN_NAMES[c] if c in OLD_COLUMN_NAMES and OLD_COLUMN_NAMES[c] not in header
+              else c for c in header]
     missing = [c for c in required if c not in header]
     if missing:
         raise DataError(f"{path}: the header lacks the column(s) {', '.join(missing)} "

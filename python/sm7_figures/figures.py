@@ -261,19 +261,22 @@ def compare_region_B(t):
                             "hidden)")
 
 
-SWEEP_COLUMNS = ["parameter", "x", "panel", "method", "placement_error_rms_mm_mean",
-                 "placement_error_rms_mm_std", "trials_placed"]
+SWEEP_COLUMNS = ["parameter", "x", "panel", "method", "placement_error_rms_mean_mm",
+                 "placement_error_rms_std_mm", "trials_placed"]
 
 
 def sweep(t):
     """sweep: the placement error (9) against each varied number, mean ± std over a point's trials,
-    one line per method; one panel per varied number and values of the other grid keys."""
+    one line per method; one panel per varied number and values of the other grid keys, each
+    labelled in words with its unit (the column label; a file without it, by the key), all on one
+    scale of the error."""
     parameter = np.array(t.text("parameter"))
+    label = np.array(t.text("label")) if t.has("label") else parameter
     panel = np.array(t.text("panel"))
     method = np.array(t.text("method"))
     x = t.numbers("x")
-    value = t.numbers("placement_error_rms_mm_mean")
-    std = t.numbers("placement_error_rms_mm_std")
+    value = t.numbers("placement_error_rms_mean_mm")
+    std = t.numbers("placement_error_rms_std_mm")
     if np.isnan(x).any():
         raise DataError(f"{t.path}: column x: expected a number in every row")
     panels = _unique(zip(parameter, panel))
@@ -281,8 +284,12 @@ def sweep(t):
     cols = min(4, len(panels))
     rows = -(-len(panels) // cols)
     fig = Figure(figsize=(3.6 * cols + 0.6, 3.0 * rows + 0.6))
+    # Every panel shows the same quantity: one y scale, labelled on the left column.
+    axes = fig.subplots(rows, cols, sharey=True, squeeze=False).ravel()
+    for ax in axes[len(panels):]:
+        ax.set_visible(False)
     for k, (p, q) in enumerate(panels):
-        ax = fig.add_subplot(rows, cols, k + 1)
+        ax = axes[k]
         for i, m in enumerate(methods):
             r = np.flatnonzero((parameter == p) & (panel == q) & (method == m))
             if len(r) == 0:
@@ -290,8 +297,9 @@ def sweep(t):
             r = r[np.argsort(x[r], kind="stable")]
             ax.errorbar(x[r], value[r], yerr=np.nan_to_num(std[r]), color=f"C{i % 10}",
                         marker=_MARKERS[i % len(_MARKERS)], ms=4, lw=1.2, capsize=2, label=m)
-        ax.set_xlabel(p)
-        ax.set_ylabel("placement error (9), mm")
+        ax.set_xlabel(label[parameter == p][0])
+        if k % cols == 0:
+            ax.set_ylabel("placement error (9), mm")
         if q:
             ax.set_title(q, loc="left", fontsize=8)
         if k == 0:

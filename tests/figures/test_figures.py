@@ -2,6 +2,7 @@
 every format, the same bytes each time; what the figures must show is there; bad input is refused
 with exit status 2 and nothing written; a Python without matplotlib exits 3."""
 
+import csv
 import os
 import subprocess
 import sys
@@ -185,3 +186,37 @@ def test_compare_draws_one_bar_per_condition_and_method():
     t = read_table(os.path.join(DATA_DIR, "compare_region_B_data.csv"),
                    FIGURES["compare_region_B"][1])
     assert heights == sorted(round(v, 6) for v in t.numbers("placement_error_rms_mm"))
+
+
+def test_sweep_panels_say_their_parameter_in_words_on_one_scale():
+    fig = figure("sweep")
+    shown = [ax for ax in fig.axes if ax.get_visible()]
+    assert len(shown) == 3  # (count, 1500 mm), (count, 4000 mm), (distance, 2 cameras)
+    assert [ax.get_xlabel() for ax in shown] == ["number of cameras"] * 2 + ["camera distance, mm"]
+    assert shown[0].get_ylabel() == "placement error (9), mm"
+    # One y scale: every panel's limits are the first's, though their values differ.
+    assert len({ax.get_ylim() for ax in shown}) == 1
+    assert shown[2].get_title(loc="left") == "number of cameras = 2"
+
+
+def test_sweep_data_of_the_old_column_names_still_draws(tmp_path):
+    # A file of an earlier sm7sim: placement_error_rms_mm_mean/_std, no label column.
+    old = tmp_path / "sweep_data.csv"
+    with open(os.path.join(DATA_DIR, "sweep_data.csv"), encoding="utf-8") as f:
+        new = list(csv.reader(f))
+    keep = [i for i, c in enumerate(new[0]) if c != "label"]
+    renamed = {"placement_error_rms_mean_mm": "placement_error_rms_mm_mean",
+               "placement_error_rms_std_mm": "placement_error_rms_mm_std"}
+    with open(old, "w", newline="", encoding="utf-8") as f:
+        w = csv.writer(f)
+        w.writerow([renamed.get(new[0][i], new[0][i]) for i in keep])
+        for row in new[1:]:
+            w.writerow([row[i] for i in keep])
+    draw, columns = FIGURES["sweep"]
+    t = read_table(str(old), columns)
+    np.testing.assert_array_equal(t.numbers("placement_error_rms_mean_mm"),
+                                  [0.61, 0.55, 0.31, 0.28, 0.41, 0.39, 0.61, 0.41, 0.31])
+    shown = [ax for ax in draw(t).axes if ax.get_visible()]
+    assert shown[0].get_xlabel() == "cameras.count"  # the key, as the old file names it
+    assert main(["--formats", "png", str(old)]) == 0
+    assert (tmp_path / "sweep.png").exists()
