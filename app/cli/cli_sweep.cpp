@@ -22,17 +22,15 @@ struct SweepArgs {
 
 void add_sweep_commands(CLI::App& cli, Action& action) {
   auto a = std::make_shared<SweepArgs>();
-  auto* sweep = cli.add_subcommand("sweep",
-                                   "A study over a scenario's keys: every point of a sweep spec "
-                                   "run like `run` (docs/sweeps.md); "
-                                   "resumes an interrupted run");
+  auto* sweep = cli.add_subcommand(
+      "sweep",
+      "A study over a scenario's keys: every point of a sweep spec run like `run` (docs/sweeps.md); "
+      "resumes an interrupted run");
   sweep->add_option("spec", a->spec, "Sweep spec YAML file")->required();
   sweep->add_option("-o,--out", a->out_dir, "Output folder")->required();
-  sweep
-      ->add_option("--trials", a->trials,
-                   "Noise trials per point instead of the spec's trials (a folder resumes only "
-                   "with the count it was made with)")
-      ->check(CLI::Range(1, kMaxSweepTrials));
+  sweep->add_option("--trials", a->trials,
+                    "Noise trials per point instead of the spec's trials (a folder resumes only "
+                    "with the count it was made with)");
   sweep->add_option("--shard", a->shard,
                     "K/N: make shard K of N (the points K, K+N, ...); merge with sweep-merge");
   sweep->add_option("--jobs", a->options.jobs, "Worker processes on this machine")

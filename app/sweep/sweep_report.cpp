@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <sstream>
+#include <utility>
 
 #include "app/infra/format.hpp"
 #include "app/infra/stats.hpp"
@@ -58,19 +59,38 @@ PointStats point_stats(const Json& point) {
   return s;
 }
 
-// A parameter in words with its unit (key_label): a parameter of several keys is its name, with the
-// unit its keys share.
-std::string parameter_label(const Json& parameter) {
+// A parameter in words and its unit (key_label, key_unit): a parameter of several keys is its name,
+// with the unit its keys share.
+std::pair<std::string, std::string> parameter_words(const Json& parameter) {
   const std::string name = parameter.at("key").get<std::string>();
   std::vector<KeyPath> paths;
   for (const auto& k : parameter.at("keys"))
     if (auto path = parse_key_path(k.get<std::string>())) paths.push_back(*path);
-  if (paths.empty()) return name;
-  if (paths.size() == 1) return key_label(paths.front());
+  if (paths.empty()) return {name, ""};
   const std::string unit = key_unit(paths.front());
+  if (paths.size() == 1) {
+    const std::string label = key_label(paths.front());
+    const std::string suffix = ", " + unit;
+    if (!unit.empty() && label.size() > suffix.size() &&
+        label.compare(label.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return {label.substr(0, label.size() - suffix.size()), unit};
+    return {label, ""};
+  }
   for (const auto& path : paths)
-    if (key_unit(path) != unit) return name;
-  return unit.empty() ? name : name + ", " + unit;
+    if (key_unit(path) != unit) return {name, ""};
+  return {name, unit};
+}
+
+// "trajectory approach z, mm": an axis's label.
+std::string parameter_label(const Json& parameter) {
+  const auto [words, unit] = parameter_words(parameter);
+  return unit.empty() ? words : words + ", " + unit;
+}
+
+// "trajectory approach z = 132.3 mm": a panel's value of a parameter.
+std::string parameter_value(const Json& parameter, const Json& value) {
+  const auto [words, unit] = parameter_words(parameter);
+  return words + " = " + value_field(value) + (unit.empty() ? "" : " " + unit);
 }
 
 // Columns padded to their widest cell, then the placement error (9) as `paper` prints it
@@ -212,8 +232,8 @@ SweepFiles sweep_files(const Json& sweep, const std::vector<Json>& points) {
       std::string panel;
       for (std::size_t k = 0; k < keys.size(); ++k) {
         if (k == j || keys[k] == "method" || params[k].at("random").get<bool>()) continue;
-        panel += (panel.empty() ? "" : "; ") + parameter_label(params[k]) + " = " +
-                 value_field(p.at("parameters").at(keys[k]));
+        panel += (panel.empty() ? "" : "; ") +
+                 parameter_value(params[k], p.at("parameters").at(keys[k]));
       }
       const PointStats s = point_stats(p);
       figure << csv_field(keys[j]) << "," << csv_field(parameter_label(params[j])) << ","

@@ -108,8 +108,7 @@ SweepParameter read_parameter(const YamlValue& v) {
     refuse(at,
            "a parameter name that is not a column of sweep.csv or summary.csv (point, method, "
            "trial, seed, status, message, ...)",
-           "'" + p.name + "'" +
-               (v.has("key") ? " (give the parameter keys and a name of its own)" : ""));
+           "'" + p.name + "'");
   }
   p.where = where(v.at(v.has("key") ? "key" : "keys"));
   v.expect_no_other_keys();

@@ -24,12 +24,15 @@ std::string structure(const YAML::Node& n) {
     return "[" + out + "]";
   }
   if (n.IsMap()) {
-    for (const auto& e : n) out += (out.empty() ? "" : ", ") + e.first.Scalar() + ": " + structure(e.second);
+    for (const auto& e : n)
+      out += (out.empty() ? "" : ", ") + e.first.Scalar() + ": " + structure(e.second);
     return "{" + out + "}";
   }
   return "~";
 }
-std::string canonical_text(const std::string& text) { return structure(YAML::Load(text)); }
+std::string canonical_text(const std::string& text) {
+  return structure(YAML::Load(text));
+}
 // `text` with its one occurrence of `from` replaced by `to`.
 std::string replaced(std::string text, const std::string& from, const std::string& to) {
   const auto at = text.find(from);
@@ -102,6 +105,33 @@ TEST(KeyPath, SaysWhyAPathCannotBeSet) {
   EXPECT_NE(set_key(root, *parse_key_path("trajectory[0]"), YAML::Load("1")).find("not a list"),
             std::string::npos);
   EXPECT_EQ(structure(root), before);  // nothing changed by a refused edit
+}
+
+TEST(KeyPath, OneKeyInTwoSpellingsIsOneKey) {
+  const KeyPath a = *parse_key_path("cameras[2].fovy_deg"),
+                b = *parse_key_path("cameras[002].fovy_deg");
+  EXPECT_EQ(a.canonical(), "cameras[2].fovy_deg");
+  EXPECT_EQ(b.canonical(), "cameras[2].fovy_deg");
+  EXPECT_EQ(b.text, "cameras[002].fovy_deg");  // as written, for the files' columns
+  EXPECT_TRUE(b.starts_with("cameras[2]"));
+  EXPECT_TRUE(a.starts_with(*parse_key_path("cameras[02]")));
+  EXPECT_FALSE(a.starts_with("cameras[20]"));
+  EXPECT_FALSE(a.starts_with("cameras[2].fovy"));  // a step, not a prefix of its text
+  EXPECT_FALSE(parse_key_path("cameras[2]")->starts_with(a));
+}
+
+TEST(KeyPath, LabelSaysTheKeyInWordsWithItsUnit) {
+  const auto label = [](const char* key) { return key_label(*parse_key_path(key)); };
+  EXPECT_EQ(label("trajectory.approach_mm[2]"), "trajectory approach z, mm");
+  EXPECT_EQ(label("cameras[0].pose.yaw_deg"), "camera 0 pose yaw, deg");
+  EXPECT_EQ(label("cameras[1].bump.translate_mm[01]"), "camera 1 bump translate y, mm");
+  EXPECT_EQ(label("cameras[0].distortion.k1"), "camera 0 distortion k1");
+  EXPECT_EQ(label("cameras.count"), "number of cameras");
+  EXPECT_EQ(label("cameras.distance_mm"), "camera distance, mm");
+  EXPECT_EQ(label("trajectory.approach_mm"), "trajectory approach, mm");
+  EXPECT_EQ(label("method"), "method");
+  EXPECT_EQ(key_unit(*parse_key_path("cameras[0].known.focal_px")), "px");
+  EXPECT_EQ(key_unit(*parse_key_path("obstacles")), "");
 }
 
 }  // namespace

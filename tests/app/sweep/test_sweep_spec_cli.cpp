@@ -33,7 +33,7 @@ void expect_refused(const Refusal& c) {
 const std::string kHead = "scenario: " + kPaperScene + "\n";
 
 TEST(SweepSpecCli, RefusesEachBadSpecNamingTheKey) {
-  const std::vector<Refusal> cases = {
+  std::vector<Refusal> cases = {
       {"duplicate key",
        kHead + "trials: 1\ntrials: 2\nparameters:\n  - {key: method, values: [paper]}\n",
        {":3:", "trials", "each key once"}},
@@ -96,7 +96,56 @@ TEST(SweepSpecCli, RefusesEachBadSpecNamingTheKey) {
       {"missing scenario key",
        "parameters:\n  - {key: method, values: [paper]}\n",
        {"scenario", "missing", ""}},
+      {"one key in two spellings",
+       kHead + "parameters:\n  - {key: 'trajectory.approach_mm[2]', values: [140]}\n"
+               "  - {key: 'trajectory.approach_mm[02]', values: [150]}\n",
+       {":4:", "parameters[1].key", "trajectory.approach_mm[02] is trajectory.approach_mm[2]"}},
+      {"a range whose draws overflow",
+       kHead + "parameters:\n  - {key: 'trajectory.approach_mm[2]', range: [-1e308, 1e308]}\n"
+               "random_points: 2\n",
+       {"parameters[0].range", "a finite number", "overflows"}},
+      {"an empty set",
+       kHead + "set: {}\nparameters:\n  - {key: method, values: [paper]}\n",
+       {":2: set:", "at least one key path", "got an empty map"}},
+      {"a malformed set path",
+       kHead + "set: {'trajectory..approach_mm': [510, -240, 135]}\n"
+               "parameters:\n  - {key: method, values: [paper]}\n",
+       {"set.trajectory..approach_mm", "a scenario key path",
+        "got the path 'trajectory..approach_mm'"}},
+      {"the camera list set beside the arrangement",
+       kHead +
+           "set: {cameras: [{name: a, position_mm: [2000, 0, 800], look_at_mm: [450, -50, 200], "
+           "fovy_deg: 20}]}\nparameters:\n  - {key: cameras.count, values: [2, 4]}\n",
+       {"set.cameras", "camera arrangement of parameters[0] (cameras.count)", ""}},
+      {"a camera set whole beside the arrangement",
+       kHead +
+           "set: {'cameras[0]': {name: a, position_mm: [2000, 0, 800], look_at_mm: [450, -50, "
+           "200], fovy_deg: 20}}\nparameters:\n  - {key: cameras.distance_mm, values: [2000]}\n",
+       {"set.cameras[0]", "(cameras.distance_mm)", ""}},
+      {"the base scenario's file not found",
+       "scenario: paper/none.yaml\nparameters:\n  - {key: method, values: [paper]}\n",
+       {":1: scenario:", "'paper/none.yaml': no such file (looked for /", "/paper/none.yaml)"}},
   };
+  // A parameter of several keys named as a column of sweep.csv or summary.csv would lose that
+  // column or give the file two of one name.
+  for (const char* name : {"method", "status", "point", "seed", "trial", "message"}) {
+    cases.push_back({std::string("a parameter named ") + name,
+                     kHead + "parameters:\n  - {name: " + name +
+                         ", keys: ['cameras[0].distortion.k1', 'cameras[1].distortion.k1'], "
+                         "values: [0]}\n",
+                     {":3:", "parameters[0].name", std::string("got '") + name + "'"}});
+  }
+  // The scenario's own `seed` as a parameter's key is a column's name too.
+  cases.push_back({"a parameter of the key seed",
+                   kHead + "parameters:\n  - {key: seed, values: [1, 2]}\n",
+                   {"parameters[0].key", "not a column", "got 'seed'"}});
+  // The arrangement gives each camera a fovy_deg: a base camera with intrinsics is refused once,
+  // naming the parameter, not every point made invalid.
+  cases.push_back(
+      {"the arrangement on a camera with intrinsics",
+       "scenario: " + std::string(SM7_SOURCE_DIR) +
+           "/scenes/examples/lens.yaml\nparameters:\n  - {key: cameras.count, values: [2, 3]}\n",
+       {":3: parameters[0].key: cameras.count", "intrinsics", ""}});
   for (const auto& c : cases) expect_refused(c);
 }
 
@@ -112,6 +161,19 @@ TEST(SweepSpecCli, RefusesAMissingSpecOrBaseScenario) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("missing.yaml"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(SweepSpecCli, RefusesBadTrials) {
+  const ScratchDir dir("sweep_spec");
+  const fs::path spec =
+      dir.write("study.yaml", kHead + "parameters:\n  - {key: method, values: [paper]}\n");
+  for (const char* bad : {"0", "10001", "-3"}) {
+    const auto r = run_cli("sweep '" + spec.string() + "' -o '" + (dir / "out").string() +
+                           "' --trials " + bad + " --figures none");
+    EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.err;
+    EXPECT_NE(r.err.find("--trials"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out"));
+  }
 }
 
 TEST(SweepSpecCli, RefusesABadShard) {
