@@ -53,6 +53,13 @@ YAML::Node arranged_cameras(const SweepBase& base, int count, double distance_mm
 }  // namespace
 
 SweepBase load_sweep_base(const SweepSpec& spec) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(spec.scenario_file, ec)) {
+    throw UserError(spec.scenario_where +
+                    ": expected the base scenario's file, relative to the spec's folder, got no "
+                    "such file (looked for " +
+                    std::filesystem::absolute(spec.scenario_file, ec).string() + ")");
+  }
   YamlValue root = YamlValue::load_file(spec.scenario_file);
   Scenario s = load_scenario(root, spec.scenario_file);
   // The arrangement gives each camera a fovy_deg: a reference camera stating intrinsics (a focal

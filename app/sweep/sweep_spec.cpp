@@ -134,11 +134,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
   s.scenario_file = base.is_absolute()
                         ? base.string()
                         : (fs::path(path).parent_path() / base).lexically_normal().string();
-  std::error_code ec;
-  if (!fs::is_regular_file(s.scenario_file, ec)) {
-    refuse(scenario, "the base scenario's file, relative to the spec's folder",
-           "'" + scenario.string() + "': no such file (looked for " + s.scenario_file + ")");
-  }
+  s.scenario_where = where(scenario);
   if (const auto t = root.find("trials"))
     s.trials = static_cast<int>(t->integer_in(1, kMaxSweepTrials));
   if (const auto seed = root.find("seed"))

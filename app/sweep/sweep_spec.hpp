@@ -45,7 +45,8 @@ struct SweepParameter {
 
 struct SweepSpec {
   std::string file, name;
-  std::string scenario_file;  // resolved against the spec's folder
+  std::string scenario_file;   // resolved against the spec's folder
+  std::string scenario_where;  // "FILE:LINE: scenario", for a message about it
   int trials = 1;
   std::uint64_t seed = 1;
   int random_points = 0;                            // 0 without random parameters
@@ -53,8 +54,8 @@ struct SweepSpec {
   std::vector<SweepParameter> parameters;
 };
 
-// Loads and checks the spec (not yet the points: sweep_points); UserError naming the file, the line
-// and the key otherwise.
+// Loads and checks the spec (not yet the points: sweep_points, nor the base scenario:
+// load_sweep_base); UserError naming the file, the line and the key otherwise.
 SweepSpec load_sweep_spec(const std::string& path);
 
 // One point: the value each parameter takes, in the spec's order.

@@ -124,7 +124,7 @@ TEST(SweepSpecCli, RefusesEachBadSpecNamingTheKey) {
        {"set.cameras[0]", "(cameras.distance_mm)", ""}},
       {"the base scenario's file not found",
        "scenario: paper/none.yaml\nparameters:\n  - {key: method, values: [paper]}\n",
-       {":1: scenario:", "'paper/none.yaml': no such file (looked for /", "/paper/none.yaml)"}},
+       {":1: scenario:", "got no such file (looked for /", "/paper/none.yaml)"}},
   };
   // A parameter of several keys named as a column of sweep.csv or summary.csv would lose that
   // column or give the file two of one name.
