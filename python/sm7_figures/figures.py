@@ -298,6 +298,8 @@ def sweep(t):
             ax.errorbar(x[r], value[r], yerr=np.nan_to_num(std[r]), color=f"C{i % 10}",
                         marker=_MARKERS[i % len(_MARKERS)], ms=4, lw=1.2, capsize=2, label=m)
         ax.set_xlabel(label[parameter == p][0])
+        if (x[parameter == p] == np.round(x[parameter == p])).all():  # a count: whole ticks
+            ax.xaxis.set_major_locator(MaxNLocator(integer=True))
         if k % cols == 0:
             ax.set_ylabel("placement error (9), mm")
         if q:

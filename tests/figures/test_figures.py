@@ -197,6 +197,8 @@ def test_sweep_panels_say_their_parameter_in_words_on_one_scale():
     # One y scale: every panel's limits are the first's, though their values differ.
     assert len({ax.get_ylim() for ax in shown}) == 1
     assert shown[2].get_title(loc="left") == "number of cameras = 2"
+    # The number of cameras has whole ticks only.
+    assert all(v == round(v) for v in shown[0].get_xticks())
 
 
 def test_sweep_data_of_the_old_column_names_still_draws(tmp_path):
