@@ -35,25 +35,27 @@ inline constexpr int kMaxSweepPoints = 100000;  // points are named with six dig
 inline constexpr int kMaxSweepTrials = 10000;
 
 struct SweepParameter {
-  std::string name;             // the key, or `name` of a parameter of several keys
-  std::vector<KeyPath> paths;   // the keys it sets (one, or `keys`)
+  std::string name;                // the key, or `name` of a parameter of several keys
+  std::vector<KeyPath> paths;      // the keys it sets (one, or `keys`)
   std::vector<YAML::Node> values;  // a grid parameter's values
   bool random = false;             // a range instead
   double lo = 0.0, hi = 0.0;
+  std::string where;  // "FILE:LINE: parameters[0].key", for messages about it
 };
 
 struct SweepSpec {
   std::string file, name;
-  std::string scenario_file;  // resolved against the spec's folder
+  std::string scenario_file;   // resolved against the spec's folder
+  std::string scenario_where;  // "FILE:LINE: scenario", for a message about it
   int trials = 1;
   std::uint64_t seed = 1;
-  int random_points = 0;  // 0 without random parameters
+  int random_points = 0;                            // 0 without random parameters
   std::vector<std::pair<KeyPath, YAML::Node>> set;  // `set`, in the file's order
   std::vector<SweepParameter> parameters;
 };
 
-// Loads and checks the spec (not yet the points: sweep_points); UserError naming the file, the line
-// and the key otherwise.
+// Loads and checks the spec (not yet the points: sweep_points, nor the base scenario:
+// load_sweep_base); UserError naming the file, the line and the key otherwise.
 SweepSpec load_sweep_spec(const std::string& path);
 
 // One point: the value each parameter takes, in the spec's order.

@@ -12,6 +12,9 @@ OLD_NAMES = {
     "measured_x_px": "detected_x_px",
     "measured_y_px": "detected_y_px",
     "placement_error_rms_mm": "placement_error_rms_mean_mm",  # the bars of Figs 8-9 and compare
+    # the sweep's statistics, named as paper's and compare's (app/sweep/sweep_report.hpp)
+    "placement_error_rms_mm_mean": "placement_error_rms_mean_mm",
+    "placement_error_rms_mm_std": "placement_error_rms_std_mm",
 }
 
 
@@ -29,6 +32,9 @@ class Table:
 
     def __len__(self):
         return len(next(iter(self._columns.values()), []))
+
+    def has(self, name):
+        return name in self._columns
 
     def text(self, name):
         return list(self._columns[name])
