@@ -109,7 +109,7 @@ Renderer::Renderer(const World& world) : world_(world), gl_(make_gl_context()) {
   if (static_cast<int>(world_.spec().cameras.size()) != world_.camera_count()) {
     throw std::logic_error("the scene's cameras and its spec disagree");
   }
-  gl_->make_current(camera_width(world_, 0), camera_height(world_, 0));
+  make_current(camera_width(world_, 0), camera_height(world_, 0));
   mjv_defaultScene(&scene_);
   mjv_defaultOption(&option_);
   mjv_defaultCamera(&camera_);
@@ -129,15 +129,21 @@ Renderer::~Renderer() {
   // another renderer of the process (a dataset worker keeps several) would lose its textures and
   // buffers, whose names are the same small numbers in every context.
   try {
-    gl_->make_current(camera_width(world_, 0), camera_height(world_, 0));
+    make_current(camera_width(world_, 0), camera_height(world_, 0));
   } catch (...) {
   }
   mjr_freeContext(&context_);
   mjv_freeScene(&scene_);
 }
 
+void Renderer::make_current(int width, int height) {
+  buffer_width_ = std::max(buffer_width_, width);
+  buffer_height_ = std::max(buffer_height_, height);
+  gl_->make_current(buffer_width_, buffer_height_);
+}
+
 void Renderer::upload_textures() {
-  gl_->make_current(camera_width(world_, 0), camera_height(world_, 0));
+  make_current(camera_width(world_, 0), camera_height(world_, 0));
   for (int i = 0; i < world_.model()->ntex; ++i) mjr_uploadTexture(world_.model(), &context_, i);
   texture_revision_ = world_.texture_revision();
   if (memo_) memo_->clear();
@@ -186,10 +192,14 @@ void Renderer::prepare(int camera, const RenderPlan& p) {
 }
 
 void Renderer::draw_prepared(const RenderPlan& p, bool offscreen) {
-  gl_->make_current(p.width_px, p.height_px);
+  make_current(p.width_px, p.height_px);
   offscreen = offscreen || !gl_->default_framebuffer();
   mjr_setBuffer(offscreen ? mjFB_OFFSCREEN : mjFB_WINDOW, &context_);
-  mjr_render(mjrRect{0, 0, p.width_px, p.height_px}, &scene_, &context_);
+  // In the default framebuffer the top left corner: OpenGL's y from the bottom, the window's rows
+  // from the top (Mesa flips them), so a draw there is the same rasterization as in a buffer of
+  // its own size, to the bit (a bottom corner is not: its rows round differently).
+  drawn_ = {0, offscreen ? 0 : buffer_height_ - p.height_px, p.width_px, p.height_px};
+  mjr_render(drawn_, &scene_, &context_);
   mjr_finish();
 }
 
@@ -199,9 +209,19 @@ void Renderer::draw(int camera, const RenderPlan& p, bool offscreen) {
 }
 
 const std::uint8_t* Renderer::frame_rgba(int width, int height) {
-  if (gl_->host_framebuffer()) return gl_->rgba();  // draw() used the default framebuffer
+  if (gl_->host_framebuffer()) {  // draw() used the default framebuffer
+    // The drawn rectangle is the buffer's top left corner: its first `height` rows, row 0 at the top.
+    const std::uint8_t* buffer = gl_->rgba();
+    if (width == buffer_width_) return buffer;
+    const std::size_t row = static_cast<std::size_t>(width) * 4;
+    rgba_.resize(row * height);
+    for (int y = 0; y < height; ++y)
+      std::copy_n(buffer + static_cast<std::size_t>(y) * buffer_width_ * 4, row,
+                  rgba_.data() + row * y);
+    return rgba_.data();
+  }
   rgb_.resize(static_cast<std::size_t>(width) * height * 3);
-  mjr_readPixels(rgb_.data(), nullptr, mjrRect{0, 0, width, height}, &context_);
+  mjr_readPixels(rgb_.data(), nullptr, drawn_, &context_);
   rgba_.resize(static_cast<std::size_t>(width) * height * 4);
   for (int y = 0; y < height; ++y) {  // mjr_readPixels returns OpenGL's rows, bottom first
     const unsigned char* in = rgb_.data() + static_cast<std::size_t>(height - 1 - y) * width * 3;
@@ -252,7 +272,7 @@ sm7::GrayImage Renderer::render(int camera, RenderPath path, LensImage lens_imag
   draw(camera, p, true);
   sm7::GrayImage image(width, height);
   rgb_.resize(static_cast<std::size_t>(width) * height * 3);
-  mjr_readPixels(rgb_.data(), nullptr, mjrRect{0, 0, width, height}, &context_);
+  mjr_readPixels(rgb_.data(), nullptr, drawn_, &context_);
   // mjr_readPixels returns OpenGL's rows, bottom first.
   for (int y = 0; y < height; ++y) {
     const unsigned char* row = rgb_.data() + static_cast<std::size_t>(height - 1 - y) * width * 3;
@@ -338,7 +358,7 @@ std::vector<double> Renderer::render_depth_mm(int camera, LensImage lens_image) 
   else
     draw(camera, p, false);
   std::vector<float> buffer(static_cast<std::size_t>(width) * height);
-  mjr_readPixels(nullptr, buffer.data(), mjrRect{0, 0, width, height}, &context_);
+  mjr_readPixels(nullptr, buffer.data(), drawn_, &context_);
   // MuJoCo 2.2.2 draws with OpenGL's standard perspective projection (no reversed Z) between the
   // clipping planes znear and zfar, given as fractions of the model's extent (mjmodel.h), and
   // mjr_readPixels returns the window depth d in [0, 1]. Inverting d = (1/n - 1/z) / (1/n - 1/f)

@@ -86,6 +86,11 @@ class Renderer {
 
  private:
   void update_scene(int camera);
+  // Makes the context current with a colour buffer at least width x height: the largest asked for
+  // so far, of which a draw fills the top left corner (drawn_). The buffer never shrinks: each
+  // change of its size left GL buffers behind (Debian 12's Mesa 22.3, in OSMesaMakeCurrent), so
+  // cameras of different sizes drawn in turn grew the process by megabytes a draw, without bound.
+  void make_current(int width, int height);
   // Draws the plan's viewport of camera (its frustum when it has one): prepare(), then draw_prepared().
   void draw(int camera, const RenderPlan& plan, bool offscreen);
   // The scene of camera as the plan draws it (mjv_updateScene, the plan's frustum; only geom_alone_
@@ -104,7 +109,7 @@ class Renderer {
   // Uploads the world's textures again and forgets the frames kept, drawn with the old ones.
   void upload_textures();
   // The frame draw() made, RGBA with row 0 at the top: the back end's own buffer in host memory
-  // (OSMesa), else MuJoCo's off-screen buffer read back into rgba_ (EGL).
+  // (OSMesa; its rows copied into rgba_ when the buffer is wider), else read back into rgba_ (EGL).
   const std::uint8_t* frame_rgba(int width, int height);
 
   const World& world_;
@@ -123,6 +128,8 @@ class Renderer {
   std::vector<std::optional<KeptPlan>> label_plans_[2];  // the same, of label_plan
   std::uint64_t texture_revision_ = 0;                   // of the textures uploaded last
   std::unique_ptr<FrameMemo> memo_;                      // keep_frames
+  int buffer_width_ = 0, buffer_height_ = 0;             // of the context's buffer (make_current)
+  mjrRect drawn_{0, 0, 0, 0};                            // what the last draw filled, GL's rows
   int geom_alone_ = -1;                                  // render_geom_alone's geom while it draws
 };
 
