@@ -144,10 +144,42 @@ Scenario load(const std::filesystem::path& path) {
   return Scenario{app::load_scenario(path.string())};
 }
 
-void check_trial(int trial) {
-  if (trial < 0 || trial >= kMaxTrials)
+std::string text(const py::handle& h) {
+  return py::str(h).cast<std::string>();
+}
+
+// Whether h is a Python integer: an int or anything with __index__ (NumPy's), not a bool.
+bool is_integer(const py::handle& h) {
+  return !PyBool_Check(h.ptr()) && PyIndex_Check(h.ptr());
+}
+
+// A Python integer as a long long, or nullopt beyond one (outside every range here); anything but
+// an integer is a TypeError, as pybind11's own conversion says.
+std::optional<long long> whole_number(const py::handle& h, const std::string& what) {
+  if (!is_integer(h))
+    throw py::type_error(what + ": expected an integer, got " + py::repr(h).cast<std::string>());
+  const auto i = py::reinterpret_steal<py::object>(PyNumber_Index(h.ptr()));
+  if (!i) throw py::error_already_set();
+  int overflow = 0;
+  const long long v = PyLong_AsLongLongAndOverflow(i.ptr(), &overflow);
+  if (overflow != 0) return std::nullopt;
+  return v;
+}
+
+// The index h in [0, n), or nullopt outside it: however far (beyond a C++ int too), an index out of
+// range is an IndexError at the call, never pybind11's TypeError or an overflow's RuntimeError.
+std::optional<int> index_in(const py::handle& h, long long n, const std::string& what) {
+  const std::optional<long long> i = whole_number(h, what);
+  if (!i || *i < 0 || *i >= n) return std::nullopt;
+  return static_cast<int>(*i);
+}
+
+int trial_index(const py::handle& trial) {
+  const std::optional<int> t = index_in(trial, kMaxTrials, "trial");
+  if (!t)
     throw py::index_error("trial: expected 0.." + std::to_string(kMaxTrials - 1) + ", got " +
-                          std::to_string(trial));
+                          text(trial));
+  return *t;
 }
 
 // `sm7sim run`'s trials, in this process (jobs 1: the path every --jobs gives the same numbers as).
@@ -192,12 +224,12 @@ class Cell {
       throw py::value_error("camera: no camera named '" + name + "' (the scenario has " + known +
                             ")");
     }
-    if (py::isinstance<py::int_>(which) && !py::isinstance<py::bool_>(which)) {
-      const long long c = which.cast<long long>();
-      if (c < 0 || c >= n)
-        throw py::index_error("camera: index " + std::to_string(c) + " out of range 0.." +
+    if (is_integer(which)) {
+      const std::optional<int> c = index_in(which, n, "camera");
+      if (!c)
+        throw py::index_error("camera: index " + text(which) + " out of range 0.." +
                               std::to_string(n - 1));
-      return static_cast<int>(c);
+      return *c;
     }
     throw py::value_error("camera: expected a camera's name or index, got " +
                           py::repr(which).cast<std::string>());
@@ -218,12 +250,13 @@ class Cell {
     return move(app::joints_from_json(to_json(joints, "joints"), "joints"));
   }
 
-  py::object move_to_step(int step) {
-    const int n = static_cast<int>(scenario_.trajectory.size());
-    if (step < 0 || step >= n)
+  py::object move_to_step(const py::object& step) {
+    const auto n = static_cast<long long>(scenario_.trajectory.size());
+    const std::optional<int> s = index_in(step, n, "step");
+    if (!s)
       throw py::index_error("step: expected a step of the trajectory, 0.." + std::to_string(n - 1) +
-                            ", got " + std::to_string(step));
-    return move(scenario_.trajectory[step]);
+                            ", got " + text(step));
+    return move(scenario_.trajectory[*s]);
   }
 
   void reset() {
@@ -259,11 +292,12 @@ class Cell {
     return id;
   }
 
-  py::object geom_name(int id) {
-    if (id < 0 || id >= world().model()->ngeom)
-      throw py::index_error("geom: id " + std::to_string(id) + " out of range 0.." +
+  py::object geom_name(const py::object& geom) {
+    const std::optional<int> id = index_in(geom, world().model()->ngeom, "geom");
+    if (!id)
+      throw py::index_error("geom: id " + text(geom) + " out of range 0.." +
                             std::to_string(world().model()->ngeom - 1));
-    const char* name = mj_id2name(world().model(), mjOBJ_GEOM, id);
+    const char* name = mj_id2name(world().model(), mjOBJ_GEOM, *id);
     return name ? py::object(py::str(name)) : py::object(py::none());
   }
 
@@ -330,26 +364,29 @@ py::dict fit_camera(const py::object& F_mm, const py::object& pixels, const py::
   return r;
 }
 
-py::object run_trial(const Scenario& scenario, int trial, std::optional<std::uint64_t> seed) {
-  check_trial(trial);
+py::object run_trial(const Scenario& scenario, const py::object& trial,
+                     std::optional<std::uint64_t> seed) {
+  const int t = trial_index(trial);
   const app::Scenario s = with_seed(scenario.s, seed);
   std::vector<app::TrialResult> results;
   {
     py::gil_scoped_release released;
-    results = run_trials(s, trial, 1);
+    results = run_trials(s, t, 1);
   }
   return to_python(app::trial_json(results.at(0)));
 }
 
-py::object run(const Scenario& scenario, int trials, std::optional<std::uint64_t> seed) {
-  if (trials < 1 || trials > kMaxTrials)
+py::object run(const Scenario& scenario, const py::object& trials,
+               std::optional<std::uint64_t> seed) {
+  const std::optional<long long> n = whole_number(trials, "trials");
+  if (!n || *n < 1 || *n > kMaxTrials)
     throw py::value_error("trials: expected 1.." + std::to_string(kMaxTrials) + ", got " +
-                          std::to_string(trials));
+                          text(trials));
   const app::Scenario s = with_seed(scenario.s, seed);
   std::vector<app::TrialResult> results;
   {
     py::gil_scoped_release released;
-    results = run_trials(s, 0, trials);
+    results = run_trials(s, 0, static_cast<int>(*n));
   }
   return to_python(app::result_document(s, results));
 }
@@ -450,16 +487,14 @@ PYBIND11_MODULE(sm7, m) {
         "Trial `trial` of a scenario: the trial as result.json of `sm7sim run` holds it.");
   m.def(
       "run_trial",
-      [](const std::filesystem::path& path, int trial, std::optional<std::uint64_t> seed) {
-        return run_trial(load(path), trial, seed);
-      },
+      [](const std::filesystem::path& path, const py::object& trial,
+         std::optional<std::uint64_t> seed) { return run_trial(load(path), trial, seed); },
       py::arg("scenario"), py::arg("trial") = 0, py::arg("seed") = py::none());
   m.def("run", &run, py::arg("scenario"), py::arg("trials") = 1, py::arg("seed") = py::none(),
         "Trials 0..trials-1 of a scenario: the document result.json of `sm7sim run` holds.");
   m.def(
       "run",
-      [](const std::filesystem::path& path, int trials, std::optional<std::uint64_t> seed) {
-        return run(load(path), trials, seed);
-      },
+      [](const std::filesystem::path& path, const py::object& trials,
+         std::optional<std::uint64_t> seed) { return run(load(path), trials, seed); },
       py::arg("scenario"), py::arg("trials") = 1, py::arg("seed") = py::none());
 }

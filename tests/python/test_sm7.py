@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import sm7
-from conftest import PAPER, cli
+from conftest import PAPER, ROOT, cli
 
 
 def read_grey_png(path):
@@ -260,3 +260,50 @@ def test_a_seed_outside_the_one_range_is_refused(paper):
     # [0, 2^62], as for a scenario's seed and --seed; the CLI's message.
     with pytest.raises(ValueError, match=r"seed: expected a whole number in \[0, 4611686018427387904\]"):
         sm7.run_trial(paper, seed=2**62 + 1)
+
+
+def test_indices_beyond_a_cpp_int_are_index_errors(paper):
+    # Every indexed call, with indices past int (2^31), long long (2^70) and NumPy's integers: the
+    # documented IndexError, never a TypeError from the argument's conversion or an overflow.
+    cell = sm7.Cell(paper)
+    cameras = [cell.render, cell.segmentation, cell.ground_truth]  # a name or an index
+    others = [cell.move_to_step, cell.geom_name, lambda i: sm7.run_trial(paper, trial=i),
+              lambda i: sm7.run_trial(PAPER, trial=i)]
+    for call in cameras + others:
+        for index in (2**31, 2**40, -2**40, 2**70, -2**70, np.int64(2**40)):
+            with pytest.raises(IndexError, match=f"(got|index|id) {index}( out of range 0..|$)"):
+                call(index)
+    for call in others:
+        with pytest.raises(TypeError, match="expected an integer, got 1.5"):
+            call(1.5)
+    for trials in (2**40, -2**40, 2**70):
+        with pytest.raises(ValueError, match=f"trials: expected 1..100000, got {trials}$"):
+            sm7.run(paper, trials=trials)
+    # NumPy's integers index as Python's do.
+    assert cell.geom_name(np.int64(0)) == cell.geom_name(0)
+    assert np.array_equal(cell.segmentation(np.int32(1)), cell.segmentation(1))
+
+
+def test_cameras_of_different_sizes_in_turn_keep_the_memory_bounded():
+    # The lens scene's cam_left is drawn through an ideal render larger than its 640 x 480 image
+    # (the remap of its distortion), cam_centre at 640 x 480: segmentations alternating between them
+    # change the size of what is drawn at every call. Each such change used to leave about 2 MB of
+    # GL buffers behind (over 200 MB for the 100 calls here); now, once both have been drawn, the
+    # calls allocate nothing that outlives them. The bound, 20 MB, is room for the allocator's own
+    # caching, an order of magnitude below the old growth; the resident set is /proc/self/statm's
+    # second field, in pages.
+    cell = sm7.Cell(ROOT / "scenes" / "examples" / "lens.yaml")
+    page = os.sysconf("SC_PAGE_SIZE")
+
+    def resident_mb():
+        with open("/proc/self/statm") as f:
+            return int(f.read().split()[1]) * page / 2**20
+
+    first = [cell.segmentation(0), cell.segmentation(1)]  # plans made, buffers at their largest
+    before = resident_mb()
+    for i in range(100):
+        labels = cell.segmentation(i % 2)
+    growth = resident_mb() - before
+    assert growth < 20, f"{growth:.1f} MB more after 100 segmentations"
+    # And the frames are the ones drawn first (the same scene and camera: the same labels).
+    assert np.array_equal(labels, first[1]) and not np.array_equal(first[0], first[1])
