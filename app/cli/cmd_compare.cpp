@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <unordered_set>
 
 #include "app/infra/errors.hpp"
 #include "app/infra/progress.hpp"
@@ -34,13 +35,11 @@ std::vector<controller::MethodChoice> parse_methods(const std::string& text, con
   }
   if (items.empty()) throw UserError("--methods: expected a list of methods, got ''");
   std::vector<controller::MethodChoice> methods;
+  std::unordered_set<std::string> seen;  // the methods' texts: one look-up per item
   for (const auto& m : items) {
     methods.push_back(parse_method_option("--methods", m, s));
-    for (size_t k = 0; k + 1 < methods.size(); ++k) {
-      if (methods[k].text() == methods.back().text()) {
-        throw UserError("--methods: " + m + " is given twice");
-      }
-    }
+    if (!seen.insert(methods.back().text()).second)
+      throw UserError("--methods: " + m + " is given twice");
   }
   return methods;
 }

@@ -1,7 +1,10 @@
 #include "app/scenario/camera_lens.hpp"
 
 #include <cmath>
+#include <string>
+#include <utility>
 
+#include "app/infra/format.hpp"
 #include "core/units.hpp"
 #include "sim/lens_distortion.hpp"
 #include "sim/render_plan.hpp"
@@ -13,9 +16,19 @@ namespace {
 // the larger focal length, so its size grows with the ratio (sim/lens_distortion.hpp).
 constexpr double kMaxPixelAspect = 2.0;
 constexpr double kMaxFocalPx = 1e6;
+// The widest field of view a camera may have, in degrees, whether fovy_deg or intrinsics state it:
+// a pinhole sees less than a half-space, and toward 180 degrees its focal length goes to 0 and the
+// scene shrinks into a few pixels (fx = fy = 0.01 px drew nothing the ground truth called visible).
+constexpr double kMaxFieldOfViewDeg = 179.0;
 // Bounds of each coefficient; sim::lens_problem refuses what folds within them.
 constexpr double kMaxRadialCoefficient = 100.0;
 constexpr double kMaxTangentialCoefficient = 1.0;
+
+// The field of view across the image along one axis, in degrees: from the principal point c to the
+// image's two edges (pixel centres at integers, so the edges at -0.5 and n - 0.5), focal length f.
+double field_of_view_deg(double f_px, double c_px, int n_px) {
+  return (std::atan((c_px + 0.5) / f_px) + std::atan((n_px - 0.5 - c_px) / f_px)) * kDegPerRad;
+}
 
 sim::Intrinsics read_intrinsics(const YamlValue& v, const sim::CameraSpec& c) {
   if (!v.is_map()) v.fail("a map {fx_px, fy_px, cx_px, cy_px}");
@@ -25,6 +38,15 @@ sim::Intrinsics read_intrinsics(const YamlValue& v, const sim::CameraSpec& c) {
   // The principal point inside the image (pixel centres at integers: core/gray_image.hpp).
   K.cx_px = v.at("cx_px").number_in(-0.5, c.width_px - 0.5, false, false, "pixels");
   K.cy_px = v.at("cy_px").number_in(-0.5, c.height_px - 0.5, false, false, "pixels");
+  for (const auto& [key, fov] :
+       {std::pair{"fx_px", field_of_view_deg(K.fx_px, K.cx_px, c.width_px)},
+        std::pair{"fy_px", field_of_view_deg(K.fy_px, K.cy_px, c.height_px)}}) {
+    if (fov > kMaxFieldOfViewDeg) {
+      v.at(key).fail("a focal length giving camera '" + c.name + "' a field of view of at most " +
+                     std::to_string(static_cast<int>(kMaxFieldOfViewDeg)) +
+                     " degrees across its image (this one's is " + fixed(fov, 3) + ")");
+    }
+  }
   const double aspect = K.fx_px / K.fy_px;
   if (aspect > kMaxPixelAspect || aspect < 1.0 / kMaxPixelAspect) {
     v.at("fx_px").fail(
@@ -60,7 +82,7 @@ void read_camera_lens(const YamlValue& v, sim::CameraSpec& c) {
     v.fail("a camera with fovy_deg (degrees) or intrinsics {fx_px, fy_px, cx_px, cy_px}");
   }
   if (fovy) {
-    c.fovy_deg = fovy->number_in(0.0, 180.0, true, true, "degrees");
+    c.fovy_deg = fovy->number_in(0.0, kMaxFieldOfViewDeg, true, false, "degrees");
   } else {
     c.intrinsics = read_intrinsics(*intrinsics, c);
     // The vertical field of view of fy: the MJCF camera's fovy (the methods never read it).

@@ -21,15 +21,18 @@ namespace sm7::app {
 namespace {
 
 constexpr int kMinCameras = 2;
+// The longest name of a camera or a scenario, in characters: a camera's name is its image file's, a
+// scenario's is repeated in every row of a run's tracks (a name of any length made files of any size).
+constexpr int kMaxNameChars = 64;
 
 sim::CameraSpec read_camera(const YamlValue& v, sim::CameraMotion& motion,
                             controller::CameraKnowledge& known) {
   sim::CameraSpec c;
   c.name = v.at("name").string();
-  static const std::regex kName("[A-Za-z0-9_-]{1,64}");
+  static const std::regex kName("[A-Za-z0-9_-]{1," + std::to_string(kMaxNameChars) + "}");
   if (!std::regex_match(c.name, kName)) {
-    v.at("name").fail(
-        "a name of 1-64 letters, digits, '_' or '-' (it names the camera's image file)");
+    v.at("name").fail("a name of 1-" + std::to_string(kMaxNameChars) +
+                      " letters, digits, '_' or '-' (it names the camera's image file)");
   }
   c.position_mm = v.at("position_mm").vector3();
   c.look_at_mm = v.at("look_at_mm").vector3();
@@ -303,6 +306,9 @@ Scenario load_scenario(const YamlValue& root, const std::string& path) {
   s.file = path;
   s.name =
       root.find("name") ? root.at("name").string() : std::filesystem::path(path).stem().string();
+  if (root.has("name") && s.name.size() > static_cast<std::size_t>(kMaxNameChars))
+    root.at("name").fail("a name of at most " + std::to_string(kMaxNameChars) +
+                         " characters (every row of a run's tracks repeats it)");
   if (const auto seed = root.find("seed"))
     s.seed = static_cast<std::uint64_t>(seed->integer_in(0, static_cast<long>(kMaxSeed)));
 

@@ -108,6 +108,24 @@ void refuse_stuck_or_huge_parse(const std::string& path, const std::string& text
   }
 }
 
+// Whether a is b with one letter left out, one added, or two neighbours swapped: a misspelling of
+// b (a letter changed is not one: fx_px and fy_px, theta1_deg and theta2_deg are both keys).
+bool misspelling_of(const std::string& a, const std::string& b) {
+  if (a == b) return false;
+  const std::string& longer = a.size() > b.size() ? a : b;
+  const std::string& shorter = a.size() > b.size() ? b : a;
+  if (longer.size() == shorter.size() + 1) {
+    std::size_t i = 0;
+    while (i < shorter.size() && shorter[i] == longer[i]) ++i;
+    return shorter.compare(i, std::string::npos, longer, i + 1, std::string::npos) == 0;
+  }
+  if (a.size() != b.size()) return false;
+  std::size_t i = 0;
+  while (a[i] == b[i]) ++i;
+  return i + 1 < a.size() && a[i] == b[i + 1] && a[i + 1] == b[i] &&
+         a.compare(i + 2, std::string::npos, b, i + 2, std::string::npos) == 0;
+}
+
 }  // namespace
 
 YamlValue::YamlValue(YAML::Node node, std::shared_ptr<const std::string> file, std::string key)
@@ -201,6 +219,20 @@ YamlValue YamlValue::at(const std::string& key) const {
   read_keys_->insert(key);
   const YAML::Node child = node_[key];
   if (!child) {
+    // An unknown key beside it that misspells it is the error to name (aproach_mm, not approach_mm).
+    for (const auto& entry : node_) {
+      const std::string name = entry.first.as<std::string>();
+      if (read_keys_->count(name) == 0 && misspelling_of(name, key)) {
+        const std::string unknown = join_key(key_, name);
+        try {
+          YamlValue(entry.first, file_, unknown)
+              .fail("a key of the schema here (" + join_key(key_, key) +
+                    " is missing: is this it, misspelt?)");
+        } catch (const UserError& e) {
+          throw UnknownKeyError(e.what(), unknown);
+        }
+      }
+    }
     std::ostringstream s;
     s << file();
     if (!node_.Mark().is_null()) s << ':' << node_.Mark().line + 1;

@@ -61,11 +61,28 @@ INSTANTIATE_TEST_SUITE_P(
                      "    fovy_deg: 18\n    resolution_px: [640, 480]\n  - name: side"),
              "cameras[0].look_at_mm", "missing"},
         Case{"zero field of view", replace(kValid, "fovy_deg: 18", "fovy_deg: 0"),
-             "cameras[0].fovy_deg", "(0, 180)"},
+             "cameras[0].fovy_deg", "(0, 179]"},
         Case{"negative field of view", replace(kValid, "fovy_deg: 18", "fovy_deg: -5"),
-             "cameras[0].fovy_deg", "(0, 180)"},
+             "cameras[0].fovy_deg", "(0, 179]"},
         Case{"180 degree field of view", replace(kValid, "fovy_deg: 18", "fovy_deg: 180"),
-             "cameras[0].fovy_deg", "(0, 180)"},
+             "cameras[0].fovy_deg", "(0, 179]"},
+        Case{"field of view past the widest", replace(kValid, "fovy_deg: 18", "fovy_deg: 179.5"),
+             "cameras[0].fovy_deg", "(0, 179]"},
+        Case{"intrinsics with a field of view near 180 degrees",
+             replace(kValid, "fovy_deg: 18",
+                     "intrinsics: {fx_px: 0.01, fy_px: 0.01, cx_px: 319.5, cy_px: 239.5}"),
+             "cameras[0].intrinsics.fx_px",
+             "camera 'front' a field of view of at most 179 degrees across its image (this one's "
+             "is 179.996)"},
+        Case{"intrinsics with a vertical field of view past the widest",
+             replace(kValid, "fovy_deg: 18",
+                     "intrinsics: {fx_px: 3.5, fy_px: 2.0, cx_px: 319.5, cy_px: 239.5}"),
+             "cameras[0].intrinsics.fy_px", "a field of view of at most 179 degrees"},
+        Case{"misspelt required key", replace(kValid, "  approach_mm:", "  aproach_mm:"),
+             "trajectory.aproach_mm", "(trajectory.approach_mm is missing: is this it, misspelt?)"},
+        Case{"scenario name too long",
+             replace(kValid, "name: small", "name: " + std::string(65, 'n')), "name",
+             "a name of at most 64 characters"},
         Case{"camera looking away",
              replace(kValid, "look_at_mm: [450, -50, 200]", "look_at_mm: [4000, -50, 800]"),
              "cameras[0].look_at_mm", "sees the target"},
@@ -156,8 +173,8 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"unknown method", replace(kValid, "seed: 3", "seed: 3\nmethod: magic"), "method",
              "known methods (paper, weighted, refine, flattened, pinhole, changepoint)"},
         Case{"unknown method in a map",
-             replace(kValid, "seed: 3", "seed: 3\nmethod: {name: magic, rounds: 2}"),
-             "method.name", "known methods (paper, weighted"},
+             replace(kValid, "seed: 3", "seed: 3\nmethod: {name: magic, rounds: 2}"), "method.name",
+             "known methods (paper, weighted"},
         Case{"unknown method parameter",
              replace(kValid, "seed: 3", "seed: 3\nmethod: {name: refine, round: 2}"),
              "method.round", "known keys (name, rounds, standoff_mm, tolerance_mm, weight)"},
@@ -242,14 +259,45 @@ TEST(ScenarioErrorsCli, BadMethodOnTheCommandLine) {
                        Bad{"weighted:peak=nan", "expected a finite number"}}) {
     for (const std::string& command : std::vector<std::string>{
              "run '" + file.string() + "' --method '" + b.text + "'",
-          "paper --scenario '" + file.string() + "' --method '" + b.text + "'",
-          "bench --method '" + std::string(b.text) + "'",
-          "compare '" + file.string() + "' --methods 'paper," + b.text + "'"}) {
+             "paper --scenario '" + file.string() + "' --method '" + b.text + "'",
+             "bench --method '" + std::string(b.text) + "'",
+             "compare '" + file.string() + "' --methods 'paper," + b.text + "'"}) {
       const auto r = run_cli(command + out);
       EXPECT_EQ(r.exit_code, 2) << command << ": " << r.err;
       EXPECT_NE(r.err.find(b.expected), std::string::npos) << command << ": " << r.err;
       EXPECT_FALSE(fs::exists(dir / "out")) << command;
     }
+  }
+}
+
+// The bounds just inside: a name of 64 characters, intrinsics of 178.7 degrees across the image.
+TEST(ScenarioErrorsCli, TheLongestNameAndTheWidestViewAreAccepted) {
+  const ScratchDir dir("scenario-bounds");
+  const fs::path file = dir.write(
+      "ok.yaml",
+      replace(replace(kValid, "name: small", "name: " + std::string(64, 'n')), "fovy_deg: 18",
+              "intrinsics: {fx_px: 3.5, fy_px: 3.5, cx_px: 319.5, cy_px: 239.5}"));
+  const auto r =
+      run_cli("export-scene '" + file.string() + "' -o '" + (dir / "out").string() + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+// A long --methods list: every distinct method passes, and a repeat is refused naming the item as
+// given, however it is spelt (1.50 is 1.5) and however far back its first spelling stood.
+TEST(ScenarioErrorsCli, RepeatedMethodInALongList) {
+  const ScratchDir dir("scenario-methods");
+  const fs::path file = dir.write("ok.yaml", kValid);
+  std::string methods = "paper";
+  const char* const quarters[] = {".0", ".25", ".5", ".75"};
+  for (int i = 0; i < 3000; ++i)  // peaks 1, 1.25, ... 750.75
+    methods += ",weighted:peak=" + std::to_string(1 + i / 4) + quarters[i % 4];
+  for (const std::string repeat : {"weighted:peak=1.50", "paper", "weighted:peak=750.75"}) {
+    const auto r = run_cli("compare '" + file.string() + "' --methods '" + methods + "," + repeat +
+                           ",refine' -o '" + (dir / "out").string() + "'");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("--methods: " + repeat + " is given twice"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("given twice"), r.err.rfind("given twice")) << "one message: " << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out"));
   }
 }
 
