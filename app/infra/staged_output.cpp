@@ -132,6 +132,8 @@ void check_output_dir(const fs::path& dir) {
   std::error_code ec;
   const fs::path absolute = fs::absolute(dir, ec);
   const fs::path canonical = fs::weakly_canonical(absolute, ec);
+  // A path that cannot be resolved (a name longer than NAME_MAX, a loop of links): the reason.
+  if (ec) throw UserError(dir.string() + ": -o: cannot be resolved (" + ec.message() + ")");
   const char* home = std::getenv("HOME");
   std::error_code home_ec;
   const bool is_root = canonical == canonical.root_path();

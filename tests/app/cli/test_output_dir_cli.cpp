@@ -1,9 +1,11 @@
 // An output folder that can never be written is refused before any work, with exit status 2 and a
-// message naming it: a file, a path under a file, the root folder, the home folder itself.
+// message naming it: a file, a path under a file, the root folder, the home folder itself, a path
+// that cannot be resolved.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include "support_cli.hpp"
 
@@ -53,6 +55,25 @@ TEST(OutputDirCli, APathUnderAFileIsRefused) {
 
 TEST(OutputDirCli, TheRootFolderIsRefused) {
   expect_refused("/", "not the root folder itself");
+}
+
+// A path that cannot be resolved is refused for its own reason (strerror's), not as the root folder
+// (one command: the check is the one every command makes).
+TEST(OutputDirCli, AnUnresolvablePathIsRefusedForItsReason) {
+  const ScratchDir dir("out-unresolvable");
+  fs::create_symlink(dir.path() / "b", dir.path() / "a");
+  fs::create_symlink(dir.path() / "a", dir.path() / "b");
+  for (const auto& [out, why] :
+       {std::pair{dir.path() / std::string(300, 'n') / "out",  // NAME_MAX is 255 on Linux
+                  "cannot be resolved (File name too long)"},
+        std::pair{dir.path() / "a" / "out",
+                  "cannot be resolved (Too many levels of symbolic links)"}}) {
+    const auto r = run_cli(command_line("run SCENE", out.string()));
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find(out.string() + ": -o: " + why), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("root folder"), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+  }
 }
 
 TEST(OutputDirCli, TheHomeFolderItselfIsRefused) {
