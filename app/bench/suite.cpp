@@ -61,7 +61,7 @@ int run_bench(const BenchOptions& options) {
   for (const auto& n : names) {
     const auto it = std::find_if(all.begin(), all.end(),
                                  [&](const app::PaperCondition& c) { return c.name == n; });
-    std::cerr << "bench: " << n << " (" << options.trials << " trials)\n";
+    std::cerr << "bench: " << n << " (" << app::counted(options.trials, "trial") << ")\n";
     doc["conditions"].push_back(
         measure_condition(*it, options.trials, cell, app::RunOptions{options.full_frames}));
   }

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/infra/errors.hpp"
+#include "app/infra/format.hpp"
 #include "app/infra/json_util.hpp"
 #include "app/infra/png.hpp"
 #include "app/infra/staged_output.hpp"
@@ -58,9 +59,10 @@ int run_render(const std::string& scenario_path, int step, const std::string& ou
   }
   out.write_text("frame.json", frame.dump(2) + "\n");
   out.commit();
-  std::cout << "rendered step " << step << " of " << scenario_path << " (" << world.camera_count()
-            << " cameras" << (move.settled ? "" : ", robot NOT settled")
-            << "): images and frame.json in " << out_dir << "\n";
+  std::cout << "rendered step " << step << " of " << scenario_path << " ("
+            << counted(world.camera_count(), "camera")
+            << (move.settled ? "" : ", robot NOT settled") << "): images and frame.json in "
+            << out_dir << "\n";
   return move.settled ? 0 : 1;
 }
 

@@ -65,10 +65,10 @@ int run_run(const std::string& scenario_path, const std::string& out_dir,
 
   const TrialsSummary summary = summarize_trials(trials);
   const Stats& e = summary.placement_rms_mm;
-  std::cout << scenario.name << ": " << summary.placed << "/" << options.trials
-            << " trials placed; placement error (9) mean " << fixed(value_or_nan(e, e.mean))
-            << " mm, std " << fixed(value_or_nan(e, e.std)) << ", max "
-            << fixed(value_or_nan(e, e.max)) << "; results in " << out_dir << " ("
+  std::cout << scenario.name << ": " << summary.placed << "/" << counted(options.trials, "trial")
+            << " placed; placement error (9) mean " << fixed(value_or_nan(e, e.mean)) << " mm, std "
+            << fixed(value_or_nan(e, e.std)) << ", max " << fixed(value_or_nan(e, e.max))
+            << "; results in " << out_dir << " ("
             << fixed(
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
                    1)
@@ -105,8 +105,9 @@ int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
   out.commit();
   draw_figures(in_folder(out_dir, report.figure_data), options.figure_formats, out_dir);
   std::cout << report.table << "\n"
-            << conditions.size() << " conditions x " << options.trials << " trials in "
-            << fixed(seconds, 1) << " s; results in " << out_dir << "\n";
+            << counted(static_cast<long long>(conditions.size()), "condition") << " x "
+            << counted(options.trials, "trial") << " in " << fixed(seconds, 1) << " s; results in "
+            << out_dir << "\n";
   return report.all_placed ? 0 : 1;
 }
 

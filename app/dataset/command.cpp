@@ -13,6 +13,7 @@
 #include "app/dataset/sample.hpp"
 #include "app/dataset/sha256.hpp"
 #include "app/infra/errors.hpp"
+#include "app/infra/format.hpp"
 #include "app/infra/json_util.hpp"
 #include "app/infra/process_pool.hpp"
 #include "app/infra/progress.hpp"
@@ -62,8 +63,8 @@ void print_summary(const DatasetSummary& s, const fs::path& dir, const Json& dat
   std::string figures;
   for (const std::string& format : options.figure_formats)
     figures += std::string(", ") + kDatasetFigure + "." + format;
-  std::cout << "detection against the tag's visible fraction (" << s.images_with_tag
-            << " images with the tag):\n"
+  std::cout << "detection against the tag's visible fraction ("
+            << counted(s.images_with_tag, "image") << " with the tag):\n"
             << s.table
             << "samples with the tag partly or fully hidden in some camera: " << s.occluded_samples
             << " of " << s.samples << ", by an obstacle: " << s.obstacle_samples << " ("
@@ -193,14 +194,18 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir,
   const int images = static_cast<int>(pending.size()) * cameras;
   std::cout << "dataset " << spec.name;
   if (options.shard_count > 1) std::cout << ", shard " << options.shard << "/" << options.shard_count;
-  std::cout << ": " << pending.size() << " samples made, " << resumed << " already complete; "
-            << present.size() << " of " << spec.samples << " samples in " << dir.string() << "\n";
+  std::cout << ": " << counted(static_cast<long long>(pending.size()), "sample") << " made, "
+            << resumed << " already complete; " << present.size() << " of "
+            << counted(spec.samples, "sample") << " in " << dir.string() << "\n";
   print_summary(summary, dir, dataset, options);
+  if (images == 0) {  // nothing to do: no rate to give
+    std::cout << "no images to make: every sample asked for was already complete\n";
+    return 0;
+  }
   char rate[160];
-  std::snprintf(rate, sizeof(rate), "%d images in %.1f s: %.2f images/s with %d job%s\n", images,
-                seconds, seconds > 0 ? images / seconds : 0.0, options.jobs,
-                options.jobs == 1 ? "" : "s");
-  std::cout << rate;
+  std::snprintf(rate, sizeof(rate), " in %.1f s: %.2f images/s with ", seconds,
+                seconds > 0 ? images / seconds : 0.0);
+  std::cout << counted(images, "image") << rate << counted(options.jobs, "job") << "\n";
   return 0;
 }
 
@@ -247,8 +252,9 @@ int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& o
   const DatasetSummary summary =
       write_dataset_reports(out, all_labels(out, present), *dataset, options.formats);
   draw_summary_figure(out, options);
-  std::cout << "merged " << dirs.size() << " folders: " << present.size() << " samples in "
-            << out.string() << "\n";
+  std::cout << "merged " << counted(static_cast<long long>(dirs.size()), "folder") << ": "
+            << counted(static_cast<long long>(present.size()), "sample") << " in " << out.string()
+            << "\n";
   print_summary(summary, out, *dataset, options);
   return 0;
 }

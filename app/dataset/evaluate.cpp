@@ -14,6 +14,7 @@
 #include "app/dataset/sample.hpp"
 #include "app/dataset/visib_bins.hpp"
 #include "app/infra/errors.hpp"
+#include "app/infra/format.hpp"
 #include "app/infra/staged_output.hpp"
 #include "core/gray_image.hpp"
 #include "sim/renderer.hpp"
@@ -161,8 +162,9 @@ int run_dataset_eval(const std::string& dir_text, const EvalOptions& options) {
   doc["kpt_oks_sigmas"] = sigmas;
   doc["keypoints"] = keypoints;
 
-  std::cout << "dataset-eval " << dir.string() << ": " << dts.size() << " detections from "
-            << source << ", " << with_tag << " images with the tag\n"
+  std::cout << "dataset-eval " << dir.string() << ": "
+            << counted(static_cast<long long>(dts.size()), "detection") << " from " << source
+            << ", " << counted(with_tag, "image") << " with the tag\n"
             << visib_bins_table(bins, true);
   std::printf("keypoints (COCO OKS, sigmas %.3f, maxDets 20):", sigmas.front());
   for (std::size_t i = 0; i < stats.stats.size(); ++i)

@@ -36,6 +36,11 @@ inline std::string exact(double v) {
   return std::string(buffer, end);
 }
 
+// A count and its noun, plural unless the count is one: "1 trial", "0 trials", "2 trials".
+inline std::string counted(long long n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 // A CSV field (RFC 4180): as it is, or quoted with its quotes doubled when it holds a comma, a quote
 // or a line break (scenario and dataset names are the user's text).
 inline std::string csv_field(const std::string& text) {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "app/infra/errors.hpp"
+#include "app/infra/format.hpp"
 #include "app/report/figure_scripts.hpp"
 
 namespace sm7::app {
@@ -162,7 +163,7 @@ int run_plot(const std::string& dir, const std::vector<std::string>& formats) {
     std::cerr << "sm7sim: figures not drawn: " << why_not_drawn(run) << ". " << remedy(run) << "\n";
     return 1;
   }
-  std::cout << data_files.size() << " figure" << (data_files.size() == 1 ? "" : "s") << " ("
+  std::cout << counted(static_cast<long long>(data_files.size()), "figure") << " ("
             << joined(formats, ",") << ") drawn in " << dir << "\n";
   return 0;
 }

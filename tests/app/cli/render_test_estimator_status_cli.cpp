@@ -29,6 +29,8 @@ nlohmann::json run_scenario(const ScratchDir& dir, const std::string& yaml, int 
   const auto r = run_cli("run '" + file.string() + "' --figures none -o '" +
                          (dir / "out").string() + "'");
   EXPECT_EQ(r.exit_code, expected_exit) << r.err;
+  // One trial (the default) in the summary line's words: "N/1 trial placed", never "1 trials".
+  EXPECT_NE(r.out.find("/1 trial placed;"), std::string::npos) << r.out;
   return nlohmann::json::parse(read_text(dir / "out/result.json"));
 }
 

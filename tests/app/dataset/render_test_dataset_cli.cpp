@@ -337,6 +337,9 @@ TEST_F(DatasetCli, ResumesAnInterruptedRun) {
   const auto again = run_cli("dataset " + q(spec_) + " -o " + q(cut));
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_NE(again.out.find("0 samples made, 6 already complete"), std::string::npos) << again.out;
+  // No rate of nothing ("0 images in 0.0 s: 0.00 images/s"): what there was to do, in words.
+  EXPECT_NE(again.out.find("no images to make"), std::string::npos) << again.out;
+  EXPECT_EQ(again.out.find("images/s"), std::string::npos) << again.out;
   expect_same_files(full(), cut);
 }
 

@@ -44,5 +44,11 @@ TEST(Fixed, DecimalsAndNonNumbers) {
   EXPECT_EQ(fixed(Json(1.0), 2), "1.00");
 }
 
+TEST(Counted, PluralUnlessOne) {
+  EXPECT_EQ(counted(1, "trial"), "1 trial");
+  EXPECT_EQ(counted(0, "sample"), "0 samples");
+  EXPECT_EQ(counted(2, "image"), "2 images");
+}
+
 }  // namespace
 }  // namespace sm7::app
