@@ -2,10 +2,11 @@
 // Headless rendering of a World's cameras into 8-bit monochrome images (the paper's Sony XC-ES51 is
 // a monochrome CCD with 256 grey levels). One GL context per Renderer; one Renderer per thread.
 //
-// The project's path renders straight into the OSMesa colour buffer at the camera's resolution and
-// converts it to grey while reading it from host memory: no multisampled framebuffer object, no
-// resolve blit, no glReadPixels. A back end whose default framebuffer is not in host memory (EGL's
-// pbuffer, sim/gl_backend.hpp) is drawn the same way and read back (mjr_readPixels); one with no
+// The project's path renders straight into the OSMesa colour buffer (the image's corner of it, when
+// a larger image was drawn before: make_current) and converts it to grey while reading it from
+// host memory: no multisampled framebuffer object, no resolve blit, no glReadPixels. A back end
+// whose default framebuffer is not in host memory (EGL's pbuffer, sim/gl_backend.hpp) is drawn the
+// same way and read back (mjr_readPixels); one with no
 // default framebuffer would be drawn through MuJoCo's off-screen framebuffer object. MuJoCo's standard off-screen path (mjFB_OFFSCREEN with the model's
 // multisampling, then mjr_readPixels) is kept beside it for comparison (bench/).
 //
