@@ -2,10 +2,11 @@
 // Headless rendering of a World's cameras into 8-bit monochrome images (the paper's Sony XC-ES51 is
 // a monochrome CCD with 256 grey levels). One GL context per Renderer; one Renderer per thread.
 //
-// The project's path renders straight into the OSMesa colour buffer at the camera's resolution and
-// converts it to grey while reading it from host memory: no multisampled framebuffer object, no
-// resolve blit, no glReadPixels. A back end whose default framebuffer is not in host memory (EGL's
-// pbuffer, sim/gl_backend.hpp) is drawn the same way and read back (mjr_readPixels); one with no
+// The project's path renders straight into the OSMesa colour buffer (the image's corner of it, when
+// a larger image was drawn before: make_current) and converts it to grey while reading it from
+// host memory: no multisampled framebuffer object, no resolve blit, no glReadPixels. A back end
+// whose default framebuffer is not in host memory (EGL's pbuffer, sim/gl_backend.hpp) is drawn the
+// same way and read back (mjr_readPixels); one with no
 // default framebuffer would be drawn through MuJoCo's off-screen framebuffer object. MuJoCo's standard off-screen path (mjFB_OFFSCREEN with the model's
 // multisampling, then mjr_readPixels) is kept beside it for comparison (bench/).
 //
@@ -86,6 +87,11 @@ class Renderer {
 
  private:
   void update_scene(int camera);
+  // Makes the context current with a colour buffer at least width x height: the largest asked for
+  // so far, of which a draw fills the top left corner (drawn_). The buffer never shrinks: each
+  // change of its size left GL buffers behind (Debian 12's Mesa 22.3, in OSMesaMakeCurrent), so
+  // cameras of different sizes drawn in turn grew the process by megabytes a draw, without bound.
+  void make_current(int width, int height);
   // Draws the plan's viewport of camera (its frustum when it has one): prepare(), then draw_prepared().
   void draw(int camera, const RenderPlan& plan, bool offscreen);
   // The scene of camera as the plan draws it (mjv_updateScene, the plan's frustum; only geom_alone_
@@ -104,7 +110,7 @@ class Renderer {
   // Uploads the world's textures again and forgets the frames kept, drawn with the old ones.
   void upload_textures();
   // The frame draw() made, RGBA with row 0 at the top: the back end's own buffer in host memory
-  // (OSMesa), else MuJoCo's off-screen buffer read back into rgba_ (EGL).
+  // (OSMesa; its rows copied into rgba_ when the buffer is wider), else read back into rgba_ (EGL).
   const std::uint8_t* frame_rgba(int width, int height);
 
   const World& world_;
@@ -123,6 +129,8 @@ class Renderer {
   std::vector<std::optional<KeptPlan>> label_plans_[2];  // the same, of label_plan
   std::uint64_t texture_revision_ = 0;                   // of the textures uploaded last
   std::unique_ptr<FrameMemo> memo_;                      // keep_frames
+  int buffer_width_ = 0, buffer_height_ = 0;             // of the context's buffer (make_current)
+  mjrRect drawn_{0, 0, 0, 0};                            // what the last draw filled, GL's rows
   int geom_alone_ = -1;                                  // render_geom_alone's geom while it draws
 };
 
