@@ -243,8 +243,8 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
         const int made = there.value("trials", 0);
         there.erase("trials"), here.erase("trials");
         if (there == here) {
-          throw UserError(out_dir + ": holds this sweep made with " + std::to_string(made) +
-                          " trials per point, this run asks for " + std::to_string(spec.trials) +
+          throw UserError(out_dir + ": holds this sweep made with " + counted(made, "trial") +
+                          " per point, this run asks for " + std::to_string(spec.trials) +
                           " (the spec's trials or --trials); resume it with the same count, write "
                           "this one to another -o folder, or pass --force to replace it");
         }
@@ -345,9 +345,11 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
   std::cout << "sweep " << spec.name;
   if (options.shard.count > 1)
     std::cout << ", shard " << options.shard.index << "/" << options.shard.count;
-  std::cout << ": " << points.size() << " points (" << invalid << " invalid) x " << spec.trials
-            << " trials; " << pending.size() << " points made now, " << resumed
-            << " already complete, " << tasks.size() << " trials in " << fixed(seconds, 1) << " s\n"
+  std::cout << ": " << counted(static_cast<long long>(points.size()), "point") << " (" << invalid
+            << " invalid) x " << counted(spec.trials, "trial") << "; "
+            << counted(static_cast<long long>(pending.size()), "point") << " made now, " << resumed
+            << " already complete, " << counted(static_cast<long long>(tasks.size()), "trial")
+            << " in " << fixed(seconds, 1) << " s\n"
             << table << "results in " << out_dir << "\n";
   return 0;
 }

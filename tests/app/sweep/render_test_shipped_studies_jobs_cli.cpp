@@ -74,7 +74,7 @@ TEST(ShippedStudiesJobs, OneAndTwoJobsWriteTheSameFiles) {
       const CliResult r = run_cli("sweep '" + spec.string() + "' -o '" + (dir / jobs).string() +
                                   "' --jobs " + jobs + " --figures none");
       ASSERT_EQ(r.exit_code, 0) << r.err;
-      ASSERT_NE(r.out.find("2 points (0 invalid) x 1 trials"), std::string::npos) << r.out;
+      ASSERT_NE(r.out.find("2 points (0 invalid) x 1 trial;"), std::string::npos) << r.out;
     }
     const auto one = files_of(dir / "1"), two = files_of(dir / "2");
     ASSERT_EQ(one.size(), two.size());
