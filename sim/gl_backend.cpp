@@ -151,4 +151,58 @@ std::unique_ptr<GlContext> make_gl_context() {
   return current_gl_backend() == GlBackend::kEgl ? make_egl_context() : make_osmesa_context();
 }
 
+namespace {
+std::optional<std::string>& this_process_renderer() {
+  static std::optional<std::string> renderer;
+  return renderer;
+}
+}  // namespace
+
+std::optional<std::string> gl_renderer_of_this_process() {
+  return this_process_renderer();
+}
+
+void record_gl_renderer(const std::string& renderer) {
+  if (!this_process_renderer()) this_process_renderer() = renderer;
+}
+
+std::optional<std::string> gl_renderer_in_child() {
+  int pipe_fds[2];
+  if (::pipe(pipe_fds) != 0) return std::nullopt;
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(pipe_fds[0]);
+    ::close(pipe_fds[1]);
+    return std::nullopt;
+  }
+  if (pid == 0) {
+    ::close(pipe_fds[0]);
+    int code = 2;
+    try {
+      load_gl_backend();
+      const std::unique_ptr<GlContext> context = make_gl_context();
+      context->make_current(16, 16);
+      const std::string name = context->renderer();
+      [[maybe_unused]] const ssize_t n = ::write(pipe_fds[1], name.data(), name.size());
+      code = 0;
+    } catch (const std::exception&) {
+    }
+    ::_exit(code);  // no exit handlers: the GL library's are the parent's
+  }
+  ::close(pipe_fds[1]);
+  std::string name;
+  char buffer[512];
+  for (ssize_t n; (n = ::read(pipe_fds[0], buffer, sizeof buffer)) != 0;) {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) break;
+    name.append(buffer, static_cast<std::size_t>(n));
+  }
+  ::close(pipe_fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  return name;
+}
+
 }  // namespace sm7::sim

@@ -50,4 +50,13 @@ void load_gl_backend();
 // process has one thread.
 void check_gl_backend_in_child();
 
+// What renders (provenance.json): glGetString(GL_RENDERER) of the first renderer this process made
+// (Renderer records it), or nullopt when it made none.
+std::optional<std::string> gl_renderer_of_this_process();
+void record_gl_renderer(const std::string& renderer);
+// The same string of a context of the current back end made in a child process (fork), for a
+// process whose rendering ran in its workers: this one loads no GL library. nullopt when the back
+// end cannot make a context.
+std::optional<std::string> gl_renderer_in_child();
+
 }  // namespace sm7::sim

@@ -5,6 +5,7 @@
 // back). OSMesa is gone from Mesa >= 25.1; EGL is not.
 #include <cstdint>
 #include <memory>
+#include <string>
 
 namespace sm7::sim {
 
@@ -23,6 +24,8 @@ class GlContext {
   // per row, or nullptr where the backend's buffer is not in host memory.
   virtual const std::uint8_t* rgba() const = 0;
   virtual const char* backend() const = 0;
+  // glGetString(GL_RENDERER) of this context, made current ("" when the driver gives none).
+  virtual std::string renderer() const = 0;
 };
 
 // A context of the current back end (sim/gl_backend.hpp), loading its library on first use. One

@@ -91,8 +91,8 @@ bool open_device_display() {
       const char* ext = g_api.query_device_string != nullptr
                             ? g_api.query_device_string(devices[i], EGL_EXTENSIONS)
                             : nullptr;
-      const bool gpu = has_extension(ext, "EGL_EXT_device_drm") ||
-                       has_extension(ext, "EGL_NV_device_cuda");
+      const bool gpu =
+          has_extension(ext, "EGL_EXT_device_drm") || has_extension(ext, "EGL_NV_device_cuda");
       if (gpu != want_gpu) continue;
       const EGLDisplay display =
           g_api.get_platform_display(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
@@ -148,7 +148,8 @@ class EglContext final : public GlContext {
       if (surface_ != EGL_NO_SURFACE) g_api.destroy_surface(g_display, surface_);
       const EGLint size[] = {EGL_WIDTH, width, EGL_HEIGHT, height, EGL_NONE};
       surface_ = g_api.create_pbuffer_surface(g_display, g_config, size);
-      if (surface_ == EGL_NO_SURFACE) throw std::runtime_error(egl_error("eglCreatePbufferSurface"));
+      if (surface_ == EGL_NO_SURFACE)
+        throw std::runtime_error(egl_error("eglCreatePbufferSurface"));
       width_ = width;
       height_ = height;
     }
@@ -159,6 +160,13 @@ class EglContext final : public GlContext {
   bool host_framebuffer() const override { return false; }
   const std::uint8_t* rgba() const override { return nullptr; }
   const char* backend() const override { return "egl"; }
+  std::string renderer() const override {
+    using GetString = const unsigned char* (*)(unsigned int);
+    const auto get_string = reinterpret_cast<GetString>(g_api.get_proc_address("glGetString"));
+    constexpr unsigned int kGlRenderer = 0x1F01;  // GL_RENDERER
+    const unsigned char* name = get_string != nullptr ? get_string(kGlRenderer) : nullptr;
+    return name != nullptr ? reinterpret_cast<const char*>(name) : "";
+  }
 
  private:
   EGLContext context_ = EGL_NO_CONTEXT;
@@ -194,10 +202,23 @@ void load_egl_library() {
                          "EGL_EXT_platform_device nor Mesa's surfaceless platform); is a GPU "
                          "driver's or Mesa's EGL (libegl-mesa0) installed?");
   }
-  const EGLint config_attributes[] = {
-      EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE,   8,
-      EGL_GREEN_SIZE,      8,              EGL_BLUE_SIZE,    8,               EGL_ALPHA_SIZE, 8,
-      EGL_DEPTH_SIZE,      24,             EGL_STENCIL_SIZE, 8,               EGL_NONE};
+  const EGLint config_attributes[] = {EGL_RENDERABLE_TYPE,
+                                      EGL_OPENGL_BIT,
+                                      EGL_SURFACE_TYPE,
+                                      EGL_PBUFFER_BIT,
+                                      EGL_RED_SIZE,
+                                      8,
+                                      EGL_GREEN_SIZE,
+                                      8,
+                                      EGL_BLUE_SIZE,
+                                      8,
+                                      EGL_ALPHA_SIZE,
+                                      8,
+                                      EGL_DEPTH_SIZE,
+                                      24,
+                                      EGL_STENCIL_SIZE,
+                                      8,
+                                      EGL_NONE};
   EGLint configs = 0;
   if (!g_api.choose_config(g_display, config_attributes, &g_config, 1, &configs) || configs < 1) {
     throw GlBackendError(std::string(kGlBackendVariable) + "=egl: " + g_display_name +

@@ -3,6 +3,7 @@
 #include <GL/osmesa.h>
 
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "sim/gl_backend.hpp"
@@ -17,6 +18,7 @@ struct OsmesaApi {
   decltype(&OSMesaDestroyContext) destroy_context = nullptr;
   decltype(&OSMesaMakeCurrent) make_current = nullptr;
   decltype(&OSMesaPixelStore) pixel_store = nullptr;
+  const GLubyte* (*get_string)(GLenum) = nullptr;  // glGetString
 };
 OsmesaApi g_api;
 
@@ -56,6 +58,10 @@ class OsmesaContext final : public GlContext {
   bool host_framebuffer() const override { return true; }
   const std::uint8_t* rgba() const override { return buffer_.data(); }
   const char* backend() const override { return "osmesa"; }
+  std::string renderer() const override {
+    const GLubyte* name = g_api.get_string(GL_RENDERER);
+    return name != nullptr ? reinterpret_cast<const char*>(name) : "";
+  }
 
  private:
   OSMesaContext context_ = nullptr;
@@ -77,6 +83,7 @@ void load_osmesa_library() {
   take(g_api.destroy_context, library, "OSMesaDestroyContext");
   take(g_api.make_current, library, "OSMesaMakeCurrent");
   take(g_api.pixel_store, library, "OSMesaPixelStore");
+  take(g_api.get_string, library, "glGetString");
 }
 
 std::unique_ptr<GlContext> make_osmesa_context() {

@@ -1,5 +1,6 @@
 #include "sim/renderer.hpp"
 
+#include "sim/gl_backend.hpp"
 #include "sim/units.hpp"
 
 #include <opencv2/imgproc.hpp>
@@ -110,6 +111,7 @@ Renderer::Renderer(const World& world) : world_(world), gl_(make_gl_context()) {
     throw std::logic_error("the scene's cameras and its spec disagree");
   }
   gl_->make_current(camera_width(world_, 0), camera_height(world_, 0));
+  record_gl_renderer(gl_->renderer());  // what rendered, for provenance.json
   mjv_defaultScene(&scene_);
   mjv_defaultOption(&option_);
   mjv_defaultCamera(&camera_);

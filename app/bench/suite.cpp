@@ -9,6 +9,7 @@
 #include "app/bench/measure.hpp"
 #include "app/infra/errors.hpp"
 #include "app/infra/format.hpp"
+#include "app/infra/provenance.hpp"
 #include "app/infra/staged_output.hpp"
 #include "app/infra/stats.hpp"
 #include "app/infra/version.hpp"
@@ -41,6 +42,7 @@ int run_bench(const BenchOptions& options) {
     base.method = app::parse_method_option("--method", options.method, base);
   }
   const std::vector<app::PaperCondition> all = app::paper_conditions(base);
+  app::add_provenance_seed("scenario", base.seed);
 
   Json doc;
   doc["sm7sim"] = app::kVersion;
@@ -114,6 +116,7 @@ int run_bench(const BenchOptions& options) {
 
   app::StagedOutput out(options.out_dir, "bench");
   out.write_text("bench.json", doc.dump(2) + "\n");
+  app::stage_provenance(out);
   out.commit();
   if (options.update_baseline) {
     Json baseline = doc;

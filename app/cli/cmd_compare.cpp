@@ -7,6 +7,7 @@
 
 #include "app/infra/errors.hpp"
 #include "app/infra/progress.hpp"
+#include "app/infra/provenance.hpp"
 #include "app/infra/staged_output.hpp"
 #include "app/report/compare_report.hpp"
 #include "app/report/figures.hpp"
@@ -69,6 +70,7 @@ int run_compare(const std::string& out_dir, const CompareOptions& options) {
   Scenario base = load_scenario(options.paper ? default_paper_scenario() : options.scenario);
   if (options.seed) base.seed = *options.seed;
   const std::vector<controller::MethodChoice> methods = parse_methods(options.methods, base);
+  add_provenance_seed("scenario", base.seed);
 
   CompareInput in;
   in.scenario = base.file;
@@ -114,6 +116,7 @@ int run_compare(const std::string& out_dir, const CompareOptions& options) {
 
   StagedOutput out(out_dir, "compare");
   const CompareReport report = write_compare_outputs(out, in);
+  stage_provenance(out);
   out.commit();
   std::vector<std::filesystem::path> data;
   for (const auto& f : report.figure_data) data.push_back(std::filesystem::path(out_dir) / f);

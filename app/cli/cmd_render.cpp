@@ -6,6 +6,7 @@
 #include "app/infra/errors.hpp"
 #include "app/infra/json_util.hpp"
 #include "app/infra/png.hpp"
+#include "app/infra/provenance.hpp"
 #include "app/infra/staged_output.hpp"
 #include "app/report/ground_truth_json.hpp"
 #include "app/rig/camera_poses.hpp"
@@ -30,6 +31,7 @@ int run_render(const std::string& scenario_path, int step, const std::string& ou
     throw UserError("--step: expected a step of " + scenario_path + "'s trajectory, 0.." +
                     std::to_string(n - 1) + ", got " + std::to_string(step));
   }
+  add_provenance_seed("scenario", scenario.seed);  // trial 0's camera motion
   sim::World world(scene_spec_for(scenario));
   sim::SimRobot robot(world);
   const sim::MoveResult move = robot.move_to(to_sim(scenario.trajectory[step]));
@@ -57,6 +59,7 @@ int run_render(const std::string& scenario_path, int step, const std::string& ou
     frame["cameras"].push_back(frame_camera_json(world, c, image_name));
   }
   out.write_text("frame.json", frame.dump(2) + "\n");
+  stage_provenance(out);
   out.commit();
   std::cout << "rendered step " << step << " of " << scenario_path << " (" << world.camera_count()
             << " cameras" << (move.settled ? "" : ", robot NOT settled")
@@ -73,6 +76,7 @@ int run_export_scene(const std::string& scenario_path, const std::string& out_di
   add_keyframes(files, keys.xml);
   StagedOutput out(out_dir, "export-scene");
   for (const auto& [name, bytes] : files) out.write_bytes(name, bytes);
+  stage_provenance(out);
   out.commit();
   std::cout << "scene written to " << out_dir << "/scene.xml with a keyframe per trajectory step ("
             << keys.P_mm.size() << ", step_00 ..."

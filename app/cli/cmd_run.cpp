@@ -10,6 +10,7 @@
 
 #include "app/infra/format.hpp"
 #include "app/infra/progress.hpp"
+#include "app/infra/provenance.hpp"
 #include "app/infra/staged_output.hpp"
 #include "app/infra/stats.hpp"
 #include "app/report/figures.hpp"
@@ -48,6 +49,7 @@ int run_run(const std::string& scenario_path, const std::string& out_dir,
   if (!options.method.empty()) {
     scenario.method = parse_method_option("--method", options.method, scenario);
   }
+  add_provenance_seed("scenario", scenario.seed);
   const auto start = std::chrono::steady_clock::now();
   Progress progress("run " + scenario.name, options.trials);
   const std::vector<TrialResult> trials = run_trial_tasks(
@@ -60,6 +62,7 @@ int run_run(const std::string& scenario_path, const std::string& out_dir,
   StagedOutput out(out_dir, "run");
   const std::vector<std::string> figure_data = write_run_outputs(out, "", scenario, trials);
   if (options.frames) write_trial0_frames(out, scenario, trials.at(0));
+  stage_provenance(out);
   out.commit();
   draw_figures(in_folder(out_dir, figure_data), options.figure_formats, out_dir);
 
@@ -83,6 +86,7 @@ int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
   if (options.seed) base.seed = *options.seed;
   if (!options.method.empty()) base.method = parse_method_option("--method", options.method, base);
   const std::vector<PaperCondition> conditions = paper_conditions(base);
+  add_provenance_seed("scenario", base.seed);
   std::vector<Scenario> scenarios;
   for (const auto& c : conditions) scenarios.push_back(c.scenario);
 
@@ -97,16 +101,18 @@ int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
       },
       RunOptions{options.full_frames});
   progress.finish();
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   StagedOutput out(out_dir, "paper");
   const PaperReport report = write_paper_outputs(out, base, conditions, results, options.trials);
+  stage_provenance(out);
   out.commit();
   draw_figures(in_folder(out_dir, report.figure_data), options.figure_formats, out_dir);
+  // The whole time: the trials, the files and the figures.
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << report.table << "\n"
             << conditions.size() << " conditions x " << options.trials << " trials in "
-            << fixed(seconds, 1) << " s; results in " << out_dir << "\n";
+            << fixed(seconds, 1) << " s (figures included); results in " << out_dir << "\n";
   return report.all_placed ? 0 : 1;
 }
 

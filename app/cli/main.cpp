@@ -4,12 +4,16 @@
 // Exit status: 0 success; 1 a failure of the run itself (a bug, an environment problem, or a result
 // the command reports as failed, such as a fit that did not converge); 2 bad input (the message
 // names the file, the key and what was expected; nothing is written).
+#include <mujoco/mujoco.h>
+
 #include <exception>
 #include <iostream>
+#include <set>
 #include <string>
 
 #include "app/cli/cli.hpp"
 #include "app/infra/errors.hpp"
+#include "app/infra/provenance.hpp"
 #include "app/infra/version.hpp"
 #include "sim/gl_backend.hpp"
 
@@ -47,6 +51,41 @@ void refuse_empty_values(CLI::App& app) {
     refuse_empty_values(*sub);
 }
 
+// Every option of `app` (not its subcommands') with the value the command runs with, for
+// provenance.json: what was given, as typed (several values: an array); else the default (the
+// variable's value once parsed, where CLI11 can print it; null where there is none); flags true or
+// false.
+void add_option_values(CLI::App& app, sm7::app::Json& options) {
+  for (CLI::Option* option : app.get_options()) {
+    const std::string& name = option->get_single_name();
+    if (name == "help" || name == "help-all" || name == "version") continue;
+    const std::string key = option->get_positional() ? name : "--" + name;
+    if (option->get_expected_max() == 0) {  // a flag
+      options[key] = option->count() > 0;
+    } else if (option->count() > 0) {
+      const auto& values = option->results();
+      options[key] = values.size() == 1 ? sm7::app::Json(values.front()) : sm7::app::Json(values);
+    } else {
+      option->capture_default_str();
+      const std::string value = option->get_default_str();
+      options[key] = value.empty() ? sm7::app::Json(nullptr) : sm7::app::Json(value);
+    }
+  }
+}
+
+// "2.2.2" from mj_version()'s 222.
+std::string mujoco_version() {
+  const int v = mj_version();
+  return std::to_string(v / 100) + "." + std::to_string(v / 10 % 10) + "." + std::to_string(v % 10);
+}
+
+// The commands that render (their provenance names the GL renderer).
+bool renders(const std::string& command) {
+  static const std::set<std::string> rendering{"run",     "paper", "compare", "sweep",
+                                               "dataset", "bench", "render"};
+  return rendering.count(command) > 0;
+}
+
 }  // namespace
 
 namespace sm7::app {
@@ -64,6 +103,7 @@ CLI::Option* add_full_frames_option(CLI::App* command, bool& full_frames) {
 
 int main(int argc, char** argv) {
   using namespace sm7::app;
+  begin_provenance(argc, argv);
   CLI::App cli{"sm7sim: the SM7 vision-control testbed (camera-space manipulation, simulated)"};
   cli.set_version_flag("--version", kVersion);
   cli.require_subcommand(1);
@@ -113,7 +153,24 @@ int main(int argc, char** argv) {
     // loaded here before the fork hung them).
     if (sm7::sim::current_gl_backend() == sm7::sim::GlBackend::kEgl)
       sm7::sim::check_gl_backend_in_child();
-    return action();
+    // What the output folder records of this run (provenance.json).
+    Json options = Json::object();
+    add_option_values(cli, options);
+    std::string command;
+    for (CLI::App* sub : cli.get_subcommands()) {
+      command = sub->get_name();
+      add_option_values(*sub, options);
+    }
+    set_provenance_command(command, std::move(options));
+    set_provenance_mujoco_version(mujoco_version());
+    set_provenance_gl_renderer([command]() -> std::optional<std::string> {
+      if (!renders(command)) return std::nullopt;
+      if (auto here = sm7::sim::gl_renderer_of_this_process()) return here;
+      return sm7::sim::gl_renderer_in_child();  // the workers rendered
+    });
+    const int status = action();
+    finish_provenance();
+    return status;
   } catch (const sm7::sim::GlBackendError& e) {
     std::cerr << "sm7sim: " << e.what() << "\n";
     return 2;

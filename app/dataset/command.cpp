@@ -16,6 +16,7 @@
 #include "app/infra/json_util.hpp"
 #include "app/infra/process_pool.hpp"
 #include "app/infra/progress.hpp"
+#include "app/infra/provenance.hpp"
 #include "app/infra/shard.hpp"
 #include "app/infra/staged_output.hpp"
 #include "app/report/figures.hpp"
@@ -145,11 +146,13 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir,
   DatasetSpec spec = load_dataset_spec(spec_path);
   if (options.samples > 0) spec.samples = options.samples;  // --samples: the same samples, fewer
   const Json dataset = dataset_json(spec);
+  add_provenance_seed("spec", spec.seed);
   const fs::path dir(out_dir);
   std::error_code ec;
   const bool fresh = !fs::exists(dir, ec);
   refuse_shrinking(dir, dataset, options.force);
   prepare_dataset_dir(dir, dataset, options.force, dataset_report_files());
+  const Json earlier_run = read_provenance(dir);  // a resumed or grown folder's last complete run
 
   // Resume: keep the complete samples, make the rest of this shard.
   const std::vector<int> complete = scan_samples(dir, true);
@@ -189,10 +192,15 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir,
   const std::vector<int> present = scan_samples(dir, false);
   const DatasetSummary summary =
       write_dataset_reports(dir, all_labels(dir, present), dataset, options.formats);
+  Json provenance = Json::object();
+  if (resumed > 0)
+    provenance["resumed"] = {{"samples_already_complete", resumed}, {"earlier_run", earlier_run}};
+  write_provenance(dir, provenance);
   draw_summary_figure(dir, options);
   const int images = static_cast<int>(pending.size()) * cameras;
   std::cout << "dataset " << spec.name;
-  if (options.shard_count > 1) std::cout << ", shard " << options.shard << "/" << options.shard_count;
+  if (options.shard_count > 1)
+    std::cout << ", shard " << options.shard << "/" << options.shard_count;
   std::cout << ": " << pending.size() << " samples made, " << resumed << " already complete; "
             << present.size() << " of " << spec.samples << " samples in " << dir.string() << "\n";
   print_summary(summary, dir, dataset, options);
@@ -246,6 +254,9 @@ int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& o
   const std::vector<int> present = scan_samples(out, false);
   const DatasetSummary summary =
       write_dataset_reports(out, all_labels(out, present), *dataset, options.formats);
+  Json inputs = Json::array();
+  for (const auto& d : dirs) inputs.push_back({{"folder", d}, {"provenance", read_provenance(d)}});
+  write_provenance(out, {{"inputs", inputs}});
   draw_summary_figure(out, options);
   std::cout << "merged " << dirs.size() << " folders: " << present.size() << " samples in "
             << out.string() << "\n";

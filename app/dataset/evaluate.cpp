@@ -14,6 +14,7 @@
 #include "app/dataset/sample.hpp"
 #include "app/dataset/visib_bins.hpp"
 #include "app/infra/errors.hpp"
+#include "app/infra/provenance.hpp"
 #include "app/infra/staged_output.hpp"
 #include "core/gray_image.hpp"
 #include "sim/renderer.hpp"
@@ -174,6 +175,9 @@ int run_dataset_eval(const std::string& dir_text, const EvalOptions& options) {
     out.write_text("evaluation.json", doc.dump(2) + "\n");
     out.write_text("evaluation.csv", visib_bins_csv(bins, true));
     if (options.detections.empty()) out.write_text(kDetectionsFile, detections_file_text(dts));
+    stage_provenance(
+        out, {{"inputs",
+               Json::array({{{"folder", dir.string()}, {"provenance", read_provenance(dir)}}})}});
     out.commit();
     std::cout << "files: " << (fs::path(options.out_dir) / "evaluation.json").string()
               << ", evaluation.csv"

@@ -12,6 +12,7 @@
 #include "app/dataset/labels.hpp"
 #include "app/dataset/visib_bins.hpp"
 #include "app/infra/format.hpp"
+#include "app/infra/provenance.hpp"
 #include "app/infra/stats.hpp"
 #include "app/report/figures.hpp"
 
@@ -84,8 +85,13 @@ std::string labels_csv(const std::vector<Json>& labels) {
 
 const std::vector<std::string>& dataset_report_files() {
   static const std::vector<std::string> files = [] {
-    std::vector<std::string> f{kCocoFile,     kBopDir,        "labels.csv",
-                               "summary.csv", "summary.json", figure_data_file(kDatasetFigure)};
+    std::vector<std::string> f{kCocoFile,
+                               kBopDir,
+                               "labels.csv",
+                               "summary.csv",
+                               "summary.json",
+                               kProvenanceFile,
+                               figure_data_file(kDatasetFigure)};
     for (const std::string& format : figure_formats())
       f.push_back(std::string(kDatasetFigure) + "." + format);
     return f;

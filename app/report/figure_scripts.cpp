@@ -1,5 +1,6 @@
 #include "app/report/figure_scripts.hpp"
 
+#include <charconv>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -50,7 +51,8 @@ std::vector<std::string> interpreters() {
 }  // namespace
 
 FigureScriptsRun run_figure_scripts(const std::vector<fs::path>& data_files,
-                                    const std::vector<std::string>& formats) {
+                                    const std::vector<std::string>& formats,
+                                    const std::function<void(int, const std::string&)>& on_figure) {
   FigureScriptsRun run;
   const fs::path scripts = scripts_dir(run.tried);
   if (scripts.empty()) {
@@ -71,7 +73,18 @@ FigureScriptsRun run_figure_scripts(const std::vector<fs::path>& data_files,
                                   "--formats", format_list, "--quiet-if-missing"};
     for (const fs::path& f : data_files) argv.push_back(f.string());
     run.tried.push_back(python);
-    const ProgramExit exit = run_program(argv, env);
+    // The scripts' progress lines: "K<TAB>STEM" (python/sm7_figures/__main__.py).
+    const auto on_report = [&](const std::string& line) {
+      const std::size_t tab = line.find('\t');
+      if (tab == std::string::npos || !on_figure) return;
+      int k = 0;
+      const auto [end, ec] = std::from_chars(line.data(), line.data() + tab, k);
+      if (ec == std::errc() && end == line.data() + tab) on_figure(k, line.substr(tab + 1));
+    };
+    const ProgramExit exit =
+        run_program(argv, env,
+                    on_figure ? std::function<void(const std::string&)>(on_report)
+                              : std::function<void(const std::string&)>());
     if (!exit.started || exit.code == kExitNoMatplotlib) continue;  // try the next interpreter
     if (exit.code == 0) {
       run.status = FigureScriptsRun::Status::kDrawn;

@@ -9,6 +9,7 @@
 // python3-matplotlib is installed), else python3 on PATH: the first that imports matplotlib and
 // numpy.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,10 @@ struct FigureScriptsRun {
 // Draws the figure of every data file (a *_data.csv the scripts know) in every format ("png",
 // "svg", "pdf") beside it, in one Python process. std::runtime_error when the scripts fail in
 // another way (a crash: its traceback is on stderr).
-FigureScriptsRun run_figure_scripts(const std::vector<std::filesystem::path>& data_files,
-                                    const std::vector<std::string>& formats);
+// on_figure(k, stem) as figure k (from 1) of data_files is written, stem its path without the
+// extension.
+FigureScriptsRun run_figure_scripts(
+    const std::vector<std::filesystem::path>& data_files, const std::vector<std::string>& formats,
+    const std::function<void(int, const std::string&)>& on_figure = {});
 
 }  // namespace sm7::app

@@ -10,6 +10,8 @@
 #include <stdexcept>
 
 #include "app/infra/errors.hpp"
+#include "app/infra/progress.hpp"
+#include "app/infra/provenance.hpp"
 #include "app/report/figure_scripts.hpp"
 
 namespace sm7::app {
@@ -36,6 +38,21 @@ std::string remedy(const FigureScriptsRun& run) {
          "them)";
 }
 
+// Draws the figures of data_files with a progress line on stderr ("drawing figures: 2/5
+// (fig8_region_A.png), ...": app/infra/progress.hpp), each named relative to `dir`.
+FigureScriptsRun draw_with_progress(const std::vector<fs::path>& data_files,
+                                    const std::vector<std::string>& formats, const fs::path& dir) {
+  Progress progress("drawing figures", static_cast<int>(data_files.size()));
+  std::string extension = ".";
+  extension += joined(formats, ",");
+  const FigureScriptsRun run =
+      run_figure_scripts(data_files, formats, [&](int k, const std::string& stem) {
+        progress.update(k, fs::path(stem).lexically_relative(dir).string() + extension);
+      });
+  progress.finish();
+  return run;
+}
+
 std::string figure_of(const fs::path& data_file) {
   const std::string name = data_file.filename().string();
   return name.substr(0, name.size() - std::string(kDataSuffix).size());
@@ -44,8 +61,8 @@ std::string figure_of(const fs::path& data_file) {
 }  // namespace
 
 const std::vector<std::string>& figure_names() {
-  static const std::vector<std::string> names{kTracksFigure,   kRegionAFigure,  kRegionBFigure,
-                                              kDatasetFigure,  kCompareAFigure, kCompareBFigure,
+  static const std::vector<std::string> names{kTracksFigure,  kRegionAFigure,  kRegionBFigure,
+                                              kDatasetFigure, kCompareAFigure, kCompareBFigure,
                                               kSweepFigure};
   return names;
 }
@@ -99,7 +116,7 @@ void draw_figures(const std::vector<fs::path>& data_files, const std::vector<std
   const auto start = std::chrono::steady_clock::now();
   FigureScriptsRun run;
   try {
-    run = run_figure_scripts(data_files, formats);
+    run = draw_with_progress(data_files, formats, redraw_dir);
   } catch (const Interrupted&) {
     remove_figures();
     std::cerr << "sm7sim: figures not drawn (interrupted); the results in " << redraw_dir.string()
@@ -152,7 +169,7 @@ int run_plot(const std::string& dir, const std::vector<std::string>& formats) {
                     ", in the folder or below it, as run, paper and dataset write them)");
   }
   std::sort(data_files.begin(), data_files.end());
-  const FigureScriptsRun run = run_figure_scripts(data_files, formats);
+  const FigureScriptsRun run = draw_with_progress(data_files, formats, folder);
   if (run.status == FigureScriptsRun::Status::kBadData)
     throw UserError(dir +
                     ": a figure data file is not as sm7sim writes it (the message above "
@@ -162,6 +179,7 @@ int run_plot(const std::string& dir, const std::vector<std::string>& formats) {
     std::cerr << "sm7sim: figures not drawn: " << why_not_drawn(run) << ". " << remedy(run) << "\n";
     return 1;
   }
+  record_figures_redrawn(folder);
   std::cout << data_files.size() << " figure" << (data_files.size() == 1 ? "" : "s") << " ("
             << joined(formats, ",") << ") drawn in " << dir << "\n";
   return 0;

@@ -16,6 +16,7 @@
 #include "app/infra/format.hpp"
 #include "app/infra/json_util.hpp"
 #include "app/infra/progress.hpp"
+#include "app/infra/provenance.hpp"
 #include "app/infra/staged_output.hpp"
 #include "app/report/report.hpp"
 #include "app/report/run_frames.hpp"
@@ -130,10 +131,12 @@ bool has_frames(const fs::path& dir, int index) {
   return fs::is_directory(dir / point_frames_dir(index) / "frames", ec);
 }
 
-// Writes the folder's files from its point files and commits it as a whole; draws the figure. A
-// point's frames folder (--frames) is copied from the folder its point came from (`from`).
+// Writes the folder's files from its point files and commits it as a whole, with provenance.json
+// (and `provenance`'s fields: a resume, a merge's inputs); draws the figure. A point's frames folder
+// (--frames) is copied from the folder its point came from (`from`).
 void commit_sweep(const fs::path& dir, const Json& sweep, const std::map<int, std::string>& points,
-                  const std::map<int, fs::path>& from, const SweepOptions& options) {
+                  const std::map<int, fs::path>& from, const SweepOptions& options,
+                  const Json& provenance) {
   std::vector<Json> parsed;
   for (const auto& [i, text] : points) parsed.push_back(Json::parse(text));
   const SweepFiles files = sweep_files(sweep, parsed);
@@ -155,6 +158,7 @@ void commit_sweep(const fs::path& dir, const Json& sweep, const std::map<int, st
   out.write_text(kSweepSummaryCsv, files.summary_csv);
   out.write_text(kSweepSummaryJson, files.summary_json);
   if (!files.figure_data.empty()) out.write_text(figure_data_file(kSweepFigure), files.figure_data);
+  stage_provenance(out, provenance);
   out.commit();
   if (!files.figure_data.empty())
     draw_figures({dir / figure_data_file(kSweepFigure)}, options.figure_formats, dir);
@@ -203,6 +207,8 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
   check_output_dir(out_dir);
   const SweepSpec spec = load_sweep_spec(spec_path);
   const SweepBase base = load_sweep_base(spec);
+  add_provenance_seed("spec", spec.seed);
+  add_provenance_seed("scenario", base.scenario.seed);
   std::vector<SweepPoint> points;
   for (const auto& values : sweep_points(spec)) points.push_back(make_point(spec, base, values));
   const Json sweep = sweep_json(spec, points);
@@ -236,6 +242,7 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
       (!fs::exists(dir / kSweepFile, ec) || read_whole(dir / kSweepFile) != sweep.dump(2) + "\n")) {
     fs::remove_all(dir, ec);  // --force: the folder is replaced as a whole
   }
+  const Json earlier_run = read_provenance(dir);  // a resumed folder's last complete run
   // The marker first: a folder killed at any later point is this command's own.
   fs::create_directories(dir, ec);
   if (ec) throw UserError(out_dir + ": cannot be written (" + ec.message() + ")");
@@ -315,7 +322,10 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::map<int, fs::path> from;
   for (const auto& [i, text] : done) from.emplace(i, dir);
-  commit_sweep(dir, sweep, done, from, options);
+  Json provenance = Json::object();
+  if (resumed > 0)
+    provenance["resumed"] = {{"points_already_complete", resumed}, {"earlier_run", earlier_run}};
+  commit_sweep(dir, sweep, done, from, options, provenance);
 
   int invalid = 0;
   for (const auto& p : points) invalid += p.scenario ? 0 : 1;
@@ -365,7 +375,9 @@ int run_sweep_merge(const std::vector<std::string>& dirs, const std::string& out
   }
   claim_output_dir(out_dir, kSweepCommand, options.force,
                    std::vector<fs::path>(dirs.begin(), dirs.end()));
-  commit_sweep(out_dir, *sweep, points, from, options);
+  Json inputs = Json::array();
+  for (const auto& d : dirs) inputs.push_back({{"folder", d}, {"provenance", read_provenance(d)}});
+  commit_sweep(out_dir, *sweep, points, from, options, {{"inputs", inputs}});
   std::cout << "merged " << dirs.size() << " folders: " << n << " points in " << out_dir << "\n";
   return 0;
 }

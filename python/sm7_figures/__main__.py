@@ -8,6 +8,10 @@ Exit status: 0 drawn; 2 bad input (a file that is no figure's data or not as sm7
 folder without any, an unknown format), the message naming it; 3 matplotlib or numpy cannot be
 imported (with --quiet-if-missing without a message: sm7sim, which tries another interpreter and
 then says so once itself).
+
+Progress: when the environment variable SM7_REPORT_FD names an open file descriptor (sm7sim's
+progress pipe), one line "K<TAB>STEM" is written to it as figure K (from 1) is written, STEM its
+path without the extension.
 """
 
 import argparse
@@ -45,6 +49,20 @@ def _data_files(paths, names):
             _fail(f"{path}: neither a folder nor a figure's data file (expected one of "
                   f"{', '.join(wanted)})")
     return found
+
+
+def _progress_reporter():
+    """A function reporting figure K written at STEM, or one doing nothing."""
+    fd = os.environ.get("SM7_REPORT_FD", "")
+    if not fd.isdigit():
+        return lambda k, stem: None
+
+    def report(k, stem):
+        try:
+            os.write(int(fd), f"{k}\t{stem}\n".encode())
+        except OSError:
+            pass  # nobody listening: progress is only shown
+    return report
 
 
 def main(argv):
@@ -90,8 +108,10 @@ def main(argv):
             figures.append((draw(read_table(path, columns)), path[:-len(DATA_SUFFIX)]))
     except DataError as e:
         _fail(str(e))
-    for figure, stem in figures:
+    report = _progress_reporter()
+    for k, (figure, stem) in enumerate(figures, start=1):
         output.save(figure, stem, formats)
+        report(k, stem)
     return 0
 
 
