@@ -6,7 +6,8 @@
 // ones), of a scene whose cameras move (a bump and jitter: a jittered camera's frames never recur),
 // and `run --frames` (a frame sink gets every look's whole image, so the frames and videos are the
 // same files too). Every file of each
-// output folder is compared byte for byte (compare's timing.json, wall times, aside).
+// output folder is compared byte for byte (compare's timing.json and provenance.json, wall times
+// and what made the folder, aside).
 #include <gtest/gtest.h>
 
 #include <set>
@@ -31,7 +32,7 @@ void expect_same_files(const fs::path& a, const fs::path& b) {
   EXPECT_EQ(names, files_in(b));
   EXPECT_TRUE(names.count("result.json") || names.count("compare.json"));
   for (const std::string& name : names) {
-    if (name == "timing.json") continue;  // wall times
+    if (name == "timing.json" || name == "provenance.json") continue;  // wall times
     EXPECT_EQ(read_text(a / name), read_text(b / name)) << name;
   }
 }

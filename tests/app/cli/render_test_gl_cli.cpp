@@ -108,6 +108,7 @@ TEST(GlCli, ADatasetOfTwoWorkersIsTheSameWithEglAsWithOsmesa) {
   for (const auto& e : fs::recursive_directory_iterator(dir / "osmesa")) {
     if (!e.is_regular_file()) continue;
     const fs::path rel = fs::relative(e.path(), dir / "osmesa");
+    if (rel == "provenance.json") continue;  // names the renderer and the times: differs
     ASSERT_TRUE(fs::exists(dir / "egl" / rel)) << rel;
     EXPECT_EQ(read_text(e.path()), read_text(dir / "egl" / rel)) << rel;
     ++files;

@@ -45,15 +45,16 @@ TEST(OutputRuleCli, RenderReplacesAnEarlierRenderWhole) {
   const ScratchDir dir("rule-render");
   const fs::path out = dir / "out";
   ASSERT_EQ(run_cli("render '" + kPaperScene + "' -o '" + out.string() + "'").exit_code, 0);
-  EXPECT_EQ(files_in(out), (std::set<std::string>{".sm7-output.json", "cam_centre.png",
-                                                   "cam_left.png", "cam_right.png", "frame.json"}));
+  EXPECT_EQ(files_in(out),
+            (std::set<std::string>{".sm7-output.json", "cam_centre.png", "cam_left.png",
+                                   "cam_right.png", "frame.json", "provenance.json"}));
   const auto r = run_cli("render '" + kMinimal + "' -o '" + out.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Only the images frame.json names: minimal.yaml's two cameras.
   const nlohmann::json frame = nlohmann::json::parse(read_text(out / "frame.json"));
-  std::set<std::string> expected{".sm7-output.json", "frame.json"};
+  std::set<std::string> expected{".sm7-output.json", "frame.json", "provenance.json"};
   for (const auto& c : frame["cameras"]) expected.insert(c["image"].get<std::string>());
-  EXPECT_EQ(expected.size(), 4u);
+  EXPECT_EQ(expected.size(), 5u);
   EXPECT_EQ(files_in(out), expected);
   EXPECT_EQ(marker_command(out), "render");
 }

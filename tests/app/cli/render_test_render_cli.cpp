@@ -85,10 +85,10 @@ TEST(RenderCli, WritesOneGreyImagePerCameraAndGroundTruth) {
               200);
   }
   // Nothing else is left in the folder or beside it (no staging leftovers): three images,
-  // frame.json and the marker of render's output.
+  // frame.json, provenance.json and the marker of render's output.
   int files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir / "out")) ++files;
-  EXPECT_EQ(files, 5);
+  EXPECT_EQ(files, 6);
   EXPECT_TRUE(fs::is_regular_file(dir / "out/.sm7-output.json"));
   int beside = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir.path())) ++beside;

@@ -52,7 +52,9 @@ TEST(PlotCli, DrawsEveryFigureUnderTheFolderInEachFormat) {
   for (const char* stem : {"fig8_region_A", "fig9_region_B", "A_type_5/tracks", "dataset/summary"})
     for (const char* format : {".png", ".svg", ".pdf"})
       EXPECT_GT(fs::file_size(root / (std::string(stem) + format)), 1000u) << stem << format;
-  EXPECT_EQ(files_under(root).size(), 4u + 12u);  // nothing else (no temporary files)
+  // And provenance.json, plot's record of the redrawing; nothing else (no temporary files).
+  EXPECT_EQ(files_under(root).size(), 4u + 12u + 1u);
+  EXPECT_NE(read_text(root / "provenance.json").find("\"command\": \"plot\""), std::string::npos);
   // The same bytes again.
   const std::string svg = read_text(root / "A_type_5/tracks.svg");
   ASSERT_EQ(run_cli("plot " + q(root / "A_type_5") + " --figures svg").exit_code, 0);

@@ -46,10 +46,12 @@ std::string q(const fs::path& p) {
   return s;
 }
 
+// Every file under dir but provenance.json (what made the folder and when: differs from run to run).
 std::map<std::string, std::string> files_of(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = read_text(e.path());
+    const std::string name = fs::relative(e.path(), dir).string();
+    if (e.is_regular_file() && name != "provenance.json") files[name] = read_text(e.path());
   }
   return files;
 }
@@ -125,8 +127,8 @@ TEST_F(DatasetUse, GrowingKeepsEverySampleAndGivesTheFreshRunsFiles) {
 
 TEST_F(DatasetUse, SamplesOptionPreviewsTheSameSamples) {
   const ScratchDir dir("dataset-preview");
-  const auto r = run_cli("dataset " + q(*dir_ / "fresh/grow.yaml") + " --samples 2 -o " +
-                         q(dir / "preview"));
+  const auto r =
+      run_cli("dataset " + q(*dir_ / "fresh/grow.yaml") + " --samples 2 -o " + q(dir / "preview"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("2 of 2 samples"), std::string::npos) << r.out;
   const Json dataset = Json::parse(read_text(dir / "preview" / kDatasetFile));
@@ -154,7 +156,8 @@ TEST_F(DatasetUse, Sha256sumVerifiesEverySample) {
   const ScratchDir dir("dataset-sha");
   for (int i = 0; i < 6; ++i) {
     const fs::path sample = fresh() / sample_dir_name(i);
-    const auto [status, out] = shell("cd " + q(sample) + " && sha256sum -c --strict SHA256SUMS", dir);
+    const auto [status, out] =
+        shell("cd " + q(sample) + " && sha256sum -c --strict SHA256SUMS", dir);
     EXPECT_EQ(status, 0) << out;
     EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 13) << out;  // 3 cameras × 4 images, labels
     EXPECT_NE(out.find("labels.json: OK"), std::string::npos) << out;

@@ -1,8 +1,8 @@
 // Every study spec shipped in scenes/studies/, cut to two points and one trial, writes the same
 // files with `--jobs 1` (one worker: the second point runs on the first point's cell, taken over
 // when its scene has the same structure) and with `--jobs 2` (each point on a cell of its own):
-// every file byte for byte. No file is left out: a sweep's folder holds no timing (its wall time
-// goes to stdout only), as running the cut specs both ways showed.
+// every file byte for byte. One file is left out: provenance.json, which records what made the folder
+// and when (its wall time); no other file holds a timing, as running the cut specs both ways showed.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -21,11 +21,14 @@ namespace fs = std::filesystem;
 
 const fs::path kStudies = fs::path(SM7_SOURCE_DIR) / "scenes/studies";
 
-// Every file below dir (relative path -> bytes).
+// Every file below dir (relative path -> bytes) but provenance.json (what made the folder and when:
+// it differs from run to run, and its own tests are in tests/app/cli/render_test_provenance_cli.cpp).
 std::map<std::string, std::string> files_of(const fs::path& dir) {
   std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = read_text(e.path());
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string name = fs::relative(e.path(), dir).string();
+    if (e.is_regular_file() && name != "provenance.json") files[name] = read_text(e.path());
+  }
   return files;
 }
 

@@ -36,11 +36,14 @@ trajectory:
 )";
 }
 
-// Every file below dir (relative path -> bytes).
+// Every file below dir (relative path -> bytes) but provenance.json (what made the folder and when:
+// it differs from run to run, and its own tests are in tests/app/cli/render_test_provenance_cli.cpp).
 std::map<std::string, std::string> files_of(const fs::path& dir) {
   std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = read_text(e.path());
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string name = fs::relative(e.path(), dir).string();
+    if (e.is_regular_file() && name != "provenance.json") files[name] = read_text(e.path());
+  }
   return files;
 }
 
