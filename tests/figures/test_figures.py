@@ -185,3 +185,21 @@ def test_compare_draws_one_bar_per_condition_and_method():
     t = read_table(os.path.join(DATA_DIR, "compare_region_B_data.csv"),
                    FIGURES["compare_region_B"][1])
     assert heights == sorted(round(v, 6) for v in t.numbers("placement_error_rms_mm"))
+
+
+def test_reports_each_figure_written_on_the_progress_pipe(data, monkeypatch):
+    # sm7sim's progress pipe (SM7_REPORT_FD): one line "K<TAB>STEM" per figure, in order, each
+    # after its file is in place.
+    read_end, write_end = os.pipe()
+    monkeypatch.setenv("SM7_REPORT_FD", str(write_end))
+    try:
+        assert main(["--formats", "png", str(data)]) == 0
+    finally:
+        os.close(write_end)
+    with os.fdopen(read_end) as pipe:
+        lines = pipe.read().splitlines()
+    names = sorted(n[:-len("_data.csv")] for n in os.listdir(data) if n.endswith("_data.csv"))
+    assert [line.split("\t")[0] for line in lines] == [str(k) for k in range(1, len(names) + 1)]
+    stems = [line.split("\t")[1] for line in lines]
+    assert sorted(os.path.basename(s) for s in stems) == names
+    assert all(os.path.isfile(s + ".png") for s in stems)
