@@ -1,11 +1,13 @@
 #include "app/cli/cmd_compare.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "app/infra/errors.hpp"
+#include "app/infra/format.hpp"
 #include "app/infra/progress.hpp"
 #include "app/infra/provenance.hpp"
 #include "app/infra/staged_output.hpp"
@@ -67,6 +69,7 @@ int scenario_type(const Scenario& s) {
 int run_compare(const std::string& out_dir, const CompareOptions& options) {
   claim_output_dir(out_dir, "compare", options.force,
                    {options.paper ? default_paper_scenario() : options.scenario});
+  const auto start = std::chrono::steady_clock::now();
   Scenario base = load_scenario(options.paper ? default_paper_scenario() : options.scenario);
   if (options.seed) base.seed = *options.seed;
   const std::vector<controller::MethodChoice> methods = parse_methods(options.methods, base);
@@ -121,7 +124,11 @@ int run_compare(const std::string& out_dir, const CompareOptions& options) {
   std::vector<std::filesystem::path> data;
   for (const auto& f : report.figure_data) data.push_back(std::filesystem::path(out_dir) / f);
   draw_figures(data, options.figure_formats, out_dir);
-  std::cout << report.table << "results in " << out_dir << "\n";
+  // The whole time: the trials, the files and the figures.
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << report.table << "results in " << out_dir << " (" << fixed(seconds, 1)
+            << " s, figures included)\n";
   return report.all_placed ? 0 : 1;
 }
 

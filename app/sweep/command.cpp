@@ -318,14 +318,15 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
     write_file_atomically(dir / point_file_name(i), text);
     done.emplace(i, text);
   }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::map<int, fs::path> from;
   for (const auto& [i, text] : done) from.emplace(i, dir);
   Json provenance = Json::object();
   if (resumed > 0)
     provenance["resumed"] = {{"points_already_complete", resumed}, {"earlier_run", earlier_run}};
   commit_sweep(dir, sweep, done, from, options, provenance);
+  // The whole time: the trials, the files and the figure.
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   int invalid = 0;
   for (const auto& p : points) invalid += p.scenario ? 0 : 1;
@@ -335,7 +336,7 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
   std::cout << ": " << points.size() << " points (" << invalid << " invalid) x " << spec.trials
             << " trials; " << pending.size() << " points made now, " << resumed
             << " already complete, " << tasks.size() << " trials in " << fixed(seconds, 1)
-            << " s; results in " << out_dir << "\n";
+            << " s (figures included); results in " << out_dir << "\n";
   return 0;
 }
 
