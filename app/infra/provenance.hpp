@@ -1,11 +1,12 @@
 #pragma once
-// What made an output folder: provenance.json beside the results (docs/scenarios.md, "What made a
-// folder"). One record per command run: the program (version, source commit), the command line as
-// given, every option's value (defaults included), the seeds, the start and end time (UTC, ISO
-// 8601), the wall time and the machine (CPU, GL renderer, MuJoCo version). The file is written
-// with the results (inside a StagedOutput before its commit, or atomically beside results written
-// in place) and, once the command has ended (figures drawn), written again with its end time: so a
-// folder holds it exactly when its results are complete, and a command that fails leaves none.
+// What made an output folder: provenance.json beside the results (its fields: docs/scenarios.md,
+// "What made a folder"). One record per command run: the program (version, source commit), the
+// command line as given, every option's value (defaults included), the seeds, the start and end
+// time (UTC, ISO 8601), the wall time and the machine (CPU, GL renderer, MuJoCo version). The file
+// is written with the results (inside a StagedOutput before its commit, or atomically beside
+// results written in place) and, once the command has ended (figures drawn), written again with its
+// end time: so a folder holds it exactly when its results are complete, and a command that fails
+// leaves none.
 //
 // A folder made from other folders keeps their records: a resumed sweep or dataset its earlier
 // run's (`earlier_run`), a merge each input's (`inputs`), and `plot` appends its own record to the
