@@ -45,10 +45,13 @@ std::string appearance_spec(int samples) {
   return replaced(s, "\ncameras:\n", "\ncameras:\n  resolution_px: [320, 240]\n");
 }
 
+// Every file under dir but provenance.json (what made the folder and when: differs from run to run).
 std::map<std::string, std::string> files_of(const fs::path& dir) {
   std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = read_text(e.path());
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string name = fs::relative(e.path(), dir).string();
+    if (e.is_regular_file() && name != "provenance.json") files[name] = read_text(e.path());
+  }
   return files;
 }
 
