@@ -257,3 +257,22 @@ def test_sweep_data_of_the_old_column_names_still_draws(tmp_path):
     assert shown[0].get_xlabel() == "cameras.count"  # the key, as the old file names it
     assert main(["--formats", "png", str(old)]) == 0
     assert (tmp_path / "sweep.png").exists()
+
+
+
+def test_reports_each_figure_written_on_the_progress_pipe(data, monkeypatch):
+    # sm7sim's progress pipe (SM7_REPORT_FD): one line "K<TAB>STEM" per figure, in order, each
+    # after its file is in place.
+    read_end, write_end = os.pipe()
+    monkeypatch.setenv("SM7_REPORT_FD", str(write_end))
+    try:
+        assert main(["--formats", "png", str(data)]) == 0
+    finally:
+        os.close(write_end)
+    with os.fdopen(read_end) as pipe:
+        lines = pipe.read().splitlines()
+    names = sorted(n[:-len("_data.csv")] for n in os.listdir(data) if n.endswith("_data.csv"))
+    assert [line.split("\t")[0] for line in lines] == [str(k) for k in range(1, len(names) + 1)]
+    stems = [line.split("\t")[1] for line in lines]
+    assert sorted(os.path.basename(s) for s in stems) == names
+    assert all(os.path.isfile(s + ".png") for s in stems)
