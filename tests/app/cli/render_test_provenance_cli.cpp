@@ -50,7 +50,7 @@ double utc_seconds(const std::string& text) {
 double mtime_s(const fs::path& p) {
   struct stat st {};
   if (::stat(p.c_str(), &st) != 0) return std::nan("");
-  return static_cast<double>(st.st_mtim.tv_sec) + st.st_mtim.tv_nsec * 1e-9;
+  return static_cast<double>(st.st_mtim.tv_sec) + static_cast<double>(st.st_mtim.tv_nsec) * 1e-9;
 }
 
 // The source commit as git says it now (what the build looked up), or "unknown" without git.
@@ -218,7 +218,7 @@ TEST(ProvenanceCli, PaperReportsTheTimeOfItsFiguresToo) {
   const auto r = run_cli("paper --trials 1 --jobs 2 -o " + q(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(trials in ([0-9.]+) s)"))) << r.out;
+  ASSERT_TRUE(std::regex_search(r.out, m, std::regex(R"(trials? in ([0-9.]+) s)"))) << r.out;
   const double printed_s = std::stod(m[1]);
   double first_data = 1e300, last_figure = 0.0;
   int figures = 0;

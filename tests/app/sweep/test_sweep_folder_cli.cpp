@@ -42,7 +42,10 @@ TEST(SweepFolderCli, FilesDoNotDependOnTheWorkingFolderOrTheSpellingOfThePath) {
   const auto there = run_cli("sweep '" + (dir / "paper/../studies/./s.yaml").string() + "' -o '" +
                              (dir / "b").string() + "' --figures none");
   ASSERT_EQ(there.exit_code, 0) << there.err;
-  const auto a = files_of(dir / "a"), b = files_of(dir / "b");
+  // Every file but provenance.json, which records the command line as given.
+  auto a = files_of(dir / "a"), b = files_of(dir / "b");
+  ASSERT_EQ(a.erase("provenance.json"), 1u);
+  ASSERT_EQ(b.erase("provenance.json"), 1u);
   ASSERT_GE(a.size(), 5u);  // sweep.json, 2 points, sweep.csv, summary.csv, summary.json, marker
   for (const auto& [name, bytes] : a) {
     ASSERT_TRUE(b.count(name)) << name;
