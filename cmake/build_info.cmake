@@ -1,4 +1,4 @@
-# Writes OUT, the source commit the build was made from, at every build (app/infra/CMakeLists.txt):
+# Writes OUT, the source commit the build was made from, at every build (app/cli/CMakeLists.txt):
 # `git rev-parse HEAD` of ROOT, with "-modified" when tracked files differ from it, or "unknown"
 # outside a git checkout. The file is rewritten only when its text changes, so a build with the same
 # commit recompiles nothing and a new commit recompiles this one file.
@@ -15,7 +15,7 @@ else()
 endif()
 string(CONFIGURE [=[
 // Generated at build time by cmake/build_info.cmake; not in the source tree.
-#include "app/infra/build_info.hpp"
+#include "app/cli/build_info.hpp"
 namespace sm7::app {
 const char* source_commit() { return "@commit@"; }
 }  // namespace sm7::app

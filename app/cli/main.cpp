@@ -11,6 +11,7 @@
 #include <set>
 #include <string>
 
+#include "app/cli/build_info.hpp"
 #include "app/cli/cli.hpp"
 #include "app/infra/errors.hpp"
 #include "app/infra/provenance.hpp"
@@ -104,6 +105,7 @@ CLI::Option* add_full_frames_option(CLI::App* command, bool& full_frames) {
 int main(int argc, char** argv) {
   using namespace sm7::app;
   begin_provenance(argc, argv);
+  set_provenance_source_commit(source_commit());
   CLI::App cli{"sm7sim: the SM7 vision-control testbed (camera-space manipulation, simulated)"};
   cli.set_version_flag("--version", kVersion);
   cli.require_subcommand(1);

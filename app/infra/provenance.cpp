@@ -8,7 +8,6 @@
 #include <fstream>
 #include <vector>
 
-#include "app/infra/build_info.hpp"
 #include "app/infra/staged_output.hpp"
 #include "app/infra/version.hpp"
 
@@ -29,6 +28,7 @@ struct Process {
   Json options = Json::object();
   Json seeds = Json::object();
   std::string mujoco_version;
+  std::string source_commit = "unknown";
   std::function<std::optional<std::string>()> gl_renderer;
   std::optional<Json> gl_renderer_found;  // asked once
   std::vector<Written> written;
@@ -115,6 +115,10 @@ void set_provenance_mujoco_version(const std::string& version) {
   process().mujoco_version = version;
 }
 
+void set_provenance_source_commit(const std::string& commit) {
+  process().source_commit = commit;
+}
+
 void set_provenance_gl_renderer(std::function<std::optional<std::string>()> renderer) {
   process().gl_renderer = std::move(renderer);
   process().gl_renderer_found.reset();
@@ -132,7 +136,7 @@ Json provenance_record() {
   Json r;
   r["format"] = kProvenanceFormat;
   r["command"] = p.command;
-  r["program"] = {{"name", "sm7sim"}, {"version", kVersion}, {"source_commit", source_commit()}};
+  r["program"] = {{"name", "sm7sim"}, {"version", kVersion}, {"source_commit", p.source_commit}};
   r["argv"] = p.argv;
   r["options"] = p.options;
   r["seeds"] = p.seeds;

@@ -34,6 +34,8 @@ void begin_provenance(int argc, const char* const* argv);
 // nullopt: it rendered nothing).
 void set_provenance_command(const std::string& command, Json options);
 void set_provenance_mujoco_version(const std::string& version);
+// The program's source commit (app/cli/build_info.hpp); "unknown" until set.
+void set_provenance_source_commit(const std::string& commit);
 void set_provenance_gl_renderer(std::function<std::optional<std::string>()> renderer);
 // A seed the command drew from, under the name of what it seeds ("scenario", "spec", ...).
 void add_provenance_seed(const std::string& what, std::uint64_t seed);
