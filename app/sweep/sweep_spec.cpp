@@ -55,6 +55,12 @@ SweepParameter read_parameter(const YamlValue& v) {
   if (const auto key = v.find("key")) {
     p.paths.push_back(read_path(key->string(), *key));
     p.name = p.paths.front().text;
+    // A name of its own: the column's, where the key's would be one of the files' (`seed`).
+    if (const auto name = v.find("name")) {
+      if (p.name == "method") name->fail("no name (the key method is the method column itself)");
+      p.name = name->string();
+      if (p.name.empty()) name->fail("a name for the column of this key");
+    }
   } else {
     const YamlValue keys = v.at("keys");
     for (const auto& k : keys.sequence()) {
@@ -104,7 +110,7 @@ SweepParameter read_parameter(const YamlValue& v) {
   // A name that is a column of the files would lose its column or give two of one name; the key
   // `method` is the method column itself.
   if (is_sweep_column(p.name) && !(p.name == "method" && v.has("key"))) {
-    const YamlValue at = v.at(v.has("key") ? "key" : "name");
+    const YamlValue at = v.at(v.has("name") ? "name" : "key");
     refuse(at,
            "a parameter name that is not a column of sweep.csv or summary.csv (point, method, "
            "trial, seed, status, message, ...)",
@@ -169,7 +175,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
     s.parameters.push_back(read_parameter(item));
     const SweepParameter& p = s.parameters.back();
     if (!names.insert(p.name).second)
-      item.at(item.has("key") ? "key" : "name").fail("a name no other parameter has");
+      item.at(item.has("name") ? "name" : "key").fail("a name no other parameter has");
     for (const auto& q : p.paths) {
       const bool arrangement = q.text == kCameraCountKey || q.text == kCameraDistanceKey;
       for (std::size_t k = 0; k < paths.size(); ++k) {

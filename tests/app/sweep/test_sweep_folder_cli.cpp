@@ -95,11 +95,42 @@ TEST(SweepFolderCli, PrintsTheResultsTableAsPaperDoes) {
                        "(8), px: max\n"),
             std::string::npos)
       << r.out;
-  EXPECT_NE(r.out.find("\n0     5000                      (invalid)   0/0  |"),
-            std::string::npos)
+  EXPECT_NE(r.out.find("\n0     5000                      (invalid)   0/0  |"), std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("\n1     6000 "), std::string::npos) << r.out;
   EXPECT_EQ(count_of(r.out, "(invalid)"), 2) << r.out;
+}
+
+// A key whose path is a column's name (`seed`) is varied under a name of its own; without one it is
+// refused, naming it.
+TEST(SweepFolderCli, AKeyNamedAsAColumnIsVariedUnderItsOwnName) {
+  const ScratchDir dir("sweep_folder");
+  const std::string base = "scenario: " + kPaperScene + "\n" + kSpec.substr(kSpec.find("param"));
+  const fs::path named =
+      dir.write("named.yaml", base + "  - {key: seed, name: scenario_seed, values: [1, 2]}\n");
+  const auto r =
+      run_cli("sweep '" + named.string() + "' -o '" + (dir / "out").string() + "' --figures none");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = read_text(dir / "out/sweep.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  EXPECT_EQ(header.find("point,trajectory.approach_mm[2],scenario_seed,method,trial,seed,"), 0u)
+      << header;
+  EXPECT_EQ(count_of(header, ",seed,"), 1) << header;
+  EXPECT_EQ(count_of(csv, "\n"), 5) << csv;  // the header, then 2 x 2 invalid points
+  const fs::path bare = dir.write("bare.yaml", base + "  - {key: seed, values: [1, 2]}\n");
+  const auto refused =
+      run_cli("sweep '" + bare.string() + "' -o '" + (dir / "bare").string() + "' --figures none");
+  EXPECT_EQ(refused.exit_code, 2) << refused.err;
+  EXPECT_NE(refused.err.find("parameters[1].key"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("got 'seed'"), std::string::npos) << refused.err;
+  const fs::path method =
+      dir.write("method.yaml", base + "  - {key: method, name: m, values: [paper]}\n");
+  const auto no_name =
+      run_cli("sweep '" + method.string() + "' -o '" + (dir / "m").string() + "' --figures none");
+  EXPECT_EQ(no_name.exit_code, 2) << no_name.err;
+  EXPECT_NE(no_name.err.find("parameters[1].name"), std::string::npos) << no_name.err;
+  EXPECT_FALSE(fs::exists(dir / "bare"));
+  EXPECT_FALSE(fs::exists(dir / "m"));
 }
 
 }  // namespace
