@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <mutex>
 
 #include "sim/gl_context.hpp"
@@ -82,50 +83,73 @@ void load_gl_backend() {
   g_loaded = backend;
 }
 
-void check_gl_backend_in_child() {
-  current_gl_backend();  // an unknown MUJOCO_GL is refused here, without a child
+namespace {
+
+// What a forked child said, and how it ended.
+struct ChildOutcome {
+  bool ok = false;     // exited 0
+  int signal = 0;      // the signal that killed it, or 0
+  std::string output;  // what it wrote
+};
+
+// Runs `work` in a forked child, which writes its text to the parent and exits 0 (or 2 when `work`
+// throws, writing the message): GL is loaded there, never in this process. nullopt: no child.
+std::optional<ChildOutcome> in_child(const std::function<std::string()>& work) {
   int pipe_fds[2];
-  if (::pipe(pipe_fds) != 0) throw GlBackendError(std::string("pipe: ") + std::strerror(errno));
+  if (::pipe(pipe_fds) != 0) return std::nullopt;
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(pipe_fds[0]);
     ::close(pipe_fds[1]);
-    throw GlBackendError(std::string("fork: ") + std::strerror(errno));
+    return std::nullopt;
   }
   if (pid == 0) {
     ::close(pipe_fds[0]);
-    std::string message;
+    int code = 0;
+    std::string text;
     try {
-      load_gl_backend();
+      text = work();
     } catch (const std::exception& e) {
-      message = e.what();
+      text = e.what(), code = 2;
     }
-    if (!message.empty()) {
-      [[maybe_unused]] const ssize_t n = ::write(pipe_fds[1], message.data(), message.size());
-    }
-    ::_exit(message.empty() ? 0 : 2);  // no exit handlers: the GL library's are the parent's
+    [[maybe_unused]] const ssize_t n = ::write(pipe_fds[1], text.data(), text.size());
+    ::_exit(code);  // no exit handlers: the GL library's are the parent's
   }
   ::close(pipe_fds[1]);
-  std::string message;
+  ChildOutcome outcome;
   char buffer[512];
   for (ssize_t n; (n = ::read(pipe_fds[0], buffer, sizeof buffer)) != 0;) {
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) break;
-    message.append(buffer, static_cast<std::size_t>(n));
+    outcome.output.append(buffer, static_cast<std::size_t>(n));
   }
   ::close(pipe_fds[0]);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  outcome.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  outcome.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+  return outcome;
+}
+
+}  // namespace
+
+void check_gl_backend_in_child() {
+  current_gl_backend();  // an unknown MUJOCO_GL is refused here, without a child
+  const auto child = in_child([] {
+    load_gl_backend();
+    return std::string();
+  });
+  if (!child) throw GlBackendError(std::string("fork: ") + std::strerror(errno));
   const std::string name =
       std::string(kGlBackendVariable) + "=" + gl_backend_name(current_gl_backend());
-  if (WIFSIGNALED(status)) {
+  if (child->signal != 0) {
     throw GlBackendError(name + ": checking the back end killed its process (signal " +
-                         std::to_string(WTERMSIG(status)) + ", " + strsignal(WTERMSIG(status)) +
-                         ")");
+                         std::to_string(child->signal) + ", " + strsignal(child->signal) + ")");
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw GlBackendError(message.empty() ? name + ": the back end could not be loaded" : message);
+  if (!child->ok) {
+    throw GlBackendError(child->output.empty() ? name + ": the back end could not be loaded"
+                                               : child->output);
   }
 }
 
@@ -167,42 +191,14 @@ void record_gl_renderer(const std::string& renderer) {
 }
 
 std::optional<std::string> gl_renderer_in_child() {
-  int pipe_fds[2];
-  if (::pipe(pipe_fds) != 0) return std::nullopt;
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(pipe_fds[0]);
-    ::close(pipe_fds[1]);
-    return std::nullopt;
-  }
-  if (pid == 0) {
-    ::close(pipe_fds[0]);
-    int code = 2;
-    try {
-      load_gl_backend();
-      const std::unique_ptr<GlContext> context = make_gl_context();
-      context->make_current(16, 16);
-      const std::string name = context->renderer();
-      [[maybe_unused]] const ssize_t n = ::write(pipe_fds[1], name.data(), name.size());
-      code = 0;
-    } catch (const std::exception&) {
-    }
-    ::_exit(code);  // no exit handlers: the GL library's are the parent's
-  }
-  ::close(pipe_fds[1]);
-  std::string name;
-  char buffer[512];
-  for (ssize_t n; (n = ::read(pipe_fds[0], buffer, sizeof buffer)) != 0;) {
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) break;
-    name.append(buffer, static_cast<std::size_t>(n));
-  }
-  ::close(pipe_fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
-  return name;
+  const auto child = in_child([] {
+    load_gl_backend();
+    const std::unique_ptr<GlContext> context = make_gl_context();
+    context->make_current(16, 16);
+    return context->renderer();
+  });
+  if (!child || !child->ok) return std::nullopt;
+  return child->output;
 }
 
 }  // namespace sm7::sim
