@@ -78,10 +78,12 @@ CompareReport write_compare_outputs(StagedOutput& out, const CompareInput& in) {
   csv << "condition,region,type,hides_refinement,method,trials,trials_placed,"
          "placement_error_rms_mean_mm,placement_error_rms_std_mm,placement_error_rms_min_mm,"
          "placement_error_rms_max_mm,placement_error_euclid_mean_mm,placement_error_euclid_std_mm,"
-         "placement_error_euclid_min_mm,placement_error_euclid_max_mm,fit_rms_mean_px,fit_rms_std_px,"
+         "placement_error_euclid_min_mm,placement_error_euclid_max_mm,fit_rms_mean_px,fit_rms_std_"
+         "px,"
          "fit_rms_min_px,fit_rms_max_px,extra_moves_mean,extra_frames_mean\n";
   const std::string fig_header =
-      "condition,method,trials,trials_placed,placement_error_rms_mean_mm,placement_error_rms_std_mm\n";
+      "condition,method,trials,trials_placed,placement_error_rms_mean_mm,placement_error_rms_std_"
+      "mm\n";
   fig_a << fig_header;
   fig_b << fig_header;
   table << "condition                       method                   placed   (9) mean ± std, mm"
@@ -114,17 +116,17 @@ CompareReport write_compare_outputs(StagedOutput& out, const CompareInput& in) {
       jm["statuses"] = statuses;
       jc["methods"].push_back(jm);
       tc["methods"].push_back({{"method", in.methods[m]},
-                               {"wall_s_mean", s.wall_s.mean},
-                               {"wall_s_max", s.wall_s.max},
-                               {"wall_s_total", s.wall_s.mean * s.wall_s.n}});
+                               {"wall_mean_s", s.wall_s.mean},
+                               {"wall_max_s", s.wall_s.max},
+                               {"wall_total_s", s.wall_s.mean * s.wall_s.n}});
       csv << csv_field(cond.name) << ',' << region_text(cond) << ',' << cond.type << ','
           << (cond.hides_refinement ? 1 : 0) << ',' << csv_field(in.methods[m]) << ',' << s.trials
           << ',' << s.placed << ',' << csv_stats(s.e9) << ',' << csv_stats(s.euclid) << ','
           << csv_stats(s.fit) << ',' << exact(s.extra_moves.mean) << ','
           << exact(s.extra_frames.mean) << '\n';
       const std::string fig_row = csv_field(cond.name) + ',' + csv_field(in.methods[m]) + ',' +
-                                  std::to_string(s.trials) + ',' + std::to_string(s.placed) +
-                                  ',' + (s.e9.n ? exact(s.e9.mean) : "") + ',' +
+                                  std::to_string(s.trials) + ',' + std::to_string(s.placed) + ',' +
+                                  (s.e9.n ? exact(s.e9.mean) : "") + ',' +
                                   (s.e9.n ? exact(s.e9.std) : "") + '\n';
       if (cond.region == 'B') {
         fig_b << fig_row;

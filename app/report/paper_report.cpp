@@ -24,7 +24,7 @@ PaperReport write_paper_outputs(StagedOutput& out, const Scenario& base,
   // placement_error_rms_*: equation (9); placement_error_euclid_*: the Euclidean distance.
   csv << "condition,region,type,trials_placed,placement_error_rms_mean_mm,"
          "placement_error_rms_std_mm,placement_error_rms_min_mm,placement_error_rms_max_mm,"
-         "placement_error_euclid_mean_mm,fit_error_min_px,fit_error_max_px,"
+         "placement_error_euclid_mean_mm,fit_rms_min_px,fit_rms_max_px,"
          "paper_placement_error_rms_mm,paper_fit_error_px\n";
   std::vector<PlacementBars> bars_a, bars_b;
   std::vector<std::string> figure_data;

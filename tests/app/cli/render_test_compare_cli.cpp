@@ -35,7 +35,14 @@ TEST(CompareCli, SameFilesForAnyJobsAndEachMethodAsRunGivesIt) {
   for (const char* f : {"compare.json", "compare.csv", "compare_region_A_data.csv"}) {
     EXPECT_EQ(read_text(dir / "j1" / f), read_text(dir / "j2" / f)) << f;
   }
-  EXPECT_TRUE(fs::exists(dir / "j1/timing.json"));
+  // timing.json: a wall time per method, named quantity, statistic, unit (docs/names.md), with
+  // total = mean x trials.
+  const Json timing = Json::parse(read_text(dir / "j1/timing.json"));
+  for (const Json& m : timing.at("conditions").at(0).at("methods")) {
+    EXPECT_GE(m.at("wall_max_s").get<double>(), m.at("wall_mean_s").get<double>()) << m;
+    EXPECT_NEAR(m.at("wall_total_s").get<double>(), 2.0 * m.at("wall_mean_s").get<double>(), 1e-12)
+        << m;
+  }
   const Json doc = Json::parse(read_text(dir / "j1/compare.json"));
   ASSERT_EQ(doc["conditions"].size(), 1u);
   const Json& ms = doc["conditions"][0]["methods"];

@@ -53,11 +53,21 @@ double mtime_s(const fs::path& p) {
   return static_cast<double>(st.st_mtim.tv_sec) + static_cast<double>(st.st_mtim.tv_nsec) * 1e-9;
 }
 
-// The source commit as git says it now (what the build looked up), or "unknown" without git.
-std::string git_head() {
-  const auto r = run_program("git", "-C " + q(SM7_SOURCE_DIR) + " rev-parse HEAD");
-  if (r.exit_code != 0 || r.out.size() < 40) return "unknown";
-  return r.out.substr(0, 40);
+// The source commit the program's build recorded (cmake/build_info.cmake writes it into
+// build/generated/app/cli/build_info.cpp), read here from that file, not from the program.
+std::string built_commit() {
+  const std::string text =
+      read_text(fs::path(SM7_CLI).parent_path() / "generated/app/cli/build_info.cpp");
+  const std::size_t from = text.find("return \"");
+  if (from == std::string::npos) return "";
+  const std::size_t begin = from + 8;
+  return text.substr(begin, text.find('"', begin) - begin);
+}
+
+// True when git knows `sha` as a commit of the source tree.
+bool git_has_commit(const std::string& sha) {
+  return run_program("git", "-C " + q(SM7_SOURCE_DIR) + " cat-file -e " + sha + "^{commit}")
+             .exit_code == 0;
 }
 
 // DIR/provenance.json of `command`, with every field of its kind; returns it.
@@ -72,11 +82,16 @@ Json expect_provenance(const fs::path& dir, const std::string& command) {
   EXPECT_EQ(p.value("command", ""), command);
   EXPECT_EQ(p.at("program").at("name"), "sm7sim");
   EXPECT_EQ(p.at("program").at("version"), kVersion);
-  // The commit the build was made from; this checkout may have changed since only by edits.
+  // The commit the build was made from: a commit git knows, "-modified" when tracked files
+  // differed, or "unknown" outside git; whatever was committed since the build.
   const std::string commit = p.at("program").at("source_commit").get<std::string>();
-  EXPECT_EQ(commit.substr(0, std::min<std::size_t>(commit.size(), 40)),
-            git_head().substr(0, std::min<std::size_t>(git_head().size(), 40)))
-      << commit;
+  EXPECT_EQ(commit, built_commit());
+  if (commit != "unknown") {
+    const std::string sha = commit.substr(0, 40);
+    EXPECT_TRUE(commit.size() == 40 || commit.substr(40) == "-modified") << commit;
+    EXPECT_EQ(sha.find_first_not_of("0123456789abcdef"), std::string::npos) << commit;
+    EXPECT_TRUE(git_has_commit(sha)) << commit;
+  }
   // argv as given: the program, then the command first among the arguments.
   EXPECT_TRUE(p.at("argv").is_array());
   EXPECT_EQ(p.at("argv").at(1), command);
@@ -240,6 +255,13 @@ TEST(ProvenanceCli, PaperReportsTheTimeOfItsFiguresToo) {
   EXPECT_GE(utc_seconds(p.at("end_utc").get<std::string>()) + 0.02, last_figure);
   EXPECT_EQ(p.at("options").at("--trials"), "1");
   EXPECT_TRUE(names_a_renderer(p));  // two workers rendered; the renderer learned from a child
+  // The same folder's summary.csv names each statistic as compare.csv does (docs/names.md).
+  const std::string csv = read_text(out / "summary.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "condition,region,type,trials_placed,placement_error_rms_mean_mm,"
+            "placement_error_rms_std_mm,placement_error_rms_min_mm,placement_error_rms_max_mm,"
+            "placement_error_euclid_mean_mm,fit_rms_min_px,fit_rms_max_px,"
+            "paper_placement_error_rms_mm,paper_fit_error_px");
 }
 
 }  // namespace
