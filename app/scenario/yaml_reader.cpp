@@ -193,13 +193,18 @@ void YamlValue::check_keys(const YAML::Node& node, const std::shared_ptr<const s
   }
 }
 
+std::string YamlValue::where() const {
+  std::string at = file();
+  if (!node_.Mark().is_null()) at += ":" + std::to_string(node_.Mark().line + 1);
+  return at + ": " + (key_.empty() ? std::string("(top level)") : key_);
+}
+
 void YamlValue::fail(const std::string& expected) const {
-  std::ostringstream s;
-  s << file();
-  if (!node_.Mark().is_null()) s << ':' << node_.Mark().line + 1;
-  s << ": " << (key_.empty() ? "(top level)" : key_) << ": expected " << expected << ", got "
-    << describe();
-  throw UserError(s.str());
+  fail(expected, describe());
+}
+
+void YamlValue::fail(const std::string& expected, const std::string& got) const {
+  throw UserError(where() + ": expected " + expected + ", got " + got);
 }
 
 std::string YamlValue::describe() const {

@@ -40,8 +40,12 @@ class YamlValue {
   const std::string& file() const { return *file_; }
   const std::string& key() const { return key_; }  // "cameras[1].fovy_deg"; "" at the top
 
-  // Throws UserError "FILE:LINE: KEY: expected WHAT, got ...".
+  // "FILE:LINE: KEY" (no line for an edited value; "(top level)" for the root): where a message
+  // puts this value.
+  std::string where() const;
+  // Throws UserError "FILE:LINE: KEY: expected WHAT, got ..." (the value), or got `got` in words.
   [[noreturn]] void fail(const std::string& expected) const;
+  [[noreturn]] void fail(const std::string& expected, const std::string& got) const;
 
   bool is_map() const { return node_.IsMap(); }
   bool is_sequence() const { return node_.IsSequence(); }

@@ -19,26 +19,14 @@ namespace {
 
 constexpr double kMaxCameraDistanceMm = 20000.0;
 
-// Where a value is, as YamlValue::fail names it: "FILE:LINE: KEY".
-std::string where(const YamlValue& v) {
-  std::string at = v.file();
-  if (!v.tree().Mark().is_null()) at += ":" + std::to_string(v.tree().Mark().line + 1);
-  return at + ": " + (v.key().empty() ? std::string("(top level)") : v.key());
-}
-
-// YamlValue::fail with what was got said in words (fail says the value).
-[[noreturn]] void refuse(const YamlValue& v, const std::string& expected, const std::string& got) {
-  throw UserError(where(v) + ": expected " + expected + ", got " + got);
-}
-
 // A key path: the text `text`, read at `key` (which a message names).
 KeyPath read_path(const std::string& text, const YamlValue& key) {
   const auto path = parse_key_path(text);
   if (!path) {
-    refuse(key,
-           "a scenario key path such as trajectory.approach_mm, cameras[1].fovy_deg or "
-           "trajectory.approach_mm[2]",
-           "the path '" + text + "'");
+    key.fail(
+        "a scenario key path such as trajectory.approach_mm, cameras[1].fovy_deg or "
+        "trajectory.approach_mm[2]",
+        "the path '" + text + "'");
   }
   const bool arrangement = path->text == kCameraCountKey || path->text == kCameraDistanceKey;
   if (!arrangement && path->steps.size() >= 2 && path->steps[0].name == "cameras" &&
@@ -99,8 +87,8 @@ SweepParameter read_parameter(const YamlValue& v) {
     if (!(p.lo < p.hi)) range.fail("[lo, hi] with lo < hi");
     // Every draw lo + (hi − lo)·u is a finite number when hi − lo is one.
     if (!std::isfinite(p.hi - p.lo)) {
-      refuse(range, "[lo, hi] whose width hi − lo is a finite number",
-             "[" + exact(p.lo) + ", " + exact(p.hi) + "], whose width overflows");
+      range.fail("[lo, hi] whose width hi − lo is a finite number",
+                 "[" + exact(p.lo) + ", " + exact(p.hi) + "], whose width overflows");
     }
     if (path.text == kCameraDistanceKey) {
       items[0].number_in(0.0, kMaxCameraDistanceMm, true, false, "mm");
@@ -111,12 +99,12 @@ SweepParameter read_parameter(const YamlValue& v) {
   // `method` is the method column itself.
   if (is_sweep_column(p.name) && !(p.name == "method" && v.has("key"))) {
     const YamlValue at = v.at(v.has("name") ? "name" : "key");
-    refuse(at,
-           "a parameter name that is not a column of sweep.csv or summary.csv (point, method, "
-           "trial, seed, status, message, ...)",
-           "'" + p.name + "'");
+    at.fail(
+        "a parameter name that is not a column of sweep.csv or summary.csv (point, method, "
+        "trial, seed, status, message, ...)",
+        "'" + p.name + "'");
   }
-  p.where = where(v.at(v.has("key") ? "key" : "keys"));
+  p.where = v.at(v.has("key") ? "key" : "keys").where();
   v.expect_no_other_keys();
   return p;
 }
@@ -140,7 +128,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
   s.scenario_file = base.is_absolute()
                         ? base.string()
                         : (fs::path(path).parent_path() / base).lexically_normal().string();
-  s.scenario_where = where(scenario);
+  s.scenario_where = scenario.where();
   if (const auto t = root.find("trials"))
     s.trials = static_cast<int>(t->integer_in(1, kMaxSweepTrials));
   if (const auto seed = root.find("seed"))
@@ -155,7 +143,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
   if (const auto set = root.find("set")) {
     if (!set->is_map()) set->fail("a map of key paths and their values");
     if (set->tree().size() == 0) {
-      refuse(*set, "a map of at least one key path and its value (or no set)", "an empty map");
+      set->fail("a map of at least one key path and its value (or no set)", "an empty map");
     }
     for (const auto& entry : set->tree()) {
       const YamlValue key = set->at(entry.first.Scalar());
