@@ -69,10 +69,10 @@ std::string key_unit(const KeyPath& path) {
   return unit;
 }
 
-std::string key_label(const KeyPath& path) {
+std::string key_words(const KeyPath& path) {
   const std::string key = path.canonical();
   if (key == "cameras.count") return "number of cameras";
-  if (key == "cameras.distance_mm") return "camera distance, mm";
+  if (key == "cameras.distance_mm") return "camera distance";
   std::string words, unit;
   for (std::size_t i = 0; i < path.steps.size(); ++i) {
     const KeyStep& s = path.steps[i];
@@ -95,7 +95,12 @@ std::string key_label(const KeyPath& path) {
       if (c == '_') c = ' ';
     words += (words.empty() ? "" : " ") + word;
   }
-  return unit.empty() ? words : words + ", " + unit;
+  return words;
+}
+
+std::string key_label(const KeyPath& path) {
+  const std::string unit = key_unit(path);
+  return unit.empty() ? key_words(path) : key_words(path) + ", " + unit;
 }
 
 YAML::Node fresh_copy(const YAML::Node& value) {

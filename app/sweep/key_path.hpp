@@ -36,7 +36,8 @@ std::optional<KeyPath> parse_key_path(const std::string& text);
 // cameras". The unit is the last name's suffix (_mm, _deg, _px, _s); an index into such a list of
 // three is its x, y or z.
 std::string key_label(const KeyPath& path);
-// The unit of key_label ("mm"), or "" when the key names none.
+// key_label's words ("trajectory approach z") and its unit ("mm", or "" when the key names none).
+std::string key_words(const KeyPath& path);
 std::string key_unit(const KeyPath& path);
 
 // A deep copy of `value` whose nodes carry no position: a value a sweep sets has no line in the base

@@ -59,7 +59,7 @@ PointStats point_stats(const Json& point) {
   return s;
 }
 
-// A parameter in words and its unit (key_label, key_unit): a parameter of several keys is its name,
+// A parameter in words and its unit (key_words, key_unit): a parameter of several keys is its name,
 // with the unit its keys share.
 std::pair<std::string, std::string> parameter_words(const Json& parameter) {
   const std::string name = parameter.at("key").get<std::string>();
@@ -68,14 +68,7 @@ std::pair<std::string, std::string> parameter_words(const Json& parameter) {
     if (auto path = parse_key_path(k.get<std::string>())) paths.push_back(*path);
   if (paths.empty()) return {name, ""};
   const std::string unit = key_unit(paths.front());
-  if (paths.size() == 1) {
-    const std::string label = key_label(paths.front());
-    const std::string suffix = ", " + unit;
-    if (!unit.empty() && label.size() > suffix.size() &&
-        label.compare(label.size() - suffix.size(), suffix.size(), suffix) == 0)
-      return {label.substr(0, label.size() - suffix.size()), unit};
-    return {label, ""};
-  }
+  if (paths.size() == 1) return {key_words(paths.front()), unit};
   for (const auto& path : paths)
     if (key_unit(path) != unit) return {name, ""};
   return {name, unit};
