@@ -28,6 +28,7 @@ test_packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   python3-pil          # tests/dataset_formats reads the PNGs
   clang libclang-rt-14-dev   # the `fuzz` preset (scripts/fuzz.sh): clang++ -fsanitize=fuzzer's runtime
+  slurm-wlm munge      # tests/cluster: a private one-node Slurm (scripts/slurm/private_slurm.sh)
 )
 case "${1:-}" in
   "")

@@ -95,6 +95,20 @@ if(NOT SM7_SANITIZE)
   set_tests_properties(package.InstallsRunsAndBuildsAConsumer PROPERTIES LABELS slow TIMEOUT 1200)
 endif()
 
+# The Slurm job scripts (scripts/slurm/): run outside Slurm or with a variable unset, each exits 2
+# naming it (tests/cluster/job_scripts_test.sh, no Slurm needed); and on a real Slurm, a private
+# one-node cluster the test starts and stops (tests/cluster/slurm_test.sh: its own munged, slurmctld
+# and slurmd under a temporary folder, never a system Slurm; half a minute or so on two cores), the
+# sharded dataset and sweep merged equal their unsharded runs. The second runs as root (slurmd does)
+# and needs Debian's slurm-wlm and munge: without them it fails, it is never skipped.
+add_test(NAME cluster.JobScriptsNameAMissingVariable
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/job_scripts_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster.JobScriptsNameAMissingVariable PROPERTIES LABELS unit)
+add_test(NAME cluster.SlurmShardsMergeToTheUnshardedRun
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:sm7sim>
+                 ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cluster-test)
+set_tests_properties(cluster.SlurmShardsMergeToTheUnshardedRun PROPERTIES LABELS cluster TIMEOUT 300)
+
 # The Python module (tests/python/, pytest) with the interpreter it is built for. pytest and NumPy
 # are required: without them the test fails, it is never skipped. Nothing is written into the
 # source tree (no .pytest_cache, no __pycache__).
