@@ -51,6 +51,7 @@ dir=$(cd "$dir" && pwd)
 [ ! -e "$dir/slurm.conf" ] || { echo "private_slurm.sh: $dir already holds a slurm.conf: stop it and use a new folder" >&2; exit 2; }
 mkdir -p "$dir"/{munge,run,log,state,spool}
 # A start that fails stops what it started.
+# shellcheck disable=SC2154  # (status is the trap's own)
 trap 'status=$?; ((status == 0)) || "$0" stop "$dir"; exit $status' EXIT
 chmod 700 "$dir" "$dir/munge"
 

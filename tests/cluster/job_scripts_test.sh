@@ -18,7 +18,7 @@ expect_refused() {
   err=$(env -i PATH="$PATH" SM7SIM="$T/sm7sim" "$@" bash "$slurm/${script[0]}" "${script[@]:1}" 2>&1) ||
     status=$?
   if [ "$status" -ne 2 ] || ! grep -q "$name" <<<"$err" || [ -e "$T/ran" ]; then
-    echo "FAIL: $script with $* gave status $status (expected 2 naming $name): $err" >&2
+    echo "FAIL: ${script[*]} with $* gave status $status (expected 2 naming $name): $err" >&2
     failures=$((failures + 1))
   fi
   rm -f "$T/ran"
@@ -45,8 +45,10 @@ expect_refused "submit.sh dataset" "OUT is not set" SHARDS=3 SPEC=s.yaml SHARD_D
 expect_refused "submit.sh data" "expected dataset or sweep" SHARDS=3 SPEC=s.yaml SHARD_DIR="$T/s" OUT="$T/m"
 [ ! -e "$T/s" ] || { echo "FAIL: a refused script made $T/s" >&2; failures=$((failures + 1)); }
 # The check itself can fail: a task with every variable runs the program (status 0).
-env -i PATH="$PATH" SM7SIM="$T/sm7sim" "${task[@]}" SPEC=s.yaml SHARDS=3 SHARD_DIR="$T/s" \
-  bash "$slurm/dataset.sbatch" && [ -e "$T/ran" ] ||
-  { echo "FAIL: dataset.sbatch with every variable did not run SM7SIM" >&2; failures=$((failures + 1)); }
+if ! env -i PATH="$PATH" SM7SIM="$T/sm7sim" "${task[@]}" SPEC=s.yaml SHARDS=3 SHARD_DIR="$T/s" \
+  bash "$slurm/dataset.sbatch" || [ ! -e "$T/ran" ]; then
+  echo "FAIL: dataset.sbatch with every variable did not run SM7SIM" >&2
+  failures=$((failures + 1))
+fi
 ((failures == 0)) || exit 1
 echo "job scripts: every missing variable named, exit 2, nothing run"

@@ -81,20 +81,20 @@ eval "$("$slurm_sh" start "$T/cluster")"  # exports SLURM_CONF: every s* command
 host=$(hostname -s)
 [ "$(sinfo -h -n "$host" -o %T)" = idle ] || fail "the private node is not idle"
 
-# The states of job $1's tasks, sorted, one each.
-states() { scontrol show job -o "$1" | grep -o 'JobState=[A-Z_]*' | cut -d= -f2 | sort -u; }
+# The states of job $1's tasks, sorted, each once, on one line.
+states() { scontrol show job -o "$1" | grep -o 'JobState=[A-Z_]*' | cut -d= -f2 | sort -u | paste -sd ' '; }
 # Waits (60 s at most) until every task of job $1 has ended; prints their states.
 wait_ended() {
   local s
   for _ in $(seq 600); do
     s=$(states "$1")
     if ! grep -qE 'PENDING|RUNNING|SUSPENDED|COMPLETING|CONFIGURING|REQUEUE|RESIZING|SIGNALING|STAGE_OUT' <<<"$s"; then
-      echo $s
+      echo "$s"
       return
     fi
     sleep 0.1
   done
-  fail "job $1 has not ended after 60 s: $(echo $s)"
+  fail "job $1 has not ended after 60 s: $s"
 }
 complete_samples() { compgen -G "$1/samples/*/manifest.json" | wc -l; }
 
@@ -109,7 +109,7 @@ array=$(sbatch --parsable --array=0-2 -o "$T/log/%x-%A_%a.out" "$slurm/dataset.s
 # samples 1, 4, …, 28 (10 of them).
 for _ in $(seq 1200); do
   [ "$(complete_samples dataset-shards/1)" -eq 0 ] || break
-  [ -z "$(states "${array}_1" | grep -vE 'PENDING|RUNNING')" ] || fail "task 1 ended before it made a sample"
+  grep -qE '^(PENDING|RUNNING)$' <<<"$(states "${array}_1")" || fail "task 1 ended before it made a sample"
   sleep 0.05
 done
 scontrol suspend "${array}_1"
