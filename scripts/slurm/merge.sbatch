@@ -8,7 +8,7 @@
 #   SM7SIM      the program (default: sm7sim on PATH)
 #   MERGE_ARGS  more options of the merge command, split at spaces (e.g. --figures none)
 # A variable missing (this script run outside Slurm has no SLURM_JOB_ID) exits 2 naming it; a shard
-# folder missing or incomplete fails the merge, which names it.
+# folder or a sample missing fails the merge, which names it.
 #SBATCH --job-name=sm7-merge
 #SBATCH --open-mode=append
 set -euo pipefail

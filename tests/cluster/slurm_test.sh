@@ -2,8 +2,8 @@
 # The shipped Slurm job scripts (scripts/slurm/) on a real Slurm: a private one-node cluster of their
 # own (scripts/slurm/private_slurm.sh: its own munged, slurmctld and slurmd, SLURM_CONF, ports and
 # folders under a temporary folder; never a system Slurm). A dataset of 30 samples in 3 shards, one
-# array task of which is suspended midway, cancelled (scancel) and submitted again, then merged by the
-# merge job (sbatch --wait), and a sweep of 4 points in 3 shards submitted with its merge by submit.sh:
+# array task of which is suspended midway, cancelled (scancel) and submitted again with its merge
+# (submit.sh), and a sweep of 4 points in 3 shards, merged by the dependent merge job (sbatch --wait):
 # each merged folder is the unsharded run's, byte for byte (but provenance.json, which records times
 # and command lines). Without slurm-wlm or munge the test fails, it does not skip.
 # Usage: slurm_test.sh SM7SIM SOURCE_DIR WORK_DIR   (run as root: slurmd must be)
@@ -23,8 +23,9 @@ done
 # remembers it, so a run that was killed before its trap could run is stopped by the next one.
 mkdir -p "$work"
 if [ -s "$work/last-cluster" ]; then
-  "$slurm_sh" stop "$(cat "$work/last-cluster")" || true
-  rm -rf "$(cat "$work/last-cluster")"
+  last=$(cat "$work/last-cluster")
+  "$slurm_sh" stop "$last/cluster" || true
+  rm -rf "$last"
 fi
 T=$(mktemp -d /tmp/sm7-slurm.XXXXXX)
 echo "$T" >"$work/last-cluster"
@@ -107,10 +108,12 @@ export SPEC=$T/dataset.yaml SHARD_DIR=$T/dataset-shards OUT=$T/dataset-merged
 array=$(sbatch --parsable --array=0-2 -o "$T/log/%x-%A_%a.out" "$slurm/dataset.sbatch")
 # Task 1 midway: suspended once its first sample is complete, then cancelled. Its shard holds the
 # samples 1, 4, …, 28 (10 of them).
-for _ in $(seq 1200); do
-  [ "$(complete_samples dataset-shards/1)" -eq 0 ] || break
-  grep -qE '^(PENDING|RUNNING)$' <<<"$(states "${array}_1")" || fail "task 1 ended before it made a sample"
-  sleep 0.05
+# (the folder looked at every 20 ms, the task's state, an RPC, every 40th time: 60 s at most)
+for i in $(seq 3000); do
+  compgen -G "dataset-shards/1/samples/*/manifest.json" >/dev/null && break
+  ((i % 40)) || grep -qE '^(PENDING|RUNNING)$' <<<"$(states "${array}_1")" ||
+    fail "task 1 ended before it made a sample"
+  sleep 0.02
 done
 scontrol suspend "${array}_1"
 made=$(complete_samples dataset-shards/1)
@@ -120,10 +123,10 @@ scancel "${array}_1"
 made=$(complete_samples dataset-shards/1)
 ((made < 10)) || fail "the cancelled task 1 completed its shard: it was not cancelled midway"
 [ ! -e dataset-shards/1/summary.json ] || fail "the cancelled shard 1 holds its reports"
-# Task 1 submitted again, and the merge after the first array's tasks have ended and it succeeded.
-again=$(sbatch --parsable --array=1 -o "$T/log/%x-%A_%a.out" "$slurm/dataset.sbatch")
-KIND=dataset sbatch --wait --dependency="afterany:$array,afterok:$again" -o "$T/log/%x-%j.out" \
-  "$slurm/merge.sbatch" >/dev/null || fail "the dataset's merge job failed"
+# Task 1 submitted again (submit.sh, TASKS=1), its merge after it and after the first array's
+# tasks have ended (AFTER).
+read -r again merge < <(TASKS=1 AFTER=$array "$slurm/submit.sh" dataset -o "$T/log/%x-%A_%a.out")
+[ "$(wait_ended "$merge")" = COMPLETED ] || fail "the dataset's merge job is $(states "$merge")"
 [ "$(wait_ended "$array")" = "CANCELLED COMPLETED" ] || fail "the array's tasks are $(states "$array")"
 # The task submitted again resumed the folder: the samples complete before the cancel were kept.
 grep -q "shard 1/3: $((10 - made)) samples made, $made already complete" "$T"/log/sm7-dataset-"${again}"_1.out ||
@@ -133,11 +136,12 @@ diff -r -x provenance.json dataset-whole dataset-merged ||
   fail "the dataset merged from the Slurm shards differs from the unsharded run"
 echo "slurm_test: dataset: 3 shards (task 1 cancelled with $made of 10 samples, submitted again) merged equal the unsharded run"
 
-# The sweep, unsharded, and its shards with the merge after them (submit.sh).
+# The sweep, unsharded, and its shards by hand: the array, and the merge after it (sbatch --wait).
 "$sm7sim" sweep sweep.yaml -o sweep-whole --figures none >/dev/null
 export SPEC=$T/sweep.yaml SHARD_DIR=$T/sweep-shards OUT=$T/sweep-merged
-read -r array merge < <("$slurm/submit.sh" sweep -o "$T/log/%x-%j.out")
-[ "$(wait_ended "$merge")" = COMPLETED ] || fail "the sweep's merge job is $(states "$merge")"
+array=$(sbatch --parsable --array=0-2 -o "$T/log/%x-%A_%a.out" "$slurm/sweep.sbatch")
+KIND=sweep sbatch --wait --dependency="afterok:$array" -o "$T/log/%x-%j.out" "$slurm/merge.sbatch" \
+  >/dev/null || fail "the sweep's merge job failed"
 [ "$(wait_ended "$array")" = COMPLETED ] || fail "the sweep's array tasks are $(states "$array")"
 diff -r -x provenance.json sweep-whole sweep-merged ||
   fail "the sweep merged from the Slurm shards differs from the unsharded run"
