@@ -27,6 +27,15 @@ stop_pid_file() {
 case $action in
   stop)
     [ -d "$dir" ] || exit 0
+    # Jobs still running are killed first (their steps would outlive slurmd), 10 s at most.
+    if [ -s "$dir/run/slurmctld.pid" ] && kill -0 "$(cat "$dir/run/slurmctld.pid")" 2>/dev/null; then
+      export SLURM_CONF=$dir/slurm.conf
+      timeout 10 scancel --signal=KILL --full --user="$(id -un)" 2>/dev/null || true
+      for _ in $(seq 100); do
+        [ -n "$(timeout 5 squeue -h -t running,completing,suspended 2>/dev/null)" ] || break
+        sleep 0.1
+      done
+    fi
     stop_pid_file "$dir/run/slurmd.pid"
     stop_pid_file "$dir/run/slurmctld.pid"
     stop_pid_file "$dir/run/munged.pid"
@@ -48,6 +57,8 @@ done
 [ "$(id -u)" -eq 0 ] || { echo "private_slurm.sh: slurmd runs jobs as their users: start it as root" >&2; exit 1; }
 mkdir -p "$dir"
 dir=$(cd "$dir" && pwd)
+# (munged's socket is a Unix socket: its path holds at most 107 bytes)
+((${#dir} <= 80)) || { echo "private_slurm.sh: DIR: '$dir' is longer than 80 characters (munge's socket is under it): take a shorter one, e.g. mktemp -d /tmp/slurm.XXXXXX" >&2; exit 2; }
 [ ! -e "$dir/slurm.conf" ] || { echo "private_slurm.sh: $dir already holds a slurm.conf: stop it and use a new folder" >&2; exit 2; }
 mkdir -p "$dir"/{munge,run,log,state,spool}
 # A start that fails stops what it started.

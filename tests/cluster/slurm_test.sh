@@ -78,6 +78,9 @@ parameters:
   - {key: 'trajectory.approach_mm[2]', values: [142.3, 9999]}
 SPEC
 
+# Nothing of the caller's Slurm or of the scripts' settings leaks in (sbatch reads SBATCH_* options).
+for v in $(compgen -e | grep -E '^(SBATCH|SLURM|SALLOC|SRUN)_'); do unset "$v"; done
+unset TASKS AFTER KIND JOBS
 eval "$("$slurm_sh" start "$T/cluster")"  # exports SLURM_CONF: every s* command below uses it
 host=$(hostname -s)
 [ "$(sinfo -h -n "$host" -o %T)" = idle ] || fail "the private node is not idle"
