@@ -1,6 +1,6 @@
 #!/bin/bash
 # One shard of a dataset per task of a Slurm job array, each shard in a folder of its own
-# (docs/datasets.md, "Shards, jobs and clusters"): task K runs
+# (docs/datasets.md, "Slurm job arrays"): task K runs
 #   $SM7SIM dataset $SPEC -o $SHARD_DIR/K --shard K/$SHARDS --jobs $JOBS $SM7_ARGS
 # Submit the array 0..SHARDS-1 with the variables in the environment (sbatch passes it on), then
 # merge.sbatch after it (KIND=dataset), or both at once with submit.sh. A task that failed, was

@@ -140,6 +140,18 @@ def measure(a, sm7sim, work, env):
                                  capture_output=True).stdout.strip() or None,
         "sm7sim": sm7sim,
         "poll_interval_s": POLL,
+        "what": {
+            "direct": "one sm7sim dataset run of the whole dataset, no Slurm",
+            "slurm_array": "dataset.sbatch as an array of N tasks of one CPU each: the first sbatch to "
+                           "the last task's end seen in scontrol; then dataset-merge of the N shards, "
+                           "run directly, and whether it equals the direct run (diff -r, but "
+                           "provenance.json)",
+            "merge": "dataset-merge of 3 shards, run directly, against the merged folder's bytes",
+            "task_overhead": "submit-to-end of `sbatch --wrap true`; a one-sample shard through "
+                             "dataset.sbatch against the same run directly; `sm7sim --help` (start-up); "
+                             "startup_and_scene_build_s: the one-sample run less per_sample_s, the "
+                             "direct run's time per sample beyond the first",
+        },
         "dataset": {"samples": a.samples, "cameras": cams, "images": images,
                     "resolution_px": [320, 240]},
     }
@@ -163,7 +175,7 @@ def measure(a, sm7sim, work, env):
         merged = os.path.join(work, f"merged-{n}")
         tm = timed([sm7sim, "dataset-merge"] + [os.path.join(shard_dir, str(k)) for k in range(n)] +
                    ["-o", merged, "--figures", "none"])
-        sharded.append({"shards": n, "wall_s": t, "images_per_s": images / t, "merge_wall_s": tm,
+        sharded.append({"shards": n, "cpus_per_task": 1, "jobs": 1, "wall_s": t, "images_per_s": images / t, "merge_wall_s": tm,
                         "merged_equals_direct": same(whole, merged)})
     result["slurm_array"] = sharded
 
