@@ -146,6 +146,13 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir,
   check_output_dir(out_dir);
   DatasetSpec spec = load_dataset_spec(spec_path);
   if (options.samples > 0) spec.samples = options.samples;  // --samples: the same samples, fewer
+  if (options.shard_count > spec.samples) {
+    throw UserError(
+        "--shard " + std::to_string(options.shard) + "/" + std::to_string(options.shard_count) +
+        ": " + std::to_string(options.shard_count) + " shards of the " +
+        counted(spec.samples, "sample") + " of " + spec_path +
+        " leave some shards nothing to make; expected N <= " + std::to_string(spec.samples));
+  }
   const Json dataset = dataset_json(spec);
   add_provenance_seed("spec", spec.seed);
   const fs::path dir(out_dir);
@@ -236,7 +243,21 @@ int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& o
     // largest count.
     if (here.at("samples").get<int>() > dataset->at("samples").get<int>())
       (*dataset)["samples"] = here.at("samples");
-    for (int i : scan_samples(d, false)) source.emplace(i, d);
+    for (const auto& other : dirs) {
+      if (&other == &d) break;
+      std::error_code ec;
+      if (fs::equivalent(d, other, ec))
+        throw UserError("dataset-merge: " + d + " is given twice (also as " + other + ")");
+    }
+    for (int i : scan_samples(d, false)) {
+      if (const auto seen = source.find(i); seen != source.end()) {
+        throw UserError("dataset-merge: " + d + " and " + seen->second.string() +
+                        " both hold sample " + std::to_string(i) +
+                        " (the same shard twice, or shards of two splits); give each sample's "
+                        "shard once");
+      }
+      source.emplace(i, d);
+    }
   }
   const int n = dataset->at("samples").get<int>();
   std::vector<int> missing;
