@@ -96,36 +96,6 @@ Json point_json(const SweepSpec& spec, const SweepPoint& p,
   return j;
 }
 
-// The point file of `index` in dir, when it is complete (written whole, for this index).
-std::optional<std::string> complete_point(const fs::path& dir, int index) {
-  std::error_code ec;
-  const fs::path path = dir / point_file_name(index);
-  if (!fs::is_regular_file(path, ec)) return std::nullopt;
-  std::string text = read_whole(path);
-  try {
-    const Json j = Json::parse(text);
-    if (j.at("point").get<int>() != index) return std::nullopt;
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-  return text;
-}
-
-Json read_sweep_file(const fs::path& dir) {
-  const fs::path path = dir / kSweepFile;
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
-    throw UserError(dir.string() + ": not a sweep folder (no " + kSweepFile + ")");
-  try {
-    Json j = Json::parse(read_whole(path));
-    if (j.value("format", "") != kFormat) throw std::runtime_error("format");
-    return j;
-  } catch (const std::exception&) {
-    throw UserError(path.string() + ": not a sweep file of this version (expected format " +
-                    kFormat + ")");
-  }
-}
-
 bool has_frames(const fs::path& dir, int index) {
   std::error_code ec;
   return fs::is_directory(dir / point_frames_dir(index) / "frames", ec);
@@ -168,6 +138,35 @@ std::string commit_sweep(const fs::path& dir, const Json& sweep,
 }
 
 }  // namespace
+
+std::optional<std::string> complete_point(const fs::path& dir, int index) {
+  std::error_code ec;
+  const fs::path path = dir / point_file_name(index);
+  if (!fs::is_regular_file(path, ec)) return std::nullopt;
+  std::string text = read_whole(path);
+  try {
+    const Json j = Json::parse(text);
+    if (j.at("point").get<int>() != index) return std::nullopt;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  return text;
+}
+
+Json read_sweep_file(const fs::path& dir) {
+  const fs::path path = dir / kSweepFile;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw UserError(dir.string() + ": not a sweep folder (no " + kSweepFile + ")");
+  try {
+    Json j = Json::parse(read_whole(path));
+    if (j.value("format", "") != kFormat) throw std::runtime_error("format");
+    return j;
+  } catch (const std::exception&) {
+    throw UserError(path.string() + ": not a sweep file of this version (expected format " +
+                    kFormat + ")");
+  }
+}
 
 std::string point_file_name(int index) {
   char name[32];
@@ -223,6 +222,14 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
   std::vector<SweepPoint> points;
   for (const auto& values : sweep_points(spec)) points.push_back(make_point(spec, base, values));
   const Json sweep = sweep_json(spec, points);
+  if (options.shard.count > static_cast<int>(points.size())) {
+    throw UserError(
+        "--shard " + std::to_string(options.shard.index) + "/" +
+        std::to_string(options.shard.count) + ": " + std::to_string(options.shard.count) +
+        " shards of the " + counted(static_cast<long long>(points.size()), "point") + " of " +
+        spec_path +
+        " leave some shards nothing to make; expected N <= " + std::to_string(points.size()));
+  }
   for (int i : options.frames) {
     if (i >= static_cast<int>(points.size())) {
       throw UserError("--frames: point " + std::to_string(i) + " is not a point of " + spec_path +
@@ -381,10 +388,21 @@ int run_sweep_merge(const std::vector<std::string>& dirs, const std::string& out
       throw UserError(d + ": a sweep of another spec or base scenario than " + first + " (their " +
                       kSweepFile + " differ); only shards of one sweep merge");
     }
+    for (const auto& other : dirs) {
+      if (&other == &d) break;
+      std::error_code ec;
+      if (fs::equivalent(d, other, ec))
+        throw UserError("sweep-merge: " + d + " is given twice (also as " + other + ")");
+    }
     const int n = here.at("points").get<int>();
     for (int i = 0; i < n; ++i) {
-      if (points.count(i)) continue;
       if (auto text = complete_point(d, i)) {
+        if (const auto seen = from.find(i); seen != from.end()) {
+          throw UserError("sweep-merge: " + d + " and " + seen->second.string() +
+                          " both hold point " + std::to_string(i) +
+                          " (the same shard twice, or shards of two splits); give each point's "
+                          "shard once");
+        }
         points.emplace(i, std::move(*text));
         from.emplace(i, d);
       }

@@ -13,9 +13,12 @@
 //
 // `sm7sim sweep-merge DIR... -o OUT`: shards of one spec into OUT, byte for byte the folder of one
 // unsharded run.
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "app/infra/shard.hpp"
 #include "app/report/figures.hpp"
@@ -42,6 +45,11 @@ struct SweepOptions {
 int run_sweep(const std::string& spec_path, const std::string& out_dir, const SweepOptions& options);
 int run_sweep_merge(const std::vector<std::string>& dirs, const std::string& out_dir,
                     const SweepOptions& options);
+
+// DIR/sweep.json; UserError naming dir when it is no sweep folder (or one of another version).
+nlohmann::ordered_json read_sweep_file(const std::filesystem::path& dir);
+// The text of DIR/points/NNNNNN.json when it is complete (written whole, for this index).
+std::optional<std::string> complete_point(const std::filesystem::path& dir, int index);
 
 // "points/000042.json"
 std::string point_file_name(int index);
