@@ -19,6 +19,7 @@ void add_dataset_commands(CLI::App& cli,
                           Action& action);              // dataset, dataset-merge (cli_dataset.cpp)
 void add_plot_commands(CLI::App& cli, Action& action);  // plot (cli_plot.cpp)
 void add_sweep_commands(CLI::App& cli, Action& action);  // sweep, sweep-merge (cli_sweep.cpp)
+void add_status_commands(CLI::App& cli, Action& action);  // status (cli_status.cpp)
 
 // --figures png,svg,pdf|none, the same for every command that draws figures (cli_plot.cpp). The
 // text is parsed (app/report/figures.hpp) when the command runs, before any work: bad input stops
