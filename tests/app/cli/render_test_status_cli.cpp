@@ -2,11 +2,11 @@
 // sweep (4 points, 2 of them invalid, 1 trial): a shard alone is work remaining with the missing
 // shard's and the merge's commands; shards merged are done (exit 0); a damaged sample or point is
 // failed, a temporary of a dead process an interrupted write, one of a live process a run in
-// progress; a run that did not finish has its shard inferred from its samples; a folder of another
-// spec, or whose spec file has changed since, is stale; --json gives the same; bad input is exit 2
-// naming the folder; and the command changes no byte and no time stamp of what it reads. The merges
-// refuse a folder given twice and two folders holding the same sample or point, naming both; --shard
-// with N larger than the work is refused naming it.
+// progress; a run that did not finish has its shard inferred from its samples; the same folder or
+// shard given twice, a folder of another spec, or one whose spec file has changed since, is stale;
+// --json gives the same; bad input is exit 2 naming the folder; and the command changes no byte and
+// no time stamp of what it reads. The merges refuse a folder given twice and two folders holding the
+// same sample or point, naming both; --shard with N larger than the work is refused naming it.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -114,6 +114,19 @@ TEST_F(DatasetStatus, AShardAloneIsWorkRemainingWithTheCommandsThatFinishIt) {
   EXPECT_EQ(j["in_all"], Json({{"done", 2}, {"missing", 2}, {"failed", 0}}));
   EXPECT_EQ(j["commands"].size(), 2u);
   EXPECT_EQ(j["complete"], false);
+  // The same folder, or the same shard in another folder, given twice: stale, no command.
+  fs::copy(d("s0"), d("s0b"), fs::copy_options::recursive);
+  for (const std::string& second : {d("s0").string(), d("s0b").string()}) {
+    const Json twice = status_json(q(d("s0")) + " " + q(second), 3);
+    EXPECT_EQ(twice["folders"][1]["state"], "stale");
+    EXPECT_NE(twice["folders"][1]["stale"].get<std::string>().find(
+                  second == d("s0").string() ? "the same folder as" : "the same shard 0/2 as"),
+              std::string::npos)
+        << twice;
+    EXPECT_TRUE(twice["folders"][1]["command"].is_null());
+    EXPECT_EQ(twice["in_all"]["done"], 2);
+  }
+  fs::remove_all(d("s0b"));
 }
 
 TEST_F(DatasetStatus, ShardsMergedAreDoneAndTheMergesRefuseTheSameShardTwice) {
