@@ -58,7 +58,8 @@ WorkStatus judge_work(std::vector<FolderStatus> folders);
 std::optional<std::filesystem::path> recorded_spec_path(const std::filesystem::path& dir,
                                                         const Json& provenance);
 
-// A path as the printed commands name it: relative to the working folder when below it, else absolute.
+// A path as the printed commands name it: relative to the working folder when below it, else
+// absolute.
 std::string path_for_commands(const std::filesystem::path& path);
 
 // A word of a command line as a POSIX shell reads it back ('…' where it needs quoting).

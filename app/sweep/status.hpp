@@ -1,9 +1,9 @@
 #pragma once
 // A sweep folder as `sm7sim status` sees it (app/infra/work_status.hpp), read without changing
-// anything: the points stored whole, the point files that are not (damaged), the temporaries of runs
-// still writing or killed (a point file's, a staging or old folder of a commit beside the folder,
-// a point's frames folder), the shard its run recorded (provenance.json), and whether the spec file
-// and base scenario still hold the text sweep.json records.
+// anything: the points stored whole, the point files that are not (damaged), the temporaries of
+// runs still writing or killed (a point file's, a staging or old folder of a commit beside the
+// folder, a point's frames folder), the shard its run recorded (provenance.json), and whether the
+// spec file and base scenario still hold the text sweep.json records.
 #include <filesystem>
 
 #include "app/infra/work_status.hpp"

@@ -5,8 +5,8 @@
 // progress; a run that did not finish has its shard inferred from its samples; the same folder or
 // shard given twice, a folder of another spec, or one whose spec file has changed since, is stale;
 // --json gives the same; bad input is exit 2 naming the folder; and the command changes no byte and
-// no time stamp of what it reads. The merges refuse a folder given twice and two folders holding the
-// same sample or point, naming both; --shard with N larger than the work is refused naming it.
+// no time stamp of what it reads. The merges refuse a folder given twice and two folders holding
+// the same sample or point, naming both; --shard with N larger than the work is refused naming it.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
