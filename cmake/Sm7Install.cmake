@@ -5,7 +5,7 @@
 #   include/sm7/<folder>/*.hpp              their headers, included as in the tree: "vision/camera_model.hpp"
 #   lib/cmake/sm7sim/                       the CMake package: find_package(sm7sim CONFIG), sm7::<name>
 #   lib/pkgconfig/sm7sim.pc                 the same libraries for pkg-config
-#   lib/python3/dist-packages/sm7*.so       the Python module (python/)
+#   lib/python3/dist-packages/sm7/          the Python package sm7 (python/sm7/ and its extension)
 #   share/sm7sim/models, share/sm7sim/scenes, share/sm7sim/python (the figure scripts): the data
 #                                            the programs find beside themselves
 #                                           (core/data_dir.hpp)

@@ -34,8 +34,8 @@ std::string find_data_dir(const char* env_value, const fs::path& binary_folder) 
   if (env_value != nullptr && *env_value != '\0') return env_value;
   std::string looked;
   if (!binary_folder.empty()) {
-    // <prefix>/bin and <prefix>/lib/python3/dist-packages.
-    for (const char* up : {"..", "../../.."}) {
+    // <prefix>/bin and <prefix>/lib/python3/dist-packages/sm7 (the Python package's extension).
+    for (const char* up : {"..", "../../../.."}) {
       const fs::path share = (binary_folder / up / "share" / "sm7sim").lexically_normal();
       std::error_code ec;
       if (fs::is_directory(share, ec)) return share.string();

@@ -4,8 +4,8 @@
 //
 //   1. $SM7_DATA_DIR, when set and not empty;
 //   2. the installed share folder beside the binary that holds this code: <dir>/../share/sm7sim (a
-//      program in <prefix>/bin) or <dir>/../../../share/sm7sim (the Python module in
-//      <prefix>/lib/python3/dist-packages), where <dir> is the folder of the program
+//      program in <prefix>/bin) or <dir>/../../../../share/sm7sim (the Python package's extension in
+//      <prefix>/lib/python3/dist-packages/sm7), where <dir> is the folder of the program
 //      (/proc/self/exe) or of the shared object this code is linked into;
 //   3. a build tree's source tree: the folder named by the file kBuildTreeMarker that the build
 //      writes at the top of its build folder, found in <dir> or a folder above it.

@@ -1,6 +1,7 @@
-// The Python module sm7 (docs/python.md): scenarios, the simulated cell (moves through physics,
-// renders, ground truth, segmentation), tag detection, the camera fit (3)-(5) and whole trials, over
-// the same libraries as sm7sim, so a trial gives the same numbers here as `sm7sim run`.
+// The extension sm7._sm7 of the Python package sm7 (docs/python.md; python/sm7/__init__.py
+// re-exports it): scenarios, the simulated cell (moves through physics, renders, ground truth,
+// segmentation), tag detection, the camera fit (3)-(5) and whole trials, over the same libraries as
+// sm7sim, so a trial gives the same numbers here as `sm7sim run`.
 //
 // Bad input raises a Python exception and never ends the interpreter: a UserError (a scenario file,
 // a joint set) is a ValueError with the message sm7sim prints; wrong array shapes, non-finite
@@ -394,7 +395,7 @@ py::object run(const Scenario& scenario, const py::object& trials,
 }  // namespace
 }  // namespace sm7::python
 
-PYBIND11_MODULE(sm7, m) {
+PYBIND11_MODULE(_sm7, m) {
   using namespace sm7::python;
   namespace app = sm7::app;
   m.doc() =

@@ -1,5 +1,5 @@
 // core/: where the programs find their data. $SM7_DATA_DIR first, then an installed share/sm7sim
-// beside the binary (bin/ or lib/python3/dist-packages/), then a build tree's marker naming the
+// beside the binary (bin/ or lib/python3/dist-packages/sm7/), then a build tree's marker naming the
 // source tree, and an error naming what was looked for when none exists.
 #include <gtest/gtest.h>
 
@@ -46,7 +46,7 @@ TEST_F(DataDir, AProgramFindsTheShareFolderOfItsPrefix) {
 
 TEST_F(DataDir, ThePythonModuleFindsTheShareFolderOfItsPrefix) {
   make("p/share/sm7sim");
-  EXPECT_EQ(find_data_dir(nullptr, make("p/lib/python3/dist-packages")),
+  EXPECT_EQ(find_data_dir(nullptr, make("p/lib/python3/dist-packages/sm7")),
             (root_ / "p/share/sm7sim").string());
 }
 

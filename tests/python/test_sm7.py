@@ -57,7 +57,10 @@ def read_grey_png(path):
 
 
 def test_the_module_is_the_builds_and_knows_its_version():
-    assert os.path.dirname(sm7.__file__) == os.path.abspath(os.environ["PYTHONPATH"].split(":")[0])
+    # The package build/python/sm7: its __init__.py and the extension _sm7 beside it.
+    package = os.path.join(os.path.abspath(os.environ["PYTHONPATH"].split(":")[0]), "sm7")
+    assert os.path.dirname(sm7.__file__) == package
+    assert os.path.dirname(sm7._sm7.__file__) == package
     _, out, _ = cli("--version")
     assert out.strip() == sm7.__version__
     assert os.path.exists(os.path.join(sm7.data_dir(), "models", "sm7.xml"))
