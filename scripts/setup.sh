@@ -27,6 +27,7 @@ test_packages=(
   libgtest-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-pytest
   python3-pil          # tests/dataset_formats reads the PNGs
+  python3-distributed  # tests/dask: sm7.dask on a dask.distributed LocalCluster
   clang libclang-rt-14-dev   # the `fuzz` preset (scripts/fuzz.sh): clang++ -fsanitize=fuzzer's runtime
   slurm-wlm munge      # tests/cluster: a private one-node Slurm (scripts/slurm/private_slurm.sh)
 )

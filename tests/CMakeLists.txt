@@ -119,6 +119,14 @@ if(SM7_BUILD_PYTHON)
   set_tests_properties(python.pytest PROPERTIES
     LABELS render
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;SM7_CLI=${PROJECT_BINARY_DIR}/sm7sim")
+  # sm7.dask (tests/dask/) on a dask.distributed LocalCluster of two worker processes, against the
+  # same commands unsharded (some 20 s on two cores). Without python3-distributed it fails.
+  add_test(NAME python.dask
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/dask)
+  set_tests_properties(python.dask PROPERTIES
+    LABELS render
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;SM7_CLI=${PROJECT_BINARY_DIR}/sm7sim")
 endif()
 
 # The figure scripts (python/sm7_figures) under pytest (tests/figures/), with Debian's interpreter,
