@@ -134,3 +134,20 @@ def test_sweep_shards_merge_to_the_unsharded_sweep(client, tmp_path):
     assert [name for name in whole if whole[name] != merged[name]] == []
     assert sorted(p.name for p in (tmp_path / "merged.shards" / "1" / "points").glob("*.json")) == [
         "000001.json", "000003.json"]
+
+
+def test_the_measurement_script_writes_round_trips_that_hold_their_tasks(tmp_path):
+    # scripts/measure_dask.py at one repeat: a task's round trip (submit to result, timed here)
+    # contains the task's own run (timed in the worker; perf_counter is the machine's monotonic
+    # clock, so the two compare), sample by sample.
+    out = tmp_path / "measure.json"
+    run = subprocess.run([sys.executable, str(ROOT / "scripts" / "measure_dask.py"), str(out),
+                          "--repeats", "1"], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    doc = json.loads(out.read_text())
+    assert doc["sm7sim"] == os.path.realpath(os.environ["SM7_CLI"])
+    for name in ("scene_build", "trial", "sm7sim_start"):
+        trips, inside = doc[name]["task_round_trip"]["samples_s"], doc[name]["in_task"]["samples_s"]
+        assert len(trips) == len(inside) == 1
+        assert all(t >= i > 0 for t, i in zip(trips, inside)), (name, trips, inside)
+    assert doc["noop_batch"]["tasks"] == 10 and doc["noop_batch"]["wall_s"] > 0
