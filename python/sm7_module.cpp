@@ -405,6 +405,7 @@ PYBIND11_MODULE(_sm7, m) {
   m.attr("TOOL_TAG_ID") = sm7::sim::kToolTagId;
   m.attr("TARGET_TAG_ID") = sm7::sim::kTargetTagId;
   m.attr("PIXEL_CONVENTION") = sm7::kPixelConvention;
+  m.attr("MAX_TRIALS") = kMaxTrials;
 
   // Bad input: the message sm7sim prints after "sm7sim: " (file, key or line, what was expected).
   py::register_exception_translator([](std::exception_ptr p) {

@@ -86,8 +86,10 @@ def _shards(shards, what):
 
 
 def _jobs(jobs):
-    if isinstance(jobs, bool) or not isinstance(jobs, int) or not 1 <= jobs <= 256:
-        raise ValueError(f"jobs: expected the worker processes per task, 1..256, got {jobs!r}")
+    # (sm7sim refuses more than it takes, exit 2: a CommandError)
+    if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
+        raise ValueError(f"jobs: expected the worker processes of each task's sm7sim, at least 1, "
+                         f"got {jobs!r}")
     return jobs
 
 
@@ -99,8 +101,8 @@ def map_trials(client, scenario, trials=1, seed=None):
         scenario = scenario.file
     scenario = _path(scenario, "scenario")
     sm7.load_scenario(scenario)  # bad input fails here, with sm7sim's message
-    if isinstance(trials, bool) or not isinstance(trials, int) or not 1 <= trials <= 100000:
-        raise ValueError(f"trials: expected 1..100000, got {trials!r}")
+    if isinstance(trials, bool) or not isinstance(trials, int) or not 1 <= trials <= sm7.MAX_TRIALS:
+        raise ValueError(f"trials: expected 1..{sm7.MAX_TRIALS}, got {trials!r}")
     futures = [client.submit(_trial, scenario, t, seed, pure=False) for t in range(trials)]
     return client.gather(futures)
 

@@ -4,6 +4,7 @@
 # bytes); bad input and a failing task raise with sm7sim's message.
 import json
 import os
+import shutil
 import subprocess
 import sys
 
@@ -85,7 +86,7 @@ def test_bad_trials_raise_before_any_task(client, tmp_path):
     bad.write_text("name: bad\nseed: x\n")
     with pytest.raises(ValueError, match="bad.yaml"):
         sm7.dask.map_trials(client, bad, trials=1)
-    with pytest.raises(ValueError, match="trials: expected 1..100000, got 0"):
+    with pytest.raises(ValueError, match=f"trials: expected 1..{sm7.MAX_TRIALS}, got 0"):
         sm7.dask.map_trials(client, MINIMAL, trials=0)
 
 
@@ -102,6 +103,11 @@ def test_dataset_shards_merge_to_the_unsharded_dataset(client, tmp_path):
     for k in range(3):
         samples = sorted(p.name for p in (tmp_path / "merged.shards" / str(k) / "samples").iterdir())
         assert samples == [f"{k:06d}", f"{k + 3:06d}"]
+    # Called again with a sample of a shard lost: its task makes that sample again, the merge
+    # replaces its own earlier output, and the folder is again the unsharded one.
+    shutil.rmtree(tmp_path / "merged.shards" / "1" / "samples" / "000004")
+    sm7.dask.dataset(client, spec, tmp_path / "merged", shards=3, figures="none")
+    assert folder_files(out) == whole
 
 
 def test_a_failing_shard_raises_with_its_message(client, tmp_path):
