@@ -406,6 +406,8 @@ PYBIND11_MODULE(_sm7, m) {
   m.attr("TARGET_TAG_ID") = sm7::sim::kTargetTagId;
   m.attr("PIXEL_CONVENTION") = sm7::kPixelConvention;
   m.attr("MAX_TRIALS") = kMaxTrials;
+  // The file a build folder holds at its top, for sm7.dask.program() (python/sm7/dask.py).
+  m.attr("_BUILD_TREE_MARKER") = sm7::kBuildTreeMarker;
 
   // Bad input: the message sm7sim prints after "sm7sim: " (file, key or line, what was expected).
   py::register_exception_translator([](std::exception_ptr p) {

@@ -33,16 +33,19 @@ class CommandError(RuntimeError):
 
 
 def program():
-    """The sm7sim of this module's build or installation: <prefix>/bin/sm7sim for a package
-    installed in <prefix>/lib/python3/dist-packages/sm7, build/sm7sim for the build tree's
-    build/python/sm7 (the build folder holds the marker sm7sim-source-dir.txt)."""
+    """The sm7sim of this module's build or installation: build/sm7sim for the build tree's
+    build/python/sm7 (the build folder holds the build tree's marker file), else <prefix>/bin/sm7sim
+    for a package installed in <prefix>/lib/python3/dist-packages/sm7 (the prefix data_dir() takes
+    share/sm7sim from: core/data_dir.hpp)."""
     package = pathlib.Path(__file__).resolve().parent
-    build = package.parents[1]
-    if (build / "sm7sim-source-dir.txt").is_file():
-        candidate = build / "sm7sim"
+    parents = package.parents
+    if len(parents) > 1 and (parents[1] / sm7._sm7._BUILD_TREE_MARKER).is_file():
+        candidate = parents[1] / "sm7sim"
+    elif len(parents) > 3:
+        candidate = parents[3] / "bin" / "sm7sim"
     else:
-        candidate = package.parents[3] / "bin" / "sm7sim"
-    if not os.access(candidate, os.X_OK):
+        candidate = None
+    if candidate is None or not os.access(candidate, os.X_OK):
         raise FileNotFoundError(f"no sm7sim beside the module {package} (looked for {candidate}): "
                                 "pass sm7sim=PATH")
     return str(candidate)
