@@ -62,7 +62,8 @@ def noop():
 
 
 def import_sm7():
-    code = "import time\nstart = time.perf_counter()\nimport sm7\nprint(time.perf_counter() - start)"
+    code = ("import time\nstart = time.perf_counter()\nimport sm7\n"
+            "print(time.perf_counter() - start)")
     run = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True)
     return float(run.stdout)
 

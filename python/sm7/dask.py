@@ -104,7 +104,8 @@ def map_trials(client, scenario, trials=1, seed=None):
         scenario = scenario.file
     scenario = _path(scenario, "scenario")
     sm7.load_scenario(scenario)  # bad input fails here, with sm7sim's message
-    if isinstance(trials, bool) or not isinstance(trials, int) or not 1 <= trials <= sm7.MAX_TRIALS:
+    if isinstance(trials, bool) or not isinstance(trials, int) \
+            or not 1 <= trials <= sm7.MAX_TRIALS:
         raise ValueError(f"trials: expected 1..{sm7.MAX_TRIALS}, got {trials!r}")
     futures = [client.submit(_trial, scenario, t, seed, pure=False) for t in range(trials)]
     return client.gather(futures)

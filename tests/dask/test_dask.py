@@ -67,7 +67,8 @@ def test_trials_are_those_of_sm7sim_run(client, tmp_path):
     cli("run", MINIMAL, "--trials", 3, "--figures", "none", "-o", tmp_path / "run")
     result = json.loads((tmp_path / "run" / "result.json").read_text())
     assert exact(trials) == exact(result["trials"])
-    # The numbers the project pins for this scene (README: the per-trial numbers that must not move).
+    # The numbers of this scene's first two trials as the paper's method gives them (a change of
+    # the method's numbers shows here too, not only as a difference between CLI and tasks).
     assert [t["placement_error_rms_mm"] for t in trials[:2]] == [0.7765971046659653,
                                                                  0.7290308747444617]
     # Every task ran in a worker process (the cluster has two), none in this one.
@@ -101,7 +102,8 @@ def test_dataset_shards_merge_to_the_unsharded_dataset(client, tmp_path):
     assert [name for name in whole if whole[name] != merged[name]] == []
     # Each task wrote its shard's folder: the samples k, k + 3.
     for k in range(3):
-        samples = sorted(p.name for p in (tmp_path / "merged.shards" / str(k) / "samples").iterdir())
+        shard = tmp_path / "merged.shards" / str(k)
+        samples = sorted(p.name for p in (shard / "samples").iterdir())
         assert samples == [f"{k:06d}", f"{k + 3:06d}"]
     # Called again with a sample of a shard lost: its task makes that sample again, the merge
     # replaces its own earlier output, and the folder is again the unsharded one.
