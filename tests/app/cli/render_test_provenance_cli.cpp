@@ -9,6 +9,7 @@
 #include <mujoco/mujoco.h>
 #include <sys/stat.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -27,6 +28,18 @@ namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
 const std::string kMinimal = std::string(SM7_SOURCE_DIR) + "/scenes/examples/minimal.yaml";
+
+// The UTC times and file times come from the system clock, the wall times from the steady clock.
+// The two need not agree: a virtual machine's system clock may run fast or slow, or be stepped
+// by time synchronisation. How far they moved apart since this test began (each test is its own
+// process), read by the test itself, is the slack allowed where a check compares the two.
+const auto kSystemAtStart = std::chrono::system_clock::now();
+const auto kSteadyAtStart = std::chrono::steady_clock::now();
+double clocks_apart_s() {
+  const std::chrono::duration<double> system = std::chrono::system_clock::now() - kSystemAtStart;
+  const std::chrono::duration<double> steady = std::chrono::steady_clock::now() - kSteadyAtStart;
+  return std::abs(system.count() - steady.count());
+}
 
 std::string q(const fs::path& p) {
   std::string s(1, '\'');
@@ -103,8 +116,8 @@ Json expect_provenance(const fs::path& dir, const std::string& command) {
   EXPECT_FALSE(std::isnan(start) || std::isnan(end)) << p.at("start_utc") << " " << p.at("end_utc");
   EXPECT_LE(start, end);
   // The wall time is end - start: both times are rounded to milliseconds, and the wall time comes
-  // from the steady clock (the two clocks agree within a few milliseconds over a run).
-  EXPECT_NEAR(p.at("wall_time_s").get<double>(), end - start, 0.01);
+  // from the steady clock (the two clocks' disagreement over the test is allowed for).
+  EXPECT_NEAR(p.at("wall_time_s").get<double>(), end - start, 0.01 + clocks_apart_s());
   // The file was written at the end: not before the end time (the file system's clock, a
   // millisecond's rounding and 10 ms of timestamp granularity allowed).
   EXPECT_GE(mtime_s(file) + 0.02, end);
@@ -247,10 +260,11 @@ TEST(ProvenanceCli, PaperReportsTheTimeOfItsFiguresToo) {
   ASSERT_EQ(figures, 17);  // 15 conditions' tracks, Figs 8 and 9
   const double drawing_s = last_figure - first_data;
   ASSERT_GT(drawing_s, 0.0);
-  // Printed with one decimal: 0.05 s of rounding.
-  EXPECT_GE(printed_s + 0.05, drawing_s) << r.out;
+  // Printed with one decimal: 0.05 s of rounding; drawing_s is of the system clock, the printed
+  // and wall times of the steady clock.
+  EXPECT_GE(printed_s + 0.05 + clocks_apart_s(), drawing_s) << r.out;
   const Json p = expect_provenance(out, "paper");
-  EXPECT_GE(p.at("wall_time_s").get<double>(), drawing_s);
+  EXPECT_GE(p.at("wall_time_s").get<double>() + clocks_apart_s(), drawing_s);
   EXPECT_GE(p.at("wall_time_s").get<double>() + 0.05, printed_s);
   EXPECT_GE(utc_seconds(p.at("end_utc").get<std::string>()) + 0.02, last_figure);
   EXPECT_EQ(p.at("options").at("--trials"), "1");
