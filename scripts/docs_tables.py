@@ -57,10 +57,14 @@ DECIMALS = 3
 class Source:
     """One command of sm7sim and the files of its -o folder that tables read."""
 
-    def __init__(self, name, command, files, figure=None):
+    def __init__(self, name, command, files, figure=None, measurement=False):
         # figure: (file of the -o folder, where docs/ shows it), copied by `update` only: a PNG's
         # bytes depend on matplotlib's version, so `rerun` compares the data files alone.
+        # measurement: a script of scripts/ that times something ({out}: its output folder,
+        # {sm7sim}: the program), not an sm7sim command; its times differ at each run, so it is
+        # updated only when named and never rerun.
         self.name, self.command, self.files, self.figure = name, command, files, figure
+        self.measurement = measurement
 
     def path(self, file):
         return os.path.join(DATA, self.name, file)
@@ -93,6 +97,14 @@ SOURCES = {s.name: s for s in [
     Source("dataset-occlusion",
            ["dataset", "scenes/datasets/occlusion.yaml", "--jobs", "2", "--figures", "none"],
            ["summary.json"]),
+    # What sharding costs (docs/performance.md): on a private one-node Slurm, as root, and on a
+    # dask.distributed LocalCluster of two worker processes.
+    Source("cluster-slurm",
+           ["/usr/bin/python3", "scripts/slurm/measure.py", "{out}", "--sm7sim", "{sm7sim}",
+            "--samples", "150", "--big-samples", "300"], ["slurm_measure.json"], measurement=True),
+    Source("cluster-dask",
+           ["/usr/bin/python3", "scripts/measure_dask.py", "{out}/dask_measure.json"],
+           ["dask_measure.json"], measurement=True),
 ]}
 
 
@@ -465,6 +477,78 @@ def render_dataset_occlusion_counts():
     ])
 
 
+# --- what sharding costs (scripts/slurm/measure.py, scripts/measure_dask.py) -----------------------
+
+def measured_on(machine, date, load):
+    """When a measurement was made, on what machine and under what load."""
+    return (f"{date[:16].replace('T', ' ')} UTC on a {machine['cpus']}-core x86_64 machine "
+            f"(Linux {machine['platform'].split('-')[1]}, no GPU: Mesa llvmpipe), nothing else "
+            f"running (load average {load[0]:.2f} before)")
+
+
+def render_cluster_shards():
+    doc = SOURCES["cluster-slurm"].read_json("slurm_measure.json")
+    d = doc["dataset"]
+    rows = [[f"one run, `--jobs {r['jobs']}`, no Slurm", fmt(r["wall_s"], 1),
+             fmt(r["images_per_s"], 1), "", ""] for r in (doc["direct"], doc["direct_all_cpus"])]
+    for r in doc["slurm_array"]:
+        rows.append([f"Slurm array of {r['shards']} shard{'s' if r['shards'] > 1 else ''}, "
+                     f"{r['cpus_per_task']} CPU and `--jobs {r['jobs']}` a task", fmt(r["wall_s"], 1),
+                     fmt(r["images_per_s"], 1), fmt(r["merge_wall_s"], 2),
+                     "yes" if r["merged_equals_direct"] else "**no**"])
+    return ("Measured " + measured_on(doc["machine"], doc["date_utc"],
+                                      doc["machine"]["load_average_before"])
+            + f": the test's dataset at {d['samples']} samples, {d['images']} images of "
+            f"{d['resolution_px'][0]} × {d['resolution_px'][1]}.\n\n"
+            + table(["run", "wall (s)", "images/s", "merge (s)", "merged = one run"], rows))
+
+
+def render_cluster_merge():
+    doc = SOURCES["cluster-slurm"].read_json("slurm_measure.json")
+    return table(["dataset-merge of 3 shards", "size (MB)", "wall (s)", "MB/s"], [
+        [f"{r['samples']} samples, {r['images']} images", fmt(r["bytes"] / 1e6, 1),
+         fmt(r["wall_s"], 2), fmt(r["bytes"] / 1e6 / r["wall_s"], 0)] for r in doc["merge"]])
+
+
+def render_cluster_overhead():
+    slurm = SOURCES["cluster-slurm"].read_json("slurm_measure.json")
+    o = slurm["task_overhead"]
+    dask = SOURCES["cluster-dask"].read_json("dask_measure.json")
+    m = dask["machine"]
+
+    def med(x):
+        return fmt(x["median_s"], 3)
+    rows = [
+        ["Slurm: a task that runs `true`, from sbatch to its end", fmt(o["trivial_task_median_s"], 3)],
+        ["Slurm: a one-sample shard, beyond the same run without Slurm",
+         fmt(o["slurm_overhead_median_s"], 3)],
+        ["sm7sim's start-up (`sm7sim --help`)", fmt(o["sm7sim_startup_median_s"], 3)],
+        ["sm7sim's start-up and one scene's build (a one-sample run less one sample)",
+         fmt(o["startup_and_scene_build_s"], 3)],
+        [f"Dask: a LocalCluster of {dask['cluster']['n_workers']} worker processes started",
+         fmt(dask["cluster_start_s"], 3)],
+        ["Dask: a task that does nothing, round trip", med(dask["noop_task"]["round_trip"])],
+        [f"Dask: the same, per task of {dask['noop_batch']['tasks']} submitted at once",
+         fmt(dask["noop_batch"]["per_task_s"], 4)],
+        ["Dask: `import sm7` in a new interpreter", med(dask["import_sm7"])],
+        ["Dask: a scene built in the caller's process / in a task / round trip of that task",
+         " / ".join(med(dask["scene_build"][k]) for k in ("in_process", "in_task", "task_round_trip"))],
+        ["Dask: a trial (`sm7.run_trial`) in the caller's process / in a task / round trip",
+         " / ".join(med(dask["trial"][k]) for k in ("in_process", "in_task", "task_round_trip"))],
+        ["Dask: the trial in a new interpreter given the nanny's environment (`MALLOC_TRIM_THRESHOLD_="
+         f"{dask['nanny_environ'].get('MALLOC_TRIM_THRESHOLD_')}`, …) / in a task of workers spawned "
+         "without that variable",
+         " / ".join(med(dask["trial"][k])
+                    for k in ("in_process_nanny_environ", "in_task_without_malloc_trim"))],
+        ["Dask: `sm7sim --version` in the caller's process / in a task / round trip",
+         " / ".join(med(dask["sm7sim_start"][k]) for k in ("in_process", "in_task", "task_round_trip"))],
+    ]
+    sm = slurm["machine"]
+    return (f"Measured: Slurm {measured_on(sm, slurm['date_utc'], sm['load_average_before'])}; Dask "
+            f"{m['distributed']} {measured_on(m, m['date_utc'], m['load_average_1_5_15'])}. "
+            f"Medians of {dask['repeats']} runs.\n\n" + table(["what", "time (s)"], rows))
+
+
 TABLES = {
     "paper-conditions": ("paper", render_paper_conditions),
     "compare-placement": ("compare-paper", render_compare_placement),
@@ -478,6 +562,9 @@ TABLES = {
     "study-knowledge": ("study-knowledge", render_study_knowledge),
     "dataset-occlusion": ("dataset-occlusion", render_dataset_occlusion),
     "dataset-occlusion-counts": ("dataset-occlusion", render_dataset_occlusion_counts),
+    "cluster-shards": ("cluster-slurm", render_cluster_shards),
+    "cluster-merge": ("cluster-slurm", render_cluster_merge),
+    "cluster-overhead": ("cluster-slurm", render_cluster_overhead),
 }
 
 
@@ -562,9 +649,16 @@ def rewrite_tables():
 
 
 def run_source(source, sm7sim, out):
-    command = [sm7sim] + source.command + ["-o", out]
+    env = None
+    if source.measurement:
+        os.makedirs(out)
+        command = [c.format(out=out, sm7sim=sm7sim) for c in source.command]
+        # the build's Python module (sm7sim's folder's python/), for scripts that import sm7
+        env = dict(os.environ, PYTHONPATH=os.path.join(os.path.dirname(sm7sim), "python"))
+    else:
+        command = [sm7sim] + source.command + ["-o", out]
     print("docs_tables: " + " ".join(command[1:]), file=sys.stderr, flush=True)
-    p = subprocess.run(command, cwd=ROOT, stdout=subprocess.DEVNULL)
+    p = subprocess.run(command, cwd=ROOT, stdout=subprocess.DEVNULL, env=env)
     if p.returncode != 0:
         raise SystemExit(f"docs_tables: `{' '.join(command)}` exited {p.returncode}")
 
@@ -573,7 +667,9 @@ def chosen(names):
     for n in names:
         if n not in SOURCES:
             raise SystemExit(f"no source named '{n}'; known: " + ", ".join(SOURCES))
-    return [SOURCES[n] for n in (names or SOURCES)]
+    if not names:  # all but the measurements, which are updated only when named
+        return [s for s in SOURCES.values() if not s.measurement]
+    return [SOURCES[n] for n in names]
 
 
 def kept(out, file):
@@ -609,6 +705,9 @@ def update(names, sm7sim):
 def rerun(names, sm7sim):
     stale = []
     for source in chosen(names):
+        if source.measurement:
+            raise SystemExit(f"docs_tables: {source.name} is a measurement: its times differ at "
+                             "each run, so it is not rerun")
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "out")
             run_source(source, sm7sim, out)
@@ -641,7 +740,8 @@ def main():
     if a.action == "list":
         for s in SOURCES.values():
             tables = [n for n, (src, _) in TABLES.items() if src == s.name]
-            print(f"{s.name}: sm7sim {' '.join(s.command)} -> {', '.join(s.files)}; tables: "
+            program = "" if s.measurement else "sm7sim "
+            print(f"{s.name}: {program}{' '.join(s.command)} -> {', '.join(s.files)}; tables: "
                   + ", ".join(tables))
         return 0
     sm7sim = os.path.abspath(a.sm7sim or os.path.join(ROOT, "build", "sm7sim"))

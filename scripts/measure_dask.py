@@ -18,6 +18,10 @@ minimum; a first call apart where it pays a one-time cost):
                           task's overhead)
     trial                 sm7.run_trial(scenario, 0) the same three ways, and
                           sm7.dask.map_trials(client, scenario, 1) as a user calls it
+    trial.in_process_nanny_environ
+                          the trial in a fresh interpreter with the environment a Dask nanny
+                          gives its worker (distributed.nanny.pre-spawn-environ, recorded as
+                          nanny_environ): its MALLOC_TRIM_THRESHOLD_ alone slows a trial
     sm7sim_start          `sm7sim --version` as a process (a shard task's start-up): from here,
                           and as a task
 
@@ -34,6 +38,7 @@ import subprocess
 import sys
 import time
 
+import dask
 import distributed
 
 import sm7
@@ -78,6 +83,19 @@ def run_trial(scenario):
     start = time.perf_counter()
     sm7.run_trial(scenario, 0)
     return time.perf_counter() - start
+
+
+def trials_in_fresh_process(scenario, repeats, environ):
+    """sm7.run_trial(scenario, 0) in a new interpreter whose environment has `environ` added: its
+    first call, then `repeats` calls, each timed in it."""
+    code = ("import json, sys, time\nimport sm7\nsc = sm7.load_scenario(sys.argv[1])\ntimes = []\n"
+            "for _ in range(int(sys.argv[2]) + 1):\n    start = time.perf_counter()\n"
+            "    sm7.run_trial(sc, 0)\n    times.append(time.perf_counter() - start)\n"
+            "print(json.dumps(times[1:]))")
+    env = dict(os.environ, **{k: str(v) for k, v in environ.items()})
+    run = subprocess.run([sys.executable, "-c", code, scenario, str(repeats)], check=True,
+                         capture_output=True, text=True, env=env)
+    return json.loads(run.stdout)
 
 
 def start_sm7sim(program):
@@ -133,6 +151,10 @@ def main(argv=None):
     first, _ = timed(lambda: sm7.run_trial(scenario, 0), 1)
     samples, _ = timed(lambda: sm7.run_trial(scenario, 0), args.repeats)
     doc["trial"] = {"in_process_first_s": first[0], "in_process": stats(samples)}
+    environ = dict(dask.config.get("distributed.nanny.pre-spawn-environ", {}))
+    doc["nanny_environ"] = environ
+    doc["trial"]["in_process_nanny_environ"] = stats(
+        trials_in_fresh_process(scenario, args.repeats, environ))
     samples, _ = timed(lambda: start_sm7sim(program), args.repeats)
     doc["sm7sim_start"] = {"in_process": stats(samples)}
     doc["import_sm7"] = stats([import_sm7() for _ in range(args.repeats)])
@@ -163,6 +185,17 @@ def main(argv=None):
         doc["trial"]["map_trials_1"] = stats(samples)
         trips, inside = round_trips(client, start_sm7sim, (program,), args.repeats)
         doc["sm7sim_start"].update(task_round_trip=stats(trips), in_task=stats(inside))
+
+    # The same trial on workers spawned without the nanny's MALLOC_TRIM_THRESHOLD_ (docs/python.md).
+    kept = {k: v for k, v in environ.items() if k != "MALLOC_TRIM_THRESHOLD_"}
+    with dask.config.set({"distributed.nanny.pre-spawn-environ": kept}), \
+            distributed.LocalCluster(n_workers=args.workers, threads_per_worker=1, processes=True,
+                                     dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        client.wait_for_workers(args.workers)
+        round_trips(client, run_trial, (scenario,), args.workers)
+        trips, inside = round_trips(client, run_trial, (scenario,), args.repeats)
+        doc["trial"]["in_task_without_malloc_trim"] = stats(inside)
 
     doc["machine"]["load_average_1_5_15_after"] = list(os.getloadavg())
     with open(args.out, "w", encoding="utf-8") as f:
