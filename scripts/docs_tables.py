@@ -510,43 +510,49 @@ def render_cluster_merge():
          fmt(r["wall_s"], 2), fmt(r["bytes"] / 1e6 / r["wall_s"], 0)] for r in doc["merge"]])
 
 
-def render_cluster_overhead():
-    slurm = SOURCES["cluster-slurm"].read_json("slurm_measure.json")
-    o = slurm["task_overhead"]
-    dask = SOURCES["cluster-dask"].read_json("dask_measure.json")
-    m = dask["machine"]
+def med(x):
+    return fmt(x["median_s"], 3)
 
-    def med(x):
-        return fmt(x["median_s"], 3)
-    rows = [
-        ["Slurm: a task that runs `true`, from sbatch to its end", fmt(o["trivial_task_median_s"], 3)],
-        ["Slurm: a one-sample shard, beyond the same run without Slurm",
-         fmt(o["slurm_overhead_median_s"], 3)],
-        ["sm7sim's start-up (`sm7sim --help`)", fmt(o["sm7sim_startup_median_s"], 3)],
-        ["sm7sim's start-up and one scene's build (a one-sample run less one sample)",
-         fmt(o["startup_and_scene_build_s"], 3)],
-        [f"Dask: a LocalCluster of {dask['cluster']['n_workers']} worker processes started",
-         fmt(dask["cluster_start_s"], 3)],
-        ["Dask: a task that does nothing, round trip", med(dask["noop_task"]["round_trip"])],
-        [f"Dask: the same, per task of {dask['noop_batch']['tasks']} submitted at once",
-         fmt(dask["noop_batch"]["per_task_s"], 4)],
-        ["Dask: `import sm7` in a new interpreter", med(dask["import_sm7"])],
-        ["Dask: a scene built in the caller's process / in a task / round trip of that task",
-         " / ".join(med(dask["scene_build"][k]) for k in ("in_process", "in_task", "task_round_trip"))],
-        ["Dask: a trial (`sm7.run_trial`) in the caller's process / in a task / round trip",
-         " / ".join(med(dask["trial"][k]) for k in ("in_process", "in_task", "task_round_trip"))],
-        ["Dask: the trial in a new interpreter given the nanny's environment (`MALLOC_TRIM_THRESHOLD_="
-         f"{dask['nanny_environ'].get('MALLOC_TRIM_THRESHOLD_')}`, …) / in a task of workers spawned "
-         "without that variable",
-         " / ".join(med(dask["trial"][k])
-                    for k in ("in_process_nanny_environ", "in_task_without_malloc_trim"))],
-        ["Dask: `sm7sim --version` in the caller's process / in a task / round trip",
-         " / ".join(med(dask["sm7sim_start"][k]) for k in ("in_process", "in_task", "task_round_trip"))],
-    ]
-    sm = slurm["machine"]
-    return (f"Measured: Slurm {measured_on(sm, slurm['date_utc'], sm['load_average_before'])}; Dask "
-            f"{m['distributed']} {measured_on(m, m['date_utc'], m['load_average_1_5_15'])}. "
-            f"Medians of {dask['repeats']} runs.\n\n" + table(["what", "time (s)"], rows))
+
+def render_cluster_overhead_slurm():
+    slurm = SOURCES["cluster-slurm"].read_json("slurm_measure.json")
+    o, m = slurm["task_overhead"], slurm["machine"]
+    return (f"Measured {measured_on(m, slurm['date_utc'], m['load_average_before'])}, medians of "
+            f"{len(o['trivial_task_submit_to_end_s'])} runs:\n\n" + table(["Slurm", "time (s)"], [
+                ["a task that runs `true`, from sbatch to its end", fmt(o["trivial_task_median_s"], 3)],
+                ["a one-sample shard, beyond the same run without Slurm",
+                 fmt(o["slurm_overhead_median_s"], 3)],
+                ["sm7sim's start-up (`sm7sim --help`)", fmt(o["sm7sim_startup_median_s"], 3)],
+                ["sm7sim's start-up and one scene's build (a one-sample run less one sample)",
+                 fmt(o["startup_and_scene_build_s"], 3)],
+            ]))
+
+
+def render_cluster_overhead_dask():
+    dask = SOURCES["cluster-dask"].read_json("dask_measure.json")
+    m, trial = dask["machine"], dask["trial"]
+
+    def three(what):
+        return " / ".join(med(dask[what][k]) for k in ("in_process", "in_task", "task_round_trip"))
+    return (f"Measured with Dask {m['distributed']}, {measured_on(m, m['date_utc'], m['load_average_1_5_15'])}, "
+            f"medians of {dask['repeats']} runs:\n\n" + table(["Dask", "time (s)"], [
+                [f"a LocalCluster of {dask['cluster']['n_workers']} worker processes started",
+                 fmt(dask["cluster_start_s"], 3)],
+                ["a task that does nothing, round trip", med(dask["noop_task"]["round_trip"])],
+                [f"the same, per task of {dask['noop_batch']['tasks']} submitted at once",
+                 fmt(dask["noop_batch"]["per_task_s"], 4)],
+                ["`import sm7` in a new interpreter", med(dask["import_sm7"])],
+                ["a scene built in the caller's process / in a task / round trip of that task",
+                 three("scene_build")],
+                ["a trial (`sm7.run_trial`) in the caller's process / in a task / round trip",
+                 three("trial")],
+                ["the trial in a new interpreter given the nanny's environment "
+                 f"(`MALLOC_TRIM_THRESHOLD_={dask['nanny_environ'].get('MALLOC_TRIM_THRESHOLD_')}`, …) / "
+                 "in a task of workers spawned without that variable",
+                 f"{med(trial['in_process_nanny_environ'])} / {med(trial['in_task_without_malloc_trim'])}"],
+                ["`sm7sim --version` in the caller's process / in a task / round trip",
+                 three("sm7sim_start")],
+            ]))
 
 
 TABLES = {
@@ -564,7 +570,8 @@ TABLES = {
     "dataset-occlusion-counts": ("dataset-occlusion", render_dataset_occlusion_counts),
     "cluster-shards": ("cluster-slurm", render_cluster_shards),
     "cluster-merge": ("cluster-slurm", render_cluster_merge),
-    "cluster-overhead": ("cluster-slurm", render_cluster_overhead),
+    "cluster-overhead-slurm": ("cluster-slurm", render_cluster_overhead_slurm),
+    "cluster-overhead-dask": ("cluster-dask", render_cluster_overhead_dask),
 }
 
 
