@@ -13,26 +13,6 @@
 namespace sm7::app {
 namespace fs = std::filesystem;
 
-namespace {
-
-bool all_digits(const std::string& s) {
-  return !s.empty() &&
-         std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
-}
-
-// A temporary of a run (".tmp-…-PID"): being written by a running process, or left by a killed one.
-void count_temporary(FolderStatus& f, const std::string& name) {
-  const auto pid = trailing_pid(name);
-  if (pid && process_running(*pid)) {
-    if (std::find(f.running.begin(), f.running.end(), *pid) == f.running.end())
-      f.running.push_back(*pid);
-  } else {
-    ++f.interrupted;
-  }
-}
-
-}  // namespace
-
 FolderStatus dataset_folder_status(const fs::path& dir) {
   const Json dataset = read_dataset_file(dir);  // UserError: not a dataset folder
   FolderStatus f;
@@ -51,31 +31,17 @@ FolderStatus dataset_folder_status(const fs::path& dir) {
   }
   const Json provenance = read_provenance(dir);
   f.committed = !provenance.is_null();
-  const Json options = f.committed ? provenance.value("options", Json::object()) : Json::object();
-  const std::string command = f.committed ? provenance.value("command", "") : "";
-  if (command == "dataset-merge") {
-    f.merged = true;
-    f.shard = Shard{0, 1};
-  } else if (command == "dataset") {
-    const Json shard = options.value("--shard", Json(nullptr));
-    f.shard = shard.is_string() ? parse_shard(shard.get<std::string>(), "samples") : Shard{0, 1};
-  }
-  // The spec: where the run read it, else its file name (dataset.json).
-  f.spec = dataset.value("spec_file", "SPEC");
-  if (options.contains("spec") && options.at("spec").is_string())
-    f.spec = options.at("spec").get<std::string>();
-  if (const auto path = recorded_spec_path(dir, provenance)) {
-    std::error_code ec;
-    if (fs::is_regular_file(*path, ec)) {
-      f.spec = path_for_commands(*path);
-      f.spec_found = true;
-      try {
-        const std::string now = sha256_hex(dataset_spec_identity_text(load_dataset_spec(*path)));
-        if (now != f.identity)
-          f.stale = path->string() + " has changed since the folder was made (its spec identity)";
-      } catch (const UserError& e) {
-        f.stale = path->string() + " no longer loads (" + e.what() + ")";
-      }
+  const RunRecord run = read_run_record(f, dir, provenance, dataset.value("spec_file", "SPEC"));
+  const Json& options = run.options;
+  if (run.spec_path) {
+    try {
+      const std::string now =
+          sha256_hex(dataset_spec_identity_text(load_dataset_spec(*run.spec_path)));
+      if (now != f.identity)
+        f.stale =
+            run.spec_path->string() + " has changed since the folder was made (its spec identity)";
+    } catch (const UserError& e) {
+      f.stale = run.spec_path->string() + " no longer loads (" + e.what() + ")";
     }
   }
   f.run_options = {"--samples", std::to_string(f.total)};

@@ -3,6 +3,7 @@
 #include <signal.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <filesystem>
 #include <map>
@@ -126,6 +127,47 @@ std::optional<fs::path> recorded_spec_path(const fs::path& dir, const Json& prov
     if (auto spec = recorded_spec_path(at, input.value("provenance", Json(nullptr)))) return spec;
   }
   return std::nullopt;
+}
+
+void count_temporary(FolderStatus& f, const std::string& name) {
+  const auto pid = trailing_pid(name);
+  if (pid && process_running(*pid)) {
+    if (std::find(f.running.begin(), f.running.end(), *pid) == f.running.end())
+      f.running.push_back(*pid);
+  } else {
+    ++f.interrupted;
+  }
+}
+
+bool all_digits(const std::string& s) {
+  return !s.empty() &&
+         std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+RunRecord read_run_record(FolderStatus& f, const fs::path& dir, const Json& provenance,
+                          const std::string& spec_file) {
+  RunRecord r;
+  if (provenance.is_object()) r.options = provenance.value("options", Json::object());
+  const std::string command = provenance.is_object() ? provenance.value("command", "") : "";
+  if (command == f.merge_command) {
+    f.merged = true;
+    f.shard = Shard{0, 1};
+  } else if (command == f.run_command) {
+    const Json shard = r.options.value("--shard", Json(nullptr));
+    f.shard = shard.is_string() ? parse_shard(shard.get<std::string>(), f.units) : Shard{0, 1};
+  }
+  f.spec = spec_file;
+  if (r.options.contains("spec") && r.options.at("spec").is_string())
+    f.spec = r.options.at("spec").get<std::string>();
+  if (const auto path = recorded_spec_path(dir, provenance)) {
+    std::error_code ec;
+    if (fs::is_regular_file(*path, ec)) {
+      f.spec = path_for_commands(*path);
+      f.spec_found = true;
+      r.spec_path = *path;
+    }
+  }
+  return r;
 }
 
 std::string path_for_commands(const fs::path& path) {

@@ -42,6 +42,12 @@ bool process_running(long pid);
 // The pid at the end of a temporary's name ("…-1234", "….tmp-1234"), or nullopt.
 std::optional<long> trailing_pid(const std::string& name);
 
+// A temporary of a run in a folder (".tmp-…-PID", ".NAME.sm7-staging-PID", …), counted into f:
+// being written by a running process (f.running), or left by a killed one (f.interrupted).
+void count_temporary(FolderStatus& f, const std::string& name);
+// True for a non-empty string of decimal digits (a sample's or point's number in a file name).
+bool all_digits(const std::string& s);
+
 // The folders judged together; `text` for people, `json` for scripts (fields: docs/datasets.md),
 // `exit_code` 0 when the work is done and merged, 3 when work remains.
 struct WorkStatus {
@@ -57,6 +63,18 @@ WorkStatus judge_work(std::vector<FolderStatus> folders);
 // the recorded -o value); nullopt when there is no record or the folder has moved since.
 std::optional<std::filesystem::path> recorded_spec_path(const std::filesystem::path& dir,
                                                         const Json& provenance);
+
+// What a folder's provenance.json (`provenance`, null before a run of it finished) says of its run,
+// into f (whose run_command, merge_command and units are set): merged (f.merge_command) or its
+// shard (f.run_command's --shard, else 0/1), and the spec's path for the commands: as the run was
+// given it, else `spec_file` (the name the folder's own file records); where the spec is now when
+// it is still there (f.spec_found). Returns the recorded options and that path.
+struct RunRecord {
+  Json options = Json::object();
+  std::optional<std::filesystem::path> spec_path;  // the spec file as it is now, if still there
+};
+RunRecord read_run_record(FolderStatus& f, const std::filesystem::path& dir, const Json& provenance,
+                          const std::string& spec_file);
 
 // A path as the printed commands name it: relative to the working folder when below it, else
 // absolute.

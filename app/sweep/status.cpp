@@ -16,25 +16,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool all_digits(const std::string& s) {
-  return !s.empty() &&
-         std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
-}
-
 std::optional<std::string> text_of(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void count_temporary(FolderStatus& f, const std::string& name) {
-  const auto pid = trailing_pid(name);
-  if (pid && process_running(*pid)) {
-    if (std::find(f.running.begin(), f.running.end(), *pid) == f.running.end())
-      f.running.push_back(*pid);
-  } else {
-    ++f.interrupted;
-  }
 }
 
 // What changed of the spec file and its base scenario since the folder was made ("": nothing).
@@ -66,26 +51,9 @@ FolderStatus sweep_folder_status(const fs::path& dir) {
   const Json provenance = read_provenance(dir);
   std::error_code ec;
   f.committed = !provenance.is_null() && fs::is_regular_file(dir / kSweepCsv, ec);
-  const Json options =
-      provenance.is_object() ? provenance.value("options", Json::object()) : Json::object();
-  const std::string command = provenance.is_object() ? provenance.value("command", "") : "";
-  if (command == "sweep-merge") {
-    f.merged = true;
-    f.shard = Shard{0, 1};
-  } else if (command == "sweep") {
-    const Json shard = options.value("--shard", Json(nullptr));
-    f.shard = shard.is_string() ? parse_shard(shard.get<std::string>(), "points") : Shard{0, 1};
-  }
-  f.spec = sweep.value("spec_file", "SPEC");
-  if (options.contains("spec") && options.at("spec").is_string())
-    f.spec = options.at("spec").get<std::string>();
-  if (const auto path = recorded_spec_path(dir, provenance)) {
-    if (fs::is_regular_file(*path, ec)) {
-      f.spec = path_for_commands(*path);
-      f.spec_found = true;
-      f.stale = changed_since(*path, sweep);
-    }
-  }
+  const RunRecord run = read_run_record(f, dir, provenance, sweep.value("spec_file", "SPEC"));
+  const Json& options = run.options;
+  if (run.spec_path) f.stale = changed_since(*run.spec_path, sweep);
   f.run_options = {"--trials", std::to_string(sweep.value("trials", 1))};
   const Json frames = options.value("--frames", Json(nullptr));
   if (frames.is_string()) f.run_options.insert(f.run_options.end(), {"--frames", frames});

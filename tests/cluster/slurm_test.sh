@@ -57,19 +57,7 @@ cameras: {position_jitter_mm: 20, fovy_scale: [0.95, 1.05], resolution_px: [320,
 obstacles: {count: [0, 2], shapes: [box, sphere, cylinder], size_mm: [40, 120], distance_mm: [150, 500], occluded_share: 0.6}
 SPEC
 # A sweep of 4 points (one refused by the scenario loader) of a two-camera, five-step scene.
-cat >scene.yaml <<'SCENE'
-name: small
-seed: 4242
-cameras:
-  - {name: front, position_mm: [2650, -50, 800], look_at_mm: [450, -50, 200], fovy_deg: 18, resolution_px: [640, 480]}
-  - {name: side, position_mm: [2300, 900, 700], look_at_mm: [450, -50, 200], fovy_deg: 18, resolution_px: [640, 480]}
-target:
-  position_mm: [512.949, -243.686, 132.3]
-trajectory:
-  steps: 5
-  start: {theta1_deg: 40, theta2_deg: -95, d3_mm: 40, theta4_deg: 55}
-  approach_mm: [512.949, -243.686, 142.3]
-SCENE
+cp "$root/tests/data/small_scene.yaml" scene.yaml
 cat >sweep.yaml <<'SPEC'
 scenario: scene.yaml
 trials: 1

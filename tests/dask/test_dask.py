@@ -4,6 +4,7 @@
 # bytes); bad input and a failing task raise with sm7sim's message.
 import json
 import os
+import pathlib
 import shutil
 import subprocess
 import sys
@@ -28,18 +29,7 @@ obstacles: {{count: [0, 2], shapes: [box, sphere, cylinder], size_mm: [40, 120],
 """
 
 # A small sweep (4 points of one trial, one of them invalid), after tests/app/sweep's.
-SCENE = """name: small
-seed: 4242
-cameras:
-  - {name: front, position_mm: [2650, -50, 800], look_at_mm: [450, -50, 200], fovy_deg: 18, resolution_px: [640, 480]}
-  - {name: side, position_mm: [2300, 900, 700], look_at_mm: [450, -50, 200], fovy_deg: 18, resolution_px: [640, 480]}
-target:
-  position_mm: [512.949, -243.686, 132.3]
-trajectory:
-  steps: 5
-  start: {theta1_deg: 40, theta2_deg: -95, d3_mm: 40, theta4_deg: 55}
-  approach_mm: [512.949, -243.686, 142.3]
-"""
+SCENE = (pathlib.Path(__file__).resolve().parents[1] / "data" / "small_scene.yaml").read_text()
 SWEEP = """scenario: small.yaml
 trials: 1
 parameters:

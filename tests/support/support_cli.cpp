@@ -12,6 +12,12 @@
 namespace sm7::app::testing {
 namespace fs = std::filesystem;
 
+std::string single_quoted(const fs::path& path) {
+  std::string s(1, '\'');
+  s.append(path.string()).push_back('\'');
+  return s;
+}
+
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;

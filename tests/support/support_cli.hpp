@@ -54,6 +54,9 @@ class ScratchDir {
 
 std::string read_text(const std::filesystem::path& path);
 
+// A path in single quotes, for a command line run_cli gives the shell (paths here hold no quote).
+std::string single_quoted(const std::filesystem::path& path);
+
 // A Python that cannot import matplotlib (a minimal machine's), for SM7_PYTHON: a script in `dir`
 // running Debian's python3 with -S, which leaves out its site-packages.
 std::filesystem::path python_without_matplotlib(const ScratchDir& dir);

@@ -26,11 +26,7 @@ using namespace testing;  // run_cli, ScratchDir, read_text
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-std::string q(const fs::path& p) {
-  std::string s(1, '\'');
-  s.append(p.string()).push_back('\'');
-  return s;
-}
+std::string q(const fs::path& p) { return single_quoted(p); }
 
 std::string dataset_spec(int seed) {
   return "name: small\nseed: " + std::to_string(seed) + "\nsamples: 4\nscene: " + SM7_SOURCE_DIR +
@@ -242,19 +238,8 @@ TEST_F(DatasetStatus, BadInputIsNamed) {
       << r.err;
 }
 
-// The sweep: the small scene of tests/app/sweep/render_test_sweep_cli.cpp, 2 x 2 points.
-const char* kScene = R"(name: small
-seed: 4242
-cameras:
-  - {name: front, position_mm: [2650, -50, 800], look_at_mm: [450, -50, 200], fovy_deg: 18, resolution_px: [640, 480]}
-  - {name: side, position_mm: [2300, 900, 700], look_at_mm: [450, -50, 200], fovy_deg: 18, resolution_px: [640, 480]}
-target:
-  position_mm: [512.949, -243.686, 132.3]
-trajectory:
-  steps: 5
-  start: {theta1_deg: 40, theta2_deg: -95, d3_mm: 40, theta4_deg: 55}
-  approach_mm: [512.949, -243.686, 142.3]
-)";
+// The sweep: the small scene of tests/data, 2 x 2 points.
+const std::string kScene = read_text(fs::path(SM7_SOURCE_DIR) / "tests/data/small_scene.yaml");
 const char* kStudy = R"(scenario: small.yaml
 trials: 1
 parameters:
