@@ -111,7 +111,18 @@ def map_trials(client, scenario, trials=1, seed=None):
     return client.gather(futures)
 
 
-def _sharded(client, command, spec, out, shards, shard_args, merge_args, sm7sim, shard_root):
+def _sharded(client, command, spec, out, shards, jobs, shard_args, merge_args, figures, force,
+             sm7sim, shard_root):
+    """The shards of `sm7sim COMMAND` as tasks and their merge as one task after them: each shard
+    runs with `--jobs J --figures none` and shard_args, the merge with merge_args, then
+    `--figures F` (when given) and `--force` (when asked)."""
+    shards, jobs = _shards(shards, "shard"), _jobs(jobs)
+    shard_args = ["--jobs", jobs, "--figures", "none", *shard_args]
+    merge_args = list(merge_args)
+    if figures is not None:
+        merge_args += ["--figures", figures]
+    if force:
+        merge_args.append("--force")
     spec, out = _path(spec, "spec"), _path(out, "out")
     if not os.path.isfile(spec):
         raise FileNotFoundError(f"{spec}: no such spec file")
@@ -135,20 +146,14 @@ def dataset(client, spec, out, shards, *, jobs=1, samples=None, format=None, fig
     [--force]`. The folder is byte for byte that of one unsharded `sm7sim dataset` (but its
     provenance.json). The shard folders stay: called again, each task resumes its own. Returns
     `out` as an absolute path; a failed task raises CommandError with sm7sim's message."""
-    shards, jobs = _shards(shards, "shard"), _jobs(jobs)
-    shard_args = ["--jobs", jobs, "--figures", "none"]
+    shard_args, merge_args = [], []
     if samples is not None:
         shard_args += ["--samples", samples]
-    merge_args = []
     if format is not None:
         shard_args += ["--format", format]
         merge_args += ["--format", format]
-    if figures is not None:
-        merge_args += ["--figures", figures]
-    if force:
-        merge_args.append("--force")
-    return _sharded(client, "dataset", spec, out, shards, shard_args, merge_args, sm7sim,
-                    shard_root)
+    return _sharded(client, "dataset", spec, out, shards, jobs, shard_args, merge_args, figures,
+                    force, sm7sim, shard_root)
 
 
 def sweep(client, spec, out, shards, *, jobs=1, trials=None, figures=None, force=False,
@@ -159,14 +164,6 @@ def sweep(client, spec, out, shards, *, jobs=1, trials=None, figures=None, force
     folder is byte for byte that of one unsharded `sm7sim sweep` (but its provenance.json); the
     shard folders stay and resume. Returns `out` as an absolute path; a failed task raises
     CommandError with sm7sim's message."""
-    shards, jobs = _shards(shards, "shard"), _jobs(jobs)
-    shard_args = ["--jobs", jobs, "--figures", "none"]
-    if trials is not None:
-        shard_args += ["--trials", trials]
-    merge_args = []
-    if figures is not None:
-        merge_args += ["--figures", figures]
-    if force:
-        merge_args.append("--force")
-    return _sharded(client, "sweep", spec, out, shards, shard_args, merge_args, sm7sim,
-                    shard_root)
+    shard_args = [] if trials is None else ["--trials", trials]
+    return _sharded(client, "sweep", spec, out, shards, jobs, shard_args, [], figures, force,
+                    sm7sim, shard_root)
