@@ -1,5 +1,6 @@
 #include "controller/method_registry.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -128,11 +129,57 @@ std::string number(double v) {
   return s.str();
 }
 
+std::deque<MethodSpec>& registry() {
+  static std::deque<MethodSpec> methods = [] {
+    std::vector<MethodSpec> built_in = build_registry();
+    return std::deque<MethodSpec>(built_in.begin(), built_in.end());
+  }();
+  return methods;
+}
+
+// What is wrong with one spec on its own, or "".
+std::string spec_problem(const MethodSpec& m) {
+  if (m.name.empty()) return "a method without a name";
+  for (char c : m.name) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
+      return "method name '" + m.name + "' has a character other than a letter, digit, _ or -";
+  }
+  if (!m.make) return "method '" + m.name + "' has no factory";
+  if (!m.missing) return "method '" + m.name + "' has no check of what it needs (missing)";
+  for (const auto& p : m.parameters) {
+    const bool bad_range = !std::isfinite(p.min) || !std::isfinite(p.max) || p.min > p.max;
+    const bool bad_default =
+        p.default_value && (!std::isfinite(*p.default_value) || *p.default_value < p.min ||
+                            *p.default_value > p.max ||
+                            (p.whole && *p.default_value != std::floor(*p.default_value)));
+    if (p.key.empty() || bad_range || bad_default) {
+      return "method '" + m.name + "': parameter '" + p.key +
+             "' needs a key, a finite range min <= max and a default inside it";
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
-const std::vector<MethodSpec>& method_registry() {
-  static const std::vector<MethodSpec> registry = build_registry();
-  return registry;
+const std::deque<MethodSpec>& method_registry() { return registry(); }
+
+void add_methods(std::vector<MethodSpec> specs) {
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const MethodSpec& m = specs[i];
+    if (const std::string problem = spec_problem(m); !problem.empty()) {
+      throw std::invalid_argument(m.source + ": " + problem);
+    }
+    const MethodSpec* earlier = find_method(m.name);
+    for (std::size_t j = 0; j < i && !earlier; ++j) {
+      if (specs[j].name == m.name) earlier = &specs[j];
+    }
+    if (earlier) {
+      throw std::invalid_argument("two methods named '" + m.name + "': " + earlier->source +
+                                  " and " + m.source);
+    }
+  }
+  for (MethodSpec& m : specs) registry().push_back(std::move(m));
 }
 
 const MethodSpec* find_method(const std::string& name) {

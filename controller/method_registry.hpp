@@ -2,7 +2,10 @@
 // Every estimation method by name (docs/methods.md): one entry per method with its parameters'
 // schema (range, whether whole, default) and its factory. The scenario key `method`, the option
 // --method, the messages that list the known methods and parameters, and docs/methods.md all read
-// this one table.
+// this one table. The built-in methods are in it from the start; methods from outside the build (a
+// plug-in library, a Python class) are added to it at run time (add_methods), before any scenario
+// that names them is read, and are then checked and made by the same code.
+#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -24,6 +27,9 @@ struct MethodParameter {
 
 using MethodValues = std::map<std::string, double>;  // key -> value, defaults filled in
 
+// Where the built-in methods come from (MethodSpec::source).
+inline constexpr const char* kBuiltInSource = "built-in";
+
 struct MethodSpec {
   std::string name;
   std::string summary;
@@ -36,11 +42,19 @@ struct MethodSpec {
   std::function<std::unique_ptr<EstimationMethod>(const MethodValues&,
                                                   const std::vector<CameraKnowledge>&)>
       make;
+  // kBuiltInSource, or where the method came from (a plug-in library's path, "python:module.Class").
+  std::string source = kBuiltInSource;
 };
 
-const std::vector<MethodSpec>& method_registry();
+// In order: the built-in methods, then the added ones in the order added. References stay valid
+// while methods are added.
+const std::deque<MethodSpec>& method_registry();
+// Adds `specs`, all or none: throws std::invalid_argument naming the name and both sources when a
+// name is already known or given twice, or a spec has no name, no factory or a parameter whose
+// default lies outside its range.
+void add_methods(std::vector<MethodSpec> specs);
 const MethodSpec* find_method(const std::string& name);
-// "paper, weighted, refine, flattened, pinhole, changepoint"
+// "paper, weighted, refine, flattened, pinhole, changepoint" and the added ones
 std::string known_methods();
 // "rounds (whole number in [1, 10], default 3), weight (...)"; "none" for no parameters.
 std::string known_parameters(const MethodSpec& spec);

@@ -112,6 +112,70 @@ TEST(MethodRegistry, NamesEveryMethodOnceWithItsSchema) {
   EXPECT_EQ(known_parameters(*find_method("paper")), "none");
 }
 
+// A method added at run time (as a plug-in library or a Python class adds one) is found, checked
+// and made by the same code as the built-in ones, and keeps its source.
+MethodSpec added(const std::string& name, const std::string& source) {
+  MethodSpec m;
+  m.name = name;
+  m.summary = "the paper's method under another name";
+  m.parameters = {{"k", 1, 5, true, 2, "a whole parameter"}};
+  m.missing = [](const MethodValues&, const std::vector<CameraKnowledge>&) {
+    return std::optional<std::string>();
+  };
+  m.make = [](const MethodValues&, const std::vector<CameraKnowledge>& c) {
+    return std::unique_ptr<EstimationMethod>(std::make_unique<OrthographicMethod>(
+        OrthographicMethodOptions{}, c));
+  };
+  m.source = source;
+  return m;
+}
+
+TEST(MethodRegistry, AddedMethodsAreCheckedAndMadeLikeTheBuiltInOnes) {
+  const std::size_t before = method_registry().size();
+  const MethodSpec* paper = find_method("paper");
+  add_methods({added("lab_a", "/lib/liba.so"), added("lab_b", "/lib/liba.so")});
+  ASSERT_EQ(method_registry().size(), before + 2);
+  EXPECT_EQ(find_method("paper"), paper);  // earlier entries stay where they were
+  ASSERT_NE(find_method("lab_b"), nullptr);
+  EXPECT_EQ(find_method("lab_b")->source, "/lib/liba.so");
+  EXPECT_EQ(find_method("paper")->source, kBuiltInSource);
+  EXPECT_EQ(known_methods(),
+            "paper, weighted, refine, flattened, pinhole, changepoint, lab_a, lab_b");
+  const std::vector<CameraKnowledge> cams(3);
+  EXPECT_FALSE(check_method({"lab_a", {{"k", 3}}}, cams));
+  const auto problem = check_method({"lab_a", {{"k", 2.5}}}, cams);
+  ASSERT_TRUE(problem);
+  EXPECT_EQ(problem->parameter, "k");
+  EXPECT_EQ(method_values({"lab_a", {}}).at("k"), 2.0);
+  EXPECT_NE(make_method({"lab_b", {}}, cams), nullptr);
+}
+
+TEST(MethodRegistry, RefusesATakenNameOrABadSpecAddingNone) {
+  const std::size_t before = method_registry().size();
+  try {
+    add_methods({added("lab_c", "/lib/libc.so"), added("refine", "/lib/libc.so")});
+    ADD_FAILURE() << "a built-in name was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "two methods named 'refine': built-in and /lib/libc.so");
+  }
+  try {
+    add_methods({added("lab_c", "/lib/libc.so"), added("lab_c", "/lib/libd.so")});
+    ADD_FAILURE() << "one name was given twice";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "two methods named 'lab_c': /lib/libc.so and /lib/libd.so");
+  }
+  MethodSpec bad_default = added("lab_e", "/lib/libe.so");
+  bad_default.parameters[0].default_value = 7;  // outside [1, 5]
+  MethodSpec bad_name = added("lab:f", "/lib/libf.so");
+  MethodSpec no_factory = added("lab_g", "/lib/libg.so");
+  no_factory.make = nullptr;
+  for (const MethodSpec& m : {bad_default, bad_name, no_factory}) {
+    EXPECT_THROW(add_methods({m}), std::invalid_argument) << m.name;
+  }
+  EXPECT_EQ(method_registry().size(), before);
+  EXPECT_EQ(find_method("lab_c"), nullptr);
+}
+
 TEST(MethodRegistry, RefusesUnknownNamesParametersAndValuesNamingThem) {
   const std::vector<CameraKnowledge> cams =
       knowledge(testing::default_pinhole_cameras(), {.distance_mm = 2200.0});
