@@ -146,13 +146,7 @@ int run_dataset(const std::string& spec_path, const std::string& out_dir,
   check_output_dir(out_dir);
   DatasetSpec spec = load_dataset_spec(spec_path);
   if (options.samples > 0) spec.samples = options.samples;  // --samples: the same samples, fewer
-  if (options.shard_count > spec.samples) {
-    throw UserError(
-        "--shard " + std::to_string(options.shard) + "/" + std::to_string(options.shard_count) +
-        ": " + std::to_string(options.shard_count) + " shards of the " +
-        counted(spec.samples, "sample") + " of " + spec_path +
-        " leave some shards nothing to make; expected N <= " + std::to_string(spec.samples));
-  }
+  check_shard_fits({options.shard, options.shard_count}, spec.samples, "sample", spec_path);
   const Json dataset = dataset_json(spec);
   add_provenance_seed("spec", spec.seed);
   const fs::path dir(out_dir);
@@ -227,6 +221,7 @@ int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& o
                       const DatasetOptions& options) {
   if (dirs.empty()) throw UserError("dataset-merge: expected at least one dataset folder");
   check_output_dir(out_dir);
+  check_distinct_folders(dirs, "dataset-merge");
   std::optional<Json> dataset;
   std::string first;
   std::map<int, fs::path> source;  // index -> the folder it comes from
@@ -243,12 +238,6 @@ int run_dataset_merge(const std::vector<std::string>& dirs, const std::string& o
     // largest count.
     if (here.at("samples").get<int>() > dataset->at("samples").get<int>())
       (*dataset)["samples"] = here.at("samples");
-    for (const auto& other : dirs) {
-      if (&other == &d) break;
-      std::error_code ec;
-      if (fs::equivalent(d, other, ec))
-        throw UserError("dataset-merge: " + d + " is given twice (also as " + other + ")");
-    }
     for (int i : scan_samples(d, false)) {
       if (const auto seen = source.find(i); seen != source.end()) {
         throw UserError("dataset-merge: " + d + " and " + seen->second.string() +

@@ -17,6 +17,7 @@
 #include "app/infra/json_util.hpp"
 #include "app/infra/progress.hpp"
 #include "app/infra/provenance.hpp"
+#include "app/infra/shard.hpp"
 #include "app/infra/staged_output.hpp"
 #include "app/report/report.hpp"
 #include "app/report/run_frames.hpp"
@@ -222,14 +223,7 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
   std::vector<SweepPoint> points;
   for (const auto& values : sweep_points(spec)) points.push_back(make_point(spec, base, values));
   const Json sweep = sweep_json(spec, points);
-  if (options.shard.count > static_cast<int>(points.size())) {
-    throw UserError(
-        "--shard " + std::to_string(options.shard.index) + "/" +
-        std::to_string(options.shard.count) + ": " + std::to_string(options.shard.count) +
-        " shards of the " + counted(static_cast<long long>(points.size()), "point") + " of " +
-        spec_path +
-        " leave some shards nothing to make; expected N <= " + std::to_string(points.size()));
-  }
+  check_shard_fits(options.shard, static_cast<int>(points.size()), "point", spec_path);
   for (int i : options.frames) {
     if (i >= static_cast<int>(points.size())) {
       throw UserError("--frames: point " + std::to_string(i) + " is not a point of " + spec_path +
@@ -376,6 +370,7 @@ int run_sweep_merge(const std::vector<std::string>& dirs, const std::string& out
                     const SweepOptions& options) {
   if (dirs.empty()) throw UserError("sweep-merge: expected at least one sweep folder");
   check_output_dir(out_dir);
+  check_distinct_folders(dirs, "sweep-merge");
   std::optional<Json> sweep;
   std::string first;
   std::map<int, std::string> points;
@@ -387,12 +382,6 @@ int run_sweep_merge(const std::vector<std::string>& dirs, const std::string& out
     } else if (here != *sweep) {
       throw UserError(d + ": a sweep of another spec or base scenario than " + first + " (their " +
                       kSweepFile + " differ); only shards of one sweep merge");
-    }
-    for (const auto& other : dirs) {
-      if (&other == &d) break;
-      std::error_code ec;
-      if (fs::equivalent(d, other, ec))
-        throw UserError("sweep-merge: " + d + " is given twice (also as " + other + ")");
     }
     const int n = here.at("points").get<int>();
     for (int i = 0; i < n; ++i) {
