@@ -27,6 +27,7 @@ struct Process {
   std::string command;
   Json options = Json::object();
   Json seeds = Json::object();
+  Json plugins = Json::array();
   std::string mujoco_version;
   std::string source_commit = "unknown";
   std::function<std::optional<std::string>()> gl_renderer;
@@ -128,6 +129,12 @@ void add_provenance_seed(const std::string& what, std::uint64_t seed) {
   process().seeds[what] = seed_json(seed);
 }
 
+void add_provenance_plugin(const std::string& path, std::uintmax_t size_bytes,
+                           const std::string& content_hash) {
+  process().plugins.push_back(
+      {{"path", path}, {"size_bytes", size_bytes}, {"content_hash", content_hash}});
+}
+
 Json provenance_record() {
   const Process& p = process();
   const auto end_utc = std::chrono::system_clock::now();
@@ -140,6 +147,7 @@ Json provenance_record() {
   r["argv"] = p.argv;
   r["options"] = p.options;
   r["seeds"] = p.seeds;
+  r["plugins"] = p.plugins;
   r["start_utc"] = utc_iso8601(p.start_utc);
   r["end_utc"] = utc_iso8601(end_utc);
   r["wall_time_s"] = wall_s;

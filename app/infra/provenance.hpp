@@ -40,6 +40,11 @@ void set_provenance_gl_renderer(std::function<std::optional<std::string>()> rend
 // A seed the command drew from, under the name of what it seeds ("scenario", "spec", ...).
 void add_provenance_seed(const std::string& what, std::uint64_t seed);
 
+// A method plug-in the command loaded (app/plugin/plugin_loader.hpp), in the order loaded: its
+// canonical path, size and content hash, so a folder names the code its methods ran.
+void add_provenance_plugin(const std::string& path, std::uintmax_t size_bytes,
+                           const std::string& content_hash);
+
 // This process's record now: end time and wall time as of this call.
 Json provenance_record();
 
