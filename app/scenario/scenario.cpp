@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/infra/errors.hpp"
+#include "app/plugin/plugin_loader.hpp"
 #include "app/scenario/camera_knowledge.hpp"
 #include "app/scenario/camera_lens.hpp"
 #include "app/scenario/camera_motion_keys.hpp"
@@ -301,9 +302,25 @@ Scenario load_scenario(const std::string& path) {
   return load_scenario(YamlValue::load_file(path), path);
 }
 
+std::vector<std::string> load_plugins_key(const YamlValue& plugins) {
+  std::vector<std::string> loaded;
+  const std::filesystem::path folder = std::filesystem::path(plugins.file()).parent_path();
+  for (const auto& item : plugins.sequence()) {
+    const std::string given = item.string();
+    if (given.empty()) item.fail("the path of a method plug-in, relative to the file's folder");
+    const std::filesystem::path p(given);
+    const std::string path = (p.is_absolute() ? p : folder / p).string();
+    loaded.push_back(load_plugin(path, item.where()).path);
+  }
+  if (loaded.empty()) plugins.fail("a list of at least one method plug-in (omit the key for none)");
+  return loaded;
+}
+
 Scenario load_scenario(const YamlValue& root, const std::string& path) {
   Scenario s;
   s.file = path;
+  // Before any key that names a method.
+  if (const auto plugins = root.find("plugins")) s.plugins = load_plugins_key(*plugins);
   s.name =
       root.find("name") ? root.at("name").string() : std::filesystem::path(path).stem().string();
   if (root.has("name") && s.name.size() > static_cast<std::size_t>(kMaxNameChars))

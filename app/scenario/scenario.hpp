@@ -64,6 +64,8 @@ struct Scenario {
   // controller.max_residual_px: the residual (6)-(7) may leave per camera (JointEstimatorOptions).
   double max_residual_px = controller::kDefaultMaxResidualPx;
   controller::MethodChoice method;  // the estimation method (default: paper)
+  // plugins: the method plug-ins the file names, canonical paths, loaded before `method` is read.
+  std::vector<std::string> plugins;
 };
 
 // Camera `camera`'s motion: none when the scenario has none for it.
@@ -87,6 +89,13 @@ inline constexpr std::uint64_t kMaxSeed = std::uint64_t{1} << 62;
 // `--seed TEXT`: a whole number in [0, kMaxSeed] in decimal digits, else UserError naming the
 // option.
 std::uint64_t parse_seed(const std::string& option, const std::string& text);
+
+// A `plugins:` key (a scenario's, a sweep spec's): a list of paths to method plug-ins, each relative
+// to the file's folder; each is loaded (app/plugin/plugin_loader.hpp) at once, so their methods are
+// known to the keys read after it. Returns their canonical paths; fails naming the file and the
+// entry.
+class YamlValue;
+std::vector<std::string> load_plugins_key(const YamlValue& plugins);
 
 // Loads and validates; any problem is a UserError naming the file, the key and what was expected.
 Scenario load_scenario(const std::string& path);

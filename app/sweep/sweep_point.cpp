@@ -97,6 +97,13 @@ YAML::Node point_tree(const SweepSpec& spec, const SweepBase& base, const SweepP
         arranged_cameras(base, count.value_or(static_cast<int>(base.scenario.cameras.size())),
                          distance.value_or((ref.position_mm - ref.look_at_mm).norm()));
   }
+  // The base's plug-ins by their canonical paths: the point is read as the base's file name alone,
+  // from no folder a relative path could be resolved against (they are loaded already).
+  if (!base.scenario.plugins.empty()) {
+    YAML::Node plugins(YAML::NodeType::Sequence);
+    for (const std::string& p : base.scenario.plugins) plugins.push_back(p);
+    tree["plugins"] = plugins;
+  }
   edit_problem.clear();
   for (const auto& [path, value] : spec.set) {
     if (edit_problem.empty()) edit_problem = set_key(tree, path, value);

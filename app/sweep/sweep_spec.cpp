@@ -123,6 +123,8 @@ SweepSpec load_sweep_spec(const std::string& path) {
   SweepSpec s;
   s.file = path;
   s.name = root.find("name") ? root.at("name").string() : fs::path(path).stem().string();
+  // The plug-ins first: their methods may be named by the base scenario, `set` and the parameters.
+  if (const auto plugins = root.find("plugins")) s.plugins = load_plugins_key(*plugins);
   const YamlValue scenario = root.at("scenario");
   const fs::path base(scenario.string());
   s.scenario_file = base.is_absolute()

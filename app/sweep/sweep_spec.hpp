@@ -52,6 +52,7 @@ struct SweepSpec {
   int random_points = 0;                            // 0 without random parameters
   std::vector<std::pair<KeyPath, YAML::Node>> set;  // `set`, in the file's order
   std::vector<SweepParameter> parameters;
+  std::vector<std::string> plugins;  // `plugins`: canonical paths, loaded by load_sweep_spec
 };
 
 // Loads and checks the spec (not yet the points: sweep_points, nor the base scenario:
