@@ -1,10 +1,12 @@
 // `bench`.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/bench/measure.hpp"
 #include "app/bench/suite.hpp"
 #include "app/cli/cli.hpp"
+#include "app/plugin/plugin_loader.hpp"
 
 namespace sm7::app {
 
@@ -32,11 +34,16 @@ void add_bench_commands(CLI::App& cli, Action& action) {
                     "Estimation method NAME[:key=value,...] (default paper; its baseline is "
                     "bench/baseline.json, another method's bench/baseline_NAME.json)");
   add_full_frames_option(bench, o->full_frames);
-  bench->callback([o, bench, &action] {
+  auto plugins = std::make_shared<std::vector<std::string>>();
+  add_plugin_option(bench, *plugins);
+  bench->callback([o, plugins, bench, &action] {
     if (o->update_baseline && o->baseline.empty()) {
       throw CLI::ValidationError("--update-baseline", "needs --baseline FILE to write");
     }
-    action = [o] { return bench::run_bench(*o); };
+    action = [o, plugins] {
+      load_plugins(*plugins);
+      return bench::run_bench(*o);
+    };
   });
 }
 

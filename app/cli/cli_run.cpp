@@ -2,10 +2,12 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "app/cli/cli.hpp"
 #include "app/cli/cmd_compare.hpp"
 #include "app/cli/cmd_run.hpp"
+#include "app/plugin/plugin_loader.hpp"
 #include "app/report/figures.hpp"
 #include "app/scenario/paper_conditions.hpp"
 #include "app/scenario/scenario.hpp"
@@ -18,11 +20,13 @@ struct RunArgs {
   std::string scenario, out_dir, figures = kDefaultFigures;
   RunCommandOptions options;
   std::string seed;  // as typed: parsed by parse_seed, the one range of every seed
+  std::vector<std::string> plugins;
 };
 
 // The options of every command that runs trials (run, paper, compare), declared once.
 void add_trial_options(CLI::App* sub, std::string& out_dir, int& jobs, std::string& seed,
-                       std::string& figures, bool& force, bool& full_frames) {
+                       std::string& figures, bool& force, bool& full_frames,
+                       std::vector<std::string>& plugins) {
   sub->add_option("-o,--out", out_dir, "Output folder")->required();
   sub->add_option("--jobs", jobs, "Worker processes on this machine")
       ->default_val(1)
@@ -31,6 +35,7 @@ void add_trial_options(CLI::App* sub, std::string& out_dir, int& jobs, std::stri
   add_figures_option(sub, figures);
   add_force_option(sub, force);
   add_full_frames_option(sub, full_frames);
+  add_plugin_option(sub, plugins);
 }
 
 // The options run and paper share; each applies its own default number of trials.
@@ -38,7 +43,7 @@ CLI::App* add_run_like(CLI::App& cli, const std::string& name, const std::string
                        int default_trials, const std::shared_ptr<RunArgs>& a) {
   auto* sub = cli.add_subcommand(name, help);
   add_trial_options(sub, a->out_dir, a->options.jobs, a->seed, a->figures, a->options.force,
-                    a->options.full_frames);
+                    a->options.full_frames, a->plugins);
   sub->add_option("--trials", a->options.trials,
                   "Noise trials (per condition), default " + std::to_string(default_trials))
       ->check(CLI::Range(1, 100000));
@@ -63,6 +68,7 @@ void add_run_commands(CLI::App& cli, Action& action) {
   run->callback([r, run, &action] {
     const bool seed = run->count("--seed") > 0;
     action = [r, seed] {
+      load_plugins(r->plugins);
       if (seed) r->options.seed = parse_seed("--seed", r->seed);
       r->options.figure_formats = parse_figure_formats(r->figures);
       return run_run(r->scenario, r->out_dir, r->options);
@@ -79,6 +85,7 @@ void add_run_commands(CLI::App& cli, Action& action) {
     const bool seed = paper->count("--seed") > 0;
     if (p->scenario.empty()) p->scenario = default_paper_scenario();
     action = [p, seed] {
+      load_plugins(p->plugins);
       if (seed) p->options.seed = parse_seed("--seed", p->seed);
       p->options.figure_formats = parse_figure_formats(p->figures);
       return run_paper(p->scenario, p->out_dir, p->options);
@@ -89,13 +96,15 @@ void add_run_commands(CLI::App& cli, Action& action) {
   auto out_dir = std::make_shared<std::string>();
   auto seed = std::make_shared<std::string>();
   auto figures = std::make_shared<std::string>(kDefaultFigures);
+  auto plugins = std::make_shared<std::vector<std::string>>();
   auto* compare = cli.add_subcommand(
       "compare", "Every method on the same observations of each trial (docs/methods.md)");
   compare->add_option("scenario", c->scenario, "Scenario YAML file (or --paper)");
   compare->add_flag("--paper", c->paper,
                     "The paper's 15 conditions on the default scene, and region B with the "
                     "refinement looks hidden");
-  add_trial_options(compare, *out_dir, c->jobs, *seed, *figures, c->force, c->full_frames);
+  add_trial_options(compare, *out_dir, c->jobs, *seed, *figures, c->force, c->full_frames,
+                    *plugins);
   compare
       ->add_option(
           "--methods", c->methods,
@@ -104,12 +113,13 @@ void add_run_commands(CLI::App& cli, Action& action) {
   compare->add_option("--trials", c->trials, "Noise trials per condition")
       ->default_val(1)
       ->check(CLI::Range(1, 100000));
-  compare->callback([c, out_dir, seed, figures, compare, &action] {
+  compare->callback([c, out_dir, seed, figures, plugins, compare, &action] {
     if (c->paper == !c->scenario.empty()) {
       throw CLI::ValidationError("compare", "give either a SCENARIO or --paper");
     }
     const bool has_seed = compare->count("--seed") > 0;
-    action = [c, out_dir, seed, figures, has_seed] {
+    action = [c, out_dir, seed, figures, plugins, has_seed] {
+      load_plugins(*plugins);
       if (has_seed) c->seed = parse_seed("--seed", *seed);
       c->figure_formats = parse_figure_formats(*figures);
       return run_compare(*out_dir, *c);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/cli/cli.hpp"
+#include "app/plugin/plugin_loader.hpp"
 #include "app/report/figures.hpp"
 #include "app/sweep/command.hpp"
 
@@ -16,16 +17,17 @@ struct SweepArgs {
   std::optional<int> trials;  // the spec's unless given
   SweepOptions options;
   std::vector<std::string> inputs;
+  std::vector<std::string> plugins;
 };
 
 }  // namespace
 
 void add_sweep_commands(CLI::App& cli, Action& action) {
   auto a = std::make_shared<SweepArgs>();
-  auto* sweep = cli.add_subcommand(
-      "sweep",
-      "A study over a scenario's keys: every point of a sweep spec run like `run` (docs/sweeps.md); "
-      "resumes an interrupted run");
+  auto* sweep = cli.add_subcommand("sweep",
+                                   "A study over a scenario's keys: every point of a sweep spec "
+                                   "run like `run` (docs/sweeps.md); "
+                                   "resumes an interrupted run");
   sweep->add_option("spec", a->spec, "Sweep spec YAML file")->required();
   sweep->add_option("-o,--out", a->out_dir, "Output folder")->required();
   sweep->add_option("--trials", a->trials,
@@ -41,8 +43,10 @@ void add_sweep_commands(CLI::App& cli, Action& action) {
                     "DIR/points/NNNNNN/frames (docs/sweeps.md)");
   add_force_option(sweep, a->options.force);
   add_figures_option(sweep, a->figures);
+  add_plugin_option(sweep, a->plugins);
   sweep->callback([a, &action] {
     action = [a] {
+      load_plugins(a->plugins);
       if (!a->shard.empty()) a->options.shard = parse_shard(a->shard, "points");
       if (!a->frames.empty()) a->options.frames = parse_frames_points(a->frames);
       a->options.trials = a->trials;

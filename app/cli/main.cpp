@@ -123,6 +123,7 @@ int main(int argc, char** argv) {
   add_plot_commands(cli, action);
   add_sweep_commands(cli, action);
   add_status_commands(cli, action);
+  add_methods_commands(cli, action);
   refuse_empty_values(cli);
 
   // CLI11 reports a word that names no command as "a subcommand is required": say what it is.
