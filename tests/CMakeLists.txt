@@ -8,7 +8,7 @@
 # compiled into each test of their folder; tests/support/ (running the real sm7sim, scratch
 # folders, reading CSV files) into every test.
 set(SM7_TEST_FOLDERS core vision controller sim app/infra app/scenario app/rig app/report app/dataset
-                     app/sweep app/bench app/cli integration)
+                     app/sweep app/bench app/cli app/plugin integration)
 set(SM7_TEST_LIBS_core sm7_core)
 set(SM7_TEST_LIBS_vision sm7_vision)
 set(SM7_TEST_LIBS_controller sm7_controller)
@@ -21,6 +21,7 @@ set(SM7_TEST_LIBS_app/dataset sm7_dataset)
 set(SM7_TEST_LIBS_app/sweep sm7_sweep)
 set(SM7_TEST_LIBS_app/bench sm7_bench)
 set(SM7_TEST_LIBS_app/cli sm7_cli)
+set(SM7_TEST_LIBS_app/plugin sm7_plugin)
 set(SM7_TEST_LIBS_integration sm7_rig)
 
 add_library(sm7_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/support_cli.cpp
@@ -30,6 +31,9 @@ target_include_directories(sm7_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/s
 target_link_libraries(sm7_test_support PUBLIC GTest::gtest)  # support_bad_input checks with EXPECT_*
 target_compile_definitions(sm7_test_support PUBLIC SM7_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    SM7_CLI="${PROJECT_BINARY_DIR}/sm7sim")
+
+# The test plug-ins the tests of app/plugin load (SM7_TEST_PLUGIN_DIR, SM7_TEST_PLUGINS).
+add_subdirectory(app/plugin/plugins)
 
 foreach(folder ${SM7_TEST_FOLDERS})
   string(REPLACE "/" "_" folder_id ${folder})
@@ -58,6 +62,10 @@ foreach(folder ${SM7_TEST_FOLDERS})
                                             GTest::gtest GTest::gtest_main)
     # Tests that run the real program need it built first; every test, its folder's include check.
     add_dependencies(${target} sm7sim tests_${folder_id}_layering)
+    if(folder STREQUAL "app/plugin")
+      add_dependencies(${target} ${SM7_TEST_PLUGINS})
+      target_compile_definitions(${target} PRIVATE SM7_TEST_PLUGIN_DIR="${SM7_TEST_PLUGIN_DIR}")
+    endif()
     string(REPLACE "/" "." prefix ${folder})
     gtest_discover_tests(${target} TEST_PREFIX "${prefix}." PROPERTIES LABELS ${label}
                          DISCOVERY_TIMEOUT 60)
