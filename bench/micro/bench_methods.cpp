@@ -2,12 +2,27 @@
 // 21 trajectory samples per camera, plus the extra looks' samples a method adds (3 refinement looks
 // near the target for refine and flattened, the 27 calibration poses for pinhole). The samples are
 // the default scene's ground-truth projections with seeded 0.1 px noise, so no rendering is timed.
+//
+// With SM7_BENCH_PLUGIN=PATH (a method plug-in, e.g. the tree's tests/app/plugin/plugins/lib/
+// libgood.so, examples/method_plugin/), the library is loaded first and its methods are timed the
+// same way (BM_MethodEstimate/mylab_paper beside BM_MethodEstimate/paper: the same class, built in
+// and from a plug-in), and BM_PluginOpen times what the loader does once per process (dlopen, the
+// entry points, the methods' specs), on a fresh copy of the file each time.
 #include <benchmark/benchmark.h>
 
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
+#include <string>
 
+#include "app/plugin/plugin_loader.hpp"
 #include "bench/micro/bench_fixture.hpp"
+#include "controller/method_plugin.hpp"
 #include "controller/method_registry.hpp"
 #include "controller/pinhole_method.hpp"
 #include "core/random.hpp"
@@ -81,7 +96,55 @@ void BM_MethodEstimate(benchmark::State& state, const std::string& name) {
   }
 }
 
+// The loader's once-per-process work on `path`: dlopen (RTLD_NOW | RTLD_LOCAL), both entry points,
+// the specs. Each iteration opens a fresh copy (a file dlopen has not seen), closed untimed.
+void BM_PluginOpen(benchmark::State& state, const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / ("sm7bench-plugin-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  long copy = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    const fs::path file = dir / ("lib" + std::to_string(copy++) + ".so");
+    fs::copy_file(path, file);
+    state.ResumeTiming();
+    void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!handle) {
+      state.SkipWithError(::dlerror());
+      break;
+    }
+    const auto version = reinterpret_cast<controller::PluginApiVersionFunction>(
+        ::dlsym(handle, controller::kPluginApiVersionSymbol));
+    const auto fill = reinterpret_cast<controller::PluginMethodsFunction>(
+        ::dlsym(handle, controller::kPluginMethodsSymbol));
+    if (!version || !fill || version() != SM7_METHOD_API_VERSION) {
+      state.SkipWithError("not a method plug-in of this interface version");
+      break;
+    }
+    std::vector<controller::MethodSpec> specs;
+    fill(&specs);
+    benchmark::DoNotOptimize(specs.data());
+    state.PauseTiming();
+    specs.clear();  // its code is the library's: destroyed before the library is closed
+    ::dlclose(handle);
+    fs::remove(file);
+    state.ResumeTiming();
+  }
+  fs::remove_all(dir);
+}
+
 const bool registered = [] {
+  if (const char* plugin = std::getenv("SM7_BENCH_PLUGIN")) {
+    try {
+      app::load_plugin(plugin, "SM7_BENCH_PLUGIN");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sm7bench: %s\n", e.what());
+      std::exit(2);
+    }
+    benchmark::RegisterBenchmark("BM_PluginOpen", BM_PluginOpen, std::string(plugin))
+        ->Unit(benchmark::kMillisecond);
+  }
   for (const auto& m : controller::method_registry()) {
     benchmark::RegisterBenchmark(("BM_MethodEstimate/" + m.name).c_str(), BM_MethodEstimate, m.name)
         ->Unit(benchmark::kMicrosecond);

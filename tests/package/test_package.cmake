@@ -5,7 +5,9 @@
 # build tree or the prefix either: the package is relocatable); the installed sm7sim renders a frame
 # from its own share/sm7sim, and the installed Python module finds it too; then tests/consumer/, a
 # user's project, is configured, built and run against the prefix with find_package(sm7sim) and
-# with pkg-config, and render_one_frame.cpp compiled by c++ with pkg-config's flags alone. Fails (a CMake error) at the first step that does not; WORK is kept then.
+# with pkg-config, and render_one_frame.cpp compiled by c++ with pkg-config's flags alone; then
+# examples/method_plugin is built against the prefix and run by the installed sm7sim (methods,
+# compare). Fails (a CMake error) at the first step that does not; WORK is kept then.
 cmake_minimum_required(VERSION 3.25)  # policies of a script: empty list elements kept
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -102,4 +104,42 @@ run("consumer: c++ with pkg-config's flags alone" c++ -O1 -o ${WORK}/render_one_
     -DSM7SIM_DATA_DIR="${prefix}/share/sm7sim" ${ROOT}/tests/consumer/render_one_frame.cpp ${pc_flags})
 run("consumer: render_one_frame_pc" ${clean_env} ${WORK}/render_one_frame_pc)
 message(STATUS "  ${last_output}")
+
+# examples/method_plugin, built against the installed package alone (sm7::method_sdk), loaded by the
+# installed sm7sim: `methods --plugin` lists its methods with the library as their source, and
+# `compare` runs them beside `paper` twice: every method places every trial, the same numbers both
+# times.
+run("method plug-in: configure" ${CMAKE_COMMAND} -S ${ROOT}/examples/method_plugin
+    -B ${WORK}/method_plugin -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix}
+    -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON)
+run("method plug-in: build" ${CMAKE_COMMAND} --build ${WORK}/method_plugin -j 2)
+file(REAL_PATH ${WORK}/method_plugin/libmylab_methods.so plugin_lib)
+run("installed sm7sim methods --plugin" ${clean_env} ${prefix}/bin/sm7sim methods --plugin
+    ${plugin_lib})
+foreach(method mylab_recency mylab_paper)
+  string(FIND "${last_output}" "\n${method} (${plugin_lib}): " at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "sm7sim methods --plugin lists no line '${method} (${plugin_lib}): ...':\n"
+                        "${last_output}")
+  endif()
+endforeach()
+set(plugin_methods paper,mylab_recency:half_life_samples=3,mylab_paper)
+foreach(out plugin_a plugin_b)
+  run("installed sm7sim compare --plugin (${out})" ${clean_env} ${prefix}/bin/sm7sim compare
+      ${prefix}/share/sm7sim/scenes/examples/minimal.yaml --plugin ${plugin_lib} --methods
+      ${plugin_methods} --trials 2 --figures none -o ${WORK}/${out})
+  file(READ ${WORK}/${out}/compare.json compare_${out})
+endforeach()
+if(NOT compare_plugin_a STREQUAL compare_plugin_b)
+  message(FATAL_ERROR "compare with the plug-in gave other numbers the second time "
+                      "(${WORK}/plugin_a, ${WORK}/plugin_b)")
+endif()
+foreach(i 0 1 2)
+  string(JSON name GET "${compare_plugin_a}" conditions 0 methods ${i} method)
+  string(JSON placed GET "${compare_plugin_a}" conditions 0 methods ${i} trials_placed)
+  if(NOT placed EQUAL 2)
+    message(FATAL_ERROR "${name} placed ${placed} of 2 trials with the plug-in (${WORK}/plugin_a)")
+  endif()
+endforeach()
+message(STATUS "method plug-in: its methods placed beside paper, the same numbers twice")
 file(REMOVE_RECURSE ${WORK})

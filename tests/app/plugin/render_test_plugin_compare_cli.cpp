@@ -73,5 +73,25 @@ TEST(PluginCompareCli, AScenarioNamesThePluginAndItsMethod) {
   }
 }
 
+TEST(PluginCompareCli, ASweepOverAPluginsMethodFromItsSpecAndItsBase) {
+  const ScratchDir dir("plugin-sweep");
+  fs::create_directories(dir / "lib");
+  fs::create_directories(dir / "specs");
+  fs::copy_file(kPlugin, dir / "lib/libgood.so");
+  // The base names the plug-in relative to its own folder, the spec relative to its own: the same
+  // library, loaded once; the points read the base's by its canonical path.
+  dir.write("base.yaml", read_text(kMinimal) + "\nplugins: [lib/libgood.so]\n");
+  const fs::path spec = dir.write("specs/spec.yaml",
+                                  "scenario: ../base.yaml\nplugins: [../lib/libgood.so]\n"
+                                  "parameters:\n  - {key: method, values: [paper, mylab_paper]}\n");
+  const auto r =
+      run_cli("sweep " + single_quoted(spec) + " --figures none -o " + single_quoted(dir / "out"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = read_text(dir / "out/sweep.csv");
+  EXPECT_NE(csv.find("mylab_paper"), std::string::npos) << csv;
+  const Json provenance = Json::parse(read_text(dir / "out/provenance.json"));
+  EXPECT_EQ(provenance.at("plugins").size(), 1u) << provenance.at("plugins");
+}
+
 }  // namespace
 }  // namespace sm7::app

@@ -153,7 +153,7 @@ TEST(PluginCli, TheKeyOfAScenarioOrASweepSpecNamesTheFileAndTheEntry) {
   fs::copy_file(kPaperScene, dir / "base.yaml");
   const fs::path spec = dir.write("spec.yaml",
                                   "scenario: base.yaml\nplugins: [libother.so]\nparameters:\n"
-                                  "  - {key: seed, values: [1, 2]}\n");
+                                  "  - {key: method, values: [paper, mylab_recency]}\n");
   expect_refused("sweep " + single_quoted(spec) + " --figures none -o " + single_quoted(out),
                  {"spec.yaml", "plugins[0]", "version 999"}, out);
 }
