@@ -1,13 +1,14 @@
 // A plug-in's methods run through `compare` beside the built-in paper method on the same
-// observations: they place, give the same numbers twice, the plug-in's copy of the paper method
-// (mylab_paper, made from the installed headers) gives the built-in's numbers to the bit, and the
-// folder's provenance.json names the library loaded. A scenario naming the plug-in and its method
+// observations: they place, give the same numbers twice (the second time in worker processes),
+// the plug-in's copy of the paper method (mylab_paper, made from the installed headers) gives the
+// built-in's numbers to the bit, and the folder's provenance.json names the library loaded. A scenario naming the plug-in and its method
 // runs through `run` as --plugin and --method do.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "support_cli.hpp"
 
@@ -23,12 +24,14 @@ const std::string kMinimal = std::string(SM7_SOURCE_DIR) + "/scenes/examples/min
 
 TEST(PluginCompareCli, APluginsMethodsRunBesideThePapersTheSameTwice) {
   const ScratchDir dir("plugin-compare");
-  for (const char* out : {"a", "b"}) {
+  // b with worker processes: forked after the library is loaded, they run its methods as the
+  // parent does.
+  for (const auto& [out, jobs] : {std::pair{"a", "1"}, std::pair{"b", "2"}}) {
     const auto r =
         run_cli("compare " + single_quoted(kMinimal) + " --plugin " + single_quoted(kPlugin) +
                 " --methods paper,mylab_recency:half_life_samples=3,mylab_paper "
-                "--trials 2 --figures none -o " +
-                single_quoted(dir / out));
+                "--trials 2 --figures none --jobs " +
+                std::string(jobs) + " -o " + single_quoted(dir / out));
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   for (const char* f : {"compare.json", "compare.csv"})
