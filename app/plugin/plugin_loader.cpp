@@ -51,9 +51,10 @@ const LoadedPlugin& load_plugin(const std::string& path, const std::string& what
   const std::string named = what + " '" + path + "'";
   std::error_code ec;
   if (path.empty() || !fs::is_regular_file(path, ec)) {
-    throw UserError(named +
-                    ": no such file (expected a method plug-in, a shared library built "
-                    "against sm7::method_sdk; docs/methods.md)");
+    throw UserError(
+        named +
+        ": no such file, or not a file (expected a method plug-in, a shared library built "
+        "against sm7::method_sdk; docs/methods.md)");
   }
   const std::string canonical = fs::canonical(path, ec).string();
   if (ec) throw UserError(named + ": " + ec.message());
