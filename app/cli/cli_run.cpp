@@ -50,7 +50,7 @@ CLI::App* add_run_like(CLI::App& cli, const std::string& name, const std::string
   sub->add_option("--method", a->options.method,
                   "Estimation method NAME[:key=value,...] instead of the scenario's (default "
                   "paper); known: " +
-                      controller::known_methods() + " (docs/methods.md)");
+                      controller::known_methods() + " and those of --plugin (docs/methods.md)");
   sub->preparse_callback([a, default_trials](std::size_t) { a->options.trials = default_trials; });
   return sub;
 }
@@ -106,9 +106,9 @@ void add_run_commands(CLI::App& cli, Action& action) {
   add_trial_options(compare, *out_dir, c->jobs, *seed, *figures, c->force, c->full_frames,
                     *plugins);
   compare
-      ->add_option(
-          "--methods", c->methods,
-          "Methods NAME[:key=value,...], comma-separated; known: " + controller::known_methods())
+      ->add_option("--methods", c->methods,
+                   "Methods NAME[:key=value,...], comma-separated; known: " +
+                       controller::known_methods() + " and those of --plugin (sm7sim methods)")
       ->required();
   compare->add_option("--trials", c->trials, "Noise trials per condition")
       ->default_val(1)
