@@ -47,22 +47,6 @@ std::vector<controller::MethodChoice> parse_methods(const std::string& text, con
   return methods;
 }
 
-// A scenario's region: the one its obstacle rules all name ('A' or 'B'), else '-' (no obstacle, rules
-// by explicit steps, or both regions), which is charted with region A as Fig. 8 shows the
-// unobstructed case beside it.
-char scenario_region(const Scenario& s) {
-  if (s.obstacles.empty() || !s.obstacles.front().region) return '-';
-  const char region = *s.obstacles.front().region;
-  for (const ObstacleRule& o : s.obstacles)
-    if (o.region != region) return '-';
-  return region;
-}
-
-// Its type: the steps hidden by its one region rule; 0 otherwise.
-int scenario_type(const Scenario& s) {
-  return scenario_region(s) != '-' && s.obstacles.size() == 1 ? s.obstacles.front().type : 0;
-}
-
 }  // namespace
 
 int run_compare(const std::string& out_dir, const CompareOptions& options) {
@@ -75,32 +59,9 @@ int run_compare(const std::string& out_dir, const CompareOptions& options) {
   add_provenance_seed("scenario", base.seed);
 
   CompareInput in;
-  in.scenario = base.file;
-  in.seed = base.seed;
-  in.target_pixels = base.target_pixels;
   in.trials = options.trials;
   for (const auto& m : methods) in.methods.push_back(m.text());
-  std::vector<Scenario> scenarios;
-  if (options.paper) {
-    const std::vector<PaperCondition> conditions = paper_conditions(base);
-    for (const auto& c : conditions) {
-      in.conditions.push_back({c.name, c.region, c.type, false});
-      scenarios.push_back(c.scenario);
-    }
-    // Region B once more with the obstacle also hiding the refinement looks.
-    for (const auto& c : conditions) {
-      if (c.region != 'B') continue;
-      Scenario hidden = c.scenario;
-      for (auto& o : hidden.obstacles) o.hides_refinement = true;
-      in.conditions.push_back({c.name + "_hidden_looks", c.region, c.type, true});
-      scenarios.push_back(hidden);
-    }
-  } else {
-    const bool hides = std::any_of(base.obstacles.begin(), base.obstacles.end(),
-                                   [](const ObstacleRule& o) { return o.hides_refinement; });
-    in.conditions.push_back({base.name, scenario_region(base), scenario_type(base), hides});
-    scenarios.push_back(base);
-  }
+  const std::vector<Scenario> scenarios = compare_conditions(base, options.paper, in);
 
   std::vector<TrialTask> tasks;
   for (int s = 0; s < static_cast<int>(scenarios.size()); ++s)
@@ -116,13 +77,7 @@ int run_compare(const std::string& out_dir, const CompareOptions& options) {
   in.results.assign(scenarios.size(), {});
   for (size_t i = 0; i < tasks.size(); ++i) in.results[tasks[i].scenario].push_back(results[i]);
 
-  StagedOutput out(out_dir, "compare");
-  const CompareReport report = write_compare_outputs(out, in);
-  stage_provenance(out);
-  out.commit();
-  std::vector<std::filesystem::path> data;
-  for (const auto& f : report.figure_data) data.push_back(std::filesystem::path(out_dir) / f);
-  draw_figures(data, options.figure_formats, out_dir);
+  const CompareReport report = write_compare_folder(out_dir, in, options.figure_formats);
   // The whole time: the trials, the files and the figures.
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -59,12 +59,7 @@ int run_run(const std::string& scenario_path, const std::string& out_dir,
       },
       RunOptions{options.full_frames});
   progress.finish();
-  StagedOutput out(out_dir, "run");
-  const std::vector<std::string> figure_data = write_run_outputs(out, "", scenario, trials);
-  if (options.frames) write_trial0_frames(out, scenario, trials.at(0));
-  stage_provenance(out);
-  out.commit();
-  draw_figures(in_folder(out_dir, figure_data), options.figure_formats, out_dir);
+  write_run_folder(out_dir, scenario, trials, options.frames, options.figure_formats);
 
   const TrialsSummary summary = summarize_trials(trials);
   const Stats& e = summary.placement_rms_mm;

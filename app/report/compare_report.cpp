@@ -1,13 +1,17 @@
 #include "app/report/compare_report.hpp"
 
+#include <algorithm>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
 #include "app/infra/format.hpp"
 #include "app/infra/json_util.hpp"
+#include "app/infra/provenance.hpp"
 #include "app/infra/stats.hpp"
 #include "app/report/figures.hpp"
 #include "app/report/report.hpp"
+#include "app/scenario/paper_conditions.hpp"
 
 namespace sm7::app {
 namespace {
@@ -60,7 +64,7 @@ std::string region_text(const CompareCondition& c) {
 
 }  // namespace
 
-CompareReport write_compare_outputs(StagedOutput& out, const CompareInput& in) {
+CompareReport compare_report(const CompareInput& in) {
   CompareReport report;
   Json doc;
   doc["scenario"] = in.scenario;
@@ -144,20 +148,87 @@ CompareReport write_compare_outputs(StagedOutput& out, const CompareInput& in) {
     doc["conditions"].push_back(jc);
     timing["conditions"].push_back(tc);
   }
-  out.write_text("compare.json", doc.dump(2) + "\n");
-  out.write_text("compare.csv", csv.str());
-  out.write_text("timing.json", timing.dump(2) + "\n");
+  report.files.emplace_back("compare.json", doc.dump(2) + "\n");
+  report.files.emplace_back("compare.csv", csv.str());
+  report.files.emplace_back("timing.json", timing.dump(2) + "\n");
   const bool any_a = fig_a.str().size() > fig_header.size();
   const bool any_b = fig_b.str().size() > fig_header.size();
   if (any_a) {
-    out.write_text(figure_data_file(kCompareAFigure), fig_a.str());
+    report.files.emplace_back(figure_data_file(kCompareAFigure), fig_a.str());
     report.figure_data.push_back(figure_data_file(kCompareAFigure));
   }
   if (any_b) {
-    out.write_text(figure_data_file(kCompareBFigure), fig_b.str());
+    report.files.emplace_back(figure_data_file(kCompareBFigure), fig_b.str());
     report.figure_data.push_back(figure_data_file(kCompareBFigure));
   }
   report.table = table.str();
+  report.document = std::move(doc);
+  return report;
+}
+
+CompareReport write_compare_outputs(StagedOutput& out, const CompareInput& in) {
+  CompareReport report = compare_report(in);
+  for (const auto& [name, text] : report.files) out.write_text(name, text);
+  return report;
+}
+
+namespace {
+
+// A scenario's region: the one its obstacle rules all name ('A' or 'B'), else '-' (no obstacle, rules
+// by explicit steps, or both regions), which is charted with region A as Fig. 8 shows the
+// unobstructed case beside it.
+char scenario_region(const Scenario& s) {
+  if (s.obstacles.empty() || !s.obstacles.front().region) return '-';
+  const char region = *s.obstacles.front().region;
+  for (const ObstacleRule& o : s.obstacles)
+    if (o.region != region) return '-';
+  return region;
+}
+
+// Its type: the steps hidden by its one region rule; 0 otherwise.
+int scenario_type(const Scenario& s) {
+  return scenario_region(s) != '-' && s.obstacles.size() == 1 ? s.obstacles.front().type : 0;
+}
+
+}  // namespace
+
+std::vector<Scenario> compare_conditions(const Scenario& base, bool paper, CompareInput& in) {
+  in.scenario = base.file;
+  in.seed = base.seed;
+  in.target_pixels = base.target_pixels;
+  std::vector<Scenario> scenarios;
+  if (paper) {
+    const std::vector<PaperCondition> conditions = paper_conditions(base);
+    for (const auto& c : conditions) {
+      in.conditions.push_back({c.name, c.region, c.type, false});
+      scenarios.push_back(c.scenario);
+    }
+    // Region B once more with the obstacle also hiding the refinement looks.
+    for (const auto& c : conditions) {
+      if (c.region != 'B') continue;
+      Scenario hidden = c.scenario;
+      for (auto& o : hidden.obstacles) o.hides_refinement = true;
+      in.conditions.push_back({c.name + "_hidden_looks", c.region, c.type, true});
+      scenarios.push_back(hidden);
+    }
+  } else {
+    const bool hides = std::any_of(base.obstacles.begin(), base.obstacles.end(),
+                                   [](const ObstacleRule& o) { return o.hides_refinement; });
+    in.conditions.push_back({base.name, scenario_region(base), scenario_type(base), hides});
+    scenarios.push_back(base);
+  }
+  return scenarios;
+}
+
+CompareReport write_compare_folder(const std::string& out_dir, const CompareInput& in,
+                                   const std::vector<std::string>& figure_formats) {
+  StagedOutput out(out_dir, "compare");
+  CompareReport report = write_compare_outputs(out, in);
+  stage_provenance(out);
+  out.commit();
+  std::vector<std::filesystem::path> data;
+  for (const auto& f : report.figure_data) data.push_back(std::filesystem::path(out_dir) / f);
+  draw_figures(data, figure_formats, out_dir);
   return report;
 }
 

@@ -7,6 +7,9 @@
 #include <stdexcept>
 
 #include "app/infra/png.hpp"
+#include "app/infra/provenance.hpp"
+#include "app/report/figures.hpp"
+#include "app/report/report.hpp"
 #include "app/rig/trial.hpp"
 
 namespace sm7::app {
@@ -144,6 +147,19 @@ std::vector<std::string> write_trial0_frames(StagedOutput& out, const Scenario& 
     }
   }
   return write_run_frames(out, scenario, trial0, recorder);
+}
+
+void write_run_folder(const std::string& out_dir, const Scenario& scenario,
+                      const std::vector<TrialResult>& trials, bool frames,
+                      const std::vector<std::string>& figure_formats) {
+  StagedOutput out(out_dir, "run");
+  const std::vector<std::string> figure_data = write_run_outputs(out, "", scenario, trials);
+  if (frames) write_trial0_frames(out, scenario, trials.at(0));
+  stage_provenance(out);
+  out.commit();
+  std::vector<std::filesystem::path> data;
+  for (const auto& f : figure_data) data.push_back(std::filesystem::path(out_dir) / f);
+  draw_figures(data, figure_formats, out_dir);
 }
 
 }  // namespace sm7::app

@@ -68,4 +68,11 @@ std::vector<std::string> write_run_frames(StagedOutput& out, const Scenario& s,
 std::vector<std::string> write_trial0_frames(StagedOutput& out, const Scenario& scenario,
                                              const TrialResult& trial0);
 
+// Everything of `sm7sim run -o DIR` after the trials (one function for the command and the module
+// sm7): write_run_outputs, with `frames` trial 0's frames, provenance.json, committed, then the
+// figures drawn.
+void write_run_folder(const std::string& out_dir, const Scenario& scenario,
+                      const std::vector<TrialResult>& trials, bool frames,
+                      const std::vector<std::string>& figure_formats);
+
 }  // namespace sm7::app
