@@ -15,7 +15,7 @@ target_link_libraries(sm7_python PRIVATE sm7_report sm7_rig sm7_scenario sm7_inf
 # The package sm7 (python/sm7/: __init__.py re-exports the extension sm7._sm7; dask.py) is laid out
 # in build/python/sm7/ as it is installed, so PYTHONPATH=build/python finds it:
 # build/python/sm7/_sm7.cpython-<version>-<arch>.so beside the package's files.
-set(sm7_package_files __init__.py dask.py)
+set(sm7_package_files __init__.py dask.py method.py trials.py)
 foreach(file ${sm7_package_files})
   configure_file(sm7/${file} ${PROJECT_BINARY_DIR}/python/sm7/${file} COPYONLY)
 endforeach()

@@ -11,24 +11,37 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "app/infra/errors.hpp"
 #include "app/infra/json_util.hpp"
+#include "app/infra/provenance.hpp"
+#include "app/infra/staged_output.hpp"
 #include "app/infra/version.hpp"
+#include "app/report/compare_report.hpp"
+#include "app/report/figures.hpp"
 #include "app/report/ground_truth_json.hpp"
 #include "app/report/report.hpp"
+#include "app/report/run_frames.hpp"
 #include "app/rig/sim_setup.hpp"
 #include "app/rig/trial.hpp"
 #include "app/rig/trial_pool.hpp"
+#include "app/rig/trial_wire.hpp"
 #include "app/scenario/joint_fields.hpp"
+#include "app/scenario/paper_conditions.hpp"
 #include "app/scenario/scenario.hpp"
+#include "controller/estimation_method.hpp"
+#include "controller/method_registry.hpp"
+#include "controller/orthographic_method.hpp"
 #include "core/data_dir.hpp"
 #include "core/gray_image.hpp"
 #include "sim/camera_geometry.hpp"
@@ -392,6 +405,447 @@ py::object run(const Scenario& scenario, const py::object& trials,
   return to_python(app::result_document(s, results));
 }
 
+// --- Methods written in Python (docs/python.md, "Methods"): a subclass of sm7.Method is added to
+// the method registry (controller/method_registry.hpp) under its name with the source
+// "python:module.QualName", and the loop drives it through PythonMethod, as any built-in method.
+
+using controller::CameraKnowledge;
+using controller::JointSet;
+
+py::object joints_py(const JointSet& q) {
+  return to_python(app::joints_json(q));
+}
+
+// A joint set a method returned, or std::runtime_error naming the call.
+JointSet joints_of(const py::handle& h, const std::string& where) {
+  if (!py::isinstance<py::dict>(h))
+    throw std::runtime_error(where +
+                             ": expected a joint set {theta1_deg, theta2_deg, d3_mm, "
+                             "theta4_deg} (a dict), got " +
+                             py::repr(h).cast<std::string>());
+  return app::joints_from_json(to_json(h, where), where);
+}
+
+py::object knowledge_py(const CameraKnowledge& k) {
+  py::dict d;
+  d["name"] = k.name;
+  d["focal_px"] = k.focal_px ? py::object(py::float_(*k.focal_px)) : py::object(py::none());
+  d["principal_px"] =
+      k.principal_px ? py::object(vector_array(*k.principal_px)) : py::object(py::none());
+  d["distance_mm"] =
+      k.distance_mm ? py::object(py::float_(*k.distance_mm)) : py::object(py::none());
+  return d;
+}
+
+std::vector<controller::Observation> observations_of(const py::sequence& target_px) {
+  std::vector<controller::Observation> out;
+  for (const auto& t : target_px) {
+    if (t.is_none()) {
+      out.emplace_back();
+      continue;
+    }
+    const Doubles a = finite_doubles(py::reinterpret_borrow<py::object>(t), 1, 0, "target_px");
+    if (a.shape(0) != 2) throw py::value_error("target_px: expected 2 numbers (x, y) per camera");
+    out.emplace_back(Eigen::Vector2d(a.at(0), a.at(1)));
+  }
+  return out;
+}
+
+// What a method is given besides its inputs: the loop's settings (controller/estimation_method.hpp)
+// and what the scenario states the user knows of each camera, with the project's fit (4)-(5) and
+// estimator (6)-(7) under those settings.
+struct Context {
+  controller::EstimationContext context;
+  std::vector<CameraKnowledge> cameras;
+
+  vision::FitResult fit_camera(const py::object& F_mm, const py::object& pixels,
+                               const py::object& weights) const {
+    const Doubles F = finite_doubles(F_mm, 2, 3, "F_mm");
+    const Doubles px = finite_doubles(pixels, 2, 2, "pixel_px");
+    const py::ssize_t n = F.shape(0);
+    if (px.shape(0) != n)
+      throw py::value_error("pixel_px: expected " + std::to_string(n) +
+                            " rows (one per F_mm), got " + std::to_string(px.shape(0)));
+    std::vector<vision::Sample> samples(static_cast<std::size_t>(n));
+    for (py::ssize_t i = 0; i < n; ++i) {
+      samples[i].F_mm = {F.at(i, 0), F.at(i, 1), F.at(i, 2)};
+      samples[i].pixel_px = {px.at(i, 0), px.at(i, 1)};
+    }
+    if (!weights.is_none()) {
+      const Doubles w = finite_doubles(weights, 1, 0, "weights");
+      if (w.shape(0) != n)
+        throw py::value_error("weights: expected " + std::to_string(n) + " weights, got " +
+                              std::to_string(w.shape(0)));
+      for (py::ssize_t i = 0; i < n; ++i) {
+        if (w.at(i) < 0.0)
+          throw py::value_error("weights: entry " + std::to_string(i) + " is negative");
+        samples[i].weight = w.at(i);
+      }
+    }
+    // Too few samples: the fit's own status, as the built-in methods leave such a camera.
+    if (n < vision::kMinFitSamples) return vision::FitResult{};
+    return vision::fit_camera(samples, context.fit);
+  }
+
+  controller::MethodEstimate estimate(std::vector<vision::FitResult> fits,
+                                      const py::sequence& target_px,
+                                      const py::object& initial) const {
+    const std::vector<controller::Observation> target = observations_of(target_px);
+    if (target.size() != fits.size())
+      throw py::value_error("target_px: expected " + std::to_string(fits.size()) +
+                            " entries (one per fit), got " + std::to_string(target.size()));
+    const std::vector<std::vector<controller::MethodSample>> none(fits.size());
+    const controller::MethodInput input{none, target, joints_of(initial, "initial")};
+    return controller::estimate_from_fits(std::move(fits), input, context);
+  }
+
+  controller::JointEstimate estimate_joints(const py::sequence& models,
+                                            const py::sequence& target_px,
+                                            const py::object& initial) const {
+    std::vector<std::optional<vision::CameraParams>> C;
+    for (const auto& m : models) {
+      if (m.is_none()) {
+        C.emplace_back();
+        continue;
+      }
+      const Doubles a = finite_doubles(py::reinterpret_borrow<py::object>(m), 1, 0, "models");
+      if (a.shape(0) != 6) throw py::value_error("models: expected 6 numbers C1..C6 per camera");
+      vision::CameraParams p;
+      for (int i = 0; i < 6; ++i) p[i] = a.at(i);
+      C.emplace_back(p);
+    }
+    const std::vector<controller::Observation> target = observations_of(target_px);
+    if (target.size() != C.size())
+      throw py::value_error("target_px: expected " + std::to_string(C.size()) +
+                            " entries (one per model), got " + std::to_string(target.size()));
+    return controller::estimate_joints(C, target, joints_of(initial, "initial"), context.estimator,
+                                       context.geometry, context.limits);
+  }
+};
+
+// The Python exception being handled as a C++ one: its type and message, after what was called.
+std::runtime_error method_error(const std::string& where, const py::error_already_set& e) {
+  std::string type = "Exception";
+  if (e.type()) type = py::str(e.type().attr("__qualname__")).cast<std::string>();
+  const std::string message = e.value() ? py::str(e.value()).cast<std::string>() : "";
+  return std::runtime_error(where + ": " + type + (message.empty() ? "" : ": " + message));
+}
+
+// A method object of Python as the loop's EstimationMethod; every call holds the GIL. A Python
+// exception becomes std::runtime_error("python:module.Class.estimate: ValueError: ...").
+class PythonMethod final : public controller::EstimationMethod {
+ public:
+  PythonMethod(py::object method, std::vector<CameraKnowledge> cameras, std::string source)
+      : method_(std::move(method)), cameras_(std::move(cameras)), source_(std::move(source)) {}
+  ~PythonMethod() override {
+    py::gil_scoped_acquire gil;
+    method_ = py::object();
+    context_ = py::object();
+  }
+
+  std::vector<JointSet> calibration_moves(const std::vector<JointSet>& plan,
+                                          const controller::EstimationContext& context) override {
+    py::gil_scoped_acquire gil;
+    return guarded("calibration_moves", [&] {
+      py::list steps;
+      for (const JointSet& q : plan) steps.append(joints_py(q));
+      const py::object r = method_.attr("calibration_moves")(steps, context_of(context));
+      std::vector<JointSet> moves;
+      if (r.is_none()) return moves;
+      for (const auto& q : r.cast<py::sequence>())
+        moves.push_back(joints_of(q, source_ + ".calibration_moves"));
+      return moves;
+    });
+  }
+
+  controller::MethodEstimate estimate(const controller::MethodInput& input,
+                                      const controller::EstimationContext& context) override {
+    py::gil_scoped_acquire gil;
+    return guarded("estimate", [&] {
+      py::list samples;
+      for (const auto& camera : input.samples) {
+        const auto n = static_cast<py::ssize_t>(camera.size());
+        py::array_t<double> F({n, py::ssize_t{3}}), px({n, py::ssize_t{2}});
+        py::array_t<int> index(n);
+        py::list kinds;
+        for (py::ssize_t i = 0; i < n; ++i) {
+          const controller::MethodSample& m = camera[static_cast<std::size_t>(i)];
+          for (int k = 0; k < 3; ++k) F.mutable_at(i, k) = m.F_mm[k];
+          for (int k = 0; k < 2; ++k) px.mutable_at(i, k) = m.pixel_px[k];
+          kinds.append(controller::to_string(m.look.kind));
+          index.mutable_at(i) = m.look.index;
+        }
+        py::dict d;
+        d["F_mm"] = F;
+        d["pixel_px"] = px;
+        d["look_kind"] = kinds;
+        d["look_index"] = index;
+        samples.append(d);
+      }
+      py::list target;
+      for (const auto& t : input.target_px)
+        target.append(t ? py::object(vector_array(*t)) : py::object(py::none()));
+      const py::object r =
+          method_.attr("estimate")(samples, target, joints_py(input.initial), context_of(context));
+      if (!py::isinstance<controller::MethodEstimate>(r))
+        throw std::runtime_error(source_ + ".estimate: expected an sm7.Estimate, got " +
+                                 py::repr(r).cast<std::string>());
+      return r.cast<controller::MethodEstimate>();
+    });
+  }
+
+  std::optional<JointSet> refinement_move(const controller::MethodEstimate& estimate,
+                                          const JointSet& last_command, int round,
+                                          const controller::EstimationContext& context) override {
+    py::gil_scoped_acquire gil;
+    return guarded("refinement_move", [&]() -> std::optional<JointSet> {
+      const py::object r = method_.attr("refinement_move")(estimate, joints_py(last_command), round,
+                                                           context_of(context));
+      if (r.is_none()) return std::nullopt;
+      return joints_of(r, source_ + ".refinement_move");
+    });
+  }
+
+ private:
+  // The context as Python sees it, made at the first call (the loop's settings are fixed).
+  py::object context_of(const controller::EstimationContext& context) {
+    if (!context_) context_ = py::cast(Context{context, cameras_});
+    return context_;
+  }
+
+  template <typename F>
+  auto guarded(const char* call, F&& f) -> decltype(f()) {
+    try {
+      return f();
+    } catch (const py::error_already_set& e) {
+      throw method_error(source_ + "." + call, e);
+    } catch (const std::runtime_error&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw std::runtime_error(source_ + "." + call + ": " + e.what());
+    }
+  }
+
+  py::object method_;
+  py::object context_;
+  std::vector<CameraKnowledge> cameras_;
+  std::string source_;
+};
+
+// The object each registered Python method's trials copy (copy.deepcopy per trial, so nothing a
+// trial does reaches the next and every trial is the same whichever worker runs it); replaced when
+// the same class is given again. Never released: the registry outlives the interpreter.
+struct PythonSlot {
+  PyObject* object = nullptr;
+};
+
+std::map<std::string, std::shared_ptr<PythonSlot>>& python_slots() {
+  static auto* slots = new std::map<std::string, std::shared_ptr<PythonSlot>>();
+  return *slots;
+}
+
+std::string python_source(const py::handle& method) {
+  const py::handle type = reinterpret_cast<PyObject*>(Py_TYPE(method.ptr()));
+  return "python:" + text(type.attr("__module__")) + "." + text(type.attr("__qualname__"));
+}
+
+// Registers a method object (an sm7.Method) and returns its name.
+std::string register_python_method(const py::handle& method) {
+  const std::string source = python_source(method);
+  const py::object name_attr = method.attr("name");
+  const std::string name = text(name_attr);
+  bool valid = !name.empty();
+  for (const char c : name)
+    valid = valid && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+  if (!valid)
+    throw py::value_error("methods: " + source + ": name '" + name +
+                          "' must be letters, digits and _ (it is used as --methods names are)");
+  if (const controller::MethodSpec* known = controller::find_method(name)) {
+    if (known->source != source)
+      throw py::value_error("methods: " + source + " is named '" + name + "', the name of " +
+                            known->source +
+                            "'s method; give the class (or the object) another `name`");
+    PythonSlot& slot = *python_slots().at(name);
+    Py_XDECREF(slot.object);
+    slot.object = method.ptr();
+    Py_INCREF(slot.object);
+    return name;
+  }
+  auto slot = std::make_shared<PythonSlot>();
+  slot->object = method.ptr();
+  Py_INCREF(slot->object);
+  controller::MethodSpec spec;
+  spec.name = name;
+  const py::object doc = method.attr("__doc__");
+  spec.summary = doc.is_none() ? "a method written in Python" : text(doc);
+  spec.summary = spec.summary.substr(0, spec.summary.find('\n'));
+  spec.missing = [](const controller::MethodValues&, const std::vector<CameraKnowledge>&) {
+    return std::optional<std::string>();
+  };
+  spec.make = [slot, source](const controller::MethodValues&,
+                             const std::vector<CameraKnowledge>& cameras)
+      -> std::unique_ptr<controller::EstimationMethod> {
+    py::gil_scoped_acquire gil;
+    py::object copy;
+    try {
+      copy = py::module_::import("copy").attr("deepcopy")(py::handle(slot->object));
+    } catch (const py::error_already_set& e) {
+      throw method_error(source + " (copied for the trial)", e);
+    }
+    return std::make_unique<PythonMethod>(std::move(copy), cameras, source);
+  };
+  spec.source = source;
+  try {
+    controller::add_methods({std::move(spec)});
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(std::string("methods: ") + e.what());
+  }
+  python_slots()[name] = slot;
+  return name;
+}
+
+// A Scenario, a path, or (with allow_paper) "paper": the paper's default scenario.
+app::Scenario scenario_of(const py::object& s, bool allow_paper, bool& paper) {
+  paper = false;
+  if (py::isinstance<Scenario>(s)) return s.cast<const Scenario&>().s;
+  if (allow_paper && py::isinstance<py::str>(s) && s.cast<std::string>() == "paper") {
+    paper = true;
+    return app::load_scenario(app::default_paper_scenario());
+  }
+  return app::load_scenario(s.cast<std::filesystem::path>().string());
+}
+
+// The trials of sm7.run and sm7.compare: the conditions (compare_conditions), the methods, and the
+// tasks (condition, trial) in the order `sm7sim compare` runs them. run(indices) runs some of the
+// tasks in this process (python/sm7/__init__.py hands them to worker processes for jobs > 1), and
+// finish_* writes and returns what the command would from every task's wire lines.
+class Plan {
+ public:
+  Plan(const py::object& scenario, bool allow_paper, const py::sequence& methods,
+       const py::object& trials, std::optional<std::uint64_t> seed) {
+    const std::optional<long long> n = whole_number(trials, "trials");
+    if (!n || *n < 1 || *n > kMaxTrials)
+      throw py::value_error("trials: expected 1.." + std::to_string(kMaxTrials) + ", got " +
+                            text(trials));
+    base_ = with_seed(scenario_of(scenario, allow_paper, paper_), seed);
+    const py::object method_class = py::module_::import("sm7").attr("Method");
+    for (const auto& m : methods) {
+      std::string item;
+      if (py::isinstance(m, method_class)) {
+        item = register_python_method(m);
+      } else if (py::isinstance<py::str>(m)) {
+        item = m.cast<std::string>();
+      } else {
+        throw py::type_error(
+            "methods: expected a method's name (\"refine:rounds=2\") or an "
+            "sm7.Method, got " +
+            py::repr(m).cast<std::string>());
+      }
+      methods_.push_back(app::parse_method_option("methods", item, base_));
+      for (std::size_t j = 0; j + 1 < methods_.size(); ++j)
+        if (methods_[j].text() == methods_.back().text())
+          throw py::value_error("methods: " + methods_.back().text() + " is given twice");
+    }
+    if (methods_.empty()) methods_.push_back(base_.method);
+    in_.trials = static_cast<int>(*n);
+    for (const auto& m : methods_) in_.methods.push_back(m.text());
+    scenarios_ = app::compare_conditions(base_, paper_, in_);
+    for (int s = 0; s < static_cast<int>(scenarios_.size()); ++s)
+      for (int t = 0; t < in_.trials; ++t) tasks_.push_back({s, t});
+  }
+
+  int tasks() const { return static_cast<int>(tasks_.size()); }
+
+  // Claims DIR for `command` before any trial runs, as the command does.
+  void claim(const std::filesystem::path& out, const std::string& command, bool force) const {
+    app::claim_output_dir(out, command, force,
+                          {paper_ ? app::default_paper_scenario() : base_.file});
+  }
+
+  // Per task index: the methods' results as exact wire lines (app/rig/trial_wire.hpp).
+  std::vector<std::vector<std::string>> run(const std::vector<int>& indices) {
+    for (const int i : indices)
+      if (i < 0 || i >= tasks()) throw py::index_error("task " + std::to_string(i));
+    std::vector<std::vector<std::string>> out;
+    py::gil_scoped_release released;
+    for (const int i : indices) {
+      const app::TrialTask& t = tasks_[static_cast<std::size_t>(i)];
+      if (t.scenario != cell_scenario_) {
+        app::cell_for(cell_, scenarios_[static_cast<std::size_t>(t.scenario)]);
+        cell_scenario_ = t.scenario;
+      }
+      std::vector<std::string> lines;
+      for (const app::TrialResult& r : app::run_trial_methods(*cell_, t.trial, methods_))
+        lines.push_back(app::to_wire(r));
+      out.push_back(std::move(lines));
+    }
+    return out;
+  }
+
+  // compare.json's document with, under "per_trial", every trial as result.json holds one:
+  // per_trial[condition][trial][method]; with out, the folder `sm7sim compare -o` writes.
+  py::object finish_compare(const std::vector<std::vector<std::string>>& wires,
+                            const std::optional<std::filesystem::path>& out,
+                            const std::string& figures) {
+    app::CompareInput in = in_;
+    in.results.assign(scenarios_.size(), {});
+    for (std::size_t i = 0; i < tasks_.size(); ++i) {
+      std::vector<app::TrialResult> results;
+      for (const auto& line : wires.at(i)) results.push_back(app::from_wire(line));
+      in.results[static_cast<std::size_t>(tasks_[i].scenario)].push_back(std::move(results));
+    }
+    app::CompareReport report;
+    if (out) {
+      app::add_provenance_seed("scenario", base_.seed);
+      report = app::write_compare_folder(out->string(), in, app::parse_figure_formats(figures));
+    } else {
+      report = app::compare_report(in);
+    }
+    Json doc = report.document;
+    Json per = Json::array();
+    for (const auto& condition : in.results) {
+      Json c = Json::array();
+      for (const auto& trial : condition) {
+        Json t = Json::array();
+        for (const auto& r : trial) t.push_back(app::trial_json(r));
+        c.push_back(t);
+      }
+      per.push_back(c);
+    }
+    doc["per_trial"] = per;
+    return to_python(doc);
+  }
+
+  // result.json's document of the one method; with out, the folder `sm7sim run -o` writes.
+  py::object finish_run(const std::vector<std::vector<std::string>>& wires,
+                        const std::optional<std::filesystem::path>& out,
+                        const std::string& figures) {
+    app::Scenario s = base_;
+    s.method = methods_.at(0);
+    std::vector<app::TrialResult> trials;
+    for (const auto& lines : wires) trials.push_back(app::from_wire(lines.at(0)));
+    if (out) {
+      app::add_provenance_seed("scenario", s.seed);
+      app::write_run_folder(out->string(), s, trials, false, app::parse_figure_formats(figures));
+    }
+    return to_python(app::result_document(s, trials));
+  }
+
+ private:
+  app::Scenario base_;
+  bool paper_ = false;
+  std::vector<controller::MethodChoice> methods_;
+  app::CompareInput in_;
+  std::vector<app::Scenario> scenarios_;
+  std::vector<app::TrialTask> tasks_;
+  std::unique_ptr<app::Cell> cell_;
+  int cell_scenario_ = -1;
+};
+
+py::object fit_py(const vision::FitResult& f) {
+  return f.converged() ? py::object(vector_array(f.C)) : py::object(py::none());
+}
+
 }  // namespace
 }  // namespace sm7::python
 
@@ -501,4 +955,113 @@ PYBIND11_MODULE(_sm7, m) {
       [](const std::filesystem::path& path, const py::object& trials,
          std::optional<std::uint64_t> seed) { return run(load(path), trials, seed); },
       py::arg("scenario"), py::arg("trials") = 1, py::arg("seed") = py::none());
+
+  // Methods written in Python (docs/python.md, "Methods"; sm7.Method is python/sm7/method.py).
+  namespace controller = sm7::controller;
+  namespace vision = sm7::vision;
+  py::class_<vision::FitResult>(m, "Fit",
+                                "A camera's fit (4)-(5) of the model (3): C (C1..C6, None unless "
+                                "converged), rms_px (8), status, converged, iterations, "
+                                "samples_used.")
+      .def_property_readonly("C", [](const vision::FitResult& f) { return fit_py(f); })
+      .def_property_readonly("rms_px",
+                             [](const vision::FitResult& f) {
+                               return f.converged() ? py::object(py::float_(f.rms_px))
+                                                    : py::object(py::none());
+                             })
+      .def_property_readonly("status",
+                             [](const vision::FitResult& f) { return vision::to_string(f.status); })
+      .def_property_readonly("converged", &vision::FitResult::converged)
+      .def_readonly("iterations", &vision::FitResult::iterations)
+      .def_readonly("samples_used", &vision::FitResult::samples_used)
+      .def("__repr__", [](const vision::FitResult& f) {
+        return std::string("<sm7.Fit ") + vision::to_string(f.status) + ">";
+      });
+  py::class_<controller::JointEstimate>(
+      m, "JointEstimate",
+      "The joint estimate (6)-(7): status, ok, joints (theta1_deg, theta2_deg, d3_mm, "
+      "theta4_deg), iterations, cameras_used, residual_px (per camera, None unused), "
+      "residual_rms_px.")
+      .def(py::init([](const py::object& joints) {
+             controller::JointEstimate e;
+             e.status = controller::JointEstimateStatus::kConverged;
+             e.joints = joints_of(joints, "joints");
+             return e;
+           }),
+           py::arg("joints"),
+           "A converged estimate at `joints` (a method that solves (6)-(7) its own way).")
+      .def_property_readonly(
+          "status",
+          [](const controller::JointEstimate& e) { return controller::to_string(e.status); })
+      .def_property_readonly("ok", &controller::JointEstimate::ok)
+      .def_property_readonly("joints",
+                             [](const controller::JointEstimate& e) { return joints_py(e.joints); })
+      .def_readonly("iterations", &controller::JointEstimate::iterations)
+      .def_readonly("cameras_used", &controller::JointEstimate::cameras_used)
+      .def_readonly("residual_px", &controller::JointEstimate::residual_px)
+      .def_readonly("residual_rms_px", &controller::JointEstimate::residual_rms_px)
+      .def("__repr__", [](const controller::JointEstimate& e) {
+        return std::string("<sm7.JointEstimate ") + controller::to_string(e.status) + ">";
+      });
+  py::class_<controller::MethodEstimate>(
+      m, "Estimate",
+      "What Method.estimate returns: fits (per camera, optional), usable_cameras, target (a "
+      "JointEstimate, or None: no estimate yet).")
+      .def(py::init([](std::vector<vision::FitResult> fits,
+                       std::optional<controller::JointEstimate> target,
+                       std::optional<int> usable_cameras) {
+             controller::MethodEstimate e;
+             e.fits = std::move(fits);
+             e.usable_cameras =
+                 usable_cameras ? *usable_cameras : (target ? target->cameras_used : 0);
+             e.target = std::move(target);
+             return e;
+           }),
+           py::arg("fits") = std::vector<vision::FitResult>{}, py::arg("target") = py::none(),
+           py::arg("usable_cameras") = py::none())
+      .def_readonly("fits", &controller::MethodEstimate::fits)
+      .def_readonly("usable_cameras", &controller::MethodEstimate::usable_cameras)
+      .def_readonly("target", &controller::MethodEstimate::target)
+      .def("__repr__", [](const controller::MethodEstimate& e) {
+        return "<sm7.Estimate " +
+               std::string(e.target ? controller::to_string(e.target->status) : "no target") + ">";
+      });
+  py::class_<Context>(m, "Context",
+                      "A method's context: the loop's fit and estimator settings, min_cameras, "
+                      "max_residual_px and cameras (what the scenario states the user knows of "
+                      "each: name, focal_px, principal_px, distance_mm; None when not stated). "
+                      "Context() has the defaults and no cameras.")
+      .def(py::init([] { return Context{}; }))
+      .def_property_readonly("min_cameras", [](const Context& c) { return c.context.min_cameras; })
+      .def_property_readonly("max_residual_px",
+                             [](const Context& c) { return c.context.estimator.max_residual_px; })
+      .def_property_readonly("cameras",
+                             [](const Context& c) {
+                               py::list out;
+                               for (const auto& k : c.cameras) out.append(knowledge_py(k));
+                               return out;
+                             })
+      .def("fit_camera", &Context::fit_camera, py::arg("F_mm"), py::arg("pixel_px"),
+           py::arg("weights") = py::none(),
+           "The fit (4)-(5) of one camera's samples (N x 3 mm, N x 2 px, N weights: W's "
+           "diagonal, default 1), as the built-in methods fit: a Fit (status too_few_samples "
+           "below 3 samples).")
+      .def(
+          "estimate", &Context::estimate, py::arg("fits"), py::arg("target_px"), py::arg("initial"),
+          "The joint estimate (6)-(7) from per-camera fits, as the built-in methods make it: every "
+          "camera with a converged fit and a target pixel, none with fewer than max(2, "
+          "min_cameras); an Estimate.")
+      .def("estimate_joints", &Context::estimate_joints, py::arg("models"), py::arg("target_px"),
+           py::arg("initial"),
+           "(6)-(7) from per-camera models C (6 numbers, or None): a JointEstimate.");
+  py::class_<Plan>(m, "_Plan")
+      .def(py::init<const py::object&, bool, const py::sequence&, const py::object&,
+                    std::optional<std::uint64_t>>(),
+           py::arg("scenario"), py::arg("allow_paper"), py::arg("methods"), py::arg("trials"),
+           py::arg("seed"))
+      .def_property_readonly("tasks", &Plan::tasks)
+      .def("claim", &Plan::claim)
+      .def("run", &Plan::run)
+      .def("finish_compare", &Plan::finish_compare)
+      .def("finish_run", &Plan::finish_run);
 }
