@@ -5,6 +5,7 @@ sm7._sm7._Plan; jobs > 1 hands the trials to worker processes started with multi
 context, which import sm7 and unpickle the methods (by reference to their classes), so every jobs
 gives the same numbers.
 """
+import concurrent.futures
 import multiprocessing
 import os
 import pickle
@@ -14,14 +15,24 @@ from sm7 import _sm7
 from sm7.method import Method
 
 _worker_plan = None
+_worker_error = None
 
 
-def _worker_init(args):
-    global _worker_plan
-    _worker_plan = _sm7._Plan(*args)
+def _worker_init(args, methods):
+    # the methods come pickled, unpickled here: a class a worker cannot import is then this
+    # error, reported with the first task, not a worker that dies before it starts
+    global _worker_plan, _worker_error
+    try:
+        _worker_plan = _sm7._Plan(args[0], args[1], pickle.loads(methods), *args[2:])
+    except Exception as e:  # handed to the parent with the task
+        _worker_error = f"{type(e).__qualname__}: {e}"
 
 
 def _worker_run(index):
+    if _worker_error is not None:
+        raise RuntimeError(f"a worker process could not set up the trials: {_worker_error} (a "
+                           f"method given with jobs > 1 must be importable by name in a new "
+                           f"process: its module on sys.path, the class at its top level)")
     return _worker_plan.run([index])[0]
 
 
@@ -68,11 +79,12 @@ def _run_plan(args, jobs, out, command, force):
         wires = plan.run(list(range(n)))
     else:
         _check_importable(args[2])
-        worker_args = (_scenario_arg(args[0]),) + tuple(args[1:])
-        context = multiprocessing.get_context("spawn")
-        with context.Pool(min(jobs, n), initializer=_worker_init,
-                          initargs=(worker_args,)) as pool:
-            wires = pool.map(_worker_run, range(n), chunksize=1)
+        worker_args = (_scenario_arg(args[0]), args[1]) + tuple(args[3:])
+        with concurrent.futures.ProcessPoolExecutor(
+                min(jobs, n), mp_context=multiprocessing.get_context("spawn"),
+                initializer=_worker_init,
+                initargs=(worker_args, pickle.dumps(args[2]))) as pool:
+            wires = list(pool.map(_worker_run, range(n)))
     return plan, wires
 
 

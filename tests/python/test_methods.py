@@ -1,0 +1,190 @@
+# sm7.Method, sm7.run and sm7.compare (docs/python.md, "Methods") against `sm7sim compare` and
+# `sm7sim run` and against themselves: every comparison of numbers here is exact (==), as the
+# module and the command run the same code on the same observations.
+import copy
+import filecmp
+import json
+import pathlib
+import sys
+import types
+
+import numpy as np
+import pytest
+
+import sm7
+from conftest import ROOT, cli
+from sm7_test_methods import Broken, PaperAgain, Recorder
+
+MINIMAL = str(ROOT / "scenes" / "examples" / "minimal.yaml")
+# Files of a folder that depend on the run's time and machine, not on its numbers.
+TIMED = {"provenance.json", "timing.json"}
+
+
+def errors(result):
+    return [[[m["placement_error_rms_mm"] for m in t] for t in c] for c in result["per_trial"]]
+
+
+def same_folders(a, b):
+    """Every file of two folders but TIMED, byte for byte; the names compared too."""
+    names_a = sorted(p.relative_to(a) for p in a.rglob("*") if p.is_file())
+    names_b = sorted(p.relative_to(b) for p in b.rglob("*") if p.is_file())
+    assert names_a == names_b
+    differ = [str(n) for n in names_a
+              if n.name not in TIMED and not filecmp.cmp(a / n, b / n, shallow=False)]
+    assert differ == []
+    assert len([n for n in names_a if n.name not in TIMED]) > 0
+
+
+def test_compare_writes_what_sm7sim_compare_writes(tmp_path):
+    cli("compare", MINIMAL, "--methods", "paper,refine:rounds=2", "--trials", 2, "--figures",
+        "none", "-o", tmp_path / "cli")
+    r = sm7.compare(MINIMAL, methods=["paper", "refine:rounds=2"], trials=2, figures="none",
+                    out=tmp_path / "py")
+    same_folders(tmp_path / "cli", tmp_path / "py")
+    doc = json.loads((tmp_path / "cli" / "compare.json").read_text())
+    per_trial = r.pop("per_trial")
+    assert r == doc
+    # the per-trial numbers are those of `sm7sim run --method` (the same trial, alone)
+    for m, method in enumerate(["paper", "refine:rounds=2"]):
+        cli("run", MINIMAL, "--method", method, "--trials", 2, "--figures", "none", "-o",
+            tmp_path / f"run{m}")
+        run = json.loads((tmp_path / f"run{m}" / "result.json").read_text())
+        assert [t[m] for t in per_trial[0]] == run["trials"]
+
+
+def test_run_writes_what_sm7sim_run_writes(tmp_path):
+    cli("run", MINIMAL, "--method", "weighted", "--trials", 2, "--figures", "none", "-o",
+        tmp_path / "cli")
+    r = sm7.run(MINIMAL, method="weighted", trials=2, figures="none", out=tmp_path / "py")
+    same_folders(tmp_path / "cli", tmp_path / "py")
+    assert r == json.loads((tmp_path / "cli" / "result.json").read_text())
+    # today's calls: the scenario's own method
+    assert sm7.run(MINIMAL, 2) == sm7.run(sm7.load_scenario(MINIMAL), trials=2, method="paper")
+
+
+def test_a_python_paper_is_the_paper_to_the_bit():
+    # the same fit and estimator on the samples the adapter hands over: any sample lost, reordered
+    # or rounded on the way would move the numbers
+    r = sm7.compare(MINIMAL, methods=["paper", PaperAgain()], trials=2)
+    assert [m["method"] for m in r["conditions"][0]["methods"]] == ["paper", "paper_again"]
+    for trial in r["per_trial"][0]:
+        a, b = (dict(t) for t in trial)
+        # result.json names a method (and its extra moves and frames) only when it is not paper
+        assert (b.pop("method"), b.pop("extra_moves"), b.pop("extra_frames")) == \
+            ("paper_again", 0, 0)
+        assert a == b
+        assert a["status"] == "placed"
+
+
+def test_every_jobs_gives_the_same_numbers(tmp_path):
+    methods = ["paper", PaperAgain(), "refine:rounds=2"]
+    one = sm7.compare(MINIMAL, methods=methods, trials=3, jobs=1, out=tmp_path / "one",
+                      figures="none")
+    two = sm7.compare(MINIMAL, methods=methods, trials=3, jobs=2, out=tmp_path / "two",
+                      figures="none")
+    assert one == two
+    same_folders(tmp_path / "one", tmp_path / "two")
+    assert sm7.run(MINIMAL, trials=3, jobs=2, method=PaperAgain()) == \
+        sm7.run(MINIMAL, trials=3, jobs=1, method=PaperAgain())
+
+
+def test_a_method_sees_the_samples_and_what_the_user_states():
+    Recorder.seen.clear()
+    scenario = sm7.load_scenario(MINIMAL)
+    trial = sm7.run(scenario, trials=1, method=Recorder())["trials"][0]
+    estimates = [s for s in Recorder.seen if "counts" in s]
+    cameras = len(scenario.cameras)
+    # one estimate per trajectory step, each with one more sample per camera seeing the tool
+    assert len(estimates) == scenario.steps
+    for k, e in enumerate(estimates):
+        assert len(e["counts"]) == cameras
+        assert all(c <= k + 1 for c in e["counts"])
+        assert all(kinds == ["trajectory"] * c for kinds, c in zip(e["kinds"], e["counts"]))
+        assert all(f == (c, 3) and p == (c, 2)
+                   for (f, p), c in zip(e["shapes"], e["counts"]))
+        assert [c["name"] for c in e["cameras"]] == scenario.cameras
+    # at the end every step's sample of a camera but the steps it missed (result.json's record)
+    assert estimates[-1]["counts"] == [scenario.steps - len(c["missing_steps"])
+                                       for c in trial["cameras"]]
+    assert [None if t is None else list(t) for t in estimates[-1]["target_px"]] == \
+        [c["target_px"] for c in trial["cameras"]]
+    assert {"round": 0, "ok": True} in Recorder.seen
+
+
+def test_a_python_exception_names_the_method_its_type_and_message():
+    # the trial of the method fails (or, without a per-trial status for a failing method, the
+    # call): the message carries the method's source, the call, the exception's type and message
+    try:
+        r = sm7.compare(MINIMAL, methods=["paper", Broken()], trials=1)
+    except RuntimeError as e:
+        message = str(e)
+    else:
+        trial = r["per_trial"][0][0]
+        assert trial[0]["status"] == "placed"
+        message = trial[1]["status"] + " " + trial[1]["message"]
+    assert "python:sm7_test_methods.Broken.estimate" in message
+    assert "ZeroDivisionError: broken on purpose" in message
+
+
+def test_a_method_that_cannot_be_imported_by_name_is_refused_for_jobs():
+    class Local(sm7.Method):
+        def estimate(self, samples, target_px, initial, context):
+            return sm7.Estimate()
+
+    with pytest.raises(ValueError, match=r"worker processes.*test_methods\..*Local.*cannot be "
+                                         r"pickled.*top level of a module.*jobs=1"):
+        sm7.compare(MINIMAL, methods=["paper", Local()], trials=2, jobs=2)
+    # jobs=1 needs no import
+    assert sm7.compare(MINIMAL, methods=[Local()], trials=1)["conditions"][0]["methods"][0][
+        "trials_placed"] == 0
+
+
+def test_a_worker_that_cannot_import_a_method_says_so(monkeypatch):
+    # a module that exists only in this process: the object pickles, a worker cannot import it
+    ghost = types.ModuleType("sm7_ghost")
+    exec("import sm7\nclass Ghost(sm7.Method):\n    pass\n", ghost.__dict__)
+    monkeypatch.setitem(sys.modules, "sm7_ghost", ghost)
+    with pytest.raises(RuntimeError, match=r"worker process could not set up.*No module named "
+                                           r"'sm7_ghost'.*importable by name"):
+        sm7.compare(MINIMAL, methods=[ghost.Ghost()], trials=2, jobs=2)
+
+
+def test_names_are_refused_as_the_commands_refuse_them():
+    class Paper(sm7.Method):
+        name = "paper"
+
+    with pytest.raises(ValueError, match="the name of built-in's method"):
+        sm7.compare(MINIMAL, methods=[Paper()], trials=1)
+    with pytest.raises(ValueError, match="given twice"):
+        sm7.compare(MINIMAL, methods=[PaperAgain(), PaperAgain()], trials=1)
+    with pytest.raises(ValueError, match="rounds"):
+        sm7.compare(MINIMAL, methods=["refine:rounds=99"], trials=1)
+    with pytest.raises(TypeError, match="sm7.Method"):
+        sm7.compare(MINIMAL, methods=[len], trials=1)
+
+
+def test_the_context_fits_as_fit_camera_does():
+    rng = np.random.default_rng(7)
+    F = rng.uniform(-200, 200, size=(12, 3)) + [500, 0, 300]
+    C = np.array([0.8, 0.1, -0.2, 0.7, 320.0, 240.0])
+    # the orthographic model (3) of docs/paper.md with known C, no noise
+    px = np.array([C[4] + C[0] * f[0] + C[1] * f[1] + C[2] * f[2] for f in F])
+    assert px.shape == (12,)
+    fit = sm7.Context().fit_camera(F, np.stack([px, px], axis=1))
+    ref = sm7.fit_camera(F, np.stack([px, px], axis=1))
+    assert fit.status == ref["status"]
+    assert (fit.C is None and ref["C"] is None) or np.array_equal(fit.C, ref["C"])
+    assert sm7.Context().fit_camera(F[:2], np.zeros((2, 2))).status == "too_few_samples"
+
+
+def test_the_example_places_and_repeats(monkeypatch):
+    monkeypatch.syspath_prepend(str(ROOT / "examples"))  # for the workers too
+    import python_method
+
+    methods = ["paper", python_method.RecencyWeighted()]
+    first = sm7.compare(MINIMAL, methods=methods, trials=2, jobs=1)
+    again = sm7.compare(MINIMAL, methods=copy.deepcopy(methods), trials=2, jobs=2)
+    assert first == again
+    assert [m["trials_placed"] for m in first["conditions"][0]["methods"]] == [2, 2]
+    # the method is not the paper's: its weights move the numbers
+    assert errors(first)[0][0][0] != errors(first)[0][0][1]
