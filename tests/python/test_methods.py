@@ -164,17 +164,22 @@ def test_names_are_refused_as_the_commands_refuse_them():
 
 
 def test_the_context_fits_as_fit_camera_does():
+    # exact samples of a scaled orthographic camera, which the model (3) describes exactly: a
+    # rotation's first two rows times 0.8 px/mm plus an offset
     rng = np.random.default_rng(7)
+    R, _ = np.linalg.qr(rng.normal(size=(3, 3)))
     F = rng.uniform(-200, 200, size=(12, 3)) + [500, 0, 300]
-    C = np.array([0.8, 0.1, -0.2, 0.7, 320.0, 240.0])
-    # the orthographic model (3) of docs/paper.md with known C, no noise
-    px = np.array([C[4] + C[0] * f[0] + C[1] * f[1] + C[2] * f[2] for f in F])
-    assert px.shape == (12,)
-    fit = sm7.Context().fit_camera(F, np.stack([px, px], axis=1))
-    ref = sm7.fit_camera(F, np.stack([px, px], axis=1))
-    assert fit.status == ref["status"]
-    assert (fit.C is None and ref["C"] is None) or np.array_equal(fit.C, ref["C"])
-    assert sm7.Context().fit_camera(F[:2], np.zeros((2, 2))).status == "too_few_samples"
+    px = 0.8 * F @ R[:2].T + [320.0, 240.0]
+    fit = sm7.Context().fit_camera(F, px)
+    ref = sm7.fit_camera(F, px)
+    assert fit.converged and fit.status == ref["status"] == "converged"
+    assert np.array_equal(fit.C, ref["C"]) and fit.rms_px == ref["rms_px"]
+    assert fit.rms_px < 1e-6  # exact samples: the fit's rounding only
+    assert sm7.Context().fit_camera(F[:2], px[:2]).status == "too_few_samples"
+    # the estimate from fits that cannot place: no target, no usable camera
+    e = sm7.Context().estimate([fit, fit], [None, [1.0, 2.0]], {"theta1_deg": 0, "theta2_deg": 30,
+                                                               "d3_mm": 100, "theta4_deg": 0})
+    assert e.target is None and e.usable_cameras == 1
 
 
 def test_the_example_places_and_repeats(monkeypatch):
