@@ -84,7 +84,14 @@ def _run_plan(args, jobs, out, command, force):
                 min(jobs, n), mp_context=multiprocessing.get_context("spawn"),
                 initializer=_worker_init,
                 initargs=(worker_args, pickle.dumps(args[2]))) as pool:
-            wires = list(pool.map(_worker_run, range(n)))
+            try:
+                wires = list(pool.map(_worker_run, range(n)))
+            except concurrent.futures.process.BrokenProcessPool as e:
+                raise RuntimeError(
+                    f"a worker process ended before its trials were done ({e}): a script that "
+                    f"runs trials with jobs > 1 must start its work under "
+                    f"`if __name__ == \"__main__\":` (each worker imports it), and a method's "
+                    f"code must not end its process") from None
     return plan, wires
 
 

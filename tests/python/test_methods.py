@@ -4,7 +4,7 @@
 import copy
 import filecmp
 import json
-import pathlib
+import subprocess
 import sys
 import types
 
@@ -193,3 +193,13 @@ def test_the_example_places_and_repeats(monkeypatch):
     assert [m["trials_placed"] for m in first["conditions"][0]["methods"]] == [2, 2]
     # the method is not the paper's: its weights move the numbers
     assert errors(first)[0][0][0] != errors(first)[0][0][1]
+
+
+def test_a_script_without_a_main_guard_is_told_why_its_workers_ended(tmp_path):
+    # spawned workers import the script run: unguarded, each starts the work again and ends
+    script = tmp_path / "unguarded.py"
+    script.write_text(f"import sm7\nsm7.compare({MINIMAL!r}, methods=['paper'], trials=2, jobs=2)\n")
+    run = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120)
+    assert run.returncode != 0
+    assert "RuntimeError: a worker process ended before its trials were done" in run.stderr
+    assert 'if __name__ == "__main__":' in run.stderr
