@@ -38,7 +38,8 @@ def main():
                         default=f"{sm7.data_dir()}/scenes/paper/no_obstacle.yaml")
     parser.add_argument("--trials", type=int, default=3)
     parser.add_argument("--jobs", type=int, default=1)
-    parser.add_argument("-o", "--out", default=None, help="write the folder `sm7sim compare -o` writes")
+    parser.add_argument("-o", "--out", default=None,
+                        help="write the folder `sm7sim compare -o` writes")
     args = parser.parse_args()
     result = sm7.compare(args.scenario, methods=["paper", RecencyWeighted()], trials=args.trials,
                          jobs=args.jobs, out=args.out, figures="none")
@@ -46,7 +47,7 @@ def main():
         for m in condition["methods"]:
             e = m["placement_error_rms_mm"]
             print(f"{condition['condition']:<16} {m['method']:<10} placed "
-                  f"{m['trials_placed']}/{m['trials']}  (9) mean {e['mean']:.3f} mm")
+                  f"{m['trials_placed']}/{m['trials']}  (9) mean {e['mean']!r} mm")
 
 
 if __name__ == "__main__":

@@ -198,7 +198,8 @@ def test_the_example_places_and_repeats(monkeypatch):
 def test_a_script_without_a_main_guard_is_told_why_its_workers_ended(tmp_path):
     # spawned workers import the script run: unguarded, each starts the work again and ends
     script = tmp_path / "unguarded.py"
-    script.write_text(f"import sm7\nsm7.compare({MINIMAL!r}, methods=['paper'], trials=2, jobs=2)\n")
+    script.write_text(f"import sm7\n"
+                      f"sm7.compare({MINIMAL!r}, methods=['paper'], trials=2, jobs=2)\n")
     run = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=120)
     assert run.returncode != 0
     assert "RuntimeError: a worker process ended before its trials were done" in run.stderr
