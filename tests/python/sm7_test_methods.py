@@ -50,3 +50,23 @@ class Recorder(sm7.Method):
         Recorder.seen.append({"round": round, "ok": estimate.target is not None and
                               estimate.target.ok})
         return None
+
+
+class LooksMore(sm7.Method):
+    """two calibration looks (the plan's first two steps) and one refinement look (the last
+    command again); records the looks its samples came from"""
+
+    name = "looks_more"
+    seen = []
+
+    def calibration_moves(self, plan, context):
+        return plan[:2]
+
+    def estimate(self, samples, target_px, initial, context):
+        LooksMore.seen.append([list(zip(s["look_kind"], s["look_index"].tolist()))
+                               for s in samples])
+        fits = [context.fit_camera(s["F_mm"], s["pixel_px"]) for s in samples]
+        return context.estimate(fits, target_px, initial)
+
+    def refinement_move(self, estimate, last_command, round, context):
+        return last_command if round == 0 else None

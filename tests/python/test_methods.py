@@ -13,7 +13,7 @@ import pytest
 
 import sm7
 from conftest import ROOT, cli
-from sm7_test_methods import Broken, PaperAgain, Recorder
+from sm7_test_methods import Broken, LooksMore, PaperAgain, Recorder
 
 MINIMAL = str(ROOT / "scenes" / "examples" / "minimal.yaml")
 # Files of a folder that depend on the run's time and machine, not on its numbers.
@@ -109,6 +109,22 @@ def test_a_method_sees_the_samples_and_what_the_user_states():
     assert [None if t is None else list(t) for t in estimates[-1]["target_px"]] == \
         [c["target_px"] for c in trial["cameras"]]
     assert {"round": 0, "ok": True} in Recorder.seen
+
+
+def test_calibration_and_refinement_looks_are_made_and_paid_for():
+    LooksMore.seen.clear()
+    r = sm7.compare(MINIMAL, methods=["paper", LooksMore()], trials=1)
+    trial = r["per_trial"][0][0][1]
+    # two calibration moves and one refinement move, each a look of every camera
+    assert trial["extra_moves"] == 3
+    cameras = len(trial["cameras"])
+    assert trial["extra_frames"] == 3 * cameras
+    first, last = LooksMore.seen[0], LooksMore.seen[-1]
+    # the calibration samples come first, in order; the refinement look's last
+    for looks in first:
+        assert [k for k in looks if k[0] == "calibration"] == [("calibration", 0), ("calibration", 1)]
+        assert looks[:2] == [("calibration", 0), ("calibration", 1)]
+    assert all(looks[-1] == ("refinement", 0) for looks in last)
 
 
 def test_a_python_exception_names_the_method_its_type_and_message():
