@@ -122,8 +122,9 @@ def test_calibration_and_refinement_looks_are_made_and_paid_for():
     first, last = LooksMore.seen[0], LooksMore.seen[-1]
     # the calibration samples come first, in order; the refinement look's last
     for looks in first:
-        assert [k for k in looks if k[0] == "calibration"] == [("calibration", 0), ("calibration", 1)]
-        assert looks[:2] == [("calibration", 0), ("calibration", 1)]
+        calibration = [("calibration", 0), ("calibration", 1)]
+        assert [k for k in looks if k[0] == "calibration"] == calibration
+        assert looks[:2] == calibration
     assert all(looks[-1] == ("refinement", 0) for looks in last)
 
 
