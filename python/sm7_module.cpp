@@ -778,6 +778,9 @@ class Plan {
       for (const app::TrialResult& r : app::run_trial_methods(*cell_, t.trial, methods_))
         lines.push_back(app::to_wire(r));
       out.push_back(std::move(lines));
+      // Ctrl-C between trials: KeyboardInterrupt, as Python's own loops give it
+      py::gil_scoped_acquire gil;
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
     }
     return out;
   }
