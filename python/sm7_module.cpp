@@ -416,13 +416,13 @@ py::object joints_py(const JointSet& q) {
   return to_python(app::joints_json(q));
 }
 
-// A joint set a method returned, or std::runtime_error naming the call.
+// A joint set from Python (an argument, a method's result), or UserError (ValueError) naming it.
 JointSet joints_of(const py::handle& h, const std::string& where) {
   if (!py::isinstance<py::dict>(h))
-    throw std::runtime_error(where +
-                             ": expected a joint set {theta1_deg, theta2_deg, d3_mm, "
-                             "theta4_deg} (a dict), got " +
-                             py::repr(h).cast<std::string>());
+    throw UserError(where +
+                    ": expected a joint set {theta1_deg, theta2_deg, d3_mm, "
+                    "theta4_deg} (a dict), got " +
+                    py::repr(h).cast<std::string>());
   return app::joints_from_json(to_json(h, where), where);
 }
 
