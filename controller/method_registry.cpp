@@ -1,8 +1,8 @@
 #include "controller/method_registry.hpp"
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "controller/changepoint_method.hpp"
@@ -122,11 +122,11 @@ std::vector<MethodSpec> build_registry() {
   return r;
 }
 
+// The shortest text that reads back as v (0.3, not 0.29999999999999999).
 std::string number(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof(text), v).ptr;
+  return std::string(text, end);
 }
 
 std::deque<MethodSpec>& registry() {

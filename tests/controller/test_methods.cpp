@@ -110,6 +110,12 @@ TEST(MethodRegistry, NamesEveryMethodOnceWithItsSchema) {
   }
   EXPECT_EQ(find_method("pinhole-ish"), nullptr);
   EXPECT_EQ(known_parameters(*find_method("paper")), "none");
+  // Numbers are written as the shortest text that reads back as the same double.
+  EXPECT_NE(known_parameters(*find_method("changepoint")).find("default 0.3)"), std::string::npos)
+      << known_parameters(*find_method("changepoint"));
+  const MethodChoice choice{"changepoint", {{"model_error_px", 0.1}}};
+  EXPECT_EQ(choice.text(), "changepoint:model_error_px=0.1");
+  EXPECT_EQ(std::stod("0.1"), choice.parameters.at("model_error_px"));
 }
 
 // A method added at run time (as a plug-in library or a Python class adds one) is found, checked
