@@ -24,6 +24,8 @@ const char* to_string(LoopStatus s) {
       return "too_few_cameras";
     case LoopStatus::kEstimatorFailed:
       return "estimator_failed";
+    case LoopStatus::kMethodFailed:
+      return "method_failed";
   }
   return "unknown";
 }

@@ -48,6 +48,9 @@ enum class LoopStatus {
   kNonFiniteEncoders,        // the robot reported NaN/inf; the loop stopped there
   kTooFewCameras,            // < min_cameras valid models with a target observation at the end
   kEstimatorFailed,          // the joint estimator did not converge (see final_estimate->status)
+  // The method threw or its process died (set by whoever runs the method, never by the loop):
+  // nothing of its trial is kept, the message names the method and how it failed.
+  kMethodFailed,
 };
 const char* to_string(LoopStatus s);
 

@@ -1,6 +1,9 @@
 #include "app/rig/trial.hpp"
 
 #include <chrono>
+#include <exception>
+#include <optional>
+#include <string>
 
 #include "app/rig/sim_rig.hpp"
 #include "app/rig/sim_setup.hpp"
@@ -115,6 +118,49 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// What one of a method's own calls threw: its message.
+struct MethodThrew {
+  std::string what;
+};
+
+// A method's call, its exception (whatever it is) turned into MethodThrew, so only what the method
+// itself throws fails its trial; the simulator's failures stay the command's.
+template <typename Call>
+auto guarded(Call&& call) {
+  try {
+    return call();
+  } catch (const std::exception& e) {
+    throw MethodThrew{e.what()};
+  } catch (...) {
+    throw MethodThrew{"an exception that is not a std::exception"};
+  }
+}
+
+// The method with every call guarded.
+class GuardedMethod final : public controller::EstimationMethod {
+ public:
+  explicit GuardedMethod(std::unique_ptr<controller::EstimationMethod> method)
+      : method_(std::move(method)) {}
+  std::vector<controller::JointSet> calibration_moves(
+      const std::vector<controller::JointSet>& plan,
+      const controller::EstimationContext& context) override {
+    return guarded([&] { return method_->calibration_moves(plan, context); });
+  }
+  controller::MethodEstimate estimate(const controller::MethodInput& input,
+                                      const controller::EstimationContext& context) override {
+    return guarded([&] { return method_->estimate(input, context); });
+  }
+  std::optional<controller::JointSet> refinement_move(
+      const controller::MethodEstimate& estimate, const controller::JointSet& last_command,
+      int round, const controller::EstimationContext& context) override {
+    return guarded(
+        [&] { return method_->refinement_move(estimate, last_command, round, context); });
+  }
+
+ private:
+  std::unique_ptr<controller::EstimationMethod> method_;
+};
+
 }  // namespace
 
 TrialResult run_trial(Cell& cell, int trial, StageTimes* times, FrameSink* frames) {
@@ -123,7 +169,8 @@ TrialResult run_trial(Cell& cell, int trial, StageTimes* times, FrameSink* frame
 
 std::vector<TrialResult> run_trial_methods(Cell& cell, int trial,
                                            const std::vector<controller::MethodChoice>& methods,
-                                           StageTimes* times, FrameSink* frames) {
+                                           StageTimes* times, FrameSink* frames,
+                                           const MethodStarting& starting) {
   const ScopedTimer trial_timer(field(times, &StageTimes::trial_s));
   const Scenario& s = cell.scenario();
   const std::uint64_t seed = trial_seed(s, trial);
@@ -158,42 +205,68 @@ std::vector<TrialResult> run_trial_methods(Cell& cell, int trial,
   const sim::World::State after_trajectory = cell.world().save_state();
 
   std::vector<TrialResult> results;
-  for (const controller::MethodChoice& choice : methods) {
-    const auto start_time = std::chrono::steady_clock::now();
-    const std::unique_ptr<controller::EstimationMethod> method =
-        controller::make_method(choice, cameras);
-    controller::LoopOptions options = loop_options(s);
-    options.method = method.get();
-    // Its calibration: the same in every trial (from the same start, to the same poses), so its
-    // moves are kept like the trajectory's.
-    cell.world().restore_state(start);
-    sim::SimRobot calibration_robot = robot_at_start;
-    calibration_robot.keep_moves(&cell.moves());
-    SimArm calibration_arm(calibration_robot);
-    calibration_arm.set_stage_times(times);
-    const controller::CalibrationObservations calibration = [&] {
-      const ScopedTimer timer(field(times, &StageTimes::loop_s));
-      return controller::VisionControlLoop(calibration_arm, rig, options).calibrate(s.trajectory);
-    }();
-    cell.world().restore_state(after_trajectory);
-    sim::SimRobot method_robot = robot;  // the servo's state after the trajectory
-    method_robot.keep_moves(nullptr);
-    SimArm method_arm(method_robot);
-    method_arm.set_stage_times(times);
-    controller::VisionControlLoop loop(method_arm, rig, options);
-    const controller::LoopResult r = [&] {
-      const ScopedTimer timer(field(times, &StageTimes::loop_s));
-      return loop.finish(calibration, observed);
-    }();
-    TrialResult t = measured(
-        r, rig, s, trial, seed,
-        arm.unsettled_moves() + calibration_arm.unsettled_moves() + method_arm.unsettled_moves(),
-        arm.sim_time_s() + calibration_arm.sim_time_s() + method_arm.sim_time_s());
-    t.method = choice.text();
-    t.method_wall_s = seconds_since(start_time);
-    results.push_back(std::move(t));
+  for (std::size_t m = 0; m < methods.size(); ++m) {
+    const controller::MethodChoice& choice = methods[m];
+    if (starting) starting(m);
+    try {
+      const auto start_time = std::chrono::steady_clock::now();
+      const auto method = std::make_unique<GuardedMethod>(
+          guarded([&] { return controller::make_method(choice, cameras); }));
+      controller::LoopOptions options = loop_options(s);
+      options.method = method.get();
+      // Its calibration: the same in every trial (from the same start, to the same poses), so its
+      // moves are kept like the trajectory's.
+      cell.world().restore_state(start);
+      sim::SimRobot calibration_robot = robot_at_start;
+      calibration_robot.keep_moves(&cell.moves());
+      SimArm calibration_arm(calibration_robot);
+      calibration_arm.set_stage_times(times);
+      const controller::CalibrationObservations calibration = [&] {
+        const ScopedTimer timer(field(times, &StageTimes::loop_s));
+        return controller::VisionControlLoop(calibration_arm, rig, options).calibrate(s.trajectory);
+      }();
+      cell.world().restore_state(after_trajectory);
+      sim::SimRobot method_robot = robot;  // the servo's state after the trajectory
+      method_robot.keep_moves(nullptr);
+      SimArm method_arm(method_robot);
+      method_arm.set_stage_times(times);
+      controller::VisionControlLoop loop(method_arm, rig, options);
+      const controller::LoopResult r = [&] {
+        const ScopedTimer timer(field(times, &StageTimes::loop_s));
+        return loop.finish(calibration, observed);
+      }();
+      TrialResult t = measured(
+          r, rig, s, trial, seed,
+          arm.unsettled_moves() + calibration_arm.unsettled_moves() + method_arm.unsettled_moves(),
+          arm.sim_time_s() + calibration_arm.sim_time_s() + method_arm.sim_time_s());
+      t.method = choice.text();
+      t.method_wall_s = seconds_since(start_time);
+      results.push_back(std::move(t));
+    } catch (const MethodThrew& e) {
+      results.push_back(method_failed_trial(s, trial, choice, method_threw(choice, e.what)));
+    }
   }
   return results;
+}
+
+TrialResult method_failed_trial(const Scenario& scenario, int trial,
+                                const controller::MethodChoice& method, std::string message) {
+  TrialResult t;
+  t.method = method.text();
+  t.trial = trial;
+  t.seed = trial_seed(scenario, trial);
+  t.status = controller::LoopStatus::kMethodFailed;
+  t.message = std::move(message);
+  t.target_mm = scenario.target_mm;
+  return t;
+}
+
+std::string method_threw(const controller::MethodChoice& method, const std::string& what) {
+  return "method '" + method.text() + "' threw: " + what;
+}
+
+std::string method_crashed(const controller::MethodChoice& method, const std::string& how) {
+  return "method '" + method.text() + "' crashed: " + how;
 }
 
 }  // namespace sm7::app

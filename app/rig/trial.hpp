@@ -3,7 +3,9 @@
 // and everything measured (app/rig/trial_result.hpp).
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "app/infra/stage_times.hpp"
@@ -71,15 +73,31 @@ std::uint64_t trial_seed(const Scenario& scenario, int trial);
 TrialResult run_trial(Cell& cell, int trial, StageTimes* times = nullptr,
                       FrameSink* frames = nullptr);
 
+// Called with a method's index before run_trial_methods runs anything of it (its factory first).
+using MethodStarting = std::function<void(std::size_t method)>;
+
 // Trial `trial` for every method on the same observations: the target look and the trajectory's
 // moves, renders and detections are made once; a method's calibration looks (before the target look
 // on its timeline) are made from the trial's start, which the cell then returns to, and its
 // refinement looks and placement from the state the trajectory left (the MuJoCo data and the servo
 // restored each time), so its result does not depend on the other methods. One result per method,
-// in order.
+// in order. A method whose factory, calibration_moves, estimate or refinement_move throws (anything)
+// fails its own trial (method_failed_trial, method_threw); the others' results are as without it.
 std::vector<TrialResult> run_trial_methods(Cell& cell, int trial,
                                            const std::vector<controller::MethodChoice>& methods,
-                                           StageTimes* times = nullptr,
-                                           FrameSink* frames = nullptr);
+                                           StageTimes* times = nullptr, FrameSink* frames = nullptr,
+                                           const MethodStarting& starting = {});
+
+// A trial `method` did not finish (controller::LoopStatus::kMethodFailed), the same however it
+// failed: its trial, seed, target and method, and `message`; nothing else of it is kept (no
+// cameras, steps, moves or times).
+TrialResult method_failed_trial(const Scenario& scenario, int trial,
+                                const controller::MethodChoice& method, std::string message);
+// How a method failed, the one wording of every failed trial's message:
+// "method 'NAME' threw: WHAT" (a call of the method threw; `what` is the exception's message)
+std::string method_threw(const controller::MethodChoice& method, const std::string& what);
+// "method 'NAME' crashed: HOW" (its worker process died while it ran; `how` as death_text gives
+// it, e.g. "signal 11 (SIGSEGV)")
+std::string method_crashed(const controller::MethodChoice& method, const std::string& how);
 
 }  // namespace sm7::app
