@@ -113,6 +113,20 @@ TEST(TrialWire, AResultThatDidNotPlaceHasNoPlacement) {
   EXPECT_FALSE(back.final_estimate);
 }
 
+TEST(TrialWire, AFailedMethodsTrialCrossesWithItsMessage) {
+  // The message as a method may make it: quotes, a tab, a newline, non-ASCII.
+  TrialResult r;
+  r.method = "mylab:k=3";
+  r.status = controller::LoopStatus::kMethodFailed;
+  r.message = "method 'mylab:k=3' threw: \"bad\"\tfit\nat step 2 \xc2\xb1";
+  const TrialResult back = from_wire(to_wire(r));
+  EXPECT_EQ(back.status, controller::LoopStatus::kMethodFailed);
+  EXPECT_STREQ(controller::to_string(back.status), "method_failed");
+  EXPECT_EQ(back.message, r.message);
+  EXPECT_EQ(back.method, r.method);
+  EXPECT_EQ(to_wire(r).find('\n'), std::string::npos);  // one line
+}
+
 TEST(TrialWire, AMalformedLineIsAnError) {
   EXPECT_THROW(from_wire("{\"trial\": 1}"), std::runtime_error);
   EXPECT_THROW(from_wire("not json"), std::runtime_error);
