@@ -14,6 +14,7 @@
 #include "app/infra/staged_output.hpp"
 #include "app/report/compare_report.hpp"
 #include "app/report/figures.hpp"
+#include "app/report/report.hpp"
 #include "app/rig/trial_pool.hpp"
 #include "app/scenario/paper_conditions.hpp"
 #include "app/scenario/scenario.hpp"
@@ -114,7 +115,13 @@ int run_compare(const std::string& out_dir, const CompareOptions& options) {
       RunOptions{options.full_frames});
   progress.finish();
   in.results.assign(scenarios.size(), {});
-  for (size_t i = 0; i < tasks.size(); ++i) in.results[tasks[i].scenario].push_back(results[i]);
+  std::vector<TrialResult> failed;  // the trials whose method failed, for stderr
+  for (size_t i = 0; i < tasks.size(); ++i) {
+    in.results[tasks[i].scenario].push_back(results[i]);
+    for (const TrialResult& r : results[i])
+      if (r.status == controller::LoopStatus::kMethodFailed) failed.push_back(r);
+  }
+  std::cerr << method_failures_text(failed);
 
   StagedOutput out(out_dir, "compare");
   const CompareReport report = write_compare_outputs(out, in);

@@ -59,6 +59,7 @@ int run_run(const std::string& scenario_path, const std::string& out_dir,
       },
       RunOptions{options.full_frames});
   progress.finish();
+  std::cerr << method_failures_text(trials);
   StagedOutput out(out_dir, "run");
   const std::vector<std::string> figure_data = write_run_outputs(out, "", scenario, trials);
   if (options.frames) write_trial0_frames(out, scenario, trials.at(0));
@@ -101,6 +102,7 @@ int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
       },
       RunOptions{options.full_frames});
   progress.finish();
+  std::cerr << method_failures_text(results);
 
   StagedOutput out(out_dir, "paper");
   const PaperReport report = write_paper_outputs(out, base, conditions, results, options.trials);

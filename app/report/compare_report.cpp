@@ -36,6 +36,8 @@ MethodSummary summarize(const std::vector<std::vector<TrialResult>>& trials, siz
     }
     for (const TrialCamera& c : t.cameras)
       if (c.fit_rms_px) fit.push_back(*c.fit_rms_px);
+    // A trial the method failed has no moves, frames or time of its own to count (not zeros).
+    if (t.status == controller::LoopStatus::kMethodFailed) continue;
     moves.push_back(t.extra_moves);
     frames.push_back(t.extra_frames);
     wall.push_back(t.method_wall_s);
@@ -109,21 +111,22 @@ CompareReport write_compare_outputs(StagedOutput& out, const CompareInput& in) {
       jm["placement_error_rms_mm"] = to_json(s.e9);
       jm["placement_error_euclid_mm"] = to_json(s.euclid);
       jm["fit_rms_px"] = to_json(s.fit);
-      jm["extra_moves_per_trial"] = s.extra_moves.mean;
-      jm["extra_frames_per_trial"] = s.extra_frames.mean;
+      // null when every trial failed (no moves of the method's to count)
+      jm["extra_moves_per_trial"] = Json(value_or_nan(s.extra_moves, s.extra_moves.mean));
+      jm["extra_frames_per_trial"] = Json(value_or_nan(s.extra_frames, s.extra_frames.mean));
       Json statuses;
       for (const auto& [k, n] : s.statuses) statuses[k] = n;
       jm["statuses"] = statuses;
       jc["methods"].push_back(jm);
       tc["methods"].push_back({{"method", in.methods[m]},
-                               {"wall_mean_s", s.wall_s.mean},
-                               {"wall_max_s", s.wall_s.max},
+                               {"wall_mean_s", value_or_nan(s.wall_s, s.wall_s.mean)},
+                               {"wall_max_s", value_or_nan(s.wall_s, s.wall_s.max)},
                                {"wall_total_s", s.wall_s.mean * s.wall_s.n}});
       csv << csv_field(cond.name) << ',' << region_text(cond) << ',' << cond.type << ','
           << (cond.hides_refinement ? 1 : 0) << ',' << csv_field(in.methods[m]) << ',' << s.trials
           << ',' << s.placed << ',' << csv_stats(s.e9) << ',' << csv_stats(s.euclid) << ','
-          << csv_stats(s.fit) << ',' << exact(s.extra_moves.mean) << ','
-          << exact(s.extra_frames.mean) << '\n';
+          << csv_stats(s.fit) << ',' << exact(value_or_nan(s.extra_moves, s.extra_moves.mean))
+          << ',' << exact(value_or_nan(s.extra_frames, s.extra_frames.mean)) << '\n';
       const std::string fig_row = csv_field(cond.name) + ',' + csv_field(in.methods[m]) + ',' +
                                   std::to_string(s.trials) + ',' + std::to_string(s.placed) + ',' +
                                   (s.e9.n ? exact(s.e9.mean) : "") + ',' +
@@ -134,11 +137,12 @@ CompareReport write_compare_outputs(StagedOutput& out, const CompareInput& in) {
         fig_a << fig_row;
       }
       char line[256];
-      std::snprintf(line, sizeof(line), "%-31s %-24s %3d/%-3d  %s ± %s   %.1f/%.1f\n",
+      std::snprintf(line, sizeof(line), "%-31s %-24s %3d/%-3d  %s ± %s   %s/%s\n",
                     cond.name.c_str(), in.methods[m].c_str(), s.placed, s.trials,
                     fixed(value_or_nan(s.e9, s.e9.mean), 3).c_str(),
-                    fixed(value_or_nan(s.e9, s.e9.std), 3).c_str(), s.extra_moves.mean,
-                    s.extra_frames.mean);
+                    fixed(value_or_nan(s.e9, s.e9.std), 3).c_str(),
+                    fixed(value_or_nan(s.extra_moves, s.extra_moves.mean), 1).c_str(),
+                    fixed(value_or_nan(s.extra_frames, s.extra_frames.mean), 1).c_str());
       table << line;
     }
     doc["conditions"].push_back(jc);

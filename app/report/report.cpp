@@ -1,6 +1,8 @@
 #include "app/report/report.hpp"
 
+#include <algorithm>
 #include <sstream>
+#include <utility>
 
 #include "app/report/figure_data.hpp"
 #include "app/report/figures.hpp"
@@ -57,6 +59,26 @@ Json to_json(const TrialsSummary& s) {
   j["placement_error_euclid_mm"] = to_json(s.placement_euclid_mm);
   j["fit_rms_px"] = to_json(s.fit_rms_px);
   return j;
+}
+
+std::string method_failures_text(const std::vector<TrialResult>& trials) {
+  std::vector<std::pair<std::string, int>> seen;
+  for (const TrialResult& t : trials) {
+    if (t.status != controller::LoopStatus::kMethodFailed) continue;
+    const auto it =
+        std::find_if(seen.begin(), seen.end(), [&](const auto& s) { return s.first == t.message; });
+    if (it == seen.end()) {
+      seen.emplace_back(t.message, 1);
+    } else {
+      ++it->second;
+    }
+  }
+  std::string text;
+  for (const auto& [message, n] : seen) {
+    text += "sm7sim: " + std::to_string(n) + (n == 1 ? " trial" : " trials") +
+            " failed: " + message + "\n";
+  }
+  return text;
 }
 
 Json trial_json(const TrialResult& t) {

@@ -20,6 +20,10 @@ struct TrialsSummary {
 TrialsSummary summarize_trials(const std::vector<TrialResult>& trials);
 Json to_json(const TrialsSummary& s);
 
+// What a command writes on stderr of the trials whose method failed (status method_failed): one
+// line per distinct message with how many trials had it, in the order first seen; "" when none.
+std::string method_failures_text(const std::vector<TrialResult>& trials);
+
 // How a run's target pixels were taken, for every file that reports a run (result.json,
 // compare.json, a sweep's points and summary): {"target_pixels": "observed" or "projection",
 // "target_pixels_ideal": false or true}; true: the simulator's projection of the target (ground

@@ -133,6 +133,7 @@ std::vector<std::string> write_run_frames(StagedOutput& out, const Scenario& s,
 
 std::vector<std::string> write_trial0_frames(StagedOutput& out, const Scenario& scenario,
                                              const TrialResult& trial0) {
+  if (trial0.status == controller::LoopStatus::kMethodFailed) return {};
   FrameRecorder recorder;
   Cell cell(scenario);
   const TrialResult again = run_trial(cell, 0, nullptr, &recorder);

@@ -64,7 +64,8 @@ std::vector<std::string> write_run_frames(StagedOutput& out, const Scenario& s,
 // Trial 0 of `scenario` once more in this process with a FrameRecorder (the trial pool's workers do
 // not send images back), checked against `trial0` (a trial depends only on its seed: the same
 // detections), and its frames and videos written into `out` (write_run_frames). `run --frames` and
-// `sweep --frames` write their frames through it.
+// `sweep --frames` write their frames through it. Nothing when trial0's method failed
+// (method_failed: nothing of it was kept, and running it again could end this process).
 std::vector<std::string> write_trial0_frames(StagedOutput& out, const Scenario& scenario,
                                              const TrialResult& trial0);
 

@@ -317,8 +317,10 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
   std::map<int, std::vector<TrialResult>> arrived;  // scenario -> its trials so far
   std::map<int, std::vector<TrialResult>> to_draw;  // point -> its trials, for --frames
   int trials_done = 0;
+  std::vector<TrialResult> failed;  // the trials whose method failed, for stderr
   run_trial_tasks_each(scenarios, tasks, options.jobs, [&](int task, TrialResult r) {
     const TrialTask& t = tasks[task];
+    if (r.status == controller::LoopStatus::kMethodFailed) failed.push_back(r);
     auto& trials = arrived[t.scenario];
     trials.push_back(std::move(r));
     progress.update(++trials_done, "point " + std::to_string(scenario_point[t.scenario]) +
@@ -338,6 +340,7 @@ int run_sweep(const std::string& spec_path, const std::string& out_dir,
     }
   });
   progress.finish();
+  std::cerr << method_failures_text(failed);
   // --frames: trial 0 of each chosen point drawn in this process, its folder committed whole, then
   // the point's file: a kill in between leaves the point to be made again.
   for (const auto& [i, trials] : to_draw) {
