@@ -62,8 +62,10 @@ Json measure_condition(const app::PaperCondition& cond, int trials,
   std::vector<double> placement, fit, centre;
   int detections = 0, truth_visible = 0;
   app::StageTimes t;
+  Json method_failures = Json::array();
   for (int k = 0; k < trials; ++k) {
     const app::TrialResult r = app::run_trial(cell, k, &t);
+    if (r.status == controller::LoopStatus::kMethodFailed) method_failures.push_back(r.message);
     if (r.placement) placement.push_back(r.placement->error_rms_mm);
     for (const auto& c : r.cameras) {
       if (c.fit_rms_px) fit.push_back(*c.fit_rms_px);
@@ -109,6 +111,32 @@ Json measure_condition(const app::PaperCondition& cond, int trials,
   r["full_frame_detector_calls_per_trial"] = t.full_frame_detections * per;
   r["frames_per_second"] = t.frames / t.trial_s;
   r["render_frames_per_second"] = t.frames / t.render_s;
+  if (!method_failures.empty()) r["method_failures"] = method_failures;
+  return r;
+}
+
+Json crashed_condition(const app::PaperCondition& cond, int trials, const std::string& message) {
+  Json r;
+  r["condition"] = cond.name;
+  r["trials"] = trials;
+  r["trials_placed"] = 0;
+  r["placement_error_rms_mm"] = mean_max({});
+  r["fit_rms_px"] = mean_max({});
+  Json ce = mean_max({});
+  ce["rms"] = nullptr;
+  r["detector_centre_error_px"] = ce;
+  r["detections"] = nullptr;
+  r["truth_visible"] = nullptr;
+  Json time;
+  for (const char* k : {"total", "physics", "rendering", "sensor_model", "detection", "estimation",
+                        "ground_truth", "other"})
+    time[k] = nullptr;
+  r["time_per_trial_s"] = time;
+  for (const char* k :
+       {"frames_per_trial", "detector_calls_per_trial", "full_frame_detector_calls_per_trial",
+        "frames_per_second", "render_frames_per_second"})
+    r[k] = nullptr;
+  r["method_failures"] = Json::array({message});
   return r;
 }
 

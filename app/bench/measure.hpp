@@ -27,7 +27,15 @@ inline constexpr int kReferenceRepeats = 5;
 // One condition's trials: accuracy from the typed trial results, time from the timers. `cell` is the
 // suite's simulated cell: made for this condition, or taken over from the previous one when its scene
 // has the same structure (app::Cell::take), as a worker of `paper` does.
+// A trial whose method failed (app::method_failed_trial) counts as not placed and adds its message
+// to "method_failures", a key the condition has only then.
 Json measure_condition(const app::PaperCondition& condition, int trials,
                        std::unique_ptr<app::Cell>& cell, const app::RunOptions& options);
+
+// A condition whose worker died in the method (`message`: app::method_crashed): its keys as
+// measure_condition writes them, nothing placed, nothing measured (nulls), the message in
+// "method_failures".
+Json crashed_condition(const app::PaperCondition& condition, int trials,
+                       const std::string& message);
 
 }  // namespace sm7::bench

@@ -9,11 +9,14 @@
 #include "app/bench/measure.hpp"
 #include "app/infra/errors.hpp"
 #include "app/infra/format.hpp"
+#include "app/infra/process_pool.hpp"
 #include "app/infra/provenance.hpp"
 #include "app/infra/staged_output.hpp"
 #include "app/infra/stats.hpp"
 #include "app/infra/version.hpp"
+#include "app/rig/trial.hpp"
 #include "app/scenario/paper_conditions.hpp"
+#include "controller/method_registry.hpp"
 
 namespace sm7::bench {
 int run_bench(const BenchOptions& options) {
@@ -59,22 +62,58 @@ int run_bench(const BenchOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<double> reference;
   for (int i = 0; i < kReferenceRepeats; ++i) reference.push_back(reference_workload_s());
-  std::unique_ptr<app::Cell> cell;
+  // The conditions one after the other on one cell: in this process with a built-in method, else
+  // in one worker process (app/infra/process_pool.hpp), so that a method that crashes ends only the
+  // condition it ran (crashed_condition) and a replacement goes on with the next.
+  std::vector<const app::PaperCondition*> chosen;
   for (const auto& n : names) {
-    const auto it = std::find_if(all.begin(), all.end(),
-                                 [&](const app::PaperCondition& c) { return c.name == n; });
-    std::cerr << "bench: " << n << " (" << app::counted(options.trials, "trial") << ")\n";
-    doc["conditions"].push_back(
-        measure_condition(*it, options.trials, cell, app::RunOptions{options.full_frames}));
+    chosen.push_back(&*std::find_if(all.begin(), all.end(),
+                                    [&](const app::PaperCondition& c) { return c.name == n; }));
   }
+  const controller::MethodSpec* spec = controller::find_method(base.method.name);
+  app::PoolOptions pool;
+  pool.isolate = !spec || spec->source != controller::kBuiltInSource;
+  std::vector<Json> measured(chosen.size());
+  pool.on_death = [&](const app::PoolDeath& death) {
+    measured.at(death.task) =
+        crashed_condition(*chosen.at(death.task), options.trials,
+                          app::method_crashed(base.method, app::death_text(death)));
+    return app::AfterDeath::kSkip;
+  };
+  std::unique_ptr<app::Cell> cell;
+  app::run_process_pool(
+      static_cast<int>(chosen.size()), 1,
+      [&](int i, const app::PoolNote&) {
+        std::cerr << "bench: " << chosen[i]->name << " (" << app::counted(options.trials, "trial")
+                  << ")\n";
+        Json c = measure_condition(*chosen[i], options.trials, cell,
+                                   app::RunOptions{options.full_frames});
+        if (pool.isolate) return c.dump();  // exact: doubles are written to read back the same
+        measured[i] = std::move(c);
+        return std::string();
+      },
+      [&](int i, const std::string& line) {
+        if (pool.isolate) measured.at(i) = Json::parse(line);
+      },
+      pool);
+  for (Json& c : measured) doc["conditions"].push_back(std::move(c));
   for (int i = 0; i < kReferenceRepeats; ++i) reference.push_back(reference_workload_s());
   const double ref = app::median(reference);
   doc["reference_workload_s"] = ref;
   doc["reference_workload_samples_s"] = reference;
   double total_trial_s = 0.0;
+  int method_failures = 0;
   for (auto& c : doc["conditions"]) {
-    c["time_ratio"] = c["time_per_trial_s"]["total"].get<double>() / ref;
-    total_trial_s += c["time_per_trial_s"]["total"].get<double>() * options.trials;
+    const Json total = c["time_per_trial_s"]["total"];
+    c["time_ratio"] = total.is_number() ? Json(total.get<double>() / ref) : Json(nullptr);
+    if (total.is_number()) total_trial_s += total.get<double>() * options.trials;
+    if (c.contains("method_failures")) {
+      for (const auto& m : c["method_failures"]) {
+        std::cerr << "sm7sim: " << c["condition"].get<std::string>()
+                  << ": trial failed: " << m.get<std::string>() << "\n";
+        ++method_failures;
+      }
+    }
   }
   doc["wall_time_s"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -104,13 +143,14 @@ int run_bench(const BenchOptions& options) {
       "times: seconds per trial; ratio: per trial / reference workload (%.4f s, median of %d)\n",
       ref, 2 * kReferenceRepeats);
 
-  int failures = 0;
+  // A trial the method failed fails the run whatever the baseline says, and is never a baseline.
+  int failures = method_failures;
   if (!old_doc.is_null()) {
     std::cout << "\nagainst " << options.baseline << " (accuracy: fails above old + "
               << kAccuracyAbsTol << " + " << kAccuracyRelTol * 100
               << "% of old; time ratio: fails above x" << kTimeRatioFactor << ")\n";
     Json comparison;
-    failures = compare(old_doc, doc, options.baseline, comparison);
+    failures += compare(old_doc, doc, options.baseline, comparison);
     doc["comparison"] = comparison;
   }
 
@@ -118,7 +158,10 @@ int run_bench(const BenchOptions& options) {
   out.write_text("bench.json", doc.dump(2) + "\n");
   app::stage_provenance(out);
   out.commit();
-  if (options.update_baseline) {
+  if (options.update_baseline && method_failures > 0) {
+    std::cout << "baseline not written: the method failed in "
+              << app::counted(method_failures, "trial") << "\n";
+  } else if (options.update_baseline) {
     Json baseline = doc;
     baseline.erase("comparison");
     app::write_file_atomically(options.baseline, baseline.dump(2) + "\n");
@@ -126,9 +169,13 @@ int run_bench(const BenchOptions& options) {
   }
   std::cout << "bench.json in " << options.out_dir << " (" << app::fixed(doc["wall_time_s"], 1)
             << " s)";
-  if (!old_doc.is_null()) {
-    std::cout << (failures ? "; FAILED: " + std::to_string(failures) + " check(s) regressed"
-                           : "; gate passed");
+  const int regressed = failures - method_failures;
+  if (!old_doc.is_null() && (regressed > 0 || method_failures == 0)) {
+    std::cout << (regressed ? "; FAILED: " + std::to_string(regressed) + " check(s) regressed"
+                            : "; gate passed");
+  }
+  if (method_failures > 0) {
+    std::cout << "; FAILED: the method failed in " << app::counted(method_failures, "trial");
   }
   std::cout << "\n";
   return failures ? 1 : 0;

@@ -10,7 +10,9 @@
 // gate.hpp) it prints old, new and change and fails (exit 1) when accuracy regresses beyond
 // kAccuracyRelTol / kAccuracyAbsTol, or when a condition's time per trial, as a ratio to a
 // reference workload timed in the same run, grew by more than kTimeRatioFactor. --update-baseline
-// writes this run as the new baseline instead.
+// writes this run as the new baseline instead. A trial whose method failed (docs/methods.md) fails
+// the run (exit 1) whatever the baseline, and is never written as one; a method not built in runs
+// in a worker process, so that its crash fails only the condition it ran.
 #include <string>
 #include <vector>
 
