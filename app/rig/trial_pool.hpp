@@ -3,6 +3,11 @@
 // OSMesa context (one llvmpipe rasterizer is shared by every context in a process, so threads would
 // serialise on it; processes do not). Trial k always has the same seed, whichever worker runs it, and
 // results come back in task order (through app/rig/trial_wire.hpp), so the output is identical for every `jobs`.
+// jobs == 1 runs in the calling process when every method is built in (controller::kBuiltInSource),
+// else in one worker. A method that throws fails its own trial (run_trial_methods); one that crashes
+// its worker too (controller::LoopStatus::kMethodFailed, app/rig/trial.hpp's wording), and the
+// worker's replacement runs the task's other methods again without it, which gives their same
+// numbers (docs/methods.md#when-a-method-fails).
 //
 // Across machines, run independent shards on an existing engine (Slurm array, GNU parallel): see
 // docs/performance.md; nothing here schedules work across machines.
