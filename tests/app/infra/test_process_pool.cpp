@@ -159,6 +159,29 @@ TEST(ProcessPool, AWorkerEndedBySigtermInterruptsThePool) {
   EXPECT_EQ(asked, 0);
 }
 
+TEST(ProcessPool, SigtermToTheParentStopsAnIsolatedWorker) {
+  // The worker sends the parent SIGTERM (as a scheduler would) and waits: the parent forwards it,
+  // waits for the worker and throws Interrupted, long before the worker's 30 s are up.
+  PoolOptions options;
+  options.isolate = true;
+  options.on_death = [](const PoolDeath&) { return AfterDeath::kRetry; };
+  bool arrived = false;
+  try {
+    run_process_pool(
+        1, 1,
+        [](int, const PoolNote&) {
+          ::kill(::getppid(), SIGTERM);
+          ::sleep(30);
+          return std::string("late");
+        },
+        [&](int, const std::string&) { arrived = true; }, options);
+    FAIL() << "no exception";
+  } catch (const Interrupted& e) {
+    EXPECT_EQ(e.signal, SIGTERM);
+  }
+  EXPECT_FALSE(arrived);
+}
+
 TEST(ProcessPool, InTheCallingProcessNotesGoNowhereAndResultsArrive) {
   std::map<int, std::string> results;
   const pid_t caller = ::getpid();
