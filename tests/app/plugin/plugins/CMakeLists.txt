@@ -5,9 +5,10 @@
 #   no_methods     exports no sm7_method_plugin_methods
 #   clash          names a method `paper`, as a built-in is named
 #   bad_spec       a parameter's default outside its range
+#   failing        methods that throw and segfault
 set(SM7_TEST_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/lib PARENT_SCOPE)
 set(SM7_TEST_PLUGINS)
-foreach(name good other_version no_methods clash bad_spec)
+foreach(name good other_version no_methods clash bad_spec failing)
   if(name STREQUAL good)
     set(source ${PROJECT_SOURCE_DIR}/examples/method_plugin/recency_method.cpp)
   else()
