@@ -30,6 +30,7 @@ class Failing : public controller::EstimationMethod {
     if (!crash_) throw std::runtime_error("no estimate today");
     const rlimit none{0, 0};
     ::setrlimit(RLIMIT_CORE, &none);  // no core file
+    ::signal(SIGSEGV, SIG_DFL);       // not a sanitizer's handler: the signal itself
     ::raise(SIGSEGV);
     std::abort();
   }

@@ -20,10 +20,11 @@
 namespace sm7::app {
 namespace {
 
-// Ends the calling worker with `signal_number`, writing no core file.
+// Ends the calling worker with `signal_number` (its default action), writing no core file.
 [[noreturn]] void die(int signal_number) {
   const rlimit none{0, 0};
   ::setrlimit(RLIMIT_CORE, &none);
+  ::signal(signal_number, SIG_DFL);  // not a sanitizer's handler: the signal itself
   ::raise(signal_number);
   std::abort();
 }

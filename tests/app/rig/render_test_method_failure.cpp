@@ -30,6 +30,7 @@ namespace {
 [[noreturn]] void die(int signal_number) {
   const rlimit none{0, 0};
   ::setrlimit(RLIMIT_CORE, &none);
+  ::signal(signal_number, SIG_DFL);  // not a sanitizer's handler: the signal itself
   ::raise(signal_number);
   std::abort();
 }

@@ -23,6 +23,7 @@ class Failing : public EstimationMethod {
     if (!crash_) throw std::runtime_error("the samples disagree");
     const rlimit none{0, 0};
     ::setrlimit(RLIMIT_CORE, &none);
+    ::signal(SIGSEGV, SIG_DFL);  // not a sanitizer's handler: the signal itself
     ::raise(SIGSEGV);
     std::abort();
   }
