@@ -1,6 +1,7 @@
 // A plug-in's method that throws or segfaults fails its own trials, never the command: `compare`
-// and `run` with jobs 1 (a worker: the methods are not built in) and 2 return (exit 1: not every
-// trial placed), name each failure on stderr, write method_failed with the message in their files,
+// (jobs 1, a worker since the methods are not built in, and 2), `run` and `paper` return (exit 1:
+// not every trial placed) and `sweep` (exit 0, as for any unplaced trial), name each failure on
+// stderr, write method_failed with the message in their files and count the trials as not placed,
 // and the paper method's numbers beside them are those of a compare of paper alone.
 #include <gtest/gtest.h>
 
@@ -65,6 +66,38 @@ TEST(PluginFailureCli, RunWritesTheFailedTrials) {
     EXPECT_EQ(t["message"], kCrashed);
     EXPECT_TRUE(t["placement_error_rms_mm"].is_null());
   }
+  EXPECT_EQ(doc["summary"]["trials_placed"], 0);
+}
+
+TEST(PluginFailureCli, ASweepsRowsAndSummaryCountTheFailedTrials) {
+  const ScratchDir dir("plugin-failure-sweep");
+  fs::copy_file(kPlugin, dir / "libfailing.so");
+  dir.write("base.yaml", read_text(kMinimal) + "\nplugins: [libfailing.so]\n");
+  const fs::path spec =
+      dir.write("spec.yaml",
+                "scenario: base.yaml\ntrials: 2\n"
+                "parameters:\n  - {key: method, values: [paper, failing_segfaults]}\n");
+  const auto r =
+      run_cli("sweep " + single_quoted(spec) + " --figures none -o " + single_quoted(dir / "out"));
+  // A sweep's exit does not depend on placement (as for any trial that did not place).
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("sm7sim: 2 trials failed: " + kCrashed + "\n"), std::string::npos) << r.err;
+  const std::string rows = read_text(dir / "out/sweep.csv");
+  EXPECT_NE(rows.find(",method_failed,,,,,,," + kCrashed + "\n"), std::string::npos) << rows;
+  const Json summary = Json::parse(read_text(dir / "out/summary.json"));
+  ASSERT_EQ(summary.at("points").size(), 2u);
+  EXPECT_EQ(summary["points"][1].at("trials_placed"), 0) << summary["points"][1];
+}
+
+TEST(PluginFailureCli, PapersTableCountsTheFailedTrials) {
+  const ScratchDir dir("plugin-failure-paper");
+  const auto r = run_cli("paper --plugin " + single_quoted(kPlugin) +
+                         " --method failing_throws --trials 1 --figures none -o " +
+                         single_quoted(dir / "out"));
+  ASSERT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("sm7sim: 15 trials failed: " + kThrew + "\n"), std::string::npos) << r.err;
+  const Json doc = Json::parse(read_text(dir / "out/no_obstacle/result.json"));
+  EXPECT_EQ(doc["trials"][0]["status"], "method_failed");
   EXPECT_EQ(doc["summary"]["trials_placed"], 0);
 }
 
