@@ -59,6 +59,7 @@ int run_run(const std::string& scenario_path, const std::string& out_dir,
       },
       RunOptions{options.full_frames});
   progress.finish();
+  std::cerr << method_failures_text(trials);
   write_run_folder(out_dir, scenario, trials, options.frames, options.figure_formats);
 
   const TrialsSummary summary = summarize_trials(trials);
@@ -96,6 +97,7 @@ int run_paper(const std::string& base_scenario_path, const std::string& out_dir,
       },
       RunOptions{options.full_frames});
   progress.finish();
+  std::cerr << method_failures_text(results);
 
   StagedOutput out(out_dir, "paper");
   const PaperReport report = write_paper_outputs(out, base, conditions, results, options.trials);
