@@ -6,6 +6,8 @@
 // Bad input raises a Python exception and never ends the interpreter: a UserError (a scenario file,
 // a joint set) is a ValueError with the message sm7sim prints; wrong array shapes, non-finite
 // numbers and unknown cameras are ValueError, an index out of range IndexError.
+#include <csignal>
+
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -618,6 +620,8 @@ class PythonMethod final : public controller::EstimationMethod {
     try {
       return f();
     } catch (const py::error_already_set& e) {
+      // Ctrl-C in the method's call stops the run (KeyboardInterrupt, below), not only its trial.
+      if (e.matches(PyExc_KeyboardInterrupt)) throw app::Interrupted(SIGINT);
       throw method_error(source_ + "." + call, e);
     } catch (const std::runtime_error&) {
       throw;
@@ -866,12 +870,15 @@ PYBIND11_MODULE(_sm7, m) {
   // The file a build folder holds at its top, for sm7.dask.program() (python/sm7/dask.py).
   m.attr("_BUILD_TREE_MARKER") = sm7::kBuildTreeMarker;
 
-  // Bad input: the message sm7sim prints after "sm7sim: " (file, key or line, what was expected).
+  // Bad input: the message sm7sim prints after "sm7sim: " (file, key or line, what was expected);
+  // an interrupt (Ctrl-C inside a method's call) as KeyboardInterrupt.
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const app::UserError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const app::Interrupted& e) {
+      PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
     }
   });
 

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "app/infra/errors.hpp"
 #include "app/rig/sim_rig.hpp"
 #include "app/rig/sim_setup.hpp"
 #include "controller/method_registry.hpp"
@@ -124,11 +125,14 @@ struct MethodThrew {
 };
 
 // A method's call, its exception (whatever it is) turned into MethodThrew, so only what the method
-// itself throws fails its trial; the simulator's failures stay the command's.
+// itself throws fails its trial; the simulator's failures stay the command's, and an interrupt that
+// arrived during the call (Interrupted: Ctrl-C in a Python method) stops the run.
 template <typename Call>
 auto guarded(Call&& call) {
   try {
     return call();
+  } catch (const Interrupted&) {
+    throw;
   } catch (const std::exception& e) {
     throw MethodThrew{e.what()};
   } catch (...) {

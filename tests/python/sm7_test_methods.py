@@ -28,6 +28,19 @@ class Broken(sm7.Method):
         return sm7.Estimate()
 
 
+class Interrupting(sm7.Method):
+    """Ctrl-C arrives during its second estimate"""
+
+    def __init__(self):
+        self.calls = 0
+
+    def estimate(self, samples, target_px, initial, context):
+        self.calls += 1
+        if self.calls == 2:
+            raise KeyboardInterrupt
+        return sm7.Estimate()
+
+
 class Recorder(sm7.Method):
     """the paper's estimate; records what it was given (one trial: each trial has its own copy)"""
 

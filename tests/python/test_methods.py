@@ -13,7 +13,7 @@ import pytest
 
 import sm7
 from conftest import ROOT, cli
-from sm7_test_methods import Broken, LooksMore, PaperAgain, Recorder
+from sm7_test_methods import Broken, Interrupting, LooksMore, PaperAgain, Recorder
 
 MINIMAL = str(ROOT / "scenes" / "examples" / "minimal.yaml")
 # Files of a folder that depend on the run's time and machine, not on its numbers.
@@ -128,19 +128,21 @@ def test_calibration_and_refinement_looks_are_made_and_paid_for():
     assert all(looks[-1] == ("refinement", 0) for looks in last)
 
 
-def test_a_python_exception_names_the_method_its_type_and_message():
-    # the trial of the method fails (or, without a per-trial status for a failing method, the
-    # call): the message carries the method's source, the call, the exception's type and message
-    try:
-        r = sm7.compare(MINIMAL, methods=["paper", Broken()], trials=1)
-    except RuntimeError as e:
-        message = str(e)
-    else:
-        trial = r["per_trial"][0][0]
-        assert trial[0]["status"] == "placed"
-        message = trial[1]["status"] + " " + trial[1]["message"]
-    assert "python:sm7_test_methods.Broken.estimate" in message
-    assert "ZeroDivisionError: broken on purpose" in message
+def test_a_python_exception_fails_its_own_trial_naming_the_method_its_type_and_message():
+    # the trial of the method fails, the other method's does not: the message carries the method's
+    # source, the call, the exception's type and message
+    r = sm7.compare(MINIMAL, methods=["paper", Broken()], trials=1)
+    trial = r["per_trial"][0][0]
+    assert trial[0]["status"] == "placed"
+    assert trial[1]["status"] == "method_failed"
+    assert "python:sm7_test_methods.Broken.estimate" in trial[1]["message"]
+    assert "ZeroDivisionError: broken on purpose" in trial[1]["message"]
+
+
+def test_ctrl_c_inside_a_method_stops_the_run():
+    # KeyboardInterrupt raised in a method's call is not that method's failure: the run stops
+    with pytest.raises(KeyboardInterrupt):
+        sm7.compare(MINIMAL, methods=["paper", Interrupting()], trials=2)
 
 
 def test_a_method_that_cannot_be_imported_by_name_is_refused_for_jobs():
