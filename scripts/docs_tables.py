@@ -105,6 +105,14 @@ SOURCES = {s.name: s for s in [
     Source("cluster-dask",
            ["/usr/bin/python3", "scripts/measure_dask.py", "{out}/dask_measure.json"],
            ["dask_measure.json"], measurement=True),
+    # What a method from outside the build costs (docs/performance.md): a plug-in's and a Python
+    # class's, each against the same method built in.
+    Source("method-plugin",
+           ["/usr/bin/python3", "scripts/measure_plugin.py", "{out}/plugin_measure.json",
+            "--sm7sim", "{sm7sim}"], ["plugin_measure.json"], measurement=True),
+    Source("method-python",
+           ["/usr/bin/python3", "scripts/measure_python_method.py", "{out}/python_method.json"],
+           ["python_method.json"], measurement=True),
 ]}
 
 
@@ -555,6 +563,50 @@ def render_cluster_overhead_dask():
             ]))
 
 
+# --- what a method from outside the build costs (scripts/measure_plugin.py, ...python_method.py) ---
+
+def medians(d, scale=1.0, digits=3):
+    return fmt(d["median"] * scale, digits)
+
+
+def render_method_plugin():
+    doc = SOURCES["method-plugin"].read_json("plugin_measure.json")
+    m, t, r = doc["machine"], doc["trial_method_wall_s"], doc["run_wall_s"]
+    e, n = doc["estimate_us"], doc["trials"]
+    trial_s = r["without_plugin"]["median"] / n
+    return (f"Measured {measured_on(m, m['date_utc'], m['load_average_before'])}, medians of "
+            f"{doc['repeats']} runs of {n} trials of `{doc['scenario']}`:\n\n"
+            + table(["", "built in (`paper`)", "from the plug-in (`mylab_paper`)"], [
+                ["loading the library, once per process (ms)", "—", fmt(doc["plugin_open_ms"], 2)],
+                ["one estimate (4)-(7), CPU (µs)", fmt(e["paper"], 1), fmt(e["mylab_paper"], 1)],
+                ["the method's work in a trial, wall (ms)", medians(t["paper"], 1e3, 2),
+                 medians(t["mylab_paper"], 1e3, 2)],
+            ])
+            + f"\n\n`run` of the same scene with `paper`, the whole command for {n} trials: "
+            f"{medians(r['without_plugin'], digits=2)} s without `--plugin`, "
+            f"{medians(r['with_plugin'], digits=2)} s with it (the library loaded, its methods "
+            f"unused). The load is {fmt(doc['plugin_open_ms'] / 1e3 / trial_s * 100, 2)} % of one "
+            f"trial ({fmt(trial_s, 2)} s, the command's time over its trials), once per process.")
+
+
+def render_method_python():
+    doc = SOURCES["method-python"].read_json("python_method.json")
+    m = doc["machine"]
+    return (f"Measured {measured_on(m, m['date_utc'], m['load_average_before'])}, medians of "
+            f"{len(doc['paper_wall_s']['samples'])} runs of {doc['trials']} trials of the paper's "
+            f"scene, {doc['calls']} calls of the Python method:\n\n"
+            + table(["", "time"], [
+                ["`paper` built in, its work over the trials (s)",
+                 medians(doc["paper_wall_s"], digits=4)],
+                ["the same method in Python (`sm7.Method`), over the same trials (s)",
+                 medians(doc["python_wall_s"], digits=4)],
+                ["what Python adds per call of the loop (µs)",
+                 medians(doc["overhead_per_call_us"], digits=1)],
+                ["the adapter per call, at most: everything outside the method's body (µs)",
+                 medians(doc["adapter_per_call_us_at_most"], digits=1)],
+            ]))
+
+
 TABLES = {
     "paper-conditions": ("paper", render_paper_conditions),
     "compare-placement": ("compare-paper", render_compare_placement),
@@ -572,6 +624,8 @@ TABLES = {
     "cluster-merge": ("cluster-slurm", render_cluster_merge),
     "cluster-overhead-slurm": ("cluster-slurm", render_cluster_overhead_slurm),
     "cluster-overhead-dask": ("cluster-dask", render_cluster_overhead_dask),
+    "method-plugin-cost": ("method-plugin", render_method_plugin),
+    "method-python-cost": ("method-python", render_method_python),
 }
 
 

@@ -31,7 +31,6 @@ import json
 import os
 import platform
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
@@ -85,6 +84,7 @@ def main():
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--scenario", default=f"{sm7.data_dir()}/scenes/paper/no_obstacle.yaml")
     args = parser.parse_args()
+    load = os.getloadavg()
     one(args.scenario, 1)  # the first trial builds the cell and fills its memos
     runs = [one(args.scenario, args.trials) for _ in range(args.repeats)]
     calls = runs[0][3]
@@ -101,8 +101,8 @@ def main():
         "machine": {
             "platform": platform.platform(),
             "cpus": os.cpu_count(),
-            "uptime": subprocess.run(["uptime"], capture_output=True, text=True).stdout.strip(),
-            "utc": time.strftime("%Y-%m-%d %H:%M:%S", time.gmtime()),
+            "load_average_before": load,
+            "date_utc": time.strftime("%Y-%m-%dT%H:%M:%S", time.gmtime()),
         },
     }
     with open(args.out, "w") as f:
