@@ -41,9 +41,7 @@ std::unique_ptr<EstimationMethod> orthographic(OrthographicMethodOptions o,
 }
 
 std::vector<MethodSpec> build_registry() {
-  auto nothing_missing = [](const MethodValues&, const std::vector<CameraKnowledge>&) {
-    return std::optional<std::string>();
-  };
+  const decltype(MethodSpec::missing) nothing_missing;  // empty: needs nothing of the cameras
   std::vector<MethodSpec> r;
   r.push_back({"paper",
                "the paper's method: W = I in (4)-(5), the estimate (6)-(7) after the trajectory",
@@ -104,21 +102,21 @@ std::vector<MethodSpec> build_registry() {
                  return std::unique_ptr<EstimationMethod>(std::make_unique<PinholeMethod>(
                      PinholeOptions{static_cast<int>(v.at("grid")), v.at("margin_mm")}));
                }});
-  r.push_back({"changepoint",
-               "a camera that moved: per camera a chi-square test of the one-C fit; if it fails, the "
-               "step K that splits the samples into two explained segments, and the camera is left "
-               "out of (6)-(7)",
-               {{"model_error_px", 0, 5, false, 0.3,
-                 "the orthographic model's own error per axis, added to the detector's noise"},
-                {"min_segment", 4, 10, true, 6, "samples each segment of a split needs"}},
-               nothing_missing,
-               [](const MethodValues& v, const std::vector<CameraKnowledge>&) {
-                 ChangePointRule rule;
-                 rule.model_error_px = v.at("model_error_px");
-                 rule.min_segment = static_cast<int>(v.at("min_segment"));
-                 return std::unique_ptr<EstimationMethod>(
-                     std::make_unique<ChangePointMethod>(rule));
-               }});
+  r.push_back(
+      {"changepoint",
+       "a camera that moved: per camera a chi-square test of the one-C fit; if it fails, the "
+       "step K that splits the samples into two explained segments, and the camera is left "
+       "out of (6)-(7)",
+       {{"model_error_px", 0, 5, false, 0.3,
+         "the orthographic model's own error per axis, added to the detector's noise"},
+        {"min_segment", 4, 10, true, 6, "samples each segment of a split needs"}},
+       nothing_missing,
+       [](const MethodValues& v, const std::vector<CameraKnowledge>&) {
+         ChangePointRule rule;
+         rule.model_error_px = v.at("model_error_px");
+         rule.min_segment = static_cast<int>(v.at("min_segment"));
+         return std::unique_ptr<EstimationMethod>(std::make_unique<ChangePointMethod>(rule));
+       }});
   return r;
 }
 
@@ -145,13 +143,12 @@ std::string spec_problem(const MethodSpec& m) {
       return "method name '" + m.name + "' has a character other than a letter, digit, _ or -";
   }
   if (!m.make) return "method '" + m.name + "' has no factory";
-  if (!m.missing) return "method '" + m.name + "' has no check of what it needs (missing)";
   for (const auto& p : m.parameters) {
     const bool bad_range = !std::isfinite(p.min) || !std::isfinite(p.max) || p.min > p.max;
     const bool bad_default =
-        p.default_value && (!std::isfinite(*p.default_value) || *p.default_value < p.min ||
-                            *p.default_value > p.max ||
-                            (p.whole && *p.default_value != std::floor(*p.default_value)));
+        p.default_value &&
+        (!std::isfinite(*p.default_value) || *p.default_value < p.min || *p.default_value > p.max ||
+         (p.whole && *p.default_value != std::floor(*p.default_value)));
     if (p.key.empty() || bad_range || bad_default) {
       return "method '" + m.name + "': parameter '" + p.key +
              "' needs a key, a finite range min <= max and a default inside it";
@@ -162,7 +159,9 @@ std::string spec_problem(const MethodSpec& m) {
 
 }  // namespace
 
-const std::deque<MethodSpec>& method_registry() { return registry(); }
+const std::deque<MethodSpec>& method_registry() {
+  return registry();
+}
 
 void add_methods(std::vector<MethodSpec> specs) {
   for (std::size_t i = 0; i < specs.size(); ++i) {
@@ -235,7 +234,7 @@ std::optional<MethodProblem> check_method(const MethodChoice& choice,
                                     " in [" + number(p->min) + ", " + number(p->max) + "]"};
     }
   }
-  if (auto m = spec->missing(method_values(choice), cameras)) {
+  if (auto m = spec->missing ? spec->missing(method_values(choice), cameras) : std::nullopt) {
     return MethodProblem{"", "method '" + spec->name + "': " + *m};
   }
   return std::nullopt;

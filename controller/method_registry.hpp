@@ -35,7 +35,8 @@ struct MethodSpec {
   std::string summary;
   std::vector<MethodParameter> parameters;
   // What the method needs that neither the parameters nor what the user states of the cameras
-  // give: a message naming the camera or the parameter and the missing key, or nullopt.
+  // give: a message naming the camera or the parameter and the missing key, or nullopt. Empty: the
+  // method needs nothing of the cameras.
   std::function<std::optional<std::string>(const MethodValues&,
                                            const std::vector<CameraKnowledge>&)>
       missing;

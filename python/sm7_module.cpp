@@ -683,9 +683,6 @@ std::string register_python_method(const py::handle& method) {
   const py::object doc = method.attr("__doc__");
   spec.summary = doc.is_none() ? "a method written in Python" : text(doc);
   spec.summary = spec.summary.substr(0, spec.summary.find('\n'));
-  spec.missing = [](const controller::MethodValues&, const std::vector<CameraKnowledge>&) {
-    return std::optional<std::string>();
-  };
   spec.make = [slot, source](const controller::MethodValues&,
                              const std::vector<CameraKnowledge>& cameras)
       -> std::unique_ptr<controller::EstimationMethod> {

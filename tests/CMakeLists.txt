@@ -26,7 +26,8 @@ set(SM7_TEST_LIBS_integration sm7_rig)
 
 add_library(sm7_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/support_cli.cpp
                                      ${CMAKE_CURRENT_SOURCE_DIR}/support/support_bad_input.cpp
-                                     ${CMAKE_CURRENT_SOURCE_DIR}/support/support_csv.cpp)
+                                     ${CMAKE_CURRENT_SOURCE_DIR}/support/support_csv.cpp
+                                     ${CMAKE_CURRENT_SOURCE_DIR}/support/support_crash.cpp)
 target_include_directories(sm7_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(sm7_test_support PUBLIC GTest::gtest)  # support_bad_input checks with EXPECT_*
 target_compile_definitions(sm7_test_support PUBLIC SM7_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

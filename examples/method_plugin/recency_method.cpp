@@ -45,18 +45,13 @@ class RecencyMethod : public EstimationMethod {
   double half_life_;
 };
 
-// Neither method needs anything the user states of the cameras.
-std::optional<std::string> needs_nothing(const MethodValues&, const std::vector<CameraKnowledge>&) {
-  return std::nullopt;
-}
-
+// Neither method needs anything the user states of the cameras: `missing` is left empty.
 void methods(std::vector<MethodSpec>& out) {
   MethodSpec recency;
   recency.name = "mylab_recency";
   recency.summary = "the paper's fit with the latest samples weighted most (recency, W in (4)-(5))";
   recency.parameters = {{"half_life_samples", 0.5, 1000.0, false, 4.0,
                          "a sample's weight halves with every this many samples taken after it"}};
-  recency.missing = needs_nothing;
   recency.make = [](const MethodValues& values, const std::vector<CameraKnowledge>&) {
     return std::make_unique<RecencyMethod>(values.at("half_life_samples"));
   };
@@ -65,7 +60,6 @@ void methods(std::vector<MethodSpec>& out) {
   MethodSpec paper;
   paper.name = "mylab_paper";
   paper.summary = "the paper's method (W = I) built from the installed headers";
-  paper.missing = needs_nothing;
   paper.make = [](const MethodValues&, const std::vector<CameraKnowledge>& cameras) {
     return std::make_unique<OrthographicMethod>(OrthographicMethodOptions{}, cameras);
   };

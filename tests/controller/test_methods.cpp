@@ -125,12 +125,9 @@ MethodSpec added(const std::string& name, const std::string& source) {
   m.name = name;
   m.summary = "the paper's method under another name";
   m.parameters = {{"k", 1, 5, true, 2, "a whole parameter"}};
-  m.missing = [](const MethodValues&, const std::vector<CameraKnowledge>&) {
-    return std::optional<std::string>();
-  };
   m.make = [](const MethodValues&, const std::vector<CameraKnowledge>& c) {
-    return std::unique_ptr<EstimationMethod>(std::make_unique<OrthographicMethod>(
-        OrthographicMethodOptions{}, c));
+    return std::unique_ptr<EstimationMethod>(
+        std::make_unique<OrthographicMethod>(OrthographicMethodOptions{}, c));
   };
   m.source = source;
   return m;

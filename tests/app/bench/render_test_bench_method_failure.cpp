@@ -3,7 +3,6 @@
 // method_failures with nothing placed, and --update-baseline writes no baseline.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/resource.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -15,6 +14,7 @@
 #include "app/bench/suite.hpp"
 #include "controller/method_registry.hpp"
 #include "support_cli.hpp"
+#include "support_crash.hpp"
 
 namespace sm7::bench {
 namespace {
@@ -28,11 +28,7 @@ class Failing : public controller::EstimationMethod {
   controller::MethodEstimate estimate(const controller::MethodInput&,
                                       const controller::EstimationContext&) override {
     if (!crash_) throw std::runtime_error("no estimate today");
-    const rlimit none{0, 0};
-    ::setrlimit(RLIMIT_CORE, &none);  // no core file
-    ::signal(SIGSEGV, SIG_DFL);       // not a sanitizer's handler: the signal itself
-    ::raise(SIGSEGV);
-    std::abort();
+    app::testing::die_by_signal(SIGSEGV);
   }
 
  private:
@@ -43,10 +39,6 @@ controller::MethodSpec failing(const std::string& name, bool crash) {
   controller::MethodSpec spec;
   spec.name = name;
   spec.summary = "fails on purpose";
-  spec.missing = [](const controller::MethodValues&,
-                    const std::vector<controller::CameraKnowledge>&) {
-    return std::optional<std::string>();
-  };
   spec.make = [crash](const controller::MethodValues&,
                       const std::vector<controller::CameraKnowledge>&) {
     return std::unique_ptr<controller::EstimationMethod>(std::make_unique<Failing>(crash));

@@ -4,7 +4,6 @@
 // when on_death says so. Each task's result is a text the test computes itself (task * 10).
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -16,18 +15,10 @@
 
 #include "app/infra/errors.hpp"
 #include "app/infra/process_pool.hpp"
+#include "support_crash.hpp"
 
 namespace sm7::app {
 namespace {
-
-// Ends the calling worker with `signal_number` (its default action), writing no core file.
-[[noreturn]] void die(int signal_number) {
-  const rlimit none{0, 0};
-  ::setrlimit(RLIMIT_CORE, &none);
-  ::signal(signal_number, SIG_DFL);  // not a sanitizer's handler: the signal itself
-  ::raise(signal_number);
-  std::abort();
-}
 
 struct PoolRun {
   std::map<int, std::string> results;
@@ -49,7 +40,7 @@ PoolRun run(int task_count, int jobs, int dying, int signal_number, AfterDeath a
       task_count, jobs,
       [&](int task, const PoolNote& note) {
         note("before");
-        if (task == dying && crash_while(r.deaths)) die(signal_number);
+        if (task == dying && crash_while(r.deaths)) testing::die_by_signal(signal_number);
         note("after");
         return std::to_string(task * 10);
       },
@@ -104,7 +95,7 @@ TEST(ProcessPool, ATaskThatKeepsKillingItsWorkerFailsWhenOnDeathSaysSo) {
     run_process_pool(
         4, 2,
         [&](int task, const PoolNote&) {
-          if (task == 1) die(SIGSEGV);
+          if (task == 1) testing::die_by_signal(SIGSEGV);
           return std::to_string(task * 10);
         },
         [&](int task, const std::string& line) { results[task] = line; }, options);

@@ -19,7 +19,7 @@ TEST(PluginApiVersion, TheInterfacesHeadersAreTheOnesVersionOneDescribes) {
   const std::string headers = testing::read_text(root + "/controller/estimation_method.hpp") +
                               testing::read_text(root + "/controller/method_registry.hpp");
   EXPECT_EQ(SM7_METHOD_API_VERSION, 1);
-  EXPECT_EQ(fnv1a64_hash(headers), "fnv1a64:ef6b1338cc8e3208")
+  EXPECT_EQ(fnv1a64_hash(headers), "fnv1a64:d18b6156c05284ab")
       << "the method interface's headers changed: bump SM7_METHOD_API_VERSION if a type a plug-in "
          "sees changed, and record the new fingerprint here";
 }

@@ -10,7 +10,6 @@
 // comes last.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/resource.h>
 
 #include <cstdlib>
 #include <memory>
@@ -22,18 +21,10 @@
 #include "app/rig/trial_wire.hpp"
 #include "app/scenario/scenario.hpp"
 #include "controller/method_registry.hpp"
+#include "support_crash.hpp"
 
 namespace sm7::app {
 namespace {
-
-// Ends the calling process with `signal_number`, writing no core file.
-[[noreturn]] void die(int signal_number) {
-  const rlimit none{0, 0};
-  ::setrlimit(RLIMIT_CORE, &none);
-  ::signal(signal_number, SIG_DFL);  // not a sanitizer's handler: the signal itself
-  ::raise(signal_number);
-  std::abort();
-}
 
 // The paper's method with one call of it failing: estimate throws or raises SIGSEGV, or
 // calibration_moves aborts.
@@ -52,7 +43,7 @@ class FailingMethod : public controller::EstimationMethod {
   controller::MethodEstimate estimate(const controller::MethodInput& input,
                                       const controller::EstimationContext& context) override {
     if (failure_ == Failure::kThrow) throw std::runtime_error("no fit from these samples");
-    if (failure_ == Failure::kSegv) die(SIGSEGV);
+    if (failure_ == Failure::kSegv) testing::die_by_signal(SIGSEGV);
     return paper_->estimate(input, context);
   }
 
@@ -65,10 +56,6 @@ controller::MethodSpec failing(const std::string& name, Failure failure) {
   controller::MethodSpec spec;
   spec.name = name;
   spec.summary = "fails on purpose";
-  spec.missing = [](const controller::MethodValues&,
-                    const std::vector<controller::CameraKnowledge>&) {
-    return std::optional<std::string>();
-  };
   spec.make = [failure](const controller::MethodValues&,
                         const std::vector<controller::CameraKnowledge>& cameras) {
     return std::unique_ptr<controller::EstimationMethod>(

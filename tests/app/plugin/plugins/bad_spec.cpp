@@ -15,9 +15,6 @@ void methods(std::vector<MethodSpec>& out) {
   spec.name = "bad_default";
   spec.summary = "a parameter whose default is outside its range";
   spec.parameters = {{"k", 1.0, 10.0, true, 20.0, "a count"}};
-  spec.missing = [](const MethodValues&, const std::vector<CameraKnowledge>&) {
-    return std::optional<std::string>();
-  };
   spec.make = [](const MethodValues&, const std::vector<CameraKnowledge>& cameras) {
     return std::make_unique<OrthographicMethod>(OrthographicMethodOptions{}, cameras);
   };

@@ -16,9 +16,6 @@ void methods(std::vector<MethodSpec>& out) {
     MethodSpec spec;
     spec.name = name;
     spec.summary = "the paper's method under a taken name";
-    spec.missing = [](const MethodValues&, const std::vector<CameraKnowledge>&) {
-      return std::optional<std::string>();
-    };
     spec.make = [](const MethodValues&, const std::vector<CameraKnowledge>& cameras) {
       return std::make_unique<OrthographicMethod>(OrthographicMethodOptions{}, cameras);
     };

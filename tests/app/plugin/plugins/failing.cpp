@@ -37,9 +37,6 @@ void methods(std::vector<MethodSpec>& out) {
     MethodSpec spec;
     spec.name = crash ? "failing_segfaults" : "failing_throws";
     spec.summary = "fails on purpose";
-    spec.missing = [](const MethodValues&, const std::vector<CameraKnowledge>&) {
-      return std::optional<std::string>();
-    };
     spec.make = [crash](const MethodValues&, const std::vector<CameraKnowledge>&) {
       return std::unique_ptr<EstimationMethod>(std::make_unique<Failing>(crash));
     };
