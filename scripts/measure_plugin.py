@@ -22,12 +22,13 @@ Times depend on the machine and its load (`machine`): run it on a quiet machine.
 import argparse
 import json
 import os
-import platform
 import statistics
 import subprocess
 import sys
 import tempfile
 import time
+
+import measurement
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -46,9 +47,9 @@ def bench(sm7bench, plugin, repeats):
         with open(out) as f:
             doc = json.load(f)
     scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3, "s": 1e6}  # to us
-    medians = {}
+    medians = {}  # the median of the repetitions (the one run when there is one)
     for b in doc["benchmarks"]:
-        if b.get("aggregate_name") == "median":
+        if b.get("aggregate_name") == "median" or (repeats == 1 and b["run_type"] == "iteration"):
             medians[b["run_name"]] = b
     open_ms = medians["BM_PluginOpen"]["real_time"] * scale[medians["BM_PluginOpen"]["time_unit"]] / 1e3
     estimate = {m: medians[f"BM_MethodEstimate/{m}"]["cpu_time"] *
@@ -110,16 +111,9 @@ def main():
         "estimate_us": estimate,
         "trial_method_wall_s": {m: summary([t[m] for t in trial]) for m in ("paper", "mylab_paper")},
         "run_wall_s": {k: summary(v) for k, v in walls.items()},
-        "machine": {
-            "platform": platform.platform(),
-            "cpus": os.cpu_count(),
-            "load_average_before": load,
-            "date_utc": time.strftime("%Y-%m-%dT%H:%M:%S", time.gmtime()),
-        },
+        "machine": measurement.machine(load),
     }
-    with open(args.out, "w") as f:
-        json.dump(doc, f, indent=2)
-        f.write("\n")
+    measurement.write(args.out, doc)
 
 
 if __name__ == "__main__":

@@ -29,12 +29,12 @@ on a quiet machine.
 import argparse
 import json
 import os
-import platform
 import statistics
 import sys
 import tempfile
 import time
 
+import measurement
 import sm7
 
 
@@ -98,16 +98,9 @@ def main():
         "python_body_s": summary([r[2] for r in runs]),
         "overhead_per_call_us": summary([(r[1] - r[0]) / calls * 1e6 for r in runs]),
         "adapter_per_call_us_at_most": summary([(r[1] - r[2]) / calls * 1e6 for r in runs]),
-        "machine": {
-            "platform": platform.platform(),
-            "cpus": os.cpu_count(),
-            "load_average_before": load,
-            "date_utc": time.strftime("%Y-%m-%dT%H:%M:%S", time.gmtime()),
-        },
+        "machine": measurement.machine(load),
     }
-    with open(args.out, "w") as f:
-        json.dump(doc, f, indent=2)
-        f.write("\n")
+    measurement.write(args.out, doc)
 
 
 if __name__ == "__main__":
