@@ -13,6 +13,7 @@
 #include "controller/sm7_kinematics.hpp"
 #include "sim/camera_motion.hpp"
 #include "sim/scene_spec.hpp"
+#include "sim/sensor_timing.hpp"
 #include "vision/parameter_estimator.hpp"
 #include "vision/sensor_model.hpp"
 
@@ -55,6 +56,9 @@ struct Scenario {
   // from the simulated camera in `cameras`; one per camera as loaded, may be empty (or shorter) in
   // a scenario built in code: camera_knowledge() reads it.
   std::vector<controller::CameraKnowledge> known;
+  // cameras[i].timing (sim/sensor_timing.hpp): when each camera's pixels see the scene; one per
+  // camera as loaded, may be empty (or shorter) in a scenario built in code: sensor_timing() reads it.
+  std::vector<sim::SensorTiming> timing;
   Eigen::Vector3d target_mm = Eigen::Vector3d::Zero();
   TargetPixels target_pixels = TargetPixels::kObserved;
   double target_projection_noise_px = vision::kDetectorCentreNoisePx;  // σ per axis, kProjection
@@ -72,6 +76,11 @@ struct Scenario {
 inline sim::CameraMotion camera_motion(const Scenario& s, int camera) {
   return camera < static_cast<int>(s.camera_motions.size()) ? s.camera_motions[camera]
                                                             : sim::CameraMotion{};
+}
+
+// Camera `camera`'s sensor timing: an instantaneous global shutter when the scenario states none.
+inline sim::SensorTiming sensor_timing(const Scenario& s, int camera) {
+  return camera < static_cast<int>(s.timing.size()) ? s.timing[camera] : sim::SensorTiming{};
 }
 
 // What the user states of each of the scenario's cameras (cameras[i].known), named; a camera

@@ -1,0 +1,136 @@
+#include "sim/timed_render.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+
+#include "sim/camera_geometry.hpp"
+
+namespace sm7::sim {
+
+namespace {
+
+// The start of the exposure of row's band: the band's middle row's (one band when global).
+double band_start_ms(const SensorTiming& timing, int row) {
+  if (timing.line_time_us == 0.0) return 0.0;
+  const int band = row / timing.band_rows;
+  return timing.row_start_ms(band * timing.band_rows + 0.5 * (timing.band_rows - 1));
+}
+
+}  // namespace
+
+std::vector<double> row_instants_ms(const SensorTiming& timing, int row) {
+  const double start = band_start_ms(timing, row);
+  if (timing.exposure_ms == 0.0) return {start};
+  std::vector<double> instants;
+  instants.reserve(static_cast<std::size_t>(timing.subframes));
+  for (int j = 0; j < timing.subframes; ++j)
+    instants.push_back(start + (j + 0.5) * timing.exposure_ms / timing.subframes);
+  return instants;
+}
+
+std::vector<double> frame_instants_ms(const SensorTiming& timing, int height) {
+  std::vector<double> all;
+  // Rows of one band share their instants: the first row of each band stands for it.
+  const int step = timing.line_time_us == 0.0 ? std::max(height, 1) : timing.band_rows;
+  for (int row = 0; row < height; row += step)
+    for (double t : row_instants_ms(timing, row)) all.push_back(t);
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  return all;
+}
+
+sm7::GrayImage render_timed(Renderer& renderer, int camera, const SensorTiming& timing,
+                            const StateAt& state_at) {
+  if (timing.instantaneous()) {
+    state_at(0.0);
+    return renderer.render(camera);
+  }
+  if (timing.subframes < 1 || timing.band_rows < 1)
+    throw std::invalid_argument("render_timed: subframes and band_rows must be at least 1");
+  // Which rows each instant gives (the instants computed once, the same doubles for every row).
+  std::map<double, std::vector<int>> rows_of;
+  int height = -1;
+  sm7::GrayImage out;
+  std::vector<std::uint32_t> sum;
+  std::vector<std::uint32_t> count;
+  auto ensure = [&](const sm7::GrayImage& image) {
+    if (height >= 0) return;
+    height = image.height;
+    out = sm7::GrayImage(image.width, image.height);
+    sum.assign(image.pixels.size(), 0);
+    count.assign(static_cast<std::size_t>(image.height), 0);
+    for (int row = 0; row < height; ++row)
+      for (double t : row_instants_ms(timing, row)) rows_of[t].push_back(row);
+  };
+  // The frame's height is known after the first render; the first instant of row 0 is always drawn.
+  const double first = row_instants_ms(timing, 0).front();
+  state_at(first);
+  sm7::GrayImage image = renderer.render(camera);
+  ensure(image);
+  for (const auto& [t, rows] : rows_of) {
+    if (t != first) {
+      state_at(t);
+      image = renderer.render(camera);
+    }
+    const int w = image.width;
+    for (int row : rows) {
+      const std::uint8_t* src = image.pixels.data() + static_cast<std::size_t>(row) * w;
+      std::uint32_t* dst = sum.data() + static_cast<std::size_t>(row) * w;
+      for (int x = 0; x < w; ++x) dst[x] += src[x];
+      ++count[static_cast<std::size_t>(row)];
+    }
+  }
+  for (int row = 0; row < height; ++row) {
+    const std::uint32_t n = count[static_cast<std::size_t>(row)];
+    const std::size_t base = static_cast<std::size_t>(row) * out.width;
+    for (int x = 0; x < out.width; ++x)
+      out.pixels[base + x] = static_cast<std::uint8_t>((sum[base + x] + n / 2) / n);
+  }
+  return out;
+}
+
+TimedPointTruth timed_point_truth(World& world, int camera, const SensorTiming& timing,
+                                  const StateAt& state_at,
+                                  const std::function<Eigen::Vector3d(const World&)>& point_at) {
+  auto project_at = [&](double t_ms) {
+    state_at(t_ms);
+    return camera_geometry(world, camera).project(point_at(world));
+  };
+  TimedPointTruth truth;
+  if (timing.instantaneous()) {
+    truth.pixel_px = project_at(0.0);
+    return truth;
+  }
+  const int height = camera_geometry(world, camera).height_px;
+  // The row the point is seen on: start from the frame's middle, iterate the row's middle.
+  double row = 0.5 * (height - 1);
+  std::optional<Eigen::Vector2d> px;
+  for (int i = 0; i < 8; ++i) {
+    px = project_at(timing.row_mid_ms(row));
+    if (!px) break;
+    const double next = std::clamp(px->y(), 0.0, static_cast<double>(height - 1));
+    if (std::abs(next - row) < 1e-9) break;
+    row = next;
+  }
+  truth.time_ms = timing.row_mid_ms(row);
+  truth.pixel_px = px;
+  if (!px || timing.exposure_ms == 0.0) return truth;
+  // The path of the projection over the row's exposure: its two ends and the sub-frame instants.
+  const double start = timing.row_start_ms(row);
+  std::vector<double> instants{start};
+  for (int j = 0; j < timing.subframes; ++j)
+    instants.push_back(start + (j + 0.5) * timing.exposure_ms / timing.subframes);
+  instants.push_back(start + timing.exposure_ms);
+  std::optional<Eigen::Vector2d> last;
+  for (double t : instants) {
+    const std::optional<Eigen::Vector2d> p = project_at(t);
+    if (p && last) truth.blur_px += (*p - *last).norm();
+    if (p) last = p;
+  }
+  return truth;
+}
+
+}  // namespace sm7::sim
