@@ -39,6 +39,11 @@ std::string stats_fields(const Stats& s, bool with_std) {
 struct PointStats {
   int trials = 0, placed = 0;
   Stats rms, euclid, fit;
+  long looks = 0, missed = 0;  // every camera's trajectory looks, and those that found no tag
+  double missed_fraction() const {
+    return looks > 0 ? static_cast<double>(missed) / static_cast<double>(looks)
+                     : std::numeric_limits<double>::quiet_NaN();
+  }
 };
 PointStats point_stats(const Json& point) {
   std::vector<double> rms, euclid, fit;
@@ -50,8 +55,12 @@ PointStats point_stats(const Json& point) {
       rms.push_back(t.at("placement_error_rms_mm").get<double>());
       euclid.push_back(t.at("placement_error_euclid_mm").get<double>());
     }
-    for (const auto& c : t.at("cameras"))
+    for (const auto& c : t.at("cameras")) {
       if (c.at("fit_rms_px").is_number()) fit.push_back(c.at("fit_rms_px").get<double>());
+      const auto missing = static_cast<long>(c.at("missing_steps").size());
+      s.missed += missing;
+      s.looks += missing + c.at("samples_used").get<long>();
+    }
   }
   s.rms = stats_of(rms);
   s.euclid = stats_of(euclid);
@@ -187,8 +196,8 @@ SweepFiles sweep_files(const Json& sweep, const std::vector<Json>& points) {
     cell_stats.push_back(s);
     summary << head << "," << status << "," << s.trials << "," << s.placed << ","
             << stats_fields(s.rms, true) << "," << stats_fields(s.euclid, true) << ","
-            << stats_fields(s.fit, false) << "," << csv_field(p.at("message").get<std::string>())
-            << "\n";
+            << stats_fields(s.fit, false) << "," << exact(s.missed_fraction()) << ","
+            << csv_field(p.at("message").get<std::string>()) << "\n";
     Json j;
     j["point"] = p.at("point");
     j["parameters"] = p.at("parameters");
@@ -203,6 +212,7 @@ SweepFiles sweep_files(const Json& sweep, const std::vector<Json>& points) {
     j["placement_error_rms_mm"] = to_json(s.rms);
     j["placement_error_euclid_mm"] = to_json(s.euclid);
     j["fit_rms_px"] = to_json(s.fit);
+    j["looks_missed_fraction"] = s.looks > 0 ? Json(s.missed_fraction()) : Json(nullptr);
     summary_json["points"].push_back(j);
   }
 
@@ -211,7 +221,7 @@ SweepFiles sweep_files(const Json& sweep, const std::vector<Json>& points) {
   std::ostringstream figure;
   bool any = false;
   figure << "parameter,label,x,panel,method,placement_error_rms_mean_mm,placement_error_rms_std_mm,"
-            "trials_placed\n";
+            "trials_placed,looks_missed_fraction\n";
   const Json& params = sweep.at("parameters");
   for (std::size_t j = 0; j < keys.size(); ++j) {
     if (keys[j] == "method") continue;
@@ -234,7 +244,7 @@ SweepFiles sweep_files(const Json& sweep, const std::vector<Json>& points) {
              << "," << csv_field(p.at("method").get<std::string>()) << ","
              << exact(value_or_nan(s.rms, s.rms.mean)) << ","
              << exact(s.rms.n > 1 ? s.rms.std : std::numeric_limits<double>::quiet_NaN()) << ","
-             << s.placed << "\n";
+             << s.placed << "," << exact(s.missed_fraction()) << "\n";
       any = true;
     }
   }

@@ -30,7 +30,7 @@ inline constexpr std::array<const char*, 11> kSweepCsvColumns = {"method",
                                                                  "placement_error_euclid_mm",
                                                                  "fit_rms_max_px",
                                                                  "message"};
-inline constexpr std::array<const char*, 13> kSweepSummaryColumns = {
+inline constexpr std::array<const char*, 14> kSweepSummaryColumns = {
     "method",
     "status",
     "trials",
@@ -43,7 +43,11 @@ inline constexpr std::array<const char*, 13> kSweepSummaryColumns = {
     "placement_error_euclid_max_mm",
     "fit_rms_mean_px",
     "fit_rms_max_px",
+    "looks_missed_fraction",
     "message"};
+// looks_missed_fraction: of every camera's trajectory looks over the point's trials, the fraction
+// in which the detector found no tool tag (an obstacle's or the image's fault: blur, the tag out of
+// view), from each trial's cameras' missing_steps and samples_used.
 // Files written with the names these columns had before (placement_error_rms_mm_mean, ...,
 // fit_rms_px_max) still read where a sweep's files are read back: python/sm7_figures/data.py.
 

@@ -270,7 +270,9 @@ def sweep(t):
     """sweep: the placement error (9) against each varied number, mean ± std over a point's trials,
     one line per method; one panel per varied number and values of the other grid keys, each
     labelled in words with its unit (the column label; a file without it, by the key), all on one
-    scale of the error."""
+    scale of the error. When the file has looks_missed_fraction and some look was missed, each
+    panel has a second one below it: the percentage of the trajectory's looks in which the detector
+    found no tool tag, on one scale too."""
     parameter = np.array(t.text("parameter"))
     label = np.array(t.text("label")) if t.has("label") else parameter
     panel = np.array(t.text("panel"))
@@ -278,31 +280,47 @@ def sweep(t):
     x = t.numbers("x")
     value = t.numbers("placement_error_rms_mean_mm")
     std = t.numbers("placement_error_rms_std_mm")
+    missed = t.numbers("looks_missed_fraction") if t.has("looks_missed_fraction") else None
     if np.isnan(x).any():
         raise DataError(f"{t.path}: column x: expected a number in every row")
+    with_missed = missed is not None and bool(np.nan_to_num(missed).max(initial=0.0) > 0.0)
     panels = _unique(zip(parameter, panel))
     methods = _unique(method)
     cols = min(4, len(panels))
     rows = -(-len(panels) // cols)
-    fig = Figure(figsize=(3.6 * cols + 0.6, 3.0 * rows + 0.6))
-    # Every panel shows the same quantity: one y scale, labelled on the left column.
-    axes = fig.subplots(rows, cols, sharey=True, squeeze=False).ravel()
-    for ax in axes[len(panels):]:
-        ax.set_visible(False)
+    per_panel = 2 if with_missed else 1
+    fig = Figure(figsize=(3.6 * cols + 0.6, 3.0 * rows * per_panel + 0.6))
+    grid = fig.subplots(rows * per_panel, cols, squeeze=False)
+    error_axes = grid[0::per_panel].ravel()
+    missed_axes = grid[1::per_panel].ravel() if with_missed else []
+    # Every panel of a row kind shows the same quantity: one y scale, labelled on the left column.
+    for axes in (error_axes, missed_axes):
+        for ax in axes[1:len(panels)]:
+            ax.sharey(axes[0])
+        for ax in axes[len(panels):]:
+            ax.set_visible(False)
     for k, (p, q) in enumerate(panels):
-        ax = axes[k]
+        ax = error_axes[k]
+        below = missed_axes[k] if with_missed else None
         for i, m in enumerate(methods):
             r = np.flatnonzero((parameter == p) & (panel == q) & (method == m))
             if len(r) == 0:
                 continue
             r = r[np.argsort(x[r], kind="stable")]
-            ax.errorbar(x[r], value[r], yerr=np.nan_to_num(std[r]), color=f"C{i % 10}",
-                        marker=_MARKERS[i % len(_MARKERS)], ms=4, lw=1.2, capsize=2, label=m)
-        ax.set_xlabel(label[parameter == p][0])
-        if (x[parameter == p] == np.round(x[parameter == p])).all():  # a count: whole ticks
-            ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+            style = dict(color=f"C{i % 10}", marker=_MARKERS[i % len(_MARKERS)], ms=4, lw=1.2)
+            ax.errorbar(x[r], value[r], yerr=np.nan_to_num(std[r]), capsize=2, label=m, **style)
+            if below is not None:
+                below.plot(x[r], 100.0 * missed[r], label=m, **style)
+        for a in (ax, below):
+            if a is None:
+                continue
+            a.set_xlabel(label[parameter == p][0])
+            if (x[parameter == p] == np.round(x[parameter == p])).all():  # a count: whole ticks
+                a.xaxis.set_major_locator(MaxNLocator(integer=True))
         if k % cols == 0:
             ax.set_ylabel("placement error (9), mm")
+            if below is not None:
+                below.set_ylabel("tool looks missed, %")
         if q:
             ax.set_title(q, loc="left", fontsize=8)
         if k == 0:

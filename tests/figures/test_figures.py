@@ -276,3 +276,31 @@ def test_reports_each_figure_written_on_the_progress_pipe(data, monkeypatch):
     stems = [line.split("\t")[1] for line in lines]
     assert sorted(os.path.basename(s) for s in stems) == names
     assert all(os.path.isfile(s + ".png") for s in stems)
+
+
+def _sweep_data_with_missed(tmp_path, fractions):
+    # The shipped sweep data with a looks_missed_fraction column of the given values, row by row.
+    path = tmp_path / "sweep_data.csv"
+    with open(os.path.join(DATA_DIR, "sweep_data.csv"), encoding="utf-8") as f:
+        rows = list(csv.reader(f))
+    with open(path, "w", newline="", encoding="utf-8") as f:
+        w = csv.writer(f)
+        w.writerow(rows[0] + ["looks_missed_fraction"])
+        for row, v in zip(rows[1:], fractions):
+            w.writerow(row + [v])
+    draw, columns = FIGURES["sweep"]
+    return draw(read_table(str(path), columns))
+
+
+def test_sweep_missed_looks_get_a_panel_below_each_only_when_some_look_was_missed(tmp_path):
+    fractions = [0.0, 0.25, 0.5, 0.0, 0.1, 0.0, 0.0, 0.0, 0.05]
+    shown = [ax for ax in _sweep_data_with_missed(tmp_path, fractions).axes if ax.get_visible()]
+    assert len(shown) == 6  # the three panels above, each with its missed looks below
+    below = shown[3:]  # the grid's second row
+    assert [ax.get_ylabel() for ax in below] == ["tool looks missed, %", "", ""]
+    assert [ax.get_xlabel() for ax in below] == [ax.get_xlabel() for ax in shown[:3]]
+    # The lower panels' points are the fractions in percent, each row of the file drawn once.
+    drawn = sorted(v for ax in below for line in ax.get_lines() for v in line.get_ydata())
+    np.testing.assert_allclose(drawn, sorted(100.0 * v for v in fractions), rtol=0, atol=1e-12)
+    none = [ax for ax in _sweep_data_with_missed(tmp_path, [0.0] * 9).axes if ax.get_visible()]
+    assert len(none) == 3
