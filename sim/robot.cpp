@@ -56,6 +56,11 @@ JointVector SimRobot::joint_positions() const {
   return from_mujoco(q);
 }
 
+void SimRobot::set_joint_positions(const JointVector& q) {
+  const JointVector q_mujoco = to_mujoco(q);
+  for (int i = 0; i < 4; ++i) world_.data()->qpos[qpos_index_[i]] = q_mujoco[i];
+}
+
 JointVector SimRobot::encoders() const {
   const double rad_per_count = 2.0 * M_PI / options_.encoder_counts_per_rev;
   JointVector q = joint_positions();

@@ -60,6 +60,10 @@ class SimRobot {
 
   JointVector joint_positions() const;  // true (unquantised) positions
   JointVector encoders() const;         // quantised readings
+  // Writes the joints' positions directly (no physics, the drive's state untouched; call
+  // World::forward() after): for pictures of the arm at instants of a motion it is given (a
+  // dataset's moving arm), never for control, which goes through move_to.
+  void set_joint_positions(const JointVector& q);
   const ServoOptions& options() const { return options_; }
 
  private:

@@ -42,25 +42,43 @@ std::vector<double> frame_instants_ms(const SensorTiming& timing, int height) {
   return all;
 }
 
-sm7::GrayImage render_timed(Renderer& renderer, int camera, const SensorTiming& timing,
-                            const StateAt& state_at) {
+namespace {
+
+// An image's pixel bytes, row-major, `channels` bytes a pixel.
+std::vector<std::uint8_t>& bytes_of(sm7::GrayImage& image) {
+  return image.pixels;
+}
+std::vector<std::uint8_t>& bytes_of(RgbImage& image) {
+  return image.rgb;
+}
+constexpr int channels_of(const sm7::GrayImage*) {
+  return 1;
+}
+constexpr int channels_of(const RgbImage*) {
+  return 3;
+}
+
+// The frame over time of render() (grey or colour): each row the mean of its instants' renders.
+template <class Image, class Render>
+Image timed_frame(const SensorTiming& timing, const StateAt& state_at, const Render& render) {
   if (timing.instantaneous()) {
     state_at(0.0);
-    return renderer.render(camera);
+    return render();
   }
   if (timing.subframes < 1 || timing.band_rows < 1)
     throw std::invalid_argument("render_timed: subframes and band_rows must be at least 1");
+  constexpr int channels = channels_of(static_cast<const Image*>(nullptr));
   // Which rows each instant gives (the instants computed once, the same doubles for every row).
   std::map<double, std::vector<int>> rows_of;
   int height = -1;
-  sm7::GrayImage out;
+  Image out;
   std::vector<std::uint32_t> sum;
   std::vector<std::uint32_t> count;
-  auto ensure = [&](const sm7::GrayImage& image) {
+  auto ensure = [&](Image& image) {
     if (height >= 0) return;
     height = image.height;
-    out = sm7::GrayImage(image.width, image.height);
-    sum.assign(image.pixels.size(), 0);
+    out = image;
+    sum.assign(bytes_of(image).size(), 0);
     count.assign(static_cast<std::size_t>(image.height), 0);
     for (int row = 0; row < height; ++row)
       for (double t : row_instants_ms(timing, row)) rows_of[t].push_back(row);
@@ -68,28 +86,43 @@ sm7::GrayImage render_timed(Renderer& renderer, int camera, const SensorTiming& 
   // The frame's height is known after the first render; the first instant of row 0 is always drawn.
   const double first = row_instants_ms(timing, 0).front();
   state_at(first);
-  sm7::GrayImage image = renderer.render(camera);
+  Image image = render();
   ensure(image);
+  const int w = image.width * channels;  // bytes a row
   for (const auto& [t, rows] : rows_of) {
     if (t != first) {
       state_at(t);
-      image = renderer.render(camera);
+      image = render();
     }
-    const int w = image.width;
     for (int row : rows) {
-      const std::uint8_t* src = image.pixels.data() + static_cast<std::size_t>(row) * w;
+      const std::uint8_t* src = bytes_of(image).data() + static_cast<std::size_t>(row) * w;
       std::uint32_t* dst = sum.data() + static_cast<std::size_t>(row) * w;
       for (int x = 0; x < w; ++x) dst[x] += src[x];
       ++count[static_cast<std::size_t>(row)];
     }
   }
+  std::vector<std::uint8_t>& pixels = bytes_of(out);
   for (int row = 0; row < height; ++row) {
     const std::uint32_t n = count[static_cast<std::size_t>(row)];
-    const std::size_t base = static_cast<std::size_t>(row) * out.width;
-    for (int x = 0; x < out.width; ++x)
-      out.pixels[base + x] = static_cast<std::uint8_t>((sum[base + x] + n / 2) / n);
+    const std::size_t base = static_cast<std::size_t>(row) * w;
+    for (int x = 0; x < w; ++x)
+      pixels[base + x] = static_cast<std::uint8_t>((sum[base + x] + n / 2) / n);
   }
   return out;
+}
+
+}  // namespace
+
+sm7::GrayImage render_timed(Renderer& renderer, int camera, const SensorTiming& timing,
+                            const StateAt& state_at, LensImage image) {
+  return timed_frame<sm7::GrayImage>(
+      timing, state_at, [&] { return renderer.render(camera, RenderPath::kDirect, image); });
+}
+
+RgbImage render_timed_rgb(Renderer& renderer, int camera, const SensorTiming& timing,
+                          const StateAt& state_at, LensImage image) {
+  return timed_frame<RgbImage>(timing, state_at,
+                               [&] { return renderer.render_rgb(camera, image); });
 }
 
 TimedPointTruth timed_point_truth(World& world, int camera, const SensorTiming& timing,

@@ -34,9 +34,14 @@ std::vector<double> row_instants_ms(const SensorTiming& timing, int row);
 std::vector<double> frame_instants_ms(const SensorTiming& timing, int height);
 
 // The camera's frame over time (the pixel means rounded to the nearest grey level, ties up). Leaves
-// the world in its state at the last instant drawn: the caller restores its own.
+// the world in its state at the last instant drawn: the caller restores its own. `image`: the
+// sensor's image or the rectified one (Renderer::render); a rectified image's rows are not the
+// sensor's, so it is the sensor's frame over time only for a global shutter.
 sm7::GrayImage render_timed(Renderer& renderer, int camera, const SensorTiming& timing,
-                            const StateAt& state_at);
+                            const StateAt& state_at, LensImage image = LensImage::kSensor);
+// The same in colour (Renderer::render_rgb), each channel's means rounded as the grey's.
+RgbImage render_timed_rgb(Renderer& renderer, int camera, const SensorTiming& timing,
+                          const StateAt& state_at, LensImage image = LensImage::kSensor);
 
 // The ground truth of a point seen over a frame (the tool tag's centre, the target's): the moment
 // it refers to, the middle of the exposure of the row the point is seen on (an instantaneous global
