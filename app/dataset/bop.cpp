@@ -298,7 +298,8 @@ void write_bop(const fs::path& dir, const std::vector<Json>& labels) {
                         "sample " + first.at("index").dump() + "'s, " + sensor->name);
       const Eigen::Matrix3d R_CW = matrix_of(cam.at("R_CW"));
       const Eigen::Vector3d p_WC = vector_of(cam.at("position_mm"));
-      const Json& model = L.at("tag_model");
+      // A timed sample's pose is the tag's at the camera's reference instant (its mask's).
+      const Json& model = cam.contains("tag_model") ? cam.at("tag_model") : L.at("tag_model");
       const Eigen::Matrix3d R_WM = matrix_of(model.at("R_WM"));
       const Eigen::Vector3d p_WM = vector_of(model.at("position_mm"));
       Json K = Json::array();
@@ -308,6 +309,10 @@ void write_bop(const fs::path& dir, const std::vector<Json>& labels) {
                           {"cam_R_w2c", row_major(R_CW)},
                           {"cam_t_w2c", list3(-(R_CW * p_WC))},
                           {"depth_scale", cam.at("depth_scale_mm")}};
+      const auto timing = cam.find("timing");
+      if (timing != cam.end())
+        for (const char* key : {"exposure_ms", "line_time_us", "latency_ms", "reference_time_ms"})
+          scene_camera[im][key] = timing->at(key);
       scene_gt[im] = Json::array({{{"cam_R_m2c", row_major(R_CW * R_WM)},
                                    {"cam_t_m2c", list3(R_CW * (p_WM - p_WC))},
                                    {"obj_id", obj_of_size.at(size_key(model.at("size_mm")))}}});
@@ -324,6 +329,10 @@ void write_bop(const fs::path& dir, const std::vector<Json>& labels) {
                         {"px_count_visib", visib},
                         {"visib_fract",
                          all > 0 ? static_cast<double>(visib) / static_cast<double>(all) : 0.0}}});
+      if (timing != cam.end()) {
+        scene_gt_info[im][0]["reference_time_ms"] = timing->at("reference_time_ms");
+        scene_gt_info[im][0]["blur_px"] = timing->at("blur_px");
+      }
 
       const fs::path sample = dir / sample_dir_name(index);
       const std::string image = read_bytes(sample / view.at("image").get<std::string>());

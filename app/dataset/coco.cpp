@@ -73,13 +73,20 @@ Json coco_annotations(const std::vector<Json>& labels, const Json& dataset,
     for (int c = 0; c < n; ++c) {
       const Json& cam = cams[c];
       const long id = coco_image_id(index, c, n);
-      coco["images"].push_back(
-          {{"id", id},
-           {"file_name", sample_dir_name(index) + "/" + cam.at("image").get<std::string>()},
-           {"width", cam.at("width_px")},
-           {"height", cam.at("height_px")},
-           {"sample", index},
-           {"camera", cam.at("name")}});
+      Json image = {
+          {"id", id},
+          {"file_name", sample_dir_name(index) + "/" + cam.at("image").get<std::string>()},
+          {"width", cam.at("width_px")},
+          {"height", cam.at("height_px")},
+          {"sample", index},
+          {"camera", cam.at("name")}};
+      // A timed sample's image (docs/datasets.md, "Timing"): its sensor's timing and the instant
+      // its mask, box and area refer to, ms after the trigger.
+      if (const auto t = cam.find("timing"); t != cam.end())
+        for (const char* key :
+             {"exposure_ms", "line_time_us", "latency_ms", "reference_time_ms", "blur_px"})
+          image[key] = t->at(key);
+      coco["images"].push_back(image);
       if (cam.at("tag_pixels_visible").get<long>() == 0) continue;  // nothing of the tag to see
       Json keypoints = Json::array();
       int labelled = 0;
@@ -89,21 +96,33 @@ Json coco_annotations(const std::vector<Json>& labels, const Json& dataset,
       const int x0 = e[0], y0 = e[1], x1 = e[2], y1 = e[3];
       Json occluders = Json::array();
       for (const Json& o : cam.at("occluders")) occluders.push_back(o.at("name"));
-      coco["annotations"].push_back(
-          {{"id", id},
-           {"image_id", id},
-           {"category_id", kTagCategoryId},
-           {"segmentation", segmentation_of(dir / sample_dir_name(index), cam)},
-           {"area", cam.at("tag_pixels_visible")},
-           {"bbox", {x0, y0, x1 - x0 + 1, y1 - y0 + 1}},
-           {"iscrowd", 0},
-           {"keypoints", keypoints},
-           {"num_keypoints", labelled},
-           {"tag_id", 0},
-           {"visib_fract", cam.at("visib_fract")},
-           {"px_count_all", cam.at("tag_pixels_unoccluded")},
-           {"occluders", occluders},
-           {"detected", !cam.at("detection").is_null()}});
+      Json annotation = {{"id", id},
+                         {"image_id", id},
+                         {"category_id", kTagCategoryId},
+                         {"segmentation", segmentation_of(dir / sample_dir_name(index), cam)},
+                         {"area", cam.at("tag_pixels_visible")},
+                         {"bbox", {x0, y0, x1 - x0 + 1, y1 - y0 + 1}},
+                         {"iscrowd", 0},
+                         {"keypoints", keypoints},
+                         {"num_keypoints", labelled},
+                         {"tag_id", 0},
+                         {"visib_fract", cam.at("visib_fract")},
+                         {"px_count_all", cam.at("tag_pixels_unoccluded")},
+                         {"occluders", occluders},
+                         {"detected", !cam.at("detection").is_null()}};
+      // Timed: each keypoint's own instant (the mid-exposure of its row) and blur extent.
+      if (cam.contains("timing")) {
+        Json times = Json::array(), blur = Json::array();
+        times.push_back(cam.at("P").at("time_ms"));
+        blur.push_back(cam.at("P").at("blur_px"));
+        for (const Json& corner : cam.at("tag_corners")) {
+          times.push_back(corner.at("time_ms"));
+          blur.push_back(corner.at("blur_px"));
+        }
+        annotation["keypoint_times_ms"] = times;
+        annotation["keypoint_blur_px"] = blur;
+      }
+      coco["annotations"].push_back(annotation);
     }
   }
   return coco;

@@ -333,6 +333,43 @@ sim::Appearance scene_appearance(const AppearanceDraw& draw) {
   return a;
 }
 
+TimingDraw draw_timing(const DatasetSpec& spec, int index, const std::vector<int>& heights_px) {
+  TimingDraw out;
+  // Always the same number of draws in the same order, whatever is asked for, so that a key added
+  // does not change what the others draw (a range of one value takes lo, whatever the draw).
+  Draws t(spec, index, DrawStream::kTiming);
+  const auto draw = [&](const std::optional<Range>& r, double& value) {
+    const double u = t.uniform();
+    if (r) value = r->lo + (r->hi - r->lo) * u;
+  };
+  double exposure = 0, line_time = 0, latency = 0;
+  draw(spec.timing.exposure_ms, exposure);
+  draw(spec.timing.line_time_us, line_time);
+  draw(spec.timing.latency_ms, latency);
+  for (int c = 0; c < static_cast<int>(heights_px.size()); ++c) {
+    sim::SensorTiming timing = sensor_timing(spec.scene, c);
+    if (spec.timing.exposure_ms) timing.exposure_ms = exposure;
+    if (spec.timing.line_time_us) timing.line_time_us = line_time;
+    if (spec.timing.latency_ms) timing.latency_ms = latency;
+    if (spec.timing.frame_rate_hz) timing.frame_rate_hz = *spec.timing.frame_rate_hz;
+    if (spec.timing.subframes) timing.subframes = *spec.timing.subframes;
+    if (spec.timing.band_rows) timing.band_rows = *spec.timing.band_rows;
+    out.pose_time_ms = std::max(out.pose_time_ms, 0.5 * timing.frame_span_ms(heights_px[c]));
+    out.cameras.push_back(timing);
+  }
+  Draws m(spec, index, DrawStream::kMotion);
+  const MotionSpec& v = spec.motion;
+  const Range* ranges[4] = {&v.theta1_deg_per_s, &v.theta2_deg_per_s, &v.d3_mm_per_s,
+                            &v.theta4_deg_per_s};
+  for (int i = 0; i < 4; ++i) {
+    const double u = m.uniform();
+    const double per_s = ranges[i]->lo + (ranges[i]->hi - ranges[i]->lo) * u;
+    out.drawn_velocity[i] = per_s;
+    out.joint_velocity[i] = i == 2 ? per_s : per_s * kRadPerDeg;  // d3 in mm/s
+  }
+  return out;
+}
+
 std::uint64_t image_noise_seed(const DatasetSpec& spec, int index, int camera) {
   return derive_seed(spec.seed, {static_cast<std::uint64_t>(index),
                                  static_cast<std::uint64_t>(DrawStream::kImageNoise),

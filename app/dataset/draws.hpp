@@ -15,7 +15,9 @@
 #include "core/random.hpp"
 #include "sim/camera_geometry.hpp"
 #include "sim/procedural_texture.hpp"
+#include "sim/robot.hpp"
 #include "sim/scene_spec.hpp"
+#include "sim/sensor_timing.hpp"
 #include "sim/world.hpp"
 #include "vision/sensor_model.hpp"
 
@@ -31,7 +33,21 @@ enum class DrawStream : std::uint64_t {
   kPose,
   kPlacement,
   kImageNoise,
-  kAppearance  // last: a spec without `appearance` draws nothing from it
+  kAppearance,  // a spec without `appearance` draws nothing from it
+  kTiming,      // the same for the timing keys and `motion`
+  kMotion
+};
+
+// The sample's timing (the spec's timing keys and `motion`; drawn only when DatasetSpec::timed()).
+// Every camera's frame is triggered at t = 0 ms; the arm moves kinematically through
+//     q(t) = pose + joint_velocity · (t − pose_time_ms),
+// the drawn pose (the state the robot settled in) at pose_time_ms, the middle of the longest frame
+// (half its frame span: the middle row's mid-exposure), obstacles still.
+struct TimingDraw {
+  std::vector<sim::SensorTiming> cameras;  // one per camera, the drawn values shared
+  sim::JointVector joint_velocity = sim::JointVector::Zero();  // rad/s, rad/s, mm/s, rad/s
+  Eigen::Vector4d drawn_velocity = Eigen::Vector4d::Zero();    // as drawn: °/s, °/s, mm/s, °/s
+  double pose_time_ms = 0.0;
 };
 
 // The sample's look (the spec's `appearance`): what is drawn, for the scene and for the labels.
@@ -75,6 +91,9 @@ controller::JointSet draw_pose(const DatasetSpec& spec, int index, const sim::Wo
 void place_obstacles(const DatasetSpec& spec, int index,
                      const std::vector<sim::CameraGeometry>& cams, const Eigen::Vector3d& tag_mm,
                      double tag_scale, std::vector<ObstacleDraw>& obstacles);
+// The sensor's timing of each camera and the arm's joint velocity; `heights_px`: the cameras'
+// image heights (the frame span that puts the pose in the middle).
+TimingDraw draw_timing(const DatasetSpec& spec, int index, const std::vector<int>& heights_px);
 // The seed of the sensor noise of camera `camera`'s image of sample `index`.
 std::uint64_t image_noise_seed(const DatasetSpec& spec, int index, int camera);
 // The same for one channel of a colour image (each channel's noise its own).

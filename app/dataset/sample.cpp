@@ -1,7 +1,9 @@
 #include "app/dataset/sample.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <map>
+#include <optional>
 
 #include "app/dataset/bop.hpp"
 #include "app/dataset/draws.hpp"
@@ -21,6 +23,7 @@
 #include "sim/robot.hpp"
 #include "sim/scene_spec.hpp"
 #include "sim/tag_geometry.hpp"
+#include "sim/timed_render.hpp"
 #include "sim/world.hpp"
 #include "vision/sensor_model.hpp"
 
@@ -106,9 +109,12 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
   // The tag drawn alone: its full (amodal) mask in each camera (and in a distorted camera's
   // rectified view), whatever covers it, obstacles or the robot's own links and tool.
   sim::Renderer& renderer = made.renderer;
-  std::vector<std::vector<int>> unoccluded, unoccluded_rectified(world.camera_count());
-  for (int c = 0; c < world.camera_count(); ++c) {
-    unoccluded.push_back(renderer.render_geom_alone(c, tag_geom));
+  // (A timed sample draws them at each camera's reference instant, in shoot below.)
+  const bool timed = spec.timed();
+  std::vector<std::vector<int>> unoccluded(world.camera_count()),
+      unoccluded_rectified(world.camera_count());
+  for (int c = 0; c < world.camera_count() && !timed; ++c) {
+    unoccluded[c] = renderer.render_geom_alone(c, tag_geom);
     if (has_rectified_view(scene.cameras[c]))
       unoccluded_rectified[c] = renderer.render_geom_alone(c, tag_geom, sim::LensImage::kRectified);
   }
@@ -120,6 +126,27 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
     obstacle_of_geom[world.geom_id(obstacles[k].spec.name)] = static_cast<int>(k);
   }
   world.forward();
+
+  // Over time (draws.hpp, TimingDraw): the arm at instant t of the frames, set kinematically (its
+  // joints written, not driven: a dataset image is no control experiment, and the pose is exactly
+  // pose + velocity · (t − pose_time_ms)); the state at pose_time_ms is the settled one itself.
+  TimingDraw timing;
+  std::optional<sim::World::State> posed;
+  sim::JointVector posed_joints = sim::JointVector::Zero();
+  if (timed) {
+    std::vector<int> heights;
+    for (const auto& g : cams) heights.push_back(g.height_px);
+    timing = draw_timing(spec, index, heights);
+    posed = world.save_state();
+    posed_joints = robot.joint_positions();
+  }
+  const sim::StateAt state_at = [&](double t_ms) {
+    world.restore_state(*posed);
+    const double dt_s = (t_ms - timing.pose_time_ms) / 1000.0;
+    if (dt_s != 0.0 && !timing.joint_velocity.isZero())
+      robot.set_joint_positions(posed_joints + timing.joint_velocity * dt_s);
+    world.forward();
+  };
 
   const vision::SensorModel sensor(sensor_params);
   const std::uint64_t sample_seed = derive_seed(spec.seed, {static_cast<std::uint64_t>(index)});
@@ -143,24 +170,41 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
       std::any_of(obstacles.begin(), obstacles.end(), [](const auto& o) { return o.occluder; });
   L["pixel_convention"] = kPixelConvention;
   L["tag_model"] = tag_model_json(world, sim::kToolTagGeom);
+  if (timed) {
+    const Eigen::Vector4d& v = timing.drawn_velocity;
+    L["motion"] = {{"theta1_deg_per_s", v[0]},
+                   {"theta2_deg_per_s", v[1]},
+                   {"d3_mm_per_s", v[2]},
+                   {"theta4_deg_per_s", v[3]},
+                   {"pose_time_ms", timing.pose_time_ms}};
+  }
   L["cameras"] = Json::array();
 
   // One view of camera c: the image (the sensor model applied, with the camera's noise seeds), the
   // depth and the masks appended to out.images as <stem>.png, <stem>_depth.png, …; its pixel
   // counts and mask labels added to `block`. Returns the grey image the detector sees.
-  const auto shoot = [&](int c, sim::LensImage lens_image, const std::vector<int>& unoccluded_ids,
-                         const std::string& stem, Json& block) {
+  // Timed: the image over the frame (sim/timed_render.hpp), the masks and depth of the state at
+  // reference_ms (put there before the segmentation renders).
+  const auto shoot = [&](int c, sim::LensImage lens_image, std::vector<int> unoccluded_ids,
+                         const std::string& stem, Json& block, double reference_ms) {
     const sim::CameraGeometry& g = cams[c];
     GrayImage image;
     if (spec.appearance.rgb) {
-      const RgbShot shot =
-          colour_exposure(renderer.render_rgb(c, lens_image), sensor, spec, index, c);
+      const RgbShot shot = colour_exposure(
+          timed ? sim::render_timed_rgb(renderer, c, timing.cameras[c], state_at, lens_image)
+                : renderer.render_rgb(c, lens_image),
+          sensor, spec, index, c);
       image = shot.grey;
       out.images.emplace_back(stem + ".png", shot.png);
     } else {
-      image = renderer.render(c, sim::RenderPath::kDirect, lens_image);
+      image = timed ? sim::render_timed(renderer, c, timing.cameras[c], state_at, lens_image)
+                    : renderer.render(c, sim::RenderPath::kDirect, lens_image);
       sensor.apply_in_place(image, image_noise_seed(spec, index, c));
       out.images.emplace_back(stem + ".png", encode_png(image));
+    }
+    if (timed) {
+      state_at(reference_ms);
+      unoccluded_ids = renderer.render_geom_alone(c, tag_geom, lens_image);
     }
     const std::vector<int> occluded = renderer.render_geom_ids(c, lens_image);
     const TagPixels pixels =
@@ -179,17 +223,61 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
   for (int c = 0; c < world.camera_count(); ++c) {
     const sim::CameraGeometry& g = cams[c];
     Json cam = camera_json(world, g, c, g.name + ".png");
-    cam["P"] = point_json(world, g, c, tag.centre_mm, tag.body);
-    cam["tag_corners"] = Json::array();
-    for (const auto& corner : tag.corners_mm)
-      cam["tag_corners"].push_back(point_json(world, g, c, corner, tag.body));
-    const GrayImage image = shoot(c, sim::LensImage::kSensor, unoccluded[c], g.name, cam);
+    // The tag's points: still, or each at the mid-exposure of the row it is seen on (its own
+    // instant: a rolling shutter sees each corner on its own row), with its blur extent. `truth`
+    // holds each point where it is then, for the detection's errors.
+    sim::TagPose truth = tag;
+    double reference_ms = 0.0;
+    if (timed) {
+      const sim::SensorTiming& t = timing.cameras[c];
+      const auto timed_point = [&](const std::function<Eigen::Vector3d(const sim::World&)>& at) {
+        const sim::TimedPointTruth p = sim::timed_point_truth(world, c, t, state_at, at);
+        state_at(p.time_ms);
+        const Eigen::Vector3d p_mm = at(world);
+        Json j = point_json(world, g, c, p_mm, tag.body);
+        j["time_ms"] = p.time_ms;
+        j["blur_px"] = p.blur_px;
+        return std::pair{j, p_mm};
+      };
+      auto [centre, centre_mm] = timed_point(
+          [](const sim::World& w) { return sim::tag_pose(w, sim::kToolTagGeom).centre_mm; });
+      reference_ms = centre["time_ms"].get<double>();
+      truth.centre_mm = centre_mm;
+      cam["P"] = centre;
+      cam["tag_corners"] = Json::array();
+      for (int k = 0; k < 4; ++k) {
+        auto [corner, corner_mm] = timed_point(
+            [k](const sim::World& w) { return sim::tag_pose(w, sim::kToolTagGeom).corners_mm[k]; });
+        truth.corners_mm[k] = corner_mm;
+        cam["tag_corners"].push_back(corner);
+      }
+      state_at(reference_ms);
+      cam["timing"] = {{"exposure_ms", t.exposure_ms},
+                       {"line_time_us", t.line_time_us},
+                       {"latency_ms", t.latency_ms},
+                       {"encoder_latency_ms", t.encoder_latency_ms},
+                       {"frame_rate_hz", t.frame_rate_hz},
+                       {"subframes", t.subframes},
+                       {"band_rows", t.band_rows},
+                       {"reference_time_ms", reference_ms},
+                       {"blur_px", cam["P"]["blur_px"]},
+                       {"timestamp_ms", t.latency_ms},
+                       {"encoders_sampled_ms", t.latency_ms - t.encoder_latency_ms}};
+      cam["tag_model"] = tag_model_json(world, sim::kToolTagGeom);
+    } else {
+      cam["P"] = point_json(world, g, c, tag.centre_mm, tag.body);
+      cam["tag_corners"] = Json::array();
+      for (const auto& corner : tag.corners_mm)
+        cam["tag_corners"].push_back(point_json(world, g, c, corner, tag.body));
+    }
+    const GrayImage image =
+        shoot(c, sim::LensImage::kSensor, unoccluded[c], g.name, cam, reference_ms);
     cam["detection"] =
-        detection_label(vision::unique_detection(detector.detect(image), tool_tag_id), g, tag);
+        detection_label(vision::unique_detection(detector.detect(image), tool_tag_id), g, truth);
     if (has_rectified_view(scene.cameras[c])) {
       const std::string stem = g.name + kRectifiedSuffix;
       Json rectified = {{"image", stem + ".png"}};
-      shoot(c, sim::LensImage::kRectified, unoccluded_rectified[c], stem, rectified);
+      shoot(c, sim::LensImage::kRectified, unoccluded_rectified[c], stem, rectified, reference_ms);
       cam["rectified"] = rectified;
     }
     L["cameras"].push_back(cam);

@@ -112,10 +112,88 @@ void read_cameras(const YamlValue& v, DatasetSpec& s) {
   v.expect_no_other_keys();
 }
 
+void read_optional_range(const YamlValue& map, const std::string& key, std::optional<Range>& r,
+                         double min, double max, const std::string& unit) {
+  if (const auto v = map.find(key)) r = read_range(*v, min, max, unit);
+}
+
+// The timing keys of `sensor` (TimingSpec).
+void read_sensor_timing(const YamlValue& v, DatasetSpec& s) {
+  TimingSpec& t = s.timing;
+  read_optional_range(v, "exposure_ms", t.exposure_ms, 0, kMaxDatasetExposureMs, "ms");
+  read_optional_range(v, "line_time_us", t.line_time_us, 0, kMaxDatasetLineTimeUs, "us");
+  read_optional_range(v, "latency_ms", t.latency_ms, 0, kMaxDatasetLatencyMs, "ms");
+  if (const auto k = v.find("frame_rate_hz"))
+    t.frame_rate_hz = k->number_in(0, kMaxDatasetFrameRateHz, true, false, "Hz");
+  if (const auto k = v.find("subframes"))
+    t.subframes = static_cast<int>(k->integer_in(1, kMaxDatasetSubframes));
+  if (const auto k = v.find("band_rows"))
+    t.band_rows = static_cast<int>(k->integer_in(1, sim::kMaxImageSidePx));
+}
+
 void read_sensor(const YamlValue& v, DatasetSpec& s) {
   read_range_key(v, "read_noise_dn", s.read_noise_dn, 0, 64, "DN");
   read_range_key(v, "shot_noise_gain_dn", s.shot_noise_gain_dn, 0, 10, "DN per electron");
   read_range_key(v, "blur_sigma_px", s.blur_sigma_px, 0, 20, "px");
+  read_sensor_timing(v, s);
+  v.expect_no_other_keys();
+}
+
+// Every camera's frame fits its period at the largest draws: the exposure, and a rolling shutter's
+// readout with it, last no longer than 1000 / frame_rate_hz. A failure names the spec's key that
+// makes it so: the timing key, else frame_rate_hz, else the resolution that made the rows.
+void check_timing(const YamlValue& root, const DatasetSpec& s) {
+  const TimingSpec& t = s.timing;
+  const auto fail = [&](const char* key, const std::string& expected) {
+    const auto sensor = root.find("sensor");
+    if (sensor && sensor->find(key)) sensor->at(key).fail(expected);
+    if (sensor && sensor->find("frame_rate_hz")) sensor->at("frame_rate_hz").fail(expected);
+    if (const auto cameras = root.find("cameras"); cameras && cameras->find("resolution_px"))
+      cameras->at("resolution_px").fail(expected);
+    throw UserError(s.file + ": scene: " + s.scene_file + "'s camera timing: expected " + expected);
+  };
+  for (int c = 0; c < static_cast<int>(s.scene.cameras.size()); ++c) {
+    const sim::CameraSpec& cam = s.scene.cameras[c];
+    sim::SensorTiming longest = sensor_timing(s.scene, c);
+    if (t.frame_rate_hz) longest.frame_rate_hz = *t.frame_rate_hz;
+    if (t.exposure_ms) longest.exposure_ms = t.exposure_ms->hi;
+    if (t.line_time_us) longest.line_time_us = t.line_time_us->hi;
+    const double period_ms = longest.period_ms();
+    if (longest.exposure_ms > period_ms) {
+      std::ostringstream m;
+      m << "an exposure no longer than camera '" << cam.name
+        << "''s frame period, 1000 / frame_rate_hz = " << period_ms << " ms (got up to "
+        << longest.exposure_ms << " ms)";
+      fail("exposure_ms", m.str());
+    }
+    const double span_ms = longest.frame_span_ms(cam.height_px);
+    if (longest.line_time_us > 0.0 && span_ms > period_ms) {
+      std::ostringstream m;
+      m << "a line time whose readout fits camera '" << cam.name << "''s frame period: ("
+        << cam.height_px << " - 1) rows x line_time_us + exposure_ms = " << span_ms
+        << " ms at the largest draws, longer than 1000 / frame_rate_hz = " << period_ms << " ms";
+      fail("line_time_us", m.str());
+    }
+    // A distorted camera's BOP files are its rectified view, rendered as an ideal camera: its rows
+    // are not the sensor's, so a rolling shutter's rows could not be timed in it.
+    if (longest.line_time_us > 0.0 && !cam.distortion.is_zero())
+      fail("line_time_us",
+           "0 (a global shutter): camera '" + cam.name +
+               "' is distorted, and its rectified view's rows are not the sensor's rows");
+  }
+}
+
+void read_motion(const YamlValue& v, DatasetSpec& s) {
+  MotionSpec& m = s.motion;
+  m.enabled = true;
+  read_range_key(v, "theta1_deg_per_s", m.theta1_deg_per_s, -kMaxDatasetJointSpeedDegPerS,
+                 kMaxDatasetJointSpeedDegPerS, "degrees per second");
+  read_range_key(v, "theta2_deg_per_s", m.theta2_deg_per_s, -kMaxDatasetJointSpeedDegPerS,
+                 kMaxDatasetJointSpeedDegPerS, "degrees per second");
+  read_range_key(v, "d3_mm_per_s", m.d3_mm_per_s, -kMaxDatasetD3SpeedMmPerS,
+                 kMaxDatasetD3SpeedMmPerS, "mm per second");
+  read_range_key(v, "theta4_deg_per_s", m.theta4_deg_per_s, -kMaxDatasetJointSpeedDegPerS,
+                 kMaxDatasetJointSpeedDegPerS, "degrees per second");
   v.expect_no_other_keys();
 }
 
@@ -257,10 +335,21 @@ DatasetSpec load_dataset_spec(const std::string& path) {
   s.shot_noise_gain_dn = {base.shot_noise_gain_dn, base.shot_noise_gain_dn};
   s.blur_sigma_px = {base.defocus_blur_sigma_px, base.defocus_blur_sigma_px};
   if (const auto v = root.find("sensor")) read_sensor(*v, s);
+  if (const auto v = root.find("motion")) read_motion(*v, s);
+  check_timing(root, s);
   if (const auto v = root.find("appearance")) read_appearance(*v, s);  // before: the tag's size
   if (const auto v = root.find("obstacles")) read_obstacles(*v, s);
   root.expect_no_other_keys();
   return s;
+}
+
+bool DatasetSpec::timed() const {
+  if (timing.any() || motion.enabled) return true;
+  for (int c = 0; c < static_cast<int>(scene.cameras.size()); ++c) {
+    const sim::SensorTiming t = sensor_timing(scene, c);
+    if (!t.instantaneous() || t.latency_ms != 0.0 || t.encoder_latency_ms != 0.0) return true;
+  }
+  return false;
 }
 
 double DatasetSpec::max_tag_scale() const {

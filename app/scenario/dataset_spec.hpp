@@ -4,6 +4,7 @@
 // docs/datasets.md). A sample is a pure function of (spec, index): every draw
 // comes from derive_seed(spec seed, index, stream).
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,17 @@ struct Range {
 
 inline constexpr int kMaxDatasetSamples = 1000000;  // sample folders are named with six digits
 
+// Bounds of the timing and motion keys beyond their physical ones (times >= 0, a rate > 0): values
+// past them are configuration errors, not sensors or an SM7 (whose drives ramp at 3 rad/s, 172°/s,
+// and 800 mm/s: sim/robot.hpp). The frame period bounds exposure and readout further.
+inline constexpr double kMaxDatasetExposureMs = 1000.0;
+inline constexpr double kMaxDatasetLineTimeUs = 1.0e5;
+inline constexpr double kMaxDatasetLatencyMs = 10000.0;
+inline constexpr double kMaxDatasetFrameRateHz = 10000.0;
+inline constexpr int kMaxDatasetSubframes = 256;  // each sub-frame is a whole render
+inline constexpr double kMaxDatasetJointSpeedDegPerS = 1000.0;
+inline constexpr double kMaxDatasetD3SpeedMmPerS = 5000.0;
+
 enum class PoseMode { kJointLimits, kTrajectory };
 
 // Domain randomization for marker-detector datasets (the spec's `appearance` map). Without the map
@@ -35,6 +47,26 @@ struct AppearanceSpec {
   Range key_light_azimuth_deg{-180, 180}, key_light_elevation_deg{20, 80},
       key_light_diffuse{0.1, 0.6};
   bool rgb = false;         // `color: rgb`: colour images (3 channels), else 8-bit grey
+};
+
+// The sensor's timing (the spec's `sensor` timing keys; sim/sensor_timing.hpp's model), drawn per
+// sample and shared by its cameras (triggered together). A key absent: each camera's own value from
+// the scene. Without any key, and with the scene's cameras instantaneous, the samples are those of a
+// spec without timing, byte for byte.
+struct TimingSpec {
+  std::optional<Range> exposure_ms, line_time_us, latency_ms;
+  std::optional<double> frame_rate_hz;
+  std::optional<int> subframes, band_rows;
+  bool any() const {
+    return exposure_ms || line_time_us || latency_ms || frame_rate_hz || subframes || band_rows;
+  }
+};
+
+// The arm's motion during its frames (the spec's `motion`): joint velocities drawn per sample, the
+// arm at the drawn pose at the frames' middle (app/dataset/draws.hpp).
+struct MotionSpec {
+  bool enabled = false;  // the spec has a `motion` map
+  Range theta1_deg_per_s{0, 0}, theta2_deg_per_s{0, 0}, d3_mm_per_s{0, 0}, theta4_deg_per_s{0, 0};
 };
 
 struct DatasetSpec {
@@ -75,6 +107,11 @@ struct DatasetSpec {
       0.0;  // share of samples with an obstacle across some camera's line of sight
 
   AppearanceSpec appearance;
+  TimingSpec timing;
+  MotionSpec motion;
+  // Whether samples are drawn over time (timed labels, sim/timed_render.hpp): a timing key, a
+  // `motion` map, or a scene camera that is not an instantaneous global shutter without latency.
+  bool timed() const;
   // The largest tool tag a sample may draw, times the model's (1 without tag_side_mm).
   double max_tag_scale() const;
 };
