@@ -176,7 +176,8 @@ SampleFiles make_sample(const DatasetSpec& spec, int index, vision::TagDetector&
                    {"theta2_deg_per_s", v[1]},
                    {"d3_mm_per_s", v[2]},
                    {"theta4_deg_per_s", v[3]},
-                   {"pose_time_ms", timing.pose_time_ms}};
+                   {"pose_time_ms", timing.pose_time_ms},
+                   {"pose_joints", joints_json(from_sim(posed_joints))}};
   }
   L["cameras"] = Json::array();
 

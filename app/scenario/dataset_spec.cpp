@@ -161,15 +161,15 @@ void check_timing(const YamlValue& root, const DatasetSpec& s) {
     const double period_ms = longest.period_ms();
     if (longest.exposure_ms > period_ms) {
       std::ostringstream m;
-      m << "an exposure no longer than camera '" << cam.name
-        << "''s frame period, 1000 / frame_rate_hz = " << period_ms << " ms (got up to "
+      m << "an exposure no longer than the frame period of camera '" << cam.name
+        << "', 1000 / frame_rate_hz = " << period_ms << " ms (the largest draw is "
         << longest.exposure_ms << " ms)";
       fail("exposure_ms", m.str());
     }
     const double span_ms = longest.frame_span_ms(cam.height_px);
     if (longest.line_time_us > 0.0 && span_ms > period_ms) {
       std::ostringstream m;
-      m << "a line time whose readout fits camera '" << cam.name << "''s frame period: ("
+      m << "a line time whose readout fits the frame period of camera '" << cam.name << "': ("
         << cam.height_px << " - 1) rows x line_time_us + exposure_ms = " << span_ms
         << " ms at the largest draws, longer than 1000 / frame_rate_hz = " << period_ms << " ms";
       fail("line_time_us", m.str());
