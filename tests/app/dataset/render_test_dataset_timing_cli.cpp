@@ -4,7 +4,7 @@
 // corners carried by the tool's yaw, the labels' own K and pose for the projection) at the time the
 // label states, which must be the mid-exposure of the point's own row; an exposure of a still arm
 // leaves every pixel as it was; the same seed gives the same files whatever --jobs; COCO and BOP
-// carry the labels' timing.
+// carry the labels' timing; a zero timing on the timed path gives the still sample.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -85,6 +85,8 @@ class DatasetTiming : public ::testing::Test {
     make("timed_one_job", "timed", kSensor + kMotion, "1");
     make("still", "still", "", "2");
     make("exposed_still_arm", "exposed_still_arm", kSensor, "2");
+    make("instantaneous", "instantaneous",
+         "sensor: {exposure_ms: 0, line_time_us: 0, latency_ms: 0}\nmotion: {}\n", "2");
   }
   static void TearDownTestSuite() {
     delete dir_;
@@ -121,6 +123,38 @@ TEST_F(DatasetTiming, AnExposureOfAStillArmChangesNoPixel) {
   const Json L = labels_of(*dir_ / "exposed_still_arm", 0);
   EXPECT_EQ(L["cameras"][0]["P"]["blur_px"].get<double>(), 0.0);
   EXPECT_GT(L["cameras"][0]["timing"]["exposure_ms"].get<double>(), 0.0);
+}
+
+TEST_F(DatasetTiming, AnInstantaneousTimingIsTheStillSample) {
+  // The timed path with a zero exposure and line time and no motion: every image, depth and mask
+  // the still one's, and the labels too once the timing's own fields are taken out.
+  for (int i = 0; i < 2; ++i) {
+    const fs::path a = *dir_ / "instantaneous" / sample_dir_name(i),
+                   b = *dir_ / "still" / sample_dir_name(i);
+    int pngs = 0;
+    for (const auto& e : fs::directory_iterator(b))
+      if (e.path().extension() == ".png") {
+        EXPECT_EQ(read_text(a / e.path().filename()), read_text(e.path())) << e.path();
+        ++pngs;
+      }
+    EXPECT_EQ(pngs, 12);  // 3 cameras: image, depth, mask, visible mask
+    Json timed = labels_of(*dir_ / "instantaneous", i);
+    EXPECT_EQ(timed["motion"]["pose_time_ms"], 0.0);
+    timed.erase("motion");
+    for (Json& cam : timed["cameras"]) {
+      EXPECT_EQ(cam["timing"]["reference_time_ms"], 0.0);
+      cam.erase("timing");
+      cam.erase("tag_model");
+      for (Json* p : {&cam["P"], &cam["tag_corners"][0], &cam["tag_corners"][1],
+                      &cam["tag_corners"][2], &cam["tag_corners"][3]}) {
+        EXPECT_EQ((*p)["time_ms"], 0.0);
+        EXPECT_EQ((*p)["blur_px"], 0.0);
+        p->erase("time_ms");
+        p->erase("blur_px");
+      }
+    }
+    EXPECT_EQ(timed, labels_of(*dir_ / "still", i));
+  }
 }
 
 TEST_F(DatasetTiming, SameSeedSameDatasetWhateverTheJobs) {
