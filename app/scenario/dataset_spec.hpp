@@ -1,6 +1,6 @@
 #pragma once
 // A dataset spec: how many labelled samples to make and how every sample is drawn (robot pose,
-// obstacles, camera jitter, lighting, sensor noise), loaded strictly from YAML (schema:
+// obstacles, camera jitter, lighting, sensor noise, sensor timing and the arm's motion), loaded strictly from YAML (schema:
 // docs/datasets.md). A sample is a pure function of (spec, index): every draw
 // comes from derive_seed(spec seed, index, stream).
 #include <cstdint>
@@ -23,9 +23,10 @@ inline constexpr int kMaxDatasetSamples = 1000000;  // sample folders are named 
 
 // Bounds of the timing and motion keys beyond their physical ones (times >= 0, a rate > 0): values
 // past them are configuration errors, not sensors or an SM7 (whose drives ramp at 3 rad/s, 172°/s,
-// and 800 mm/s: sim/robot.hpp). The frame period bounds exposure and readout further.
-inline constexpr double kMaxDatasetExposureMs = 1000.0;
-inline constexpr double kMaxDatasetLineTimeUs = 1.0e5;
+// and 800 mm/s: sim/robot.hpp). The frame period bounds exposure and readout further. The timing's
+// are the scenario's camera timing bounds' values.
+inline constexpr double kMaxDatasetExposureMs = 10000.0;
+inline constexpr double kMaxDatasetLineTimeUs = 1.0e6;
 inline constexpr double kMaxDatasetLatencyMs = 10000.0;
 inline constexpr double kMaxDatasetFrameRateHz = 10000.0;
 inline constexpr int kMaxDatasetSubframes = 256;  // each sub-frame is a whole render
