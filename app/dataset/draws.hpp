@@ -1,8 +1,9 @@
 #pragma once
 // Everything random about one dataset sample, a pure function of (spec, index): the cameras'
 // jitter, the lighting, the sensor's noise levels, the obstacles (shape, size, role, placement),
-// the robot pose, and the sensor's timing and the arm's motion. Each purpose draws from its own stream of derived seeds (DrawStream), so adding a
-// draw of one kind never shifts another, and nothing depends on the shard or the worker.
+// the robot pose, and the sensor's timing and the arm's motion. Each purpose draws from its own
+// stream of derived seeds (DrawStream), so adding a draw of one kind never shifts another, and
+// nothing depends on the shard or the worker.
 #include <cstdint>
 #include <optional>
 #include <vector>

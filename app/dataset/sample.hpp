@@ -1,8 +1,9 @@
 #pragma once
 // One dataset sample, a pure function of (spec, index): the draws (cameras, lighting, sensor,
 // obstacles, robot pose), the robot driven to the pose through physics, every camera rendered with
-// the sensor model applied (over its exposure, the arm moving, when the spec is timed), and the labels (ground truth from the simulator, segmentation-based
-// visible fraction, ray-cast keypoint visibility, the detector's output and its error).
+// the sensor model applied (over its exposure, the arm moving, when the spec is timed), and the
+// labels (ground truth from the simulator, segmentation-based visible fraction, ray-cast keypoint
+// visibility, the detector's output and its error).
 #include <cstdint>
 #include <string>
 #include <utility>
