@@ -23,6 +23,12 @@ struct MethodSample {
   Look look;                                       // the look it was taken at (controller/look.hpp)
   Eigen::Vector3d F_mm = Eigen::Vector3d::Zero();  // (1) of the encoders
   Eigen::Vector2d pixel_px = Eigen::Vector2d::Zero();
+  // A look while moving (a scenario's motion: continuous), on the path's clock, s: the host's
+  // timestamp of the frame, and the moment of the encoders F_mm is (1) of (those read with the
+  // frame, or the reported stream interpolated to the sample's mid-exposure: motion.compensate).
+  // nullopt for a look of a settled robot: the frame and the encoders of one still instant.
+  std::optional<double> frame_time_s;
+  std::optional<double> encoders_time_s;
 };
 
 // What the user states of a camera without calibrating it (a scenario's cameras[i].known,

@@ -26,7 +26,7 @@
 #include "controller/method_registry.hpp"
 
 // The interface version this header describes.
-#define SM7_METHOD_API_VERSION 1
+#define SM7_METHOD_API_VERSION 2
 
 namespace sm7::controller {
 

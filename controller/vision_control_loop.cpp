@@ -64,7 +64,11 @@ std::optional<std::pair<LoopStatus, std::string>> plan_problem(const std::vector
 // The samples a look gave, one per camera that saw the tool.
 void add_samples(const StepRecord& rec, std::vector<std::vector<MethodSample>>& samples) {
   for (size_t q = 0; q < rec.cameras.size(); ++q) {
-    if (rec.cameras[q].pixel) samples[q].push_back({rec.look, rec.F_mm, *rec.cameras[q].pixel});
+    const CameraStep& cs = rec.cameras[q];
+    if (cs.pixel) {
+      samples[q].push_back(
+          {rec.look, cs.F_mm.value_or(rec.F_mm), *cs.pixel, cs.frame_time_s, cs.encoders_time_s});
+    }
   }
 }
 
@@ -138,6 +142,48 @@ bool VisionControlLoop::look(const Look& look, const JointSet& command, StepReco
   return true;
 }
 
+bool VisionControlLoop::look_moving(const Look& look, const JointSet& command, double t_s,
+                                    StepRecord& rec) {
+  const ContinuousMotion& motion = *options_.continuous;
+  rec.look = look;
+  rec.commanded = command;
+  const std::optional<JointSet> reported = robot_.reported_encoders_at(t_s);
+  if (!reported) throw std::logic_error("the robot reports no encoders of the path it followed");
+  rec.encoders = *reported;
+  if (!finite(rec.encoders)) return false;
+  rec.F_mm = forward_kinematics(rec.encoders, options_.geometry);  // (1)
+  const std::vector<Observation> obs = frames(look);
+  const std::vector<FrameTime> times = rig_.frame_times();
+  if (times.size() != obs.size()) {
+    throw std::runtime_error("CameraRig::frame_times gave " + std::to_string(times.size()) +
+                             " times for " + std::to_string(obs.size()) +
+                             " frames of a look "
+                             "while moving");
+  }
+  rec.cameras.resize(obs.size());
+  for (size_t q = 0; q < obs.size(); ++q) {
+    if (!obs[q] || !obs[q]->allFinite()) continue;
+    CameraStep& cs = rec.cameras[q];
+    cs.frame_time_s = times[q].stamp_s;
+    std::optional<JointSet> encoders = times[q].encoders;
+    cs.encoders_time_s = times[q].encoders_s;
+    if (motion.compensate) {
+      // The middle of the detected pixel's row's exposure, from the stamp and the stated timing.
+      const StatedTiming t = q < motion.timing.size() ? motion.timing[q] : StatedTiming{};
+      const double row = std::max(0.0, (*obs[q]).y());
+      const double mid_s =
+          times[q].stamp_s +
+          (-t.latency_ms + row * t.line_time_us / 1000.0 + 0.5 * t.exposure_ms) / 1000.0;
+      encoders = robot_.reported_encoders_at(mid_s);
+      cs.encoders_time_s = mid_s;
+    }
+    if (!encoders || !finite(*encoders)) continue;  // nothing to pair the pixel with: not seen
+    cs.pixel = obs[q];
+    cs.F_mm = forward_kinematics(*encoders, options_.geometry);  // (1)
+  }
+  return true;
+}
+
 std::vector<CameraResult> VisionControlLoop::cameras(
     const std::vector<Observation>& target_px) const {
   std::vector<CameraResult> out(static_cast<size_t>(rig_.camera_count()));
@@ -205,9 +251,17 @@ TrajectoryObservations VisionControlLoop::observe(const std::vector<JointSet>& t
   }
 
   observed.samples.resize(static_cast<size_t>(n_cams));
+  // Looking while moving: the whole path is set going first, each step's look then made of it.
+  if (options_.continuous) robot_.follow(trajectory, options_.continuous->step_time_s);
   for (size_t i = 0; i < trajectory.size(); ++i) {
     StepRecord rec;
-    if (!look(Look::trajectory(static_cast<int>(i)), trajectory[i], rec)) {
+    const Look step = Look::trajectory(static_cast<int>(i));
+    const bool moved =
+        options_.continuous
+            ? look_moving(step, trajectory[i],
+                          options_.continuous->step_time_s * static_cast<double>(i), rec)
+            : look(step, trajectory[i], rec);
+    if (!moved) {
       result.steps.push_back(rec);
       result.status = LoopStatus::kNonFiniteEncoders;
       result.message = "the encoders read NaN/inf at step " + std::to_string(i);

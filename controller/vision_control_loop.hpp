@@ -31,6 +31,26 @@
 
 namespace sm7::controller {
 
+// What the user states of a camera's timing (a scenario's cameras[i].timing): when the rows of its
+// frame were exposed, from the frame's timestamp.
+struct StatedTiming {
+  double exposure_ms = 0.0;
+  double line_time_us = 0.0;  // 0: a global shutter
+  double latency_ms = 0.0;    // trigger -> the host's timestamp
+};
+
+// A loop that looks while moving (docs/scenarios.md, "A loop that looks while moving"): the robot
+// follows the trajectory without stopping (Robot::follow), every camera's frame of step k comes
+// with its own time and encoders (CameraRig::frame_times), and each sample's F is (1) of the
+// encoders read with its frame, or, compensating, of the robot's reported encoder stream
+// interpolated to the sample's mid-exposure time:
+//     stamp − latency + row · line_time + exposure / 2,  row: the detected pixel's y.
+struct ContinuousMotion {
+  double step_time_s = 0.0;  // the setpoint passes step k at k · step_time_s
+  bool compensate = false;
+  std::vector<StatedTiming> timing;  // per camera (compensate); a camera beyond it: all zero
+};
+
 struct LoopOptions {
   SM7Geometry geometry;
   JointLimits limits = sm7_joint_limits();
@@ -39,6 +59,8 @@ struct LoopOptions {
   int min_cameras = 2;  // cameras with a valid model (and a target observation) needed for (6), (7)
   // The estimation method (not owned); null: the paper's (W = I, no refinement looks).
   EstimationMethod* method = nullptr;
+  // nullopt: the robot settles at every step before the cameras look (the paper's loop).
+  std::optional<ContinuousMotion> continuous;
 };
 
 enum class LoopStatus {
@@ -61,6 +83,11 @@ struct CameraStep {
   std::optional<vision::CameraParams> C;                             // set when the fit converged
   double fit_rms_px = 0.0;                                           // (8), when C is set
   int samples = 0;                                                   // samples so far
+  // A look while moving: the sample's own F (1) and times (MethodSample); unset for a look of a
+  // settled robot, whose samples take the step's F.
+  std::optional<Eigen::Vector3d> F_mm;
+  std::optional<double> frame_time_s;
+  std::optional<double> encoders_time_s;
 };
 
 struct StepRecord {
@@ -149,6 +176,10 @@ class VisionControlLoop {
   // the tool marker (non-finite: not seen). False when the encoders read NaN/inf: then only the
   // move is recorded.
   bool look(const Look& look, const JointSet& command, StepRecord& rec);
+  // One look of trajectory step `look` while the robot follows the path: the step's encoders are
+  // the reported stream's at t_s (the setpoint passing the step), every camera's pixel comes with
+  // its frame's times and its own F (ContinuousMotion). False when the encoders read NaN/inf.
+  bool look_moving(const Look& look, const JointSet& command, double t_s, StepRecord& rec);
   // The method's estimate after every trajectory step, from the samples so far (the calibration's
   // first); `samples` ends with every sample of the trajectory.
   void replay(LoopResult& result, const TrajectoryObservations& observed,

@@ -33,7 +33,54 @@ double quintic(double s) {
   return s * s * s * (10.0 + s * (-15.0 + 6.0 * s));
 }
 
+// The cubic Hermite spline through points p (one every step_s), Catmull-Rom tangents, zero at the
+// ends; held at the ends outside [0, (n − 1) step_s].
+JointVector hermite_path(const std::vector<JointVector>& p, double step_s, double t_s) {
+  const int n = static_cast<int>(p.size());
+  if (n == 1 || t_s <= 0.0) return p.front();
+  if (t_s >= (n - 1) * step_s) return p.back();
+  const int k = std::min(n - 2, static_cast<int>(std::floor(t_s / step_s)));
+  const double s = t_s / step_s - k;
+  // Tangents per unit s (one step): (p[k+1] − p[k−1]) / 2.
+  const JointVector m0 = k == 0 ? JointVector::Zero() : JointVector(0.5 * (p[k + 1] - p[k - 1]));
+  const JointVector m1 =
+      k + 1 == n - 1 ? JointVector::Zero() : JointVector(0.5 * (p[k + 2] - p[k]));
+  const double s2 = s * s, s3 = s2 * s;
+  return (2 * s3 - 3 * s2 + 1) * p[k] + (s3 - 2 * s2 + s) * m0 + (-2 * s3 + 3 * s2) * p[k + 1] +
+         (s3 - s2) * m1;
+}
+
 }  // namespace
+
+JointVector quantise_encoders(JointVector q, const ServoOptions& options) {
+  const double rad_per_count = 2.0 * M_PI / options.encoder_counts_per_rev;
+  for (int i = 0; i < 4; ++i) {
+    const double resolution = i == kLinearAxis ? options.encoder_resolution_mm : rad_per_count;
+    q[i] = std::round(q[i] / resolution) * resolution;
+  }
+  return q;
+}
+
+JointVector PathRecord::joints_at(double t_s) const {
+  if (joints.empty()) throw std::logic_error("PathRecord::joints_at: an empty record");
+  const double x = std::clamp(t_s / dt_s, 0.0, static_cast<double>(joints.size() - 1));
+  const auto j = std::min(static_cast<std::size_t>(x), joints.size() - 1);
+  if (j + 1 >= joints.size()) return joints.back();
+  const double f = x - static_cast<double>(j);
+  return (1.0 - f) * joints[j] + f * joints[j + 1];
+}
+
+void PathRecord::set_state(World& world, double t_s) const {
+  if (qpos.empty()) throw std::logic_error("PathRecord::set_state: an empty record");
+  const double x = std::clamp(t_s / dt_s, 0.0, static_cast<double>(qpos.size() - 1));
+  const auto j = std::min(static_cast<std::size_t>(x), qpos.size() - 1);
+  const double f = x - static_cast<double>(j);
+  const Eigen::VectorXd q =
+      j + 1 >= qpos.size() ? qpos.back() : Eigen::VectorXd((1.0 - f) * qpos[j] + f * qpos[j + 1]);
+  mjData* d = world.data();
+  for (int i = 0; i < world.model()->nq; ++i) d->qpos[i] = q[i];
+  world.forward();
+}
 
 SimRobot::SimRobot(World& world, ServoOptions options) : world_(world), options_(options) {
   const mjModel* m = world_.model();
@@ -57,13 +104,41 @@ JointVector SimRobot::joint_positions() const {
 }
 
 JointVector SimRobot::encoders() const {
-  const double rad_per_count = 2.0 * M_PI / options_.encoder_counts_per_rev;
-  JointVector q = joint_positions();
-  for (int i = 0; i < 4; ++i) {
-    const double resolution = i == kLinearAxis ? options_.encoder_resolution_mm : rad_per_count;
-    q[i] = std::round(q[i] / resolution) * resolution;
+  return quantise_encoders(joint_positions(), options_);
+}
+
+PathRecord SimRobot::follow(const std::vector<JointVector>& path, double step_s, double tail_s) {
+  if (path.empty()) throw std::invalid_argument("SimRobot::follow: an empty path");
+  if (!(step_s > 0.0) || !(tail_s >= 0.0) || !std::isfinite(step_s) || !std::isfinite(tail_s))
+    throw std::invalid_argument("SimRobot::follow: step and tail times must be finite, step > 0");
+  const mjModel* m = world_.model();
+  mjData* d = world_.data();
+  const double dt = m->opt.timestep;
+  std::vector<JointVector> points;
+  for (const JointVector& q : path) {
+    if (!q.allFinite()) throw std::invalid_argument("SimRobot::follow: a non-finite step");
+    points.push_back(to_mujoco(q));
   }
-  return q;
+  PathRecord record;
+  record.dt_s = dt;
+  const auto keep = [&] {
+    record.qpos.emplace_back(Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq));
+    record.joints.push_back(joint_positions());
+  };
+  keep();
+  const double end_s = (static_cast<double>(path.size()) - 1.0) * step_s + tail_s;
+  const int steps = static_cast<int>(std::ceil(end_s / dt));
+  for (int step = 0; step < steps; ++step) {
+    // The setpoint of the step from j · dt to (j + 1) · dt is the path's at (j + 1) · dt (as move_to).
+    setpoint_ = hermite_path(points, step_s, (step + 1) * dt);
+    for (int i = 0; i < 4; ++i) d->ctrl[actuator_[i]] = setpoint_[i] + integral_[i];
+    mj_step(m, d);
+    for (int i = 0; i < 4; ++i)
+      integral_[i] += options_.integral_gain_per_s * (setpoint_[i] - d->qpos[qpos_index_[i]]) * dt;
+    keep();
+  }
+  mj_forward(m, d);
+  return record;
 }
 
 MoveResult SimRobot::move_to(const JointVector& command) {

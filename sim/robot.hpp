@@ -5,6 +5,7 @@
 // Joint vectors here are (θ1 rad, θ2 rad, d3 mm, θ4 rad): the controller's units; sim/units.hpp
 // converts d3 to metres for MuJoCo.
 #include <Eigen/Core>
+#include <vector>
 
 #include "sim/world.hpp"
 
@@ -44,6 +45,29 @@ struct MoveResult {
   JointVector residual;     // true joint position minus command after the move
 };
 
+// The physics states of a motion that does not stop (SimRobot::follow), one per physics step from
+// its start (t = 0) on: what a frame exposed during the motion is drawn from and what an encoder
+// sampled during it reads.
+struct PathRecord {
+  double dt_s = 0.0;                  // the physics step
+  std::vector<Eigen::VectorXd> qpos;  // MuJoCo's qpos at j · dt_s, j = 0, 1, ...
+  std::vector<JointVector> joints;    // the robot's true joints then (controller units)
+
+  bool empty() const { return qpos.empty(); }
+  double duration_s() const {
+    return qpos.empty() ? 0.0 : dt_s * static_cast<double>(qpos.size() - 1);
+  }
+  // The true joints at t: linear between the physics steps around it, the record's first before
+  // its start and its last after its end.
+  JointVector joints_at(double t_s) const;
+  // Puts the world in its state at t (qpos as joints_at interpolates) and calls forward(): for
+  // drawing a recorded state only, never for the physics (the caller restores the world's state).
+  void set_state(World& world, double t_s) const;
+};
+
+// The readings an encoder gives of true joints q (ServoOptions' resolutions, rounded to the nearest).
+JointVector quantise_encoders(JointVector q, const ServoOptions& options);
+
 class SimRobot {
  public:
   explicit SimRobot(World& world, ServoOptions options = {});
@@ -52,6 +76,14 @@ class SimRobot {
   // bodies keep their places during the move. The data's computed quantities (body poses, sites)
   // are then those of the state the move left (it ends with mj_forward).
   MoveResult move_to(const JointVector& command);
+
+  // Follows `path` without stopping at its steps: the servo's setpoint is the cubic Hermite spline
+  // through the steps, passing step k at k · step_s (Catmull-Rom tangents (q[k+1] − q[k−1]) / 2T,
+  // zero at the first and last step), then held at the last step for tail_s more. The robot must
+  // stand at path[0] (a move_to it, settled). Returns every physics state of the motion, t = 0 the
+  // moment it leaves path[0]; the world is left in the last. Obstacles and other mocap bodies keep
+  // their places. Not kept in a memo.
+  PathRecord follow(const std::vector<JointVector>& path, double step_s, double tail_s);
 
   // From now on a move that starts from exactly the state of one kept in memo (not owned; null:
   // none) is taken from it, and each new move is kept there (sim/move_memo.hpp): the same data,

@@ -10,6 +10,7 @@
 #include "sim/camera_geometry.hpp"
 #include "sim/obstacle_placement.hpp"
 #include "sim/tag_geometry.hpp"
+#include "sim/timed_render.hpp"
 #include "sim/visibility.hpp"
 
 namespace sm7::app {
@@ -22,6 +23,43 @@ controller::JointSet SimArm::move_to(const controller::JointSet& command) {
   if (!r.settled) ++unsettled_;
   sim_time_s_ += r.sim_time_s;
   return from_sim(r.encoders);
+}
+
+void SimArm::follow(const std::vector<controller::JointSet>& path, double step_time_s) {
+  if (path.empty()) throw std::invalid_argument("SimArm::follow: an empty path");
+  move_to(path.front());  // the path starts from rest at its first step
+  std::vector<sim::JointVector> steps;
+  for (const controller::JointSet& q : path) steps.push_back(to_sim(q));
+  const ScopedTimer timer(field(times_, &StageTimes::physics_s));
+  path_ = robot_.follow(steps, step_time_s, tail_s_);
+  sim_time_s_ += path_.duration_s();
+}
+
+std::optional<controller::JointSet> SimArm::reported_encoders_at(double t_s) const {
+  if (path_.empty()) return std::nullopt;
+  // The readings are the physics steps' joints quantised, each stamped with its step's time.
+  const auto last = static_cast<double>(path_.joints.size() - 1);
+  const double x = std::clamp(t_s / path_.dt_s, 0.0, last);
+  const auto j = static_cast<std::size_t>(x);
+  const sim::JointVector a = sim::quantise_encoders(path_.joints[j], robot_.options());
+  if (static_cast<double>(j) >= last) return from_sim(a);
+  const sim::JointVector b = sim::quantise_encoders(path_.joints[j + 1], robot_.options());
+  const double f = x - static_cast<double>(j);
+  return from_sim((1.0 - f) * a + f * b);
+}
+
+controller::JointSet SimArm::encoders_sampled_at(double t_s) const {
+  return from_sim(sim::quantise_encoders(path_.joints_at(t_s), robot_.options()));
+}
+
+double follow_tail_s(const Scenario& s) {
+  double tail_ms = 0.0;
+  for (int c = 0; c < static_cast<int>(s.cameras.size()); ++c) {
+    const sim::SensorTiming t = sensor_timing(s, c);
+    tail_ms = std::max(tail_ms, t.period_ms() + t.frame_span_ms(s.cameras[c].height_px) +
+                                    std::max(t.latency_ms, 0.0));
+  }
+  return tail_ms / 1000.0 + 0.001;
 }
 
 SimRig::SimRig(sim::World& world, sim::Renderer& renderer, const Scenario& scenario,
@@ -145,7 +183,84 @@ Exposure SimRig::ground_truth(int camera, const sim::TagPose& tag) const {
 
 std::vector<controller::Observation> SimRig::look(const controller::Look& look) {
   const ScopedTimer timer(field(times_, &StageTimes::observe_s));
-  return look.kind == controller::LookKind::kTarget ? look_at_target() : look_at_tool(look);
+  frame_times_.clear();
+  if (look.kind == controller::LookKind::kTarget) return look_at_target();
+  if (look.kind == controller::LookKind::kTrajectory && scenario_.motion.continuous()) {
+    return look_while_moving(look);
+  }
+  return look_at_tool(look);
+}
+
+std::vector<controller::Observation> SimRig::look_while_moving(const controller::Look& look) {
+  if (!arm_ || arm_->path().empty())
+    throw std::logic_error("SimRig: a look while moving without the path the arm followed");
+  const sim::PathRecord& path = arm_->path();
+  const double step_s = scenario_.motion.step_time_ms / 1000.0 * look.index;
+  apply_camera_poses(world_, scenario_, trial_seed_, look);
+  const sim::World::State before = world_.save_state();  // the path's end, the cameras posed
+  path.set_state(world_, step_s);
+  place_obstacles(look, sim::tag_pose(world_, sim::kToolTagGeom).centre_mm);
+  world_.forward();
+  const int id = world_.spec().tool_tag_id;
+  const auto tag_centre = [](const sim::World& w) {
+    return sim::tag_pose(w, sim::kToolTagGeom).centre_mm;
+  };
+  std::vector<controller::Observation> observations;
+  std::vector<Exposure> record;
+  for (int c = 0; c < camera_count(); ++c) {
+    const sim::SensorTiming timing = sensor_timing(scenario_, c);
+    // The camera's first trigger at or after the setpoint passes the step, on its own clock
+    // (triggers at whole periods of the path's clock; 1e-9 forgives the division's rounding).
+    const double period_s = timing.period_ms() / 1000.0;
+    const double t0_s = std::ceil(step_s / period_s - 1e-9) * period_s;
+    const sim::StateAt state_at = [&](double t_ms) {
+      path.set_state(world_, t0_s + t_ms / 1000.0);
+    };
+    if (times_) ++times_->frames;
+    sm7::GrayImage image = [&] {
+      const ScopedTimer timer(field(times_, &StageTimes::render_s));
+      return sim::render_timed(renderer_, c, timing, state_at);
+    }();
+    {
+      const ScopedTimer timer(field(times_, &StageTimes::sensor_s));
+      sensor_.apply_in_place(
+          image, image_seed(trial_seed_, look, static_cast<int>(scenario_.trajectory.size()), c));
+    }
+    const std::optional<vision::Roi> roi = predicted_roi(c);
+    std::optional<vision::Detection> found = roi ? detect(image, id, roi) : std::nullopt;
+    if (!found) found = detect(image, id);
+    if (frames_) frames_->frame(look, c, image, found);
+    if (found) track_.resize(camera_count()), track_[c].push_back(found->centre);
+    observations.push_back(found ? std::optional(found->centre) : std::nullopt);
+
+    controller::FrameTime ft;
+    ft.stamp_s = t0_s + timing.latency_ms / 1000.0;
+    ft.encoders_s = ft.stamp_s - timing.encoder_latency_ms / 1000.0;
+    ft.encoders = arm_->encoders_sampled_at(ft.encoders_s);
+    frame_times_.push_back(ft);
+
+    // The ground truth at the moment the frame shows the tag's centre (with the obstacles placed).
+    const sim::TimedPointTruth truth =
+        sim::timed_point_truth(world_, c, timing, state_at, tag_centre);
+    Exposure e;
+    e.truth_time_s = t0_s + truth.time_ms / 1000.0;
+    e.blur_px = truth.blur_px;
+    path.set_state(world_, *e.truth_time_s);
+    const sim::TagPose tag = sim::tag_pose(world_, sim::kToolTagGeom);
+    const sim::CameraGeometry g = sim::camera_geometry(world_, c);
+    e.truth_px = truth.pixel_px;
+    e.centre_visible = e.truth_px && g.in_image(*e.truth_px) &&
+                       sim::point_visible(world_, c, tag.centre_mm, tag.body);
+    e.detected_px = observations.back();
+    record.push_back(e);
+  }
+  world_.restore_state(before);
+  park_obstacles();
+  world_.forward();
+  const auto step = static_cast<size_t>(look.index);
+  if (exposures_.size() <= step) exposures_.resize(step + 1);
+  exposures_[step] = std::move(record);
+  return observations;
 }
 
 std::optional<vision::Detection> SimRig::find_tool(int camera, const controller::Look& look) {

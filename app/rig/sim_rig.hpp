@@ -46,6 +46,15 @@ class SimArm : public controller::Robot {
  public:
   explicit SimArm(sim::SimRobot& robot) : robot_(robot) {}
   controller::JointSet move_to(const controller::JointSet& command) override;
+  // The move to path[0], then SimRobot::follow, held at the last step for follow_tail_s() more
+  // (every camera's last frame inside the record); the record is kept (path()).
+  void follow(const std::vector<controller::JointSet>& path, double step_time_s) override;
+  // The encoders' readings at every physics step of the path (quantised), linear between them.
+  std::optional<controller::JointSet> reported_encoders_at(double t_s) const override;
+  // What an encoder sampled at t_s of the path reads (the true joints then, quantised).
+  controller::JointSet encoders_sampled_at(double t_s) const;
+  const sim::PathRecord& path() const { return path_; }
+  void set_follow_tail_s(double tail_s) { tail_s_ = tail_s; }
   int unsettled_moves() const { return unsettled_; }
   double sim_time_s() const { return sim_time_s_; }
   void set_stage_times(StageTimes* times) { times_ = times; }  // null: no timing
@@ -55,13 +64,25 @@ class SimArm : public controller::Robot {
   StageTimes* times_ = nullptr;
   int unsettled_ = 0;
   double sim_time_s_ = 0.0;
+  double tail_s_ = 0.0;
+  sim::PathRecord path_;
 };
+
+// How long a path's record must go on after its last step for every camera's frame of that step
+// to lie inside it: a frame period (the wait for the next trigger), the frame's exposure span and
+// its latency, the largest of the scenario's cameras, plus a physics step.
+double follow_tail_s(const Scenario& s);
 
 // The ground truth of one camera's exposure of the tool tag.
 struct Exposure {
   std::optional<Eigen::Vector2d> truth_px;     // projection of the tag centre (P)
   bool centre_visible = false;                 // ray cast, tag centre
   std::optional<Eigen::Vector2d> detected_px;  // what the detector found (also the observation)
+  // A frame of a robot in motion (sim/timed_render.hpp, timed_point_truth): the moment truth_px
+  // and centre_visible refer to (the middle of the exposure of the tag centre's row, on the path's
+  // clock), and how far the centre's projection travels over that exposure; unset for a still look.
+  std::optional<double> truth_time_s;
+  std::optional<double> blur_px;
 };
 
 class SimRig : public controller::CameraRig {
@@ -80,6 +101,10 @@ class SimRig : public controller::CameraRig {
   const std::vector<Exposure>& target_exposure() const { return target_; }
   void set_stage_times(StageTimes* times) { times_ = times; }  // null: no timing
   void set_frame_sink(FrameSink* sink) { frames_ = sink; }     // null: images are not kept
+  // A scenario with motion: continuous draws its trajectory looks from the path `arm` follows (not
+  // owned): each camera's first frame triggered at or after the setpoint passes the step.
+  void set_moving_arm(const SimArm* arm) { arm_ = arm; }
+  std::vector<controller::FrameTime> frame_times() const override { return frame_times_; }
 
  private:
   // The pixels to expose for a search of `roi` in camera's image, exactly the whole exposure's
@@ -99,6 +124,11 @@ class SimRig : public controller::CameraRig {
   // active at it placed, every camera's search for the tool tag, the obstacles parked; the ground
   // truth is computed (while the obstacles stand) and recorded for trajectory steps only.
   std::vector<controller::Observation> look_at_tool(const controller::Look& look);
+  // The same for a trajectory step while the robot follows its path: every camera's frame drawn
+  // over its exposure from the path's states (render_timed) with the obstacles of the step placed
+  // at the tag's place when the setpoint passes it, the frame's times and encoders recorded
+  // (frame_times), the timed ground truth; the world put back as it was.
+  std::vector<controller::Observation> look_while_moving(const controller::Look& look);
   // The target's: the cameras posed for the target look, the target marker placed, every camera's
   // pixel of it (detected, or its projection with noise: Scenario::target_pixels), recorded with
   // its ground truth, the marker parked.
@@ -127,6 +157,8 @@ class SimRig : public controller::CameraRig {
   std::vector<Exposure> target_;
   StageTimes* times_ = nullptr;
   FrameSink* frames_ = nullptr;
+  const SimArm* arm_ = nullptr;
+  std::vector<controller::FrameTime> frame_times_;  // of the last look
 };
 
 }  // namespace sm7::app

@@ -99,6 +99,8 @@ TrialResult measured(const controller::LoopResult& r, const SimRig& rig, const S
       sc.detected_px = step.cameras[c].pixel;
       sc.truth_px = e.truth_px;
       sc.truth_visible = e.centre_visible;
+      sc.truth_time_s = e.truth_time_s;
+      sc.blur_px = e.blur_px;
       // The final model's pixel for this step's F: the paper's "estimated results" of Figs 5-7.
       if (cam.valid()) sc.model_px = vision::project(cam.fit.C, step.F_mm);
       ts.cameras.push_back(sc);
@@ -112,6 +114,17 @@ TrialResult measured(const controller::LoopResult& r, const SimRig& rig, const S
 controller::LoopOptions loop_options(const Scenario& s) {
   controller::LoopOptions options;
   options.estimator.max_residual_px = s.max_residual_px;
+  if (s.motion.continuous()) {
+    controller::ContinuousMotion motion;
+    motion.step_time_s = s.motion.step_time_ms / 1000.0;
+    motion.compensate = s.motion.compensate;
+    // The timing the user states of each camera (the scenario's cameras[i].timing).
+    for (int c = 0; c < static_cast<int>(s.cameras.size()); ++c) {
+      const sim::SensorTiming t = sensor_timing(s, c);
+      motion.timing.push_back({t.exposure_ms, t.line_time_us, t.latency_ms});
+    }
+    options.continuous = motion;
+  }
   return options;
 }
 
@@ -186,6 +199,7 @@ std::vector<TrialResult> run_trial_methods(Cell& cell, int trial,
   robot.keep_moves(&cell.moves());
   SimArm arm(robot);
   SimRig rig(cell.world(), cell.renderer(), s, seed, cell.options());
+  if (s.motion.continuous()) arm.set_follow_tail_s(follow_tail_s(s)), rig.set_moving_arm(&arm);
   arm.set_stage_times(times);
   rig.set_stage_times(times);
   rig.set_frame_sink(frames);

@@ -23,6 +23,11 @@ struct StepCamera {
   std::optional<Eigen::Vector2d> truth_px;     // projection of the tag centre P
   bool truth_visible = false;                  // a ray cast reaches P
   std::optional<Eigen::Vector2d> model_px;     // the final model's (3) pixel for this step's F
+  // A look while moving (motion: continuous): the moment truth_px refers to (mid-exposure of the
+  // tag centre's row, s on the path's clock) and the centre's blur extent over it, px. Unset for a
+  // look of a settled robot, and then in no file.
+  std::optional<double> truth_time_s;
+  std::optional<double> blur_px;
 };
 
 struct TrialStep {

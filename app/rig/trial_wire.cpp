@@ -85,10 +85,14 @@ std::string to_wire(const TrialResult& r) {
   for (const TrialStep& s : r.steps) {
     Wire cams = Wire::array();
     for (const StepCamera& c : s.cameras) {
-      cams.push_back({{"detected_px", opt<2>(c.detected_px)},
-                      {"truth_px", opt<2>(c.truth_px)},
-                      {"truth_visible", c.truth_visible},
-                      {"model_px", opt<2>(c.model_px)}});
+      Wire cam = {{"detected_px", opt<2>(c.detected_px)},
+                  {"truth_px", opt<2>(c.truth_px)},
+                  {"truth_visible", c.truth_visible},
+                  {"model_px", opt<2>(c.model_px)}};
+      // A look while moving only (doubles cross exactly: nlohmann writes the shortest round trip).
+      if (c.truth_time_s) cam["truth_time_s"] = *c.truth_time_s;
+      if (c.blur_px) cam["blur_px"] = *c.blur_px;
+      cams.push_back(std::move(cam));
     }
     w["steps"].push_back({{"step", s.step},
                           {"joints", joints(s.joints)},
@@ -146,8 +150,14 @@ TrialResult from_wire(const std::string& line) {
       step.F_mm = vec_from<3>(s.at("F_mm"));
       step.target_estimate_mm = opt_from<3>(s.at("target_estimate_mm"));
       for (const Wire& c : s.at("cameras")) {
-        step.cameras.push_back({opt_from<2>(c.at("detected_px")), opt_from<2>(c.at("truth_px")),
-                                c.at("truth_visible").get<bool>(), opt_from<2>(c.at("model_px"))});
+        StepCamera cam;
+        cam.detected_px = opt_from<2>(c.at("detected_px"));
+        cam.truth_px = opt_from<2>(c.at("truth_px"));
+        cam.truth_visible = c.at("truth_visible").get<bool>();
+        cam.model_px = opt_from<2>(c.at("model_px"));
+        if (c.contains("truth_time_s")) cam.truth_time_s = c["truth_time_s"].get<double>();
+        if (c.contains("blur_px")) cam.blur_px = c["blur_px"].get<double>();
+        step.cameras.push_back(std::move(cam));
       }
       r.steps.push_back(std::move(step));
     }

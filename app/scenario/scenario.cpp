@@ -389,6 +389,7 @@ Scenario load_scenario(const YamlValue& root, const std::string& path) {
     }
   }
   if (const auto sensor = root.find("sensor")) s.sensor = read_sensor(*sensor);
+  if (const auto motion = root.find("motion")) s.motion = read_motion(*motion);
   if (const auto ctrl = root.find("controller")) {
     if (const auto bound = ctrl->find("max_residual_px"))
       s.max_residual_px =

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/scenario/motion_keys.hpp"
 #include "controller/joint_estimator.hpp"
 #include "controller/method_registry.hpp"
 #include "controller/sm7_kinematics.hpp"
@@ -64,6 +65,9 @@ struct Scenario {
   double target_projection_noise_px = vision::kDetectorCentreNoisePx;  // σ per axis, kProjection
   std::vector<controller::JointSet> trajectory;  // validated: every step inside the joint limits
   std::vector<ObstacleRule> obstacles;
+  // motion (app/scenario/motion_keys.hpp): whether the robot settles at every step (the default)
+  // or the loop looks while it moves.
+  MotionSpec motion;
   vision::SensorModelParams sensor;  // applied to every rendered image
   // controller.max_residual_px: the residual (6)-(7) may leave per camera (JointEstimatorOptions).
   double max_residual_px = controller::kDefaultMaxResidualPx;
