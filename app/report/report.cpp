@@ -128,6 +128,23 @@ Json trial_json(const TrialResult& t) {
   Json estimates = Json::array();
   for (const TrialStep& step : t.steps) estimates.push_back(optional_json(step.target_estimate_mm));
   j["target_estimate_by_step_mm"] = estimates;
+  // A loop that looked while moving: the timed ground truth of every step's frames, per camera
+  // (the moment each truth refers to and the blur extent); absent for a loop that settled.
+  bool timed = false;
+  for (const TrialStep& step : t.steps)
+    for (const StepCamera& c : step.cameras) timed = timed || c.truth_time_s.has_value();
+  if (timed) {
+    Json by_step = Json::array();
+    for (const TrialStep& step : t.steps) {
+      Json cams = Json::array();
+      for (const StepCamera& c : step.cameras) {
+        cams.push_back({{"truth_time_s", c.truth_time_s ? Json(*c.truth_time_s) : Json(nullptr)},
+                        {"blur_px", c.blur_px ? Json(*c.blur_px) : Json(nullptr)}});
+      }
+      by_step.push_back(cams);
+    }
+    j["timed_truth_by_step"] = by_step;
+  }
   return j;
 }
 
@@ -146,6 +163,11 @@ Json result_document(const Scenario& scenario, const std::vector<TrialResult>& t
   if (scenario.method.name != "paper" || !scenario.method.parameters.empty()) {
     doc["method"] = scenario.method.text();
   }
+  if (scenario.motion.continuous()) {  // a loop that settles writes what it always wrote
+    doc["motion"] = {{"mode", "continuous"},
+                     {"step_time_ms", scenario.motion.step_time_ms},
+                     {"compensate", scenario.motion.compensate}};
+  }
   doc["trials"] = Json::array();
   for (const TrialResult& t : trials) doc["trials"].push_back(trial_json(t));
   doc["summary"] = to_json(summarize_trials(trials));
@@ -153,10 +175,16 @@ Json result_document(const Scenario& scenario, const std::vector<TrialResult>& t
 }
 
 std::string steps_csv(const std::vector<TrialResult>& trials) {
+  // A loop that looked while moving adds two columns: the moment the truth refers to and the blur.
+  bool timed = false;
+  for (const TrialResult& t : trials)
+    for (const TrialStep& step : t.steps)
+      for (const StepCamera& c : step.cameras) timed = timed || c.truth_time_s.has_value();
   std::ostringstream csv;
   csv << "trial,step,camera,theta1_deg,theta2_deg,d3_mm,theta4_deg,Fx_mm,Fy_mm,Fz_mm,"
          "detected_x_px,detected_y_px,truth_x_px,truth_y_px,truth_visible,model_x_px,model_y_px,"
-         "target_estimate_x_mm,target_estimate_y_mm,target_estimate_z_mm\n";
+         "target_estimate_x_mm,target_estimate_y_mm,target_estimate_z_mm"
+      << (timed ? ",truth_time_s,blur_px" : "") << '\n';
   for (const TrialResult& t : trials) {
     for (const TrialStep& step : t.steps) {
       // The joints as the files spell them (degrees), the same numbers as result.json's.
@@ -171,7 +199,12 @@ std::string steps_csv(const std::vector<TrialResult>& trials) {
             << csv_numbers<3>(std::optional<Eigen::Vector3d>(step.F_mm)) << ','
             << csv_numbers<2>(cam.detected_px) << ',' << csv_numbers<2>(cam.truth_px) << ','
             << (cam.truth_visible ? 1 : 0) << ',' << csv_numbers<2>(cam.model_px) << ','
-            << csv_numbers<3>(step.target_estimate_mm) << '\n';
+            << csv_numbers<3>(step.target_estimate_mm);
+        if (timed) {
+          csv << ',' << (cam.truth_time_s ? csv_number(*cam.truth_time_s) : "") << ','
+              << (cam.blur_px ? csv_number(*cam.blur_px) : "");
+        }
+        csv << '\n';
       }
     }
   }

@@ -51,7 +51,8 @@ TrialResult awkward_result() {
   s.F_mm = {480.0, -260.0, 165.0};
   s.target_estimate_mm = Eigen::Vector3d(512.0, -243.0, 132.0);
   s.cameras = {StepCamera{Eigen::Vector2d(1.0, 2.0), Eigen::Vector2d(1.5, 2.5), true,
-                          Eigen::Vector2d(1.25, 2.25)},
+                          // A look while moving: its timed truth (a moment, a blur) crosses too.
+                          Eigen::Vector2d(1.25, 2.25), 0.1 + 0.7, 1.0 / 3.0},
                StepCamera{}};
   r.steps = {s, TrialStep{}};
   return r;
@@ -100,6 +101,9 @@ TEST(TrialWire, RoundTripKeepsEveryBit) {
   EXPECT_TRUE(back.steps[0].cameras[0].truth_visible);
   EXPECT_FALSE(back.steps[0].cameras[1].detected_px);
   EXPECT_FALSE(back.steps[1].target_estimate_mm);
+  expect_same_bits(*back.steps[0].cameras[0].truth_time_s, 0.1 + 0.7);
+  expect_same_bits(*back.steps[0].cameras[0].blur_px, 1.0 / 3.0);
+  EXPECT_FALSE(back.steps[0].cameras[1].truth_time_s || back.steps[0].cameras[1].blur_px);
   // And the line of the copy is the line of the original.
   EXPECT_EQ(to_wire(back), line);
 }
@@ -111,6 +115,17 @@ TEST(TrialWire, AResultThatDidNotPlaceHasNoPlacement) {
   EXPECT_EQ(back.status, controller::LoopStatus::kTooFewCameras);
   EXPECT_FALSE(back.placement);
   EXPECT_FALSE(back.final_estimate);
+}
+
+TEST(TrialWire, AStillLooksLineHasNoTimedTruth) {
+  // A loop that settles writes the line it always wrote: no key of a look while moving.
+  TrialResult r;
+  TrialStep s;
+  s.cameras = {StepCamera{}};
+  r.steps = {s};
+  const std::string line = to_wire(r);
+  EXPECT_EQ(line.find("truth_time_s"), std::string::npos);
+  EXPECT_EQ(line.find("blur_px"), std::string::npos);
 }
 
 TEST(TrialWire, AFailedMethodsTrialCrossesWithItsMessage) {
