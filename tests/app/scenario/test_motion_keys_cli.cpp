@@ -28,7 +28,9 @@ struct Case {
   const char* key;       // must appear in the message
   const char* expected;  // a fragment of the "expected ..." part
 };
-void PrintTo(const Case& c, std::ostream* os) { *os << c.what; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.what;
+}
 
 class MotionKeyErrors : public ::testing::TestWithParam<Case> {};
 
@@ -47,12 +49,12 @@ INSTANTIATE_TEST_SUITE_P(
              "missing"},
         Case{"step time too short", "{mode: continuous, step_time_ms: 5}", "motion.step_time_ms",
              "[10, 60000] ms"},
-        Case{"negative step time", "{mode: continuous, step_time_ms: -100}",
-             "motion.step_time_ms", "[10, 60000] ms"},
+        Case{"negative step time", "{mode: continuous, step_time_ms: -100}", "motion.step_time_ms",
+             "[10, 60000] ms"},
         Case{"NaN step time", "{mode: continuous, step_time_ms: .nan}", "motion.step_time_ms",
              "number"},
-        Case{"infinite step time", "{mode: continuous, step_time_ms: .inf}",
-             "motion.step_time_ms", "number"},
+        Case{"infinite step time", "{mode: continuous, step_time_ms: .inf}", "motion.step_time_ms",
+             "number"},
         Case{"compensate not a boolean", "{mode: continuous, step_time_ms: 100, compensate: 2}",
              "motion.compensate", "true or false"},
         Case{"a step time with settle", "{mode: settle, step_time_ms: 100}", "motion.step_time_ms",
