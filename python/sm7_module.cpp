@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -569,11 +570,15 @@ class PythonMethod final : public controller::EstimationMethod {
         const auto n = static_cast<py::ssize_t>(camera.size());
         py::array_t<double> F({n, py::ssize_t{3}}), px({n, py::ssize_t{2}});
         py::array_t<int> index(n);
+        py::array_t<double> frame_time(n), encoders_time(n);
         py::list kinds;
+        const double none = std::numeric_limits<double>::quiet_NaN();  // a settled look's
         for (py::ssize_t i = 0; i < n; ++i) {
           const controller::MethodSample& m = camera[static_cast<std::size_t>(i)];
           for (int k = 0; k < 3; ++k) F.mutable_at(i, k) = m.F_mm[k];
           for (int k = 0; k < 2; ++k) px.mutable_at(i, k) = m.pixel_px[k];
+          frame_time.mutable_at(i) = m.frame_time_s.value_or(none);
+          encoders_time.mutable_at(i) = m.encoders_time_s.value_or(none);
           kinds.append(controller::to_string(m.look.kind));
           index.mutable_at(i) = m.look.index;
         }
@@ -582,6 +587,8 @@ class PythonMethod final : public controller::EstimationMethod {
         d["pixel_px"] = px;
         d["look_kind"] = kinds;
         d["look_index"] = index;
+        d["frame_time_s"] = frame_time;
+        d["encoders_time_s"] = encoders_time;
         samples.append(d);
       }
       py::list target;

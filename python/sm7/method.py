@@ -34,7 +34,9 @@ class Method:
         """The estimate from the samples so far, after every trajectory step and refinement look.
 
         samples: per camera a dict of F_mm (N x 3, mm), pixel_px (N x 2), look_kind (N strings:
-        calibration, target, trajectory, refinement) and look_index (N ints), in the order taken.
+        calibration, target, trajectory, refinement), look_index (N ints), frame_time_s and
+        encoders_time_s (N floats, s: a look while moving's frame stamp and encoders' time; NaN for
+        a settled look), in the order taken.
         target_px: per camera the target's pixel (2,) or None. initial: the joint set (6)-(7) start
         from (its theta4_deg is held). context: an sm7.Context. Returns an sm7.Estimate."""
         raise NotImplementedError(f"{type(self).__qualname__}.estimate is not implemented")
