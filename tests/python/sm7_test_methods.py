@@ -71,6 +71,7 @@ class LooksMore(sm7.Method):
 
     name = "looks_more"
     seen = []
+    times = []  # per call, per camera: (frame_time_s, encoders_time_s) as lists
 
     def calibration_moves(self, plan, context):
         return plan[:2]
@@ -78,6 +79,8 @@ class LooksMore(sm7.Method):
     def estimate(self, samples, target_px, initial, context):
         LooksMore.seen.append([list(zip(s["look_kind"], s["look_index"].tolist()))
                                for s in samples])
+        LooksMore.times.append([(s["frame_time_s"].tolist(), s["encoders_time_s"].tolist())
+                                for s in samples])
         fits = [context.fit_camera(s["F_mm"], s["pixel_px"]) for s in samples]
         return context.estimate(fits, target_px, initial)
 

@@ -3,6 +3,7 @@
 # module and the command run the same code on the same observations.
 import copy
 import filecmp
+import math
 import json
 import subprocess
 import sys
@@ -113,6 +114,7 @@ def test_a_method_sees_the_samples_and_what_the_user_states():
 
 def test_calibration_and_refinement_looks_are_made_and_paid_for():
     LooksMore.seen.clear()
+    LooksMore.times.clear()
     r = sm7.compare(MINIMAL, methods=["paper", LooksMore()], trials=1)
     trial = r["per_trial"][0][0][1]
     # two calibration moves and one refinement move, each a look of every camera
@@ -126,6 +128,11 @@ def test_calibration_and_refinement_looks_are_made_and_paid_for():
         assert [k for k in looks if k[0] == "calibration"] == calibration
         assert looks[:2] == calibration
     assert all(looks[-1] == ("refinement", 0) for looks in last)
+    # a loop that settles: no sample has a time (NaN), one per sample
+    for call, looks in zip(LooksMore.times, LooksMore.seen):
+        for (frame_t, encoders_t), camera_looks in zip(call, looks):
+            assert len(frame_t) == len(encoders_t) == len(camera_looks)
+            assert all(math.isnan(t) for t in frame_t + encoders_t)
 
 
 def test_a_python_exception_fails_its_own_trial_naming_the_method_its_type_and_message():
