@@ -12,6 +12,9 @@ namespace sm7::sim {
 
 namespace {
 
+// Of timed_point_truth's fixed point: enough for a contraction of 1/2 to reach 1e-9 of a frame.
+constexpr int kMaxRowIterations = 64;
+
 // The start of the exposure of row's band: the band's middle row's (one band when global).
 double band_start_ms(const SensorTiming& timing, int row) {
   if (timing.line_time_us == 0.0) return 0.0;
@@ -105,14 +108,17 @@ TimedPointTruth timed_point_truth(World& world, int camera, const SensorTiming& 
     return truth;
   }
   const int height = camera_geometry(world, camera).height_px;
-  // The row the point is seen on: start from the frame's middle, iterate the row's middle.
+  // The row the point is seen on: start from the frame's middle, iterate the row's middle. The
+  // map row -> row contracts by the point's rows moved per row read (its image speed times the line
+  // time), far below 1 for any point the sensor keeps up with; the projection kept is the one at
+  // the row whose time is stated, converged or not.
   double row = 0.5 * (height - 1);
   std::optional<Eigen::Vector2d> px;
-  for (int i = 0; i < 8; ++i) {
+  for (int i = 0; i < kMaxRowIterations; ++i) {
     px = project_at(timing.row_mid_ms(row));
     if (!px) break;
     const double next = std::clamp(px->y(), 0.0, static_cast<double>(height - 1));
-    if (std::abs(next - row) < 1e-9) break;
+    if (std::abs(next - row) < 1e-9 || i + 1 == kMaxRowIterations) break;
     row = next;
   }
   truth.time_ms = timing.row_mid_ms(row);

@@ -51,7 +51,8 @@ struct TimedPointTruth {
 
 // point_at(world) reads the point (mm) from the world's current state. The row is found by fixed
 // point: the projection's row at the frame's global middle, then the projection at that row's
-// middle, until the row stays (at most a few iterations). Leaves the world at its last state asked.
+// middle, until the row stays (a few iterations at any speed the readout keeps up with, at most 64);
+// the projection stated is the one at the time stated. Leaves the world at its last state asked.
 TimedPointTruth timed_point_truth(World& world, int camera, const SensorTiming& timing,
                                   const StateAt& state_at,
                                   const std::function<Eigen::Vector3d(const World&)>& point_at);
