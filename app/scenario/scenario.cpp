@@ -13,6 +13,7 @@
 #include "app/scenario/camera_lens.hpp"
 #include "app/scenario/camera_motion_keys.hpp"
 #include "app/scenario/joint_fields.hpp"
+#include "app/scenario/sensor_timing_keys.hpp"
 #include "app/scenario/yaml_reader.hpp"
 #include "controller/trajectory.hpp"
 #include "core/units.hpp"
@@ -27,7 +28,7 @@ constexpr int kMinCameras = 2;
 constexpr int kMaxNameChars = 64;
 
 sim::CameraSpec read_camera(const YamlValue& v, sim::CameraMotion& motion,
-                            controller::CameraKnowledge& known) {
+                            sim::SensorTiming& timing, controller::CameraKnowledge& known) {
   sim::CameraSpec c;
   c.name = v.at("name").string();
   static const std::regex kName("[A-Za-z0-9_-]{1," + std::to_string(kMaxNameChars) + "}");
@@ -47,6 +48,7 @@ sim::CameraSpec read_camera(const YamlValue& v, sim::CameraMotion& motion,
   c.height_px = static_cast<int>(wh[1].integer_in(1, sim::kMaxImageSidePx));
   check_pixel_budget(c.width_px, c.height_px, res);
   motion = read_camera_motion(v);
+  timing = read_sensor_timing(v, c.height_px);
   read_camera_lens(v, c);  // fovy_deg or intrinsics, distortion
   known = read_camera_knowledge(v, c);
   v.expect_no_other_keys();
@@ -333,8 +335,10 @@ Scenario load_scenario(const YamlValue& root, const std::string& path) {
   std::set<std::string> names;
   for (const auto& item : cams.sequence()) {
     s.camera_motions.emplace_back();
+    s.timing.emplace_back();
     s.known.emplace_back();
-    s.cameras.push_back(read_camera(item, s.camera_motions.back(), s.known.back()));
+    s.cameras.push_back(
+        read_camera(item, s.camera_motions.back(), s.timing.back(), s.known.back()));
     if (!names.insert(s.cameras.back().name).second)
       item.at("name").fail("a name no other camera has");
   }
