@@ -113,6 +113,11 @@ SOURCES = {s.name: s for s in [
     Source("method-python",
            ["/usr/bin/python3", "scripts/measure_python_method.py", "{out}/python_method.json"],
            ["python_method.json"], measurement=True),
+    # What a frame that sees motion costs against a still one (docs/performance.md): sm7bench's
+    # BM_RenderTimed_*.
+    Source("timed-render",
+           ["/usr/bin/python3", "scripts/measure_timed_render.py", "{out}/timed_render.json",
+            "--sm7sim", "{sm7sim}"], ["timed_render.json"], measurement=True),
 ]}
 
 
@@ -607,6 +612,30 @@ def render_method_python():
             ]))
 
 
+# --- what a frame that sees motion costs (scripts/measure_timed_render.py) -------------------------
+
+TIMED_FRAMES = {
+    "BM_RenderTimed_Still": "still (exposure 0, global shutter)",
+    "BM_RenderTimed_Exposure8ms": "exposure 8 ms, global shutter",
+    "BM_RenderTimed_RollingShutter30us": "exposure 0, rolling shutter 30 µs a row",
+    "BM_RenderTimed_Exposure8msRollingShutter30us": "exposure 8 ms, rolling shutter 30 µs a row",
+}
+
+
+def render_timed_render():
+    doc = SOURCES["timed-render"].read_json("timed_render.json")
+    m = doc["machine"]
+    before, after = m["load_average_before"], m["load_average_after"]
+    w, h = doc["resolution_px"]
+    return (f"Measured {m['date_utc'][:16].replace('T', ' ')} UTC on a {m['cpus']}-core x86_64 "
+            f"machine (Linux {m['platform'].split('-')[1]}, no GPU: Mesa llvmpipe), load average "
+            f"{before[0]:.2f} before and {after[0]:.2f} after, medians of {doc['repeats']} "
+            f"repetitions; `{doc['camera']}`, {w} × {h}, the default sub-frames and bands:\n\n"
+            + table(["frame", "renders", "wall (ms)", "× a still frame"], [
+                [TIMED_FRAMES[f["name"]], str(f["renders"]), fmt(f["wall_ms"], 1),
+                 fmt(f["ratio"], 1)] for f in doc["frames"]]))
+
+
 TABLES = {
     "paper-conditions": ("paper", render_paper_conditions),
     "compare-placement": ("compare-paper", render_compare_placement),
@@ -626,6 +655,7 @@ TABLES = {
     "cluster-overhead-dask": ("cluster-dask", render_cluster_overhead_dask),
     "method-plugin-cost": ("method-plugin", render_method_plugin),
     "method-python-cost": ("method-python", render_method_python),
+    "timed-render-cost": ("timed-render", render_timed_render),
 }
 
 
