@@ -2,7 +2,8 @@
 # Fuzzes the loaders of the user's files (fuzz/: scenario, dataset spec, samples CSV) with clang's
 # libFuzzer: builds the `fuzz` preset into build-fuzz/, then runs each target for SECONDS (default
 # 60) with a fixed seed, seeded from the committed examples (scenes/**/*.yaml, fuzz/seeds/ and the
-# CSV files under tests/). The corpora grow in a scratch folder, never in this checkout. Fails when
+# CSV files under tests/; fuzz/seeds/scenario_*.yaml seed the scenario loader alone). The corpora
+# grow in a scratch folder, never in this checkout. Fails when
 # a target finds an input that crashes, leaks, trips a sanitizer, hangs (10 s) or throws anything
 # but UserError; the input is kept as build-fuzz/findings/<target>-crash-<sha1> (or leak-, timeout-)
 # and reproduced with `build-fuzz/sm7_fuzz_<target> FILE` run in a copy of scenes/datasets/.
@@ -23,7 +24,7 @@ trap 'rm -rf "$scratch"' EXIT
 cp -r scenes "$scratch/scenes"
 mkdir -p "$scratch/corpus/scenario" "$scratch/corpus/dataset_spec" "$scratch/corpus/samples_csv" \
   "$build/findings"
-cp scenes/*/*.yaml "$scratch/corpus/scenario/"
+cp scenes/*/*.yaml fuzz/seeds/scenario_*.yaml "$scratch/corpus/scenario/"
 cp scenes/*/*.yaml "$scratch/corpus/dataset_spec/"
 find fuzz/seeds tests -name '*.csv' -exec cp -t "$scratch/corpus/samples_csv/" {} +
 

@@ -177,5 +177,16 @@ TEST(SensorTimingKeys, TheReadoutIsTheCamerasOwnHeight) {
   EXPECT_EQ(s.cameras[1].height_px, 240);
 }
 
+// The fuzzer's seed of these keys (fuzz/seeds/scenario_timing.yaml, scripts/fuzz.sh) is a valid
+// scenario, so the fuzzing starts from inputs that reach every key.
+TEST(SensorTimingKeys, TheFuzzSeedLoads) {
+  const Scenario s =
+      load_scenario(std::string(SM7_SOURCE_DIR) + "/fuzz/seeds/scenario_timing.yaml");
+  ASSERT_EQ(s.timing.size(), 2u);
+  EXPECT_EQ(s.timing[0].exposure_ms, 8.0);
+  EXPECT_EQ(s.timing[1].line_time_us, 30.0);
+  EXPECT_EQ(s.timing[1].band_rows, 16);
+}
+
 }  // namespace
 }  // namespace sm7::app
