@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -15,17 +16,23 @@ namespace {
 // Of timed_point_truth's fixed point: enough for a contraction of 1/2 to reach 1e-9 of a frame.
 constexpr int kMaxRowIterations = 64;
 
-// The start of the exposure of row's band: the band's middle row's (one band when global).
-double band_start_ms(const SensorTiming& timing, int row) {
+// The start of the exposure of row's band: the band's middle row's (one band when global), of the
+// rows the band has in an image `height` rows tall (the last may be shorter).
+double band_start_ms(const SensorTiming& timing, int row, int height) {
   if (timing.line_time_us == 0.0) return 0.0;
-  const int band = row / timing.band_rows;
-  return timing.row_start_ms(band * timing.band_rows + 0.5 * (timing.band_rows - 1));
+  const int first = row / timing.band_rows * timing.band_rows;
+  const int last = first + std::max(std::min(timing.band_rows, height - first), 1) - 1;
+  return timing.row_start_ms(0.5 * (first + last));
 }
 
 }  // namespace
 
 std::vector<double> row_instants_ms(const SensorTiming& timing, int row) {
-  const double start = band_start_ms(timing, row);
+  return row_instants_ms(timing, row, std::numeric_limits<int>::max());
+}
+
+std::vector<double> row_instants_ms(const SensorTiming& timing, int row, int height) {
+  const double start = band_start_ms(timing, row, height);
   if (timing.exposure_ms == 0.0) return {start};
   std::vector<double> instants;
   instants.reserve(static_cast<std::size_t>(timing.subframes));
@@ -39,7 +46,7 @@ std::vector<double> frame_instants_ms(const SensorTiming& timing, int height) {
   // Rows of one band share their instants: the first row of each band stands for it.
   const int step = timing.line_time_us == 0.0 ? std::max(height, 1) : timing.band_rows;
   for (int row = 0; row < height; row += step)
-    for (double t : row_instants_ms(timing, row)) all.push_back(t);
+    for (double t : row_instants_ms(timing, row, height)) all.push_back(t);
   std::sort(all.begin(), all.end());
   all.erase(std::unique(all.begin(), all.end()), all.end());
   return all;
@@ -66,9 +73,11 @@ sm7::GrayImage render_timed(Renderer& renderer, int camera, const SensorTiming& 
     sum.assign(image.pixels.size(), 0);
     count.assign(static_cast<std::size_t>(image.height), 0);
     for (int row = 0; row < height; ++row)
-      for (double t : row_instants_ms(timing, row)) rows_of[t].push_back(row);
+      for (double t : row_instants_ms(timing, row, height)) rows_of[t].push_back(row);
   };
-  // The frame's height is known after the first render; the first instant of row 0 is always drawn.
+  // The frame's height is known after the first render; the first instant of row 0 is always drawn
+  // (it does not depend on the height, unless the image is shorter than one band: then the render
+  // below at the band's own instant replaces it).
   const double first = row_instants_ms(timing, 0).front();
   state_at(first);
   sm7::GrayImage image = renderer.render(camera);

@@ -29,6 +29,9 @@ using StateAt = std::function<void(double t_ms)>;
 //     band_start + (j + 0.5) · exposure / subframes,  j = 0 .. subframes − 1,
 // band_start = row_start_ms of the middle row of the row's band (one band per frame: global).
 std::vector<double> row_instants_ms(const SensorTiming& timing, int row);
+// The same in an image `height` rows tall, whose last band may be shorter: its middle is that of the
+// rows it has (so no instant falls after the last row's), as render_timed draws.
+std::vector<double> row_instants_ms(const SensorTiming& timing, int row, int height);
 
 // Every distinct instant a frame `height` rows tall is drawn at, ascending.
 std::vector<double> frame_instants_ms(const SensorTiming& timing, int height);

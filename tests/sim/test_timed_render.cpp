@@ -58,6 +58,25 @@ TEST(RowInstants, RollingShutterBandsTakeTheirMiddleRowsInstant) {
   EXPECT_DOUBLE_EQ(row_instants_ms(t, 7).at(0), 7 * 0.020 + 0.5);
 }
 
+// An image whose height is not a multiple of band_rows: its last band is the rows it has, 10 and 11
+// of 12 in bands of 5, read at their middle 10.5 (not at 12, past the last row), and no instant of
+// the frame is after the last row's start.
+TEST(RowInstants, AShortLastBandTakesItsOwnMiddle) {
+  SensorTiming t;
+  t.line_time_us = 20.0, t.band_rows = 5;
+  EXPECT_DOUBLE_EQ(row_instants_ms(t, 11, 12).at(0), 10.5 * 0.020);
+  EXPECT_DOUBLE_EQ(row_instants_ms(t, 9, 12).at(0), 7.0 * 0.020);  // a whole band: unchanged
+  EXPECT_DOUBLE_EQ(row_instants_ms(t, 11).at(0), 12.0 * 0.020);    // no height: whole bands
+  const std::vector<double> frame = frame_instants_ms(t, 12);
+  ASSERT_EQ(frame.size(), 3u);
+  EXPECT_DOUBLE_EQ(frame[0], 2.0 * 0.020);
+  EXPECT_DOUBLE_EQ(frame[1], 7.0 * 0.020);
+  EXPECT_DOUBLE_EQ(frame[2], 10.5 * 0.020);
+  EXPECT_LE(frame.back(), t.frame_span_ms(12));
+  // An image shorter than one band is one band.
+  EXPECT_DOUBLE_EQ(frame_instants_ms(t, 3).at(0), 1.0 * 0.020);
+}
+
 TEST(SensorTiming, RowTimesAndFrameSpan) {
   SensorTiming t;
   t.exposure_ms = 5.0, t.line_time_us = 60.0;
