@@ -29,6 +29,9 @@ using StateAt = std::function<void(double t_ms)>;
 //     band_start + (j + 0.5) · exposure / subframes,  j = 0 .. subframes − 1,
 // band_start = row_start_ms of the middle row of the row's band (one band per frame: global).
 std::vector<double> row_instants_ms(const SensorTiming& timing, int row);
+// The same in an image `height` rows tall, whose last band may be shorter: its middle is that of the
+// rows it has (so no instant falls after the last row's), as render_timed draws.
+std::vector<double> row_instants_ms(const SensorTiming& timing, int row, int height);
 
 // Every distinct instant a frame `height` rows tall is drawn at, ascending.
 std::vector<double> frame_instants_ms(const SensorTiming& timing, int height);
@@ -56,7 +59,8 @@ struct TimedPointTruth {
 
 // point_at(world) reads the point (mm) from the world's current state. The row is found by fixed
 // point: the projection's row at the frame's global middle, then the projection at that row's
-// middle, until the row stays (at most a few iterations). Leaves the world at its last state asked.
+// middle, until the row stays (a few iterations at any speed the readout keeps up with, at most 64);
+// the projection stated is the one at the time stated. Leaves the world at its last state asked.
 TimedPointTruth timed_point_truth(World& world, int camera, const SensorTiming& timing,
                                   const StateAt& state_at,
                                   const std::function<Eigen::Vector3d(const World&)>& point_at);
