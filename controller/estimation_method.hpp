@@ -31,6 +31,15 @@ struct MethodSample {
   std::optional<double> encoders_time_s;
 };
 
+// What the user states of a camera's timing (a scenario's cameras[i].known.timing): when the rows of
+// its frame were exposed, from the frame's timestamp (sim/sensor_timing.hpp's model: row r from
+// stamp − latency + r · line_time, for exposure).
+struct StatedTiming {
+  double exposure_ms = 0.0;
+  double line_time_us = 0.0;  // 0: a global shutter
+  double latency_ms = 0.0;    // trigger -> the host's timestamp
+};
+
 // What the user states of a camera without calibrating it (a scenario's cameras[i].known,
 // docs/scenarios.md): each value only when stated, none derived from the simulated camera. A
 // method that needs one nobody stated is refused (controller/method_registry.hpp, `missing`).
@@ -39,6 +48,7 @@ struct CameraKnowledge {
   std::optional<double> focal_px;               // the lens's focal length in pixels (a datasheet's)
   std::optional<Eigen::Vector2d> principal_px;  // where the optical axis meets the image
   std::optional<double> distance_mm;            // from the camera to the target, as measured
+  std::optional<StatedTiming> timing;           // its exposure, line time and latency
 };
 
 // The loop's fixed settings a method works with.

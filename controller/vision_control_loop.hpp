@@ -31,14 +31,6 @@
 
 namespace sm7::controller {
 
-// What the user states of a camera's timing (a scenario's cameras[i].timing): when the rows of its
-// frame were exposed, from the frame's timestamp.
-struct StatedTiming {
-  double exposure_ms = 0.0;
-  double line_time_us = 0.0;  // 0: a global shutter
-  double latency_ms = 0.0;    // trigger -> the host's timestamp
-};
-
 // A loop that looks while moving (docs/scenarios.md, "A loop that looks while moving"): the robot
 // follows the trajectory without stopping (Robot::follow), every camera's frame of step k comes
 // with its own time and encoders (CameraRig::frame_times), and each sample's F is (1) of the
@@ -48,7 +40,9 @@ struct StatedTiming {
 struct ContinuousMotion {
   double step_time_s = 0.0;  // the setpoint passes step k at k · step_time_s
   bool compensate = false;
-  std::vector<StatedTiming> timing;  // per camera (compensate); a camera beyond it: all zero
+  // Per camera, what the user states of its timing (CameraKnowledge::timing), every camera's when
+  // compensating; a camera beyond it: all zero.
+  std::vector<StatedTiming> timing;
 };
 
 struct LoopOptions {

@@ -437,6 +437,15 @@ py::object knowledge_py(const CameraKnowledge& k) {
       k.principal_px ? py::object(vector_array(*k.principal_px)) : py::object(py::none());
   d["distance_mm"] =
       k.distance_mm ? py::object(py::float_(*k.distance_mm)) : py::object(py::none());
+  if (k.timing) {
+    py::dict t;
+    t["exposure_ms"] = k.timing->exposure_ms;
+    t["line_time_us"] = k.timing->line_time_us;
+    t["latency_ms"] = k.timing->latency_ms;
+    d["timing"] = t;
+  } else {
+    d["timing"] = py::none();
+  }
   return d;
 }
 
@@ -1043,7 +1052,7 @@ PYBIND11_MODULE(_sm7, m) {
   py::class_<Context>(m, "Context",
                       "A method's context: the loop's fit and estimator settings, min_cameras, "
                       "max_residual_px and cameras (what the scenario states the user knows of "
-                      "each: name, focal_px, principal_px, distance_mm; None when not stated). "
+                      "each: name, focal_px, principal_px, distance_mm, timing; None when not stated). "
                       "Context() has the defaults and no cameras.")
       .def(py::init([] { return Context{}; }))
       .def_property_readonly("min_cameras", [](const Context& c) { return c.context.min_cameras; })

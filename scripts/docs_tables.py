@@ -94,6 +94,7 @@ SOURCES = {s.name: s for s in [
             "--trials", "5", "--jobs", "2", "--figures", "none"], ["compare.csv"]),
     study("approach"), study("cameras"), study("distortion"), study("bump"),
     study("distortion_regions"), study("knowledge"), study("approach_directions", figure=False),
+    study("motion"),
     Source("dataset-occlusion",
            ["dataset", "scenes/datasets/occlusion.yaml", "--jobs", "2", "--figures", "none"],
            ["summary.json"]),
@@ -423,7 +424,84 @@ def figure_study_knowledge(path):
     plt.close(fig)
 
 
-FIGURES = {"study-knowledge": figure_study_knowledge}
+# The motion study's cells: its points by (tool speed, compensate, line time, exposure).
+MOTION_KEYS = ("motion.tool_speed_mm_s", "motion.compensate", "line_time_us", "exposure_ms")
+
+
+def motion_points():
+    rows = SOURCES["study-motion"].read_csv("summary.csv")
+    at = {tuple(r[k] for k in MOTION_KEYS): r for r in rows}
+    speeds = sorted({r[MOTION_KEYS[0]] for r in rows}, key=float)
+    lines = sorted({r["line_time_us"] for r in rows}, key=float)
+    exposures = sorted({r["exposure_ms"] for r in rows}, key=float)
+    return at, speeds, lines, exposures
+
+
+def shutter(line_time_us):
+    return "global" if float(line_time_us) == 0 else f"rolling {fmt(line_time_us, 0)} µs/row"
+
+
+def render_study_motion():
+    at, speeds, lines, exposures = motion_points()
+    head = ["tool speed, mm/s"] + [f"{shutter(l)}, exposure {fmt(e, 0)} ms"
+                                   for e in exposures for l in lines]
+    out = [[fmt(v, 0)] + [f"{sweep_mean(at[(v, 'false', l, e)])} / {sweep_mean(at[(v, 'true', l, e)])}"
+                          for e in exposures for l in lines] for v in speeds]
+    return table(head, out)
+
+
+def render_study_motion_missed():
+    at, speeds, lines, exposures = motion_points()
+    head = ["tool speed, mm/s"] + [f"{shutter(l)}, exposure {fmt(e, 0)} ms"
+                                   for e in exposures for l in lines]
+    out = []
+    for v in speeds:
+        row = [fmt(v, 0)]
+        for e in exposures:
+            for l in lines:
+                paired, compensated = (at[(v, c, l, e)]["looks_missed_fraction"] for c in ("false", "true"))
+                # compensation changes no image: both points saw the same frames
+                if paired != compensated:
+                    raise SystemExit(f"study-motion: at {v} mm/s, {shutter(l)}, {e} ms the paired and "
+                                     f"compensated points missed different looks ({paired}, {compensated})")
+                row.append(fmt(100 * float(paired), 1))
+        out.append(row)
+    return table(head, out)
+
+
+def figure_study_motion(path):
+    """The motion study's figure, drawn here from its summary.csv in the figure scripts' style: the
+    sweep's own figure would give every varied number its panels (40 of them)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    plt.style.use(os.path.join(ROOT, "python", "sm7_figures", "sm7.mplstyle"))
+    at, speeds, lines, exposures = motion_points()
+    x = [float(v) for v in speeds]
+    fig, axes = plt.subplots(2, len(exposures), figsize=(4.2 * len(exposures), 6.4), sharex=True,
+                             sharey="row", squeeze=False)
+    for j, e in enumerate(exposures):
+        for i, l in enumerate(lines):
+            for c, (comp, name, style) in enumerate([("false", "paired by frame", "-"),
+                                                     ("true", "compensated", "--")]):
+                pts = [at[(v, comp, l, e)] for v in speeds]
+                y = [float(p["placement_error_rms_mean_mm"]) if int(p["trials_placed"]) else float("nan")
+                     for p in pts]
+                axes[0][j].plot(x, y, style, marker="os"[i], color=f"C{i}", label=f"{shutter(l)}, {name}")
+            missed = [100 * float(at[(v, "false", l, e)]["looks_missed_fraction"]) for v in speeds]
+            axes[1][j].plot(x, missed, "-", marker="os"[i], color=f"C{i}", label=shutter(l))
+        axes[0][j].set_title(f"exposure {fmt(e, 0)} ms", loc="left")
+        axes[1][j].set_xlabel("tool speed (mean along the path), mm/s")
+    axes[0][0].set_ylabel("placement error (9), mm")
+    axes[1][0].set_ylabel("tool looks missed, %")
+    axes[0][0].legend(fontsize=7)
+    axes[1][0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+FIGURES = {"study-knowledge": figure_study_knowledge, "study-motion": figure_study_motion}
 
 
 # --- the example dataset (`sm7sim dataset scenes/datasets/occlusion.yaml`) -------------------------
@@ -647,6 +725,8 @@ TABLES = {
     "study-bump": ("study-bump", render_study_bump),
     "study-distortion_regions": ("study-distortion_regions", render_study_distortion_regions),
     "study-knowledge": ("study-knowledge", render_study_knowledge),
+    "study-motion": ("study-motion", render_study_motion),
+    "study-motion-missed": ("study-motion", render_study_motion_missed),
     "dataset-occlusion": ("dataset-occlusion", render_dataset_occlusion),
     "dataset-occlusion-counts": ("dataset-occlusion", render_dataset_occlusion_counts),
     "cluster-shards": ("cluster-slurm", render_cluster_shards),
@@ -783,10 +863,12 @@ def update(names, sm7sim):
                 os.replace(source.path(f) + ".new", source.path(f))
             if source.figure:
                 made, shown = source.figure
-                if os.path.exists(os.path.join(out, made)):
-                    shutil.copyfile(os.path.join(out, made), os.path.join(ROOT, shown))
-                elif source.name in FIGURES:  # a sweep draws no figure over non-numeric values
+                # A study's own drawing, where the sweep's cannot show it (whole blocks as values,
+                # or too many varied numbers), else the command's figure.
+                if source.name in FIGURES:
                     FIGURES[source.name](os.path.join(ROOT, shown))
+                elif os.path.exists(os.path.join(out, made)):
+                    shutil.copyfile(os.path.join(out, made), os.path.join(ROOT, shown))
                 else:
                     raise SystemExit(f"docs_tables: `{' '.join(source.command)}` drew no {made}")
     rewrite_tables()

@@ -18,7 +18,7 @@ namespace sm7::sim {
 
 // Sub-frames averaged over one exposure unless the scenario says otherwise (`subframes`): each row
 // is the mean of this many renders at evenly spaced instants inside its exposure (the midpoint rule,
-// sim/timed_render.hpp). The error it leaves is measured in docs/performance.md.
+// sim/timed_render.hpp). The error it leaves is measured in docs/scenarios.md ("Sensor timing").
 inline constexpr int kDefaultSubframes = 8;
 // Rows of a rolling-shutter frame that share one instant (`band_rows`): the frame is drawn once per
 // band, the band's rows taken from it.

@@ -358,7 +358,7 @@ TimingDraw draw_timing(const DatasetSpec& spec, int index, const std::vector<int
     out.cameras.push_back(timing);
   }
   Draws m(spec, index, DrawStream::kMotion);
-  const MotionSpec& v = spec.motion;
+  const ArmVelocitySpec& v = spec.motion;
   const Range* ranges[4] = {&v.theta1_deg_per_s, &v.theta2_deg_per_s, &v.d3_mm_per_s,
                             &v.theta4_deg_per_s};
   for (int i = 0; i < 4; ++i) {

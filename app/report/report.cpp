@@ -7,6 +7,7 @@
 #include "app/report/figure_data.hpp"
 #include "app/report/figures.hpp"
 #include "app/scenario/joint_fields.hpp"
+#include "app/scenario/motion_keys.hpp"
 #include "core/gray_image.hpp"
 
 namespace sm7::app {
@@ -164,8 +165,14 @@ Json result_document(const Scenario& scenario, const std::vector<TrialResult>& t
     doc["method"] = scenario.method.text();
   }
   if (scenario.motion.continuous()) {  // a loop that settles writes what it always wrote
+    // The setpoint's mean tool speed: the chords between the steps' (1) over the path's time.
+    const double path_mm = tool_path_mm(scenario.trajectory);
+    const double gaps = static_cast<double>(scenario.trajectory.size()) - 1.0;
     doc["motion"] = {{"mode", "continuous"},
                      {"step_time_ms", scenario.motion.step_time_ms},
+                     {"tool_path_mm", path_mm},
+                     {"tool_speed_mean_mm_s",
+                      gaps > 0.0 ? 1000.0 * path_mm / (gaps * scenario.motion.step_time_ms) : 0.0},
                      {"compensate", scenario.motion.compensate}};
   }
   doc["trials"] = Json::array();

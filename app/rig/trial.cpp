@@ -118,11 +118,10 @@ controller::LoopOptions loop_options(const Scenario& s) {
     controller::ContinuousMotion motion;
     motion.step_time_s = s.motion.step_time_ms / 1000.0;
     motion.compensate = s.motion.compensate;
-    // The timing the user states of each camera (the scenario's cameras[i].timing).
-    for (int c = 0; c < static_cast<int>(s.cameras.size()); ++c) {
-      const sim::SensorTiming t = sensor_timing(s, c);
-      motion.timing.push_back({t.exposure_ms, t.line_time_us, t.latency_ms});
-    }
+    // The timing the user states of each camera (cameras[i].known.timing), never the simulated
+    // camera's (cameras[i].timing); the loader refuses compensation without it.
+    for (const controller::CameraKnowledge& k : camera_knowledge(s))
+      motion.timing.push_back(k.timing.value_or(controller::StatedTiming{}));
     options.continuous = motion;
   }
   return options;

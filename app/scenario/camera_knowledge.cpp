@@ -1,5 +1,7 @@
 #include "app/scenario/camera_knowledge.hpp"
 
+#include "app/scenario/sensor_timing_keys.hpp"
+
 namespace sm7::app {
 namespace {
 
@@ -18,7 +20,7 @@ controller::CameraKnowledge read_camera_knowledge(const YamlValue& v, const sim:
   if (!known->is_map()) {
     known->fail(
         "a map of what the user states of the camera: {focal_px} or {focal_mm, "
-        "pixel_pitch_um}, principal_px, distance_mm (each optional)");
+        "pixel_pitch_um}, principal_px, distance_mm, timing (each optional)");
   }
   const auto focal_px = known->find("focal_px");
   const auto focal_mm = known->find("focal_mm");
@@ -53,6 +55,21 @@ controller::CameraKnowledge read_camera_knowledge(const YamlValue& v, const sim:
   }
   if (const auto d = known->find("distance_mm")) {
     k.distance_mm = d->number_in(0.0, kMaxDistanceMm, true, false, "mm");
+  }
+  if (const auto t = known->find("timing")) {
+    // Every value stated, none filled in from the camera's own timing (cameras[i].timing, the
+    // simulator's): compensation uses these (docs/scenarios.md, "A loop that looks while moving").
+    if (!t->is_map()) {
+      t->fail(
+          "a map of the camera's timing as the user states it: {exposure_ms, line_time_us, "
+          "latency_ms}, each given");
+    }
+    controller::StatedTiming st;
+    st.exposure_ms = t->at("exposure_ms").number_in(0.0, kMaxLatencyMs, false, false, "ms");
+    st.line_time_us = t->at("line_time_us").number_in(0.0, kMaxLineTimeUs, false, false, "us");
+    st.latency_ms = t->at("latency_ms").number_in(0.0, kMaxLatencyMs, false, false, "ms");
+    t->expect_no_other_keys();
+    k.timing = st;
   }
   known->expect_no_other_keys();
   return k;

@@ -8,6 +8,9 @@
 //   principal_px: [x, y] | centre  the principal point; `centre` states the image's centre,
 //                                ((width − 1) / 2, (height − 1) / 2) in core/gray_image.hpp's pixels
 //   distance_mm                  from the camera to the target, as measured (a tape)
+//   timing: {exposure_ms, line_time_us, latency_ms}  the camera's timing as the user knows it (its
+//                                settings and a measured latency), each given: what a loop that
+//                                compensates for motion computes each sample's exposure time from
 #include "app/scenario/yaml_reader.hpp"
 #include "controller/estimation_method.hpp"
 #include "sim/scene_spec.hpp"

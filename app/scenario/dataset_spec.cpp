@@ -1,5 +1,7 @@
 #include "app/scenario/dataset_spec.hpp"
 
+#include "app/scenario/sensor_timing_keys.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,7 +18,6 @@
 namespace sm7::app {
 namespace fs = std::filesystem;
 namespace {
-
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -120,13 +121,13 @@ void read_optional_range(const YamlValue& map, const std::string& key, std::opti
 // The timing keys of `sensor` (TimingSpec).
 void read_sensor_timing(const YamlValue& v, DatasetSpec& s) {
   TimingSpec& t = s.timing;
-  read_optional_range(v, "exposure_ms", t.exposure_ms, 0, kMaxDatasetExposureMs, "ms");
-  read_optional_range(v, "line_time_us", t.line_time_us, 0, kMaxDatasetLineTimeUs, "us");
-  read_optional_range(v, "latency_ms", t.latency_ms, 0, kMaxDatasetLatencyMs, "ms");
+  read_optional_range(v, "exposure_ms", t.exposure_ms, 0, kMaxLatencyMs, "ms");
+  read_optional_range(v, "line_time_us", t.line_time_us, 0, kMaxLineTimeUs, "us");
+  read_optional_range(v, "latency_ms", t.latency_ms, 0, kMaxLatencyMs, "ms");
   if (const auto k = v.find("frame_rate_hz"))
-    t.frame_rate_hz = k->number_in(0, kMaxDatasetFrameRateHz, true, false, "Hz");
+    t.frame_rate_hz = k->number_in(0, kMaxFrameRateHz, true, false, "Hz");
   if (const auto k = v.find("subframes"))
-    t.subframes = static_cast<int>(k->integer_in(1, kMaxDatasetSubframes));
+    t.subframes = static_cast<int>(k->integer_in(1, kMaxSubframes));
   if (const auto k = v.find("band_rows"))
     t.band_rows = static_cast<int>(k->integer_in(1, sim::kMaxImageSidePx));
 }
@@ -184,7 +185,7 @@ void check_timing(const YamlValue& root, const DatasetSpec& s) {
 }
 
 void read_motion(const YamlValue& v, DatasetSpec& s) {
-  MotionSpec& m = s.motion;
+  ArmVelocitySpec& m = s.motion;
   m.enabled = true;
   read_range_key(v, "theta1_deg_per_s", m.theta1_deg_per_s, -kMaxDatasetJointSpeedDegPerS,
                  kMaxDatasetJointSpeedDegPerS, "degrees per second");
@@ -203,7 +204,8 @@ std::vector<sim::TextureKind> read_textures(const YamlValue& v) {
   std::vector<sim::TextureKind> kinds;
   for (const auto& item : items) {
     sim::TextureKind kind;
-    if (!sim::parse_texture_kind(item.string(), kind)) item.fail("checker, stripes, gradient or noise");
+    if (!sim::parse_texture_kind(item.string(), kind))
+      item.fail("checker, stripes, gradient or noise");
     if (std::find(kinds.begin(), kinds.end(), kind) != kinds.end()) item.fail("each texture once");
     kinds.push_back(kind);
   }

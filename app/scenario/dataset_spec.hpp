@@ -21,15 +21,10 @@ struct Range {
 
 inline constexpr int kMaxDatasetSamples = 1000000;  // sample folders are named with six digits
 
-// Bounds of the timing and motion keys beyond their physical ones (times >= 0, a rate > 0): values
-// past them are configuration errors, not sensors or an SM7 (whose drives ramp at 3 rad/s, 172°/s,
-// and 800 mm/s: sim/robot.hpp). The frame period bounds exposure and readout further. The timing's
-// are the scenario's camera timing bounds' values.
-inline constexpr double kMaxDatasetExposureMs = 10000.0;
-inline constexpr double kMaxDatasetLineTimeUs = 1.0e6;
-inline constexpr double kMaxDatasetLatencyMs = 10000.0;
-inline constexpr double kMaxDatasetFrameRateHz = 10000.0;
-inline constexpr int kMaxDatasetSubframes = 256;  // each sub-frame is a whole render
+// Bounds of the motion keys beyond their physical ones: values past them are configuration errors,
+// not an SM7 (whose drives ramp at 3 rad/s, 172°/s, and 800 mm/s: sim/robot.hpp). The timing keys
+// have the scenario's camera timing bounds (app/scenario/sensor_timing_keys.hpp); the frame period
+// bounds exposure and readout further.
 inline constexpr double kMaxDatasetJointSpeedDegPerS = 1000.0;
 inline constexpr double kMaxDatasetD3SpeedMmPerS = 5000.0;
 
@@ -38,16 +33,16 @@ enum class PoseMode { kJointLimits, kTrajectory };
 // Domain randomization for marker-detector datasets (the spec's `appearance` map). Without the map
 // nothing is drawn and the samples are those of a spec without it, byte for byte.
 struct AppearanceSpec {
-  bool enabled = false;                            // the spec has an `appearance` map
+  bool enabled = false;                               // the spec has an `appearance` map
   std::vector<sim::TextureKind> floor_textures;       // empty: the model's plain floor
   std::vector<sim::TextureKind> background_textures;  // empty: the black background
   Range texture_period_px{8, 64};
-  bool tag_size = false;    // draw the tool tag's side
+  bool tag_size = false;  // draw the tool tag's side
   Range tag_side_mm{75, 75};
-  bool key_light = false;   // draw the key light (models/sm7.xml's "key"; the headlight stays)
+  bool key_light = false;  // draw the key light (models/sm7.xml's "key"; the headlight stays)
   Range key_light_azimuth_deg{-180, 180}, key_light_elevation_deg{20, 80},
       key_light_diffuse{0.1, 0.6};
-  bool rgb = false;         // `color: rgb`: colour images (3 channels), else 8-bit grey
+  bool rgb = false;  // `color: rgb`: colour images (3 channels), else 8-bit grey
 };
 
 // The sensor's timing (the spec's `sensor` timing keys; sim/sensor_timing.hpp's model), drawn per
@@ -65,7 +60,7 @@ struct TimingSpec {
 
 // The arm's motion during its frames (the spec's `motion`): joint velocities drawn per sample, the
 // arm at the drawn pose at the frames' middle (app/dataset/draws.hpp).
-struct MotionSpec {
+struct ArmVelocitySpec {
   bool enabled = false;  // the spec has a `motion` map
   Range theta1_deg_per_s{0, 0}, theta2_deg_per_s{0, 0}, d3_mm_per_s{0, 0}, theta4_deg_per_s{0, 0};
 };
@@ -109,7 +104,7 @@ struct DatasetSpec {
 
   AppearanceSpec appearance;
   TimingSpec timing;
-  MotionSpec motion;
+  ArmVelocitySpec motion;
   // Whether samples are drawn over time (timed labels, sim/timed_render.hpp): a timing key, a
   // `motion` map, or a scene camera that is not an instantaneous global shutter without latency.
   bool timed() const;

@@ -393,7 +393,21 @@ Scenario load_scenario(const YamlValue& root, const std::string& path) {
     }
   }
   if (const auto sensor = root.find("sensor")) s.sensor = read_sensor(*sensor);
-  if (const auto motion = root.find("motion")) s.motion = read_motion(*motion);
+  if (const auto motion = root.find("motion")) {
+    s.motion = read_motion(*motion, s.trajectory);
+    // Compensation computes each sample's exposure time from what the user states of the camera's
+    // timing, never from the simulated camera's.
+    if (s.motion.compensate) {
+      for (std::size_t i = 0; i < s.cameras.size(); ++i) {
+        if (!s.known[i].timing) {
+          motion->at("compensate")
+              .fail("compensation with every camera's timing stated: camera '" + s.cameras[i].name +
+                        "' has no known.timing {exposure_ms, line_time_us, latency_ms}",
+                    "true");
+        }
+      }
+    }
+  }
   if (const auto ctrl = root.find("controller")) {
     if (const auto bound = ctrl->find("max_residual_px"))
       s.max_residual_px =

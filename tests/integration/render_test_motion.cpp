@@ -14,11 +14,15 @@
 namespace sm7::app {
 namespace {
 
-// The paper's scene with `motion` and every camera timed as `timing`.
+// The paper's scene with `motion` and every camera timed as `timing`, which the user states exactly
+// (cameras[i].known.timing: what compensation reads).
 Scenario paper_scene(const MotionSpec& motion, const sim::SensorTiming& timing = {}) {
   Scenario s = load_scenario(testing::kPaperScene);
   s.motion = motion;
   s.timing.assign(s.cameras.size(), timing);
+  s.known.resize(s.cameras.size());
+  for (auto& k : s.known)
+    k.timing = controller::StatedTiming{timing.exposure_ms, timing.line_time_us, timing.latency_ms};
   return s;
 }
 

@@ -104,6 +104,8 @@ def test_a_method_sees_the_samples_and_what_the_user_states():
         assert all(f == (c, 3) and p == (c, 2)
                    for (f, p), c in zip(e["shapes"], e["counts"]))
         assert [c["name"] for c in e["cameras"]] == scenario.cameras
+        # the minimal scene states no camera's timing: nothing is filled in
+        assert all(c["timing"] is None for c in e["cameras"])
     # at the end every step's sample of a camera but the steps it missed (result.json's record)
     assert estimates[-1]["counts"] == [scenario.steps - len(c["missing_steps"])
                                        for c in trial["cameras"]]

@@ -55,6 +55,20 @@ TEST(CameraKnowledge, IsWhatTheFileStatesAndNothingElse) {
   EXPECT_EQ(*kp[0].focal_px, 1480.5);
   EXPECT_EQ(*kp[0].principal_px, Eigen::Vector2d(322.25, 236.0));
   EXPECT_FALSE(kp[0].distance_mm);
+
+  // A stated timing is the file's, whatever the camera's own (cameras[i].timing, the simulator's).
+  const fs::path timed = dir.write(
+      "timed.yaml",
+      with_known("    timing: {exposure_ms: 4, latency_ms: 12}\n"
+                 "    known: {timing: {exposure_ms: 3.5, line_time_us: 25, latency_ms: 10}}"));
+  const Scenario st = load_scenario(timed.string());
+  const auto kt = camera_knowledge(st);
+  ASSERT_TRUE(kt[0].timing);
+  EXPECT_EQ(kt[0].timing->exposure_ms, 3.5);
+  EXPECT_EQ(kt[0].timing->line_time_us, 25.0);
+  EXPECT_EQ(kt[0].timing->latency_ms, 10.0);
+  EXPECT_FALSE(kt[1].timing);
+  EXPECT_EQ(sensor_timing(st, 0).latency_ms, 12.0);
 }
 
 struct Case {
@@ -64,7 +78,9 @@ struct Case {
   const char* expected;  // a fragment of the "expected ..." part
 };
 // What ctest's test list shows of a case (gtest prints a type it does not know as its bytes).
-void PrintTo(const Case& c, std::ostream* os) { *os << c.what; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.what;
+}
 
 class KnowledgeErrors : public ::testing::TestWithParam<Case> {};
 
@@ -81,7 +97,22 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Case{"not a map", with_known("    known: 1500"), "cameras[0].known", "a map of what"},
         Case{"unknown key", with_known("    known: {focal: 1500}"), "cameras[0].known.focal",
-             "known keys (distance_mm, focal_mm, focal_px, pixel_pitch_um, principal_px)"},
+             "known keys (distance_mm, focal_mm, focal_px, pixel_pitch_um, principal_px, timing)"},
+        Case{"timing not a map", with_known("    known: {timing: 5}"), "cameras[0].known.timing",
+             "a map of the camera's timing as the user states it"},
+        Case{"timing without its latency",
+             with_known("    known: {timing: {exposure_ms: 2, line_time_us: 0}}"),
+             "cameras[0].known.timing.latency_ms", "missing"},
+        Case{"negative stated exposure",
+             with_known("    known: {timing: {exposure_ms: -1, line_time_us: 0, latency_ms: 5}}"),
+             "cameras[0].known.timing.exposure_ms", "[0, 10000] ms"},
+        Case{"NaN stated line time",
+             with_known("    known: {timing: {exposure_ms: 1, line_time_us: .nan, latency_ms: 5}}"),
+             "cameras[0].known.timing.line_time_us", "a finite number"},
+        Case{"unknown timing key",
+             with_known("    known: {timing: {exposure_ms: 1, line_time_us: 0, latency_ms: 5, "
+                        "frame_rate_hz: 30}}"),
+             "cameras[0].known.timing.frame_rate_hz", "known keys"},
         Case{"focal in px and mm",
              with_known("    known: {focal_px: 1500, focal_mm: 15, pixel_pitch_um: 10}"),
              "cameras[0].known.focal_px", "either focal_px or focal_mm with pixel_pitch_um"},
