@@ -19,7 +19,7 @@ TEST(PluginApiVersion, TheInterfacesHeadersAreTheOnesVersionTwoDescribes) {
   const std::string headers = testing::read_text(root + "/controller/estimation_method.hpp") +
                               testing::read_text(root + "/controller/method_registry.hpp");
   EXPECT_EQ(SM7_METHOD_API_VERSION, 2);
-  EXPECT_EQ(fnv1a64_hash(headers), "fnv1a64:7750478456eeb872")
+  EXPECT_EQ(fnv1a64_hash(headers), "fnv1a64:fab38bd1c9c14527")
       << "the method interface's headers changed: bump SM7_METHOD_API_VERSION if a type a plug-in "
          "sees changed, and record the new fingerprint here";
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/method_plugin.hpp"
 #include "controller/method_registry.hpp"
 #include "support_cli.hpp"
 
@@ -111,7 +112,7 @@ TEST(PluginCli, AnUnusableLibraryIsBadInputNamingTheFileAndTheReason) {
       {plugin("no_methods"), {"libno_methods.so", "exports no 'sm7_method_plugin_methods'"}},
       {plugin("other_version"),
        {"libother_version.so", "built for method interface version 999",
-        "this sm7sim has version 1"}},
+        "this sm7sim has version " + std::to_string(SM7_METHOD_API_VERSION)}},
       {plugin("clash"), {"libclash.so", "two methods named 'paper'", "built-in"}},
       {plugin("bad_spec"), {"libbad_spec.so", "bad_default", "default"}},
   };

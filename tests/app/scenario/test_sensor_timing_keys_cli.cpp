@@ -186,6 +186,11 @@ TEST(SensorTimingKeys, TheFuzzSeedLoads) {
   EXPECT_EQ(s.timing[0].exposure_ms, 8.0);
   EXPECT_EQ(s.timing[1].line_time_us, 30.0);
   EXPECT_EQ(s.timing[1].band_rows, 16);
+  // ... and the keys beside them: the stated timing, the loop while moving.
+  ASSERT_TRUE(s.known.at(0).timing && s.known.at(1).timing);
+  EXPECT_EQ(s.known[0].timing->latency_ms, 18.0);
+  EXPECT_TRUE(s.motion.continuous() && s.motion.compensate);
+  EXPECT_EQ(s.motion.tool_speed_mm_s, 150.0);
 }
 
 }  // namespace
