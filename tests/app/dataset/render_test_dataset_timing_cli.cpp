@@ -47,12 +47,6 @@ const std::string kMotion =
     "motion: {theta1_deg_per_s: [-120, 120], theta2_deg_per_s: [60, 120], d3_mm_per_s: [-80, 80], "
     "theta4_deg_per_s: [-60, 60]}\n";
 
-std::string q(const fs::path& p) {
-  std::string s(1, '\'');
-  s.append(p.string()).push_back('\'');
-  return s;
-}
-
 Json labels_of(const fs::path& dir, int i) {
   return Json::parse(read_text(dir / sample_dir_name(i) / kLabelsFile));
 }
@@ -77,8 +71,9 @@ class DatasetTiming : public ::testing::Test {
     // One spec file per spec: the runs of one spec differ only in --jobs and their folder.
     const auto make = [](const std::string& name, const std::string& spec_name,
                          const std::string& keys, const char* jobs) {
-      const auto r = run_cli("dataset " + q(dir_->write(spec_name + ".yaml", spec_text(keys))) +
-                             " -o " + q(*dir_ / name) + " --jobs " + jobs);
+      const auto r = run_cli(
+          "dataset " + testing::single_quoted(dir_->write(spec_name + ".yaml", spec_text(keys))) +
+          " -o " + testing::single_quoted(*dir_ / name) + " --jobs " + jobs);
       ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
     };
     make("timed", "timed", kSensor + kMotion, "2");
